@@ -1,0 +1,1 @@
+//! Frequency response functions of a state-space model.

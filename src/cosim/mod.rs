@@ -1,0 +1,74 @@
+//! What a co-simulation model offers, in pure Rust (no FFI).
+//!
+//! The FMI 2.0 layer (`crate::fmi`) is generic over this: it owns the variable values
+//! (described by the tables `build.rs` generates from `modelDescription/*.xml`), enforces
+//! the call order, and asks the model to configure itself, step and report outputs.
+//! A new FMU is a new `modelDescription/<Id>.xml` plus one `impl CoSimulation`, registered
+//! in [`registry`]; it never copies FMI glue.
+
+pub mod registry;
+pub mod values;
+pub mod variables;
+
+pub use values::{InputDerivatives, Values};
+pub use variables::{
+    Causality, Initial, ModelDescription, StartValue, ValueType, VariableSpec, Variability,
+};
+
+/// A model failure that the FMI layer reports through the logger.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModelError {
+    /// A parameter or input value is outside what the model can represent
+    /// (reported as `fmi2Error` while configuring, `fmi2Discard` for a step).
+    InvalidValue { variable: String, message: String },
+    /// The model cannot be built or stepped with these values.
+    Failed(String),
+}
+
+impl std::fmt::Display for ModelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ModelError::InvalidValue { variable, message } => write!(f, "{variable}: {message}"),
+            ModelError::Failed(message) => f.write_str(message),
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+/// One instance of a co-simulation model.
+///
+/// Life cycle, driven by the FMI layer:
+/// 1. created by the registry's factory with the values after `fmi2ExitInitializationMode`
+///    (or earlier, when a calculated parameter or output is read in initialization mode);
+/// 2. `write_outputs` whenever outputs or calculated parameters are read;
+/// 3. `do_step` per communication step; `retune` when a tunable parameter changes;
+/// 4. `state`/`set_state` for `fmi2GetFMUstate`/`fmi2SetFMUstate` and serialization.
+pub trait CoSimulation: Send {
+    /// Rebuild from changed tunable parameters, keeping the dynamic state.
+    fn retune(&mut self, values: &Values) -> Result<(), ModelError>;
+
+    /// Write outputs and calculated parameters from the current state and the current input
+    /// values in `values` (inputs are read from there too: outputs with direct feedthrough).
+    fn write_outputs(&self, values: &mut Values);
+
+    /// Advance from `current_time` by `step_size` seconds. Inputs are the values in
+    /// `values` at `current_time`, extended within the step by `derivatives`
+    /// (`fmi2SetRealInputDerivatives`, zero when not given).
+    fn do_step(
+        &mut self,
+        current_time: f64,
+        step_size: f64,
+        values: &Values,
+        derivatives: &InputDerivatives,
+    ) -> Result<(), ModelError>;
+
+    /// The complete dynamic state, for FMU state snapshots (restored bit-exactly).
+    fn state(&self) -> Vec<f64>;
+
+    /// Restore a state returned by [`CoSimulation::state`] of a model built from the same values.
+    fn set_state(&mut self, state: &[f64]) -> Result<(), ModelError>;
+}
+
+/// Creates a model instance from the parameter and input values.
+pub type ModelFactory = fn(&Values) -> Result<Box<dyn CoSimulation>, ModelError>;

@@ -1,0 +1,16 @@
+//! SeatedHuman: the seated human body under whole-body vibration (seed model of a 2-D
+//! dynamic FE model of sitting man), as a pure-Rust core and an FMI 2.0 co-simulation FMU.
+//!
+//! Layers, from the physics out:
+//! - [`model`]: planar multibody assembly (rigid bodies, linear springs, rigid joints
+//!   eliminated as constraints) and the model definitions built on it;
+//! - [`numerics`]: state-space form, exact discretisation, modes and modal damping;
+//! - [`analysis`]: frequency response functions;
+//! - [`cosim`]: what a co-simulation model offers (pure Rust), and the registry of FMUs;
+//! - [`fmi`]: the FMI 2.0 C API adapter.
+
+pub mod analysis;
+pub mod cosim;
+pub mod fmi;
+pub mod model;
+pub mod numerics;

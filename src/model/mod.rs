@@ -1,0 +1,5 @@
+//! Model assembly: a planar (sagittal) multibody system of rigid bodies and linear springs,
+//! linearised about its reference configuration, and the model definitions built on it.
+
+pub mod multibody;
+pub mod seated_human;

@@ -1,0 +1,1 @@
+//! Planar multibody assembly, linearised about the reference configuration.

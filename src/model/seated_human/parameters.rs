@@ -1,0 +1,286 @@
+//! User-facing parameters of the seated-human model, with the values of seed 000 as
+//! defaults: Table 2 (stiffnesses), Table 3 (modal damping ratios), Table 4 (static muscle
+//! force F₀ and pelvis moment M₀ of the 50th-percentile male), and the 50th-percentile
+//! subject of equations (1)–(2) (1.742 m, 74.97 kg).
+
+use crate::cosim::ModelError;
+
+/// The three postures of seed 000, Table 1 / Figure 5 (numbering as the FMU enumeration).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Posture {
+    /// Erect torso, arms folded in front of the chest.
+    Standard = 1,
+    /// Bent forward, typical for crane operators.
+    BentForward = 2,
+    /// Relaxed, hands on a steering wheel, typical for truck drivers.
+    Relaxed = 3,
+}
+
+impl Posture {
+    pub const ALL: [Posture; 3] = [Posture::Standard, Posture::BentForward, Posture::Relaxed];
+
+    pub fn from_index(index: i32) -> Option<Posture> {
+        Posture::ALL.into_iter().find(|p| *p as i32 == index)
+    }
+
+    /// Name as used on the command line and in files: `standard`, `bent-forward`, `relaxed`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Posture::Standard => "standard",
+            Posture::BentForward => "bent-forward",
+            Posture::Relaxed => "relaxed",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Posture> {
+        let n = name.replace('_', "-").to_ascii_lowercase();
+        Posture::ALL.into_iter().find(|p| p.name() == n)
+    }
+}
+
+/// Spring stiffnesses of seed 000, Table 2. Translational in N/m, torsional in N·m/rad.
+/// "Axial" is along the connection's axis, "perpendicular" across it, in the sagittal plane.
+/// Entries of Table 2 that are ∞ (rigid joints) or 0 are not parameters: rigid joints are
+/// constraints of the assembly (head–neck and neck–torso across the axis, elbow, hip, knee).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct Stiffnesses {
+    pub head_neck_axial_n_per_m: f64,
+    pub head_neck_torsional_nm_per_rad: f64,
+    pub neck_torso_axial_n_per_m: f64,
+    pub neck_torso_torsional_nm_per_rad: f64,
+    pub torso_upper_arm_axial_n_per_m: f64,
+    pub torso_upper_arm_perpendicular_n_per_m: f64,
+    pub torso_forearm_contact_n_per_m: f64,
+    /// Disc above L3: a third of a single disc's stiffness, standing for T12/L1…L2/L3 in series.
+    pub torso_l3_disc_axial_n_per_m: f64,
+    pub torso_l3_disc_perpendicular_n_per_m: f64,
+    pub torso_l3_posterior_n_per_m: f64,
+    /// Discs L3/L4, L4/L5, L5/S1 (disc with longitudinal ligaments, between endplate midpoints).
+    pub lumbar_disc_axial_n_per_m: f64,
+    pub lumbar_disc_perpendicular_n_per_m: f64,
+    /// Posterior ligaments and articular processes, between spinous-process tips.
+    pub lumbar_posterior_n_per_m: f64,
+    /// Lower back muscles, torso to pelvis.
+    pub back_muscle_n_per_m: f64,
+    pub viscera_torso_axial_n_per_m: f64,
+    pub viscera_torso_perpendicular_n_per_m: f64,
+    pub viscera_internal_axial_n_per_m: f64,
+    pub viscera_internal_perpendicular_n_per_m: f64,
+    pub viscera_spine_axial_n_per_m: f64,
+    pub viscera_spine_perpendicular_n_per_m: f64,
+    pub viscera_pelvis_axial_n_per_m: f64,
+    pub viscera_pelvis_perpendicular_n_per_m: f64,
+    /// Pelvis and soft tissue between pelvis and seat (sum of both sides).
+    pub pelvis_seat_axial_n_per_m: f64,
+    pub pelvis_seat_perpendicular_n_per_m: f64,
+    pub pelvis_seat_torsional_nm_per_rad: f64,
+}
+
+impl Default for Stiffnesses {
+    /// Seed 000, Table 2.
+    fn default() -> Self {
+        Stiffnesses {
+            head_neck_axial_n_per_m: 120_000.0,
+            head_neck_torsional_nm_per_rad: 1_200.0,
+            neck_torso_axial_n_per_m: 120_000.0,
+            neck_torso_torsional_nm_per_rad: 1_200.0,
+            torso_upper_arm_axial_n_per_m: 66_650.0,
+            torso_upper_arm_perpendicular_n_per_m: 75_740.0,
+            torso_forearm_contact_n_per_m: 100_000.0,
+            torso_l3_disc_axial_n_per_m: 266_000.0,
+            torso_l3_disc_perpendicular_n_per_m: 66_000.0,
+            torso_l3_posterior_n_per_m: 12_800.0,
+            lumbar_disc_axial_n_per_m: 800_000.0,
+            lumbar_disc_perpendicular_n_per_m: 200_000.0,
+            lumbar_posterior_n_per_m: 38_000.0,
+            back_muscle_n_per_m: 10_000.0,
+            viscera_torso_axial_n_per_m: 32_000.0,
+            viscera_torso_perpendicular_n_per_m: 22_000.0,
+            viscera_internal_axial_n_per_m: 32_000.0,
+            viscera_internal_perpendicular_n_per_m: 22_000.0,
+            viscera_spine_axial_n_per_m: 22_000.0,
+            viscera_spine_perpendicular_n_per_m: 1_000.0,
+            viscera_pelvis_axial_n_per_m: 32_000.0,
+            viscera_pelvis_perpendicular_n_per_m: 22_000.0,
+            pelvis_seat_axial_n_per_m: 64_000.0,
+            pelvis_seat_perpendicular_n_per_m: 132_000.0,
+            pelvis_seat_torsional_nm_per_rad: 147.4,
+        }
+    }
+}
+
+impl Stiffnesses {
+    /// (name, value) of every stiffness, for validation and reporting.
+    pub fn entries(&self) -> [(&'static str, f64); 25] {
+        [
+            ("head_neck_axial_n_per_m", self.head_neck_axial_n_per_m),
+            ("head_neck_torsional_nm_per_rad", self.head_neck_torsional_nm_per_rad),
+            ("neck_torso_axial_n_per_m", self.neck_torso_axial_n_per_m),
+            ("neck_torso_torsional_nm_per_rad", self.neck_torso_torsional_nm_per_rad),
+            ("torso_upper_arm_axial_n_per_m", self.torso_upper_arm_axial_n_per_m),
+            ("torso_upper_arm_perpendicular_n_per_m", self.torso_upper_arm_perpendicular_n_per_m),
+            ("torso_forearm_contact_n_per_m", self.torso_forearm_contact_n_per_m),
+            ("torso_l3_disc_axial_n_per_m", self.torso_l3_disc_axial_n_per_m),
+            ("torso_l3_disc_perpendicular_n_per_m", self.torso_l3_disc_perpendicular_n_per_m),
+            ("torso_l3_posterior_n_per_m", self.torso_l3_posterior_n_per_m),
+            ("lumbar_disc_axial_n_per_m", self.lumbar_disc_axial_n_per_m),
+            ("lumbar_disc_perpendicular_n_per_m", self.lumbar_disc_perpendicular_n_per_m),
+            ("lumbar_posterior_n_per_m", self.lumbar_posterior_n_per_m),
+            ("back_muscle_n_per_m", self.back_muscle_n_per_m),
+            ("viscera_torso_axial_n_per_m", self.viscera_torso_axial_n_per_m),
+            ("viscera_torso_perpendicular_n_per_m", self.viscera_torso_perpendicular_n_per_m),
+            ("viscera_internal_axial_n_per_m", self.viscera_internal_axial_n_per_m),
+            ("viscera_internal_perpendicular_n_per_m", self.viscera_internal_perpendicular_n_per_m),
+            ("viscera_spine_axial_n_per_m", self.viscera_spine_axial_n_per_m),
+            ("viscera_spine_perpendicular_n_per_m", self.viscera_spine_perpendicular_n_per_m),
+            ("viscera_pelvis_axial_n_per_m", self.viscera_pelvis_axial_n_per_m),
+            ("viscera_pelvis_perpendicular_n_per_m", self.viscera_pelvis_perpendicular_n_per_m),
+            ("pelvis_seat_axial_n_per_m", self.pelvis_seat_axial_n_per_m),
+            ("pelvis_seat_perpendicular_n_per_m", self.pelvis_seat_perpendicular_n_per_m),
+            ("pelvis_seat_torsional_nm_per_rad", self.pelvis_seat_torsional_nm_per_rad),
+        ]
+    }
+}
+
+/// Modal damping ratios (fraction of critical), seed 000 Table 3, assigned to the undamped
+/// modes by mode character (see `assembly`), plus one ratio for all modes above mode 8.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct ModalDampingRatios {
+    /// Modes 1–8 of Table 3: 1st spinal bending, 2nd spinal bending, 1st vertical,
+    /// 3rd spinal bending, shoulder, viscera vertical, viscera horizontal, 2nd vertical.
+    pub table3: [f64; 8],
+    /// Modes above mode 8 (local modes of neck, vertebrae, legs; 20 Hz … 1 kHz). The seed
+    /// prints none; 15 % continues the ratio of its highest mode (mode 8) so that these
+    /// stiff local modes stay well damped without dominating the response.
+    pub higher_modes: f64,
+}
+
+impl Default for ModalDampingRatios {
+    fn default() -> Self {
+        ModalDampingRatios { table3: [0.10, 0.35, 0.26, 0.20, 0.05, 0.10, 0.10, 0.15], higher_modes: 0.15 }
+    }
+}
+
+/// Static muscle force F₀ [N] and pelvis moment M₀ [N·m] of the 50th-percentile male per
+/// posture, seed 000 Table 4; scaled by equations (3)–(4).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct StaticLoads {
+    pub force_standard_n: f64,
+    pub moment_standard_nm: f64,
+    pub force_bent_forward_n: f64,
+    pub moment_bent_forward_nm: f64,
+    pub force_relaxed_n: f64,
+    pub moment_relaxed_nm: f64,
+}
+
+impl Default for StaticLoads {
+    fn default() -> Self {
+        StaticLoads {
+            force_standard_n: 218.0,
+            moment_standard_nm: 9.0,
+            force_bent_forward_n: 605.0,
+            moment_bent_forward_nm: 45.0,
+            force_relaxed_n: 317.0,
+            moment_relaxed_nm: 10.0,
+        }
+    }
+}
+
+impl StaticLoads {
+    /// (F₀ [N], M₀ [N·m]) for a posture.
+    pub fn for_posture(&self, posture: Posture) -> (f64, f64) {
+        match posture {
+            Posture::Standard => (self.force_standard_n, self.moment_standard_nm),
+            Posture::BentForward => (self.force_bent_forward_n, self.moment_bent_forward_nm),
+            Posture::Relaxed => (self.force_relaxed_n, self.moment_relaxed_nm),
+        }
+    }
+}
+
+/// Everything the model is built from.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct SeatedHumanParameters {
+    /// Body height [m]; the model is valid for 1.4–2.1 m.
+    pub body_height_m: f64,
+    /// Body mass [kg].
+    pub body_mass_kg: f64,
+    pub posture: Posture,
+    /// true: the footrest moves with the seat pan (the seed's rig), floor inputs are unused;
+    /// false: the feet follow the floor inputs.
+    pub feet_on_seat: bool,
+    pub stiffness: Stiffnesses,
+    pub damping: ModalDampingRatios,
+    pub static_loads: StaticLoads,
+}
+
+impl Default for SeatedHumanParameters {
+    /// The 50th-percentile male of seed 000 (equations 1–2) in standard posture.
+    fn default() -> Self {
+        SeatedHumanParameters {
+            body_height_m: 1.742,
+            body_mass_kg: 74.97,
+            posture: Posture::Standard,
+            feet_on_seat: true,
+            stiffness: Stiffnesses::default(),
+            damping: ModalDampingRatios::default(),
+            static_loads: StaticLoads::default(),
+        }
+    }
+}
+
+/// Valid range of body height [m] (anthropometric range the scaling of equations 1–4 covers).
+pub const BODY_HEIGHT_RANGE_M: (f64, f64) = (1.4, 2.1);
+/// Valid body mass [kg]: the scaling keeps the body-mass index between about 12 and 60.
+pub const BODY_MASS_RANGE_KG: (f64, f64) = (30.0, 250.0);
+
+impl SeatedHumanParameters {
+    /// Reject what the model cannot represent, naming the parameter.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let invalid = |variable: &str, message: String| ModelError::InvalidValue { variable: variable.to_string(), message };
+        let (h_min, h_max) = BODY_HEIGHT_RANGE_M;
+        if !self.body_height_m.is_finite() || self.body_height_m < h_min || self.body_height_m > h_max {
+            return Err(invalid("body_height", format!("{} m is outside {h_min}–{h_max} m", self.body_height_m)));
+        }
+        let (m_min, m_max) = BODY_MASS_RANGE_KG;
+        if !self.body_mass_kg.is_finite() || self.body_mass_kg < m_min || self.body_mass_kg > m_max {
+            return Err(invalid("body_mass", format!("{} kg is outside {m_min}–{m_max} kg", self.body_mass_kg)));
+        }
+        let bmi = self.body_mass_kg / (self.body_height_m * self.body_height_m);
+        if !(12.0..=60.0).contains(&bmi) {
+            return Err(invalid(
+                "body_mass",
+                format!("{} kg at {} m is a body-mass index of {bmi:.1}, outside 12–60", self.body_mass_kg, self.body_height_m),
+            ));
+        }
+        for (name, k) in self.stiffness.entries() {
+            if !k.is_finite() || k <= 0.0 || k > 1.0e9 {
+                return Err(invalid(name, format!("stiffness {k} must be finite, positive and at most 1e9")));
+            }
+        }
+        for (i, z) in self.damping.table3.iter().chain(std::iter::once(&self.damping.higher_modes)).enumerate() {
+            if !z.is_finite() || *z < 0.0 || *z > 2.0 {
+                let name = if i < 8 { format!("damping_ratio_mode{}", i + 1) } else { "damping_ratio_higher_modes".to_string() };
+                return Err(invalid(&name, format!("damping ratio {z} must be within 0–2")));
+            }
+        }
+        let l = &self.static_loads;
+        for (name, v) in [
+            ("static_force_standard", l.force_standard_n),
+            ("static_moment_standard", l.moment_standard_nm),
+            ("static_force_bent_forward", l.force_bent_forward_n),
+            ("static_moment_bent_forward", l.moment_bent_forward_nm),
+            ("static_force_relaxed", l.force_relaxed_n),
+            ("static_moment_relaxed", l.moment_relaxed_nm),
+        ] {
+            if !v.is_finite() || v.abs() > 1.0e5 {
+                return Err(invalid(name, format!("{v} must be finite and of magnitude at most 1e5")));
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,1 @@
+//! Exact discretisation of a linear model over one communication step.
