@@ -1,1 +1,379 @@
-//! Planar multibody assembly, linearised about the reference configuration.
+//! Planar (sagittal) multibody assembly, linearised about the reference configuration.
+//!
+//! Conventions: x forward, z up, y to the left; a body's rotation θ is its pitch about +y,
+//! positive when it tips forward (flexion). A point at r from the centre of gravity moves
+//! by θ·(r_z, −r_x) under a small rotation θ.
+//!
+//! Coordinates: rigid bodies have (x, z, θ) of their centre of gravity, point masses (x, z).
+//! Supports (seat pan, floor) translate with prescribed motion u = (seat x, seat z, floor x,
+//! floor z). Rigid joints are exact linear constraints G·[q; u] = 0, eliminated by a null-space
+//! basis (reduced coordinates), never by penalty springs.
+
+use nalgebra::{DMatrix, DVector, Vector2};
+
+/// Standard gravity [m/s²].
+pub const GRAVITY_M_PER_S2: f64 = 9.806_65;
+
+/// Where a spring or joint is attached.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Anchor {
+    Body(usize),
+    Seat,
+    Floor,
+}
+
+/// Number of support coordinates: seat x, seat z, floor x, floor z.
+pub const SUPPORT_COORDINATES: usize = 4;
+
+/// A rigid body or point mass, at its reference position.
+#[derive(Debug, Clone)]
+pub struct Body {
+    pub name: String,
+    pub mass_kg: f64,
+    /// Pitch moment of inertia about the centre of gravity [kg·m²]; `None` for a point mass.
+    pub inertia_kg_m2: Option<f64>,
+    /// Centre of gravity [m].
+    pub cog_m: Vector2<f64>,
+}
+
+/// A linear bushing between two anchors: translational stiffness along an axis and across
+/// it, and a torsional stiffness on the relative rotation. Attachment points may differ (a
+/// spring of finite length); the axis is fixed in the reference configuration.
+#[derive(Debug, Clone)]
+pub struct Spring {
+    pub name: String,
+    pub a: Anchor,
+    pub point_a_m: Vector2<f64>,
+    pub b: Anchor,
+    pub point_b_m: Vector2<f64>,
+    /// Unit vector of the axial direction; the perpendicular is the axis turned by +90° in
+    /// the (x, z) plane: (−n_z, n_x).
+    pub axis: Vector2<f64>,
+    pub axial_n_per_m: f64,
+    pub perpendicular_n_per_m: f64,
+    pub torsional_nm_per_rad: f64,
+}
+
+/// A rigid joint: relative displacement of a common point along given directions is zero,
+/// and optionally the relative rotation.
+#[derive(Debug, Clone)]
+pub struct Joint {
+    pub name: String,
+    pub a: Anchor,
+    pub b: Anchor,
+    pub point_m: Vector2<f64>,
+    /// Directions (unit vectors) in which the point may not move relative between a and b.
+    pub locked_directions: Vec<Vector2<f64>>,
+    pub lock_rotation: bool,
+}
+
+impl Joint {
+    /// A pin joint (hinge about y): both translations locked, rotation free.
+    pub fn pin(name: &str, a: Anchor, b: Anchor, point_m: Vector2<f64>) -> Joint {
+        Joint {
+            name: name.to_string(),
+            a,
+            b,
+            point_m,
+            locked_directions: vec![Vector2::new(1.0, 0.0), Vector2::new(0.0, 1.0)],
+            lock_rotation: false,
+        }
+    }
+}
+
+/// A constant load in the reference configuration: a force at a point and a pitch moment.
+#[derive(Debug, Clone)]
+pub struct Load {
+    pub body: usize,
+    pub point_m: Vector2<f64>,
+    pub force_n: Vector2<f64>,
+    pub moment_nm: f64,
+}
+
+/// The system before elimination of the constraints.
+#[derive(Debug, Clone, Default)]
+pub struct Assembly {
+    pub bodies: Vec<Body>,
+    pub springs: Vec<Spring>,
+    pub joints: Vec<Joint>,
+    pub loads: Vec<Load>,
+}
+
+/// The linearised system in reduced coordinates η (q = T η + P u):
+/// M η̈ + K η + K_u u = f  (f: constant loads incl. gravity).
+#[derive(Debug, Clone)]
+pub struct ReducedSystem {
+    /// Offsets of each body's first coordinate in q, and the size of q.
+    pub coordinate_offsets: Vec<usize>,
+    pub full_size: usize,
+    /// Null-space basis T (full × reduced) and particular support map P (full × 4).
+    pub basis: DMatrix<f64>,
+    pub support_map: DMatrix<f64>,
+    pub mass: DMatrix<f64>,
+    pub mass_support: DMatrix<f64>,
+    pub stiffness: DMatrix<f64>,
+    pub stiffness_support: DMatrix<f64>,
+    pub load: DVector<f64>,
+    /// Full mass matrix (diagonal) of q.
+    pub full_mass: DMatrix<f64>,
+    /// Full stiffness of [q; u].
+    pub full_stiffness: DMatrix<f64>,
+}
+
+/// Strain of a spring: rows (axial, perpendicular, torsional) acting on [q; u].
+pub struct SpringStrain {
+    pub rows: DMatrix<f64>,
+}
+
+impl Assembly {
+    pub fn add_body(&mut self, body: Body) -> usize {
+        self.bodies.push(body);
+        self.bodies.len() - 1
+    }
+
+    fn coordinate_offsets(&self) -> (Vec<usize>, usize) {
+        let mut offsets = Vec::with_capacity(self.bodies.len());
+        let mut n = 0;
+        for b in &self.bodies {
+            offsets.push(n);
+            n += if b.inertia_kg_m2.is_some() { 3 } else { 2 };
+        }
+        (offsets, n)
+    }
+
+    /// Row block (2 × (n + 4)) giving the displacement of a point attached to an anchor.
+    pub fn point_displacement(&self, anchor: Anchor, point_m: &Vector2<f64>) -> DMatrix<f64> {
+        let (offsets, n) = self.coordinate_offsets();
+        let mut rows = DMatrix::zeros(2, n + SUPPORT_COORDINATES);
+        match anchor {
+            Anchor::Body(i) => {
+                let o = offsets[i];
+                rows[(0, o)] = 1.0;
+                rows[(1, o + 1)] = 1.0;
+                if self.bodies[i].inertia_kg_m2.is_some() {
+                    let r = point_m - self.bodies[i].cog_m;
+                    rows[(0, o + 2)] = r.y;
+                    rows[(1, o + 2)] = -r.x;
+                }
+            }
+            Anchor::Seat => {
+                rows[(0, n)] = 1.0;
+                rows[(1, n + 1)] = 1.0;
+            }
+            Anchor::Floor => {
+                rows[(0, n + 2)] = 1.0;
+                rows[(1, n + 3)] = 1.0;
+            }
+        }
+        rows
+    }
+
+    /// Row (1 × (n + 4)) giving the rotation of an anchor (supports do not rotate).
+    fn rotation(&self, anchor: Anchor) -> DMatrix<f64> {
+        let (offsets, n) = self.coordinate_offsets();
+        let mut row = DMatrix::zeros(1, n + SUPPORT_COORDINATES);
+        if let Anchor::Body(i) = anchor {
+            if self.bodies[i].inertia_kg_m2.is_some() {
+                row[(0, offsets[i] + 2)] = 1.0;
+            }
+        }
+        row
+    }
+
+    /// Strain rows of a spring: (axial elongation, perpendicular displacement of b relative
+    /// to a, relative rotation θ_b − θ_a), linear in [q; u].
+    pub fn spring_strain(&self, spring: &Spring) -> SpringStrain {
+        let relative = self.point_displacement(spring.b, &spring.point_b_m)
+            - self.point_displacement(spring.a, &spring.point_a_m);
+        let n = spring.axis;
+        let perpendicular = Vector2::new(-n.y, n.x);
+        let width = relative.ncols();
+        let mut rows = DMatrix::zeros(3, width);
+        for c in 0..width {
+            rows[(0, c)] = n.x * relative[(0, c)] + n.y * relative[(1, c)];
+            rows[(1, c)] = perpendicular.x * relative[(0, c)] + perpendicular.y * relative[(1, c)];
+        }
+        let rotation = self.rotation(spring.b) - self.rotation(spring.a);
+        rows.row_mut(2).copy_from(&rotation.row(0));
+        SpringStrain { rows }
+    }
+
+    /// Eliminate the rigid joints and linearise: reduced mass, stiffness, load.
+    pub fn reduce(&self) -> Result<ReducedSystem, String> {
+        let (offsets, n) = self.coordinate_offsets();
+        let width = n + SUPPORT_COORDINATES;
+
+        let mut full_mass = DMatrix::zeros(n, n);
+        let mut load = DVector::zeros(n);
+        for (i, b) in self.bodies.iter().enumerate() {
+            let o = offsets[i];
+            full_mass[(o, o)] = b.mass_kg;
+            full_mass[(o + 1, o + 1)] = b.mass_kg;
+            load[o + 1] -= b.mass_kg * GRAVITY_M_PER_S2;
+            if let Some(j) = b.inertia_kg_m2 {
+                full_mass[(o + 2, o + 2)] = j;
+            }
+        }
+        for l in &self.loads {
+            let d = self.point_displacement(Anchor::Body(l.body), &l.point_m);
+            let generalized = d.columns(0, n).transpose() * l.force_n;
+            load += generalized;
+            let r = self.rotation(Anchor::Body(l.body));
+            load += r.columns(0, n).transpose() * DVector::from_element(1, l.moment_nm);
+        }
+
+        let mut full_stiffness = DMatrix::zeros(width, width);
+        for s in &self.springs {
+            let g = self.spring_strain(s).rows;
+            let k = DMatrix::from_diagonal(&DVector::from_vec(vec![
+                s.axial_n_per_m,
+                s.perpendicular_n_per_m,
+                s.torsional_nm_per_rad,
+            ]));
+            full_stiffness += g.transpose() * k * &g;
+        }
+
+        // Constraint rows G [q; u] = 0.
+        let mut constraint_rows: Vec<DMatrix<f64>> = Vec::new();
+        for j in &self.joints {
+            let relative = self.point_displacement(j.b, &j.point_m) - self.point_displacement(j.a, &j.point_m);
+            for d in &j.locked_directions {
+                let row = relative.row(0) * d.x + relative.row(1) * d.y;
+                constraint_rows.push(DMatrix::from_row_slice(1, width, row.as_slice()));
+            }
+            if j.lock_rotation {
+                constraint_rows.push(self.rotation(j.b) - self.rotation(j.a));
+            }
+        }
+        let nc = constraint_rows.len();
+        let mut g = DMatrix::zeros(nc, width);
+        for (i, r) in constraint_rows.iter().enumerate() {
+            g.row_mut(i).copy_from(&r.row(0));
+        }
+        let g_q = g.columns(0, n).into_owned();
+        let g_u = g.columns(n, SUPPORT_COORDINATES).into_owned();
+
+        // Null space of G_q by SVD (full V from the eigen-decomposition of G_qᵀG_q).
+        let (basis, support_map) = if nc == 0 {
+            (DMatrix::identity(n, n), DMatrix::zeros(n, SUPPORT_COORDINATES))
+        } else {
+            let gram = g_q.transpose() * &g_q;
+            let eig = nalgebra::SymmetricEigen::new(gram);
+            let max_ev = eig.eigenvalues.iter().cloned().fold(0.0, f64::max);
+            let tol = max_ev * 1e-12;
+            let null: Vec<usize> = (0..n).filter(|&i| eig.eigenvalues[i] <= tol).collect();
+            let rank = n - null.len();
+            if rank != nc {
+                return Err(format!("constraints are redundant: {nc} equations, rank {rank}"));
+            }
+            let mut t = DMatrix::zeros(n, null.len());
+            for (c, &i) in null.iter().enumerate() {
+                t.column_mut(c).copy_from(&eig.eigenvectors.column(i));
+            }
+            // Particular solution of G_q q = −G_u u with the least norm.
+            let pinv = g_q
+                .clone()
+                .pseudo_inverse(1e-12)
+                .map_err(|e| format!("constraint pseudo-inverse failed: {e}"))?;
+            let p = -(pinv * &g_u);
+            (t, p)
+        };
+
+        let t_aug = {
+            let mut m = DMatrix::zeros(width, basis.ncols());
+            m.view_mut((0, 0), (n, basis.ncols())).copy_from(&basis);
+            m
+        };
+        let p_aug = {
+            let mut m = DMatrix::zeros(width, SUPPORT_COORDINATES);
+            m.view_mut((0, 0), (n, SUPPORT_COORDINATES)).copy_from(&support_map);
+            for i in 0..SUPPORT_COORDINATES {
+                m[(n + i, i)] = 1.0;
+            }
+            m
+        };
+        let mass = basis.transpose() * &full_mass * &basis;
+        let mass_support = basis.transpose() * &full_mass * &support_map;
+        let stiffness = t_aug.transpose() * &full_stiffness * &t_aug;
+        let stiffness_support = t_aug.transpose() * &full_stiffness * &p_aug;
+        let load = basis.transpose() * load;
+        Ok(ReducedSystem {
+            coordinate_offsets: offsets,
+            full_size: n,
+            basis,
+            support_map,
+            mass: symmetrize(mass),
+            mass_support,
+            stiffness: symmetrize(stiffness),
+            stiffness_support,
+            load,
+            full_mass,
+            full_stiffness,
+        })
+    }
+}
+
+fn symmetrize(m: DMatrix<f64>) -> DMatrix<f64> {
+    (&m + m.transpose()) * 0.5
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A pendulum pinned to the seat: one DOF, ω² = m g l / J_pivot is not present (no gravity
+    /// stiffness); with a torsional spring k at the pin, ω² = k / (J + m l²).
+    #[test]
+    fn pinned_body_with_torsion_spring_has_the_pivot_inertia() {
+        let mut a = Assembly::default();
+        let l = 0.5;
+        let b = a.add_body(Body {
+            name: "rod".into(),
+            mass_kg: 2.0,
+            inertia_kg_m2: Some(0.1),
+            cog_m: Vector2::new(0.0, l),
+        });
+        a.joints.push(Joint::pin("pivot", Anchor::Seat, Anchor::Body(b), Vector2::zeros()));
+        a.springs.push(Spring {
+            name: "torsion".into(),
+            a: Anchor::Seat,
+            point_a_m: Vector2::zeros(),
+            b: Anchor::Body(b),
+            point_b_m: Vector2::zeros(),
+            axis: Vector2::new(0.0, 1.0),
+            axial_n_per_m: 0.0,
+            perpendicular_n_per_m: 0.0,
+            torsional_nm_per_rad: 30.0,
+        });
+        let r = a.reduce().unwrap();
+        assert_eq!(r.mass.nrows(), 1);
+        let omega2 = r.stiffness[(0, 0)] / r.mass[(0, 0)];
+        let expected = 30.0 / (0.1 + 2.0 * l * l);
+        assert!((omega2 - expected).abs() < 1e-9 * expected, "{omega2} vs {expected}");
+    }
+
+    /// Rigid translation of all supports stretches no spring.
+    #[test]
+    fn rigid_translation_of_the_supports_is_free_of_strain() {
+        let mut a = Assembly::default();
+        let b = a.add_body(Body { name: "m".into(), mass_kg: 1.0, inertia_kg_m2: Some(0.01), cog_m: Vector2::new(0.1, 0.2) });
+        a.springs.push(Spring {
+            name: "s".into(),
+            a: Anchor::Seat,
+            point_a_m: Vector2::new(0.0, 0.0),
+            b: Anchor::Body(b),
+            point_b_m: Vector2::new(0.05, 0.1),
+            axis: Vector2::new(0.6, 0.8),
+            axial_n_per_m: 1000.0,
+            perpendicular_n_per_m: 500.0,
+            torsional_nm_per_rad: 10.0,
+        });
+        a.joints.push(Joint::pin("p", Anchor::Floor, Anchor::Body(b), Vector2::new(0.2, 0.2)));
+        let r = a.reduce().unwrap();
+        // Quasi-static response to a common translation (1, 2) of seat and floor.
+        let u = DVector::from_vec(vec![1.0, 2.0, 1.0, 2.0]);
+        let eta = -r.stiffness.clone().lu().solve(&(&r.stiffness_support * &u)).unwrap();
+        let q = &r.basis * eta + &r.support_map * &u;
+        assert!((q[0] - 1.0).abs() < 1e-9 && (q[1] - 2.0).abs() < 1e-9 && q[2].abs() < 1e-9, "{q}");
+    }
+}

@@ -2,7 +2,11 @@
 //! bodies, L3–L5 lumbar spine, viscera chain, linear springs (Table 2), modal damping
 //! (Table 3), body height/mass scaling (equations 1–4) and three postures (Tables 1, 4).
 
+pub mod assembly;
+pub mod geometry;
+pub mod linear;
 pub mod parameters;
+pub mod verification;
 
 pub use parameters::{ModalDampingRatios, Posture, SeatedHumanParameters, Stiffnesses, StaticLoads};
 
@@ -51,13 +55,23 @@ pub struct SeatedHuman {
     /// State-space model from [`INPUTS`] to [`OUTPUTS`]; its output offset is the static
     /// part (gravity, muscle force F, pelvis moment M).
     pub state_space: StateSpace,
+    /// Static pitches, the Table 3 match and the reference geometry.
+    pub diagnostics: linear::Diagnostics,
 }
 
 impl SeatedHuman {
     /// Assemble the model. Rejects absurd parameters with a message naming the parameter.
     pub fn new(parameters: &SeatedHumanParameters) -> Result<Self, crate::cosim::ModelError> {
-        let _ = parameters;
-        todo!("assembly")
+        Self::with_geometry(parameters, &geometry::ReconstructedGeometry::default())
+    }
+
+    /// Assemble with a non-default reconstructed geometry (sensitivity studies).
+    pub fn with_geometry(
+        parameters: &SeatedHumanParameters,
+        geometry: &geometry::ReconstructedGeometry,
+    ) -> Result<Self, crate::cosim::ModelError> {
+        parameters.validate()?;
+        linear::build(parameters, geometry)
     }
 
     /// Static value of an output (before any vibration), by name of [`OUTPUTS`].
