@@ -1,1 +1,300 @@
 //! Exact discretisation of a linear model over one communication step.
+//!
+//! Within a step of length h the input is the polynomial u(t₀+τ) = u₀ + u₁τ + u₂τ²/2
+//! (u₁, u₂ are the first and second input derivatives a master passes with
+//! `fmi2SetRealInputDerivatives`; both zero is a zero-order hold). For such an input the
+//! solution of ẋ = Ax + Bu is exact:
+//!
+//!   x(t₀+h) = Φ x(t₀) + Γ₀ u₀ + Γ₁ u₁ + Γ₂ u₂,   Φ = e^{Ah},
+//!   Γ₀ = ∫₀ʰ e^{A(h−τ)} B dτ,  Γ₁ = ∫₀ʰ e^{A(h−τ)} B τ dτ,  Γ₂ = ∫₀ʰ e^{A(h−τ)} B τ²/2 dτ.
+//!
+//! All four come from one matrix exponential of the augmented generator
+//!
+//!   Z = [[A, B, 0, 0], [0, 0, I, 0], [0, 0, 0, I], [0, 0, 0, 0]],
+//!
+//! which is the system ẋ = Ax + Bw₀, ẇ₀ = w₁, ẇ₁ = w₂, ẇ₂ = 0: started at (x, u₀, u₁, u₂)
+//! it reproduces w₀(τ) = u₀ + u₁τ + u₂τ²/2 exactly, so the top block row of e^{Zh} is
+//! [Φ, Γ₀, Γ₁, Γ₂] with the τ²/2 scaling already built in.
+//!
+//! Because the discretisation is exact, the result does not depend on how a master splits
+//! time into communication steps (up to roundoff), and the stiff local modes of the model
+//! (up to ≈ 1 kHz) need no step-size restriction.
+
+use crate::numerics::state_space::{StateSpace, StateSpaceError};
+use nalgebra::{DMatrix, DVector, DVectorView, DVectorViewMut};
+
+/// Why a step could not be taken.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DiscretisationError {
+    /// Step size is negative, NaN or infinite.
+    InvalidStepSize(f64),
+    /// An input vector has the wrong length.
+    InputLength { argument: &'static str, expected: usize, actual: usize },
+    /// An input value or derivative is NaN or infinite.
+    NonFiniteInput { argument: &'static str, index: usize },
+    /// The matrix exponential did not come out finite (model unstable over this step).
+    NonFiniteExponential { step_s: f64 },
+    /// A state vector of the wrong length or with NaN/Inf was given.
+    InvalidState(String),
+    /// The model itself is inconsistent.
+    Model(StateSpaceError),
+}
+
+impl std::fmt::Display for DiscretisationError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            DiscretisationError::InvalidStepSize(h) => write!(f, "step size {h} s must be finite and non-negative"),
+            DiscretisationError::InputLength { argument, expected, actual } => {
+                write!(f, "{argument} has {actual} entries, the model has {expected} inputs")
+            }
+            DiscretisationError::NonFiniteInput { argument, index } => write!(f, "{argument}[{index}] is NaN or infinite"),
+            DiscretisationError::NonFiniteExponential { step_s } => {
+                write!(f, "matrix exponential over {step_s} s is not finite (unstable model?)")
+            }
+            DiscretisationError::InvalidState(message) => write!(f, "invalid state: {message}"),
+            DiscretisationError::Model(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for DiscretisationError {}
+
+impl From<StateSpaceError> for DiscretisationError {
+    fn from(e: StateSpaceError) -> Self {
+        DiscretisationError::Model(e)
+    }
+}
+
+/// The exact one-step map for step size `step_s`: x⁺ = Φx + Γ₀u₀ + Γ₁u₁ + Γ₂u₂.
+#[derive(Debug, Clone)]
+pub struct Discretisation {
+    pub step_s: f64,
+    pub phi: DMatrix<f64>,
+    pub gamma0: DMatrix<f64>,
+    pub gamma1: DMatrix<f64>,
+    pub gamma2: DMatrix<f64>,
+}
+
+/// Discretise ẋ = Ax + Bu exactly over `step_s` for inputs that are quadratic in time
+/// within the step (see the module documentation).
+pub fn discretise(a: &DMatrix<f64>, b: &DMatrix<f64>, step_s: f64) -> Result<Discretisation, DiscretisationError> {
+    if !step_s.is_finite() || step_s < 0.0 {
+        return Err(DiscretisationError::InvalidStepSize(step_s));
+    }
+    let n = a.nrows();
+    let m = b.ncols();
+    if !a.is_square() || b.nrows() != n {
+        return Err(DiscretisationError::Model(StateSpaceError::Dimensions(format!(
+            "A is {}×{}, B is {}×{}",
+            a.nrows(),
+            a.ncols(),
+            b.nrows(),
+            b.ncols()
+        ))));
+    }
+    let size = n + 3 * m;
+    let mut z = DMatrix::zeros(size, size);
+    z.view_mut((0, 0), (n, n)).copy_from(&(a * step_s));
+    z.view_mut((0, n), (n, m)).copy_from(&(b * step_s));
+    for i in 0..2 * m {
+        z[(n + i, n + m + i)] = step_s;
+    }
+    let e = z.exp();
+    if e.iter().any(|v| !v.is_finite()) {
+        return Err(DiscretisationError::NonFiniteExponential { step_s });
+    }
+    Ok(Discretisation {
+        step_s,
+        phi: e.view((0, 0), (n, n)).into_owned(),
+        gamma0: e.view((0, n), (n, m)).into_owned(),
+        gamma1: e.view((0, n + m), (n, m)).into_owned(),
+        gamma2: e.view((0, n + 2 * m), (n, m)).into_owned(),
+    })
+}
+
+/// Two step sizes are the same if they differ by less than this, relatively (masters
+/// accumulate t += h, and a step to a communication point is then off by roundoff).
+pub const STEP_SIZE_RELATIVE_TOLERANCE: f64 = 1e-12;
+/// Discretisations kept per simulator: a master alternates a few step sizes (regular step,
+/// a shortened last step, event-located steps).
+pub const DISCRETISATION_CACHE_CAPACITY: usize = 8;
+
+#[derive(Debug, Clone)]
+struct CacheEntry {
+    last_used: u64,
+    discretisation: Discretisation,
+}
+
+/// Least-recently-used cache of discretisations keyed by step size.
+#[derive(Debug, Clone, Default)]
+struct DiscretisationCache {
+    entries: Vec<CacheEntry>,
+    clock: u64,
+}
+
+impl DiscretisationCache {
+    fn same_step(a: f64, b: f64) -> bool {
+        (a - b).abs() <= STEP_SIZE_RELATIVE_TOLERANCE * a.abs().max(b.abs())
+    }
+
+    fn get_or_insert(&mut self, model: &StateSpace, step_s: f64) -> Result<&Discretisation, DiscretisationError> {
+        self.clock += 1;
+        let index = match self.entries.iter().position(|e| Self::same_step(e.discretisation.step_s, step_s)) {
+            Some(i) => i,
+            None => {
+                let discretisation = discretise(&model.a, &model.b, step_s)?;
+                let entry = CacheEntry { last_used: self.clock, discretisation };
+                if self.entries.len() < DISCRETISATION_CACHE_CAPACITY {
+                    self.entries.push(entry);
+                    self.entries.len() - 1
+                } else {
+                    let oldest = (0..self.entries.len()).min_by_key(|&i| self.entries[i].last_used).unwrap_or(0);
+                    self.entries[oldest] = entry;
+                    oldest
+                }
+            }
+        };
+        self.entries[index].last_used = self.clock;
+        Ok(&self.entries[index].discretisation)
+    }
+
+    fn clear(&mut self) {
+        self.entries.clear();
+    }
+}
+
+/// Steps a [`StateSpace`] model exactly: owns the model, its state x and the cached
+/// discretisations. A step with a cached step size does not allocate.
+#[derive(Debug, Clone)]
+pub struct Simulator {
+    model: StateSpace,
+    state: DVector<f64>,
+    next_state: DVector<f64>,
+    cache: DiscretisationCache,
+}
+
+fn check_input(argument: &'static str, u: &[f64], expected: usize) -> Result<(), DiscretisationError> {
+    if u.len() != expected {
+        return Err(DiscretisationError::InputLength { argument, expected, actual: u.len() });
+    }
+    if let Some(index) = u.iter().position(|v| !v.is_finite()) {
+        return Err(DiscretisationError::NonFiniteInput { argument, index });
+    }
+    Ok(())
+}
+
+impl Simulator {
+    /// A simulator at state x = 0 (the static equilibrium for models whose static part is
+    /// in the output offset).
+    pub fn new(model: StateSpace) -> Result<Self, DiscretisationError> {
+        model.validate()?;
+        let n = model.state_count();
+        Ok(Simulator { model, state: DVector::zeros(n), next_state: DVector::zeros(n), cache: DiscretisationCache::default() })
+    }
+
+    pub fn model(&self) -> &StateSpace {
+        &self.model
+    }
+
+    /// Replace the model (e.g. a tunable parameter changed); keeps the state if the state
+    /// dimension is unchanged, otherwise resets it to zero. Drops cached discretisations.
+    pub fn set_model(&mut self, model: StateSpace) -> Result<(), DiscretisationError> {
+        model.validate()?;
+        let n = model.state_count();
+        if n != self.state.len() {
+            self.state = DVector::zeros(n);
+            self.next_state = DVector::zeros(n);
+        }
+        self.model = model;
+        self.cache.clear();
+        Ok(())
+    }
+
+    pub fn state(&self) -> &DVector<f64> {
+        &self.state
+    }
+
+    pub fn set_state(&mut self, state: &[f64]) -> Result<(), DiscretisationError> {
+        if state.len() != self.state.len() {
+            return Err(DiscretisationError::InvalidState(format!("{} entries, the model has {} states", state.len(), self.state.len())));
+        }
+        if let Some(i) = state.iter().position(|v| !v.is_finite()) {
+            return Err(DiscretisationError::InvalidState(format!("entry {i} is NaN or infinite")));
+        }
+        self.state.copy_from_slice(state);
+        Ok(())
+    }
+
+    /// Advance by `step_s` with input u(τ) = u₀ + u₁τ + u₂τ²/2 over the step (u₁ = u₂ = 0:
+    /// zero-order hold). A zero step leaves the state unchanged.
+    pub fn step(&mut self, u0: &[f64], u1: &[f64], u2: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
+        let m = self.model.input_count();
+        check_input("input", u0, m)?;
+        check_input("first input derivative", u1, m)?;
+        check_input("second input derivative", u2, m)?;
+        if !step_s.is_finite() || step_s < 0.0 {
+            return Err(DiscretisationError::InvalidStepSize(step_s));
+        }
+        if step_s == 0.0 {
+            return Ok(());
+        }
+        let d = self.cache.get_or_insert(&self.model, step_s)?;
+        let next = &mut self.next_state;
+        next.gemv(1.0, &d.phi, &self.state, 0.0);
+        next.gemv(1.0, &d.gamma0, &DVectorView::from_slice(u0, m), 1.0);
+        if u1.iter().any(|v| *v != 0.0) {
+            next.gemv(1.0, &d.gamma1, &DVectorView::from_slice(u1, m), 1.0);
+        }
+        if u2.iter().any(|v| *v != 0.0) {
+            next.gemv(1.0, &d.gamma2, &DVectorView::from_slice(u2, m), 1.0);
+        }
+        if next.iter().any(|v| !v.is_finite()) {
+            return Err(DiscretisationError::NonFiniteExponential { step_s });
+        }
+        std::mem::swap(&mut self.state, &mut self.next_state);
+        Ok(())
+    }
+
+    /// Zero-order-hold step: the input stays `u` over the step.
+    pub fn step_zero_order_hold(&mut self, u: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
+        let m = self.model.input_count();
+        check_input("input", u, m)?;
+        if !step_s.is_finite() || step_s < 0.0 {
+            return Err(DiscretisationError::InvalidStepSize(step_s));
+        }
+        if step_s == 0.0 {
+            return Ok(());
+        }
+        let d = self.cache.get_or_insert(&self.model, step_s)?;
+        self.next_state.gemv(1.0, &d.phi, &self.state, 0.0);
+        self.next_state.gemv(1.0, &d.gamma0, &DVectorView::from_slice(u, m), 1.0);
+        std::mem::swap(&mut self.state, &mut self.next_state);
+        Ok(())
+    }
+
+    /// Outputs y = y₀ + C x + D u at the current state into `y` (no allocation).
+    pub fn output_into(&self, u: &[f64], y: &mut [f64]) -> Result<(), DiscretisationError> {
+        let (m, p) = (self.model.input_count(), self.model.output_count());
+        check_input("input", u, m)?;
+        if y.len() != p {
+            return Err(DiscretisationError::InvalidState(format!("output buffer has {} entries, the model has {p} outputs", y.len())));
+        }
+        let mut y = DVectorViewMut::from_slice(y, p);
+        y.copy_from(&self.model.output_offset);
+        y.gemv(1.0, &self.model.c, &self.state, 1.0);
+        y.gemv(1.0, &self.model.d, &DVectorView::from_slice(u, m), 1.0);
+        Ok(())
+    }
+
+    /// Outputs y = y₀ + C x + D u at the current state.
+    pub fn output(&self, u: &[f64]) -> Result<DVector<f64>, DiscretisationError> {
+        let mut y = DVector::zeros(self.model.output_count());
+        self.output_into(u, y.as_mut_slice())?;
+        Ok(y)
+    }
+
+    /// Number of cached discretisations (for tests and diagnostics).
+    pub fn cached_step_sizes(&self) -> Vec<f64> {
+        self.cache.entries.iter().map(|e| e.discretisation.step_s).collect()
+    }
+}

@@ -1,0 +1,52 @@
+//! A step with a cached step size must not allocate (it runs inside fmi2DoStep).
+
+use nalgebra::DMatrix;
+use seated_human::numerics::discretisation::Simulator;
+use seated_human::numerics::state_space::StateSpace;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+struct CountingAllocator;
+
+thread_local! {
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+unsafe impl GlobalAlloc for CountingAllocator {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        if COUNTING.with(|c| c.get()) {
+            ALLOCATIONS.with(|a| a.set(a.get() + 1));
+        }
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: CountingAllocator = CountingAllocator;
+
+#[test]
+fn cached_step_and_output_do_not_allocate() {
+    let n = 12;
+    let a = DMatrix::from_fn(n, n, |i, j| if i == j { -10.0 - i as f64 } else { 0.1 * ((i + 2 * j) % 5) as f64 - 0.2 });
+    let b = DMatrix::from_fn(n, 3, |i, j| ((i + j) % 3) as f64);
+    let c = DMatrix::from_fn(4, n, |i, j| ((i * j) % 4) as f64);
+    let mut sim = Simulator::new(StateSpace::unnamed(a, b, c, DMatrix::zeros(4, 3))).unwrap();
+    let (u0, u1, u2) = ([1.0, 2.0, 3.0], [0.1, 0.2, 0.3], [0.0, 1.0, 0.0]);
+    let mut y = [0.0; 4];
+    sim.step(&u0, &u1, &u2, 1e-3).unwrap();
+    sim.step(&u0, &u1, &u2, 2e-3).unwrap();
+
+    COUNTING.with(|c| c.set(true));
+    for i in 0..100 {
+        let h = if i % 2 == 0 { 1e-3 } else { 2e-3 };
+        sim.step(&u0, &u1, &u2, h).unwrap();
+        sim.step_zero_order_hold(&u0, h).unwrap();
+        sim.output_into(&u0, &mut y).unwrap();
+    }
+    COUNTING.with(|c| c.set(false));
+    assert_eq!(ALLOCATIONS.with(|a| a.get()), 0);
+}
