@@ -6,10 +6,12 @@
 //!   eliminated as constraints) and the model definitions built on it;
 //! - [`numerics`]: state-space form, exact discretisation, modes and modal damping;
 //! - [`analysis`]: frequency response functions;
+//! - [`cli`]: the `seated-human` command-line tool (modes, FRFs, simulation, export);
 //! - [`cosim`]: what a co-simulation model offers (pure Rust), and the registry of FMUs;
 //! - [`fmi`]: the FMI 2.0 C API adapter.
 
 pub mod analysis;
+pub mod cli;
 pub mod cosim;
 pub mod fmi;
 pub mod model;

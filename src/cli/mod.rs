@@ -1,0 +1,408 @@
+//! The `seated-human` command-line tool: modes, FRFs, time simulation and export of the
+//! linear model, on the same core as the FMU.
+//!
+//! The commands work on a [`LinearModel`] (what the tool needs of an assembled model), so
+//! they can be exercised on hand-built models; [`run`] takes the model builder as an
+//! argument and the binary passes the real assembly.
+
+pub mod csv_input;
+pub mod plot;
+
+use crate::analysis::frf::{frequency_responses, log_grid, seated_body_frf_specs, FrequencyResponse};
+use crate::model::seated_human::{Mode, Posture, SeatedHuman, SeatedHumanParameters};
+use crate::numerics::discretisation::Simulator;
+use crate::numerics::state_space::StateSpace;
+use clap::{Parser, Subcommand};
+use nalgebra::{DMatrix, DVector};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// An error for the user: printed on stderr, exit code 2.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CliError(pub String);
+
+impl std::fmt::Display for CliError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for CliError {}
+
+fn error(message: impl Into<String>) -> CliError {
+    CliError(message.into())
+}
+
+fn parse_posture(name: &str) -> Result<Posture, String> {
+    Posture::from_name(name).ok_or_else(|| format!("unknown posture '{name}' (standard, bent-forward, relaxed)"))
+}
+
+/// Seated human under whole-body vibration: modes, frequency responses, time simulation
+/// and the linear model (SI units throughout).
+#[derive(Debug, Parser)]
+#[command(name = "seated-human", version, about, allow_negative_numbers = true)]
+pub struct Cli {
+    /// Body height [m].
+    #[arg(long, global = true, default_value_t = 1.742, value_name = "M")]
+    pub height: f64,
+    /// Body mass [kg].
+    #[arg(long, global = true, default_value_t = 74.97, value_name = "KG")]
+    pub mass: f64,
+    /// Posture: standard, bent-forward or relaxed.
+    #[arg(long, global = true, default_value = "standard", value_parser = parse_posture)]
+    pub posture: Posture,
+    /// Feet on a still floor (driven by floor_ax/floor_az) instead of a footrest moving
+    /// with the seat.
+    #[arg(long, global = true)]
+    pub feet_on_floor: bool,
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Natural frequencies, modal damping ratios and where each mode's energy sits.
+    Modes {
+        /// Print JSON: {"modes": [{"index", "frequency_hz", "damping_ratio", "description"}, …]}.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Apparent mass, driving-point impedance, seat-to-head transmissibility (z, x) and
+    /// seat-to-L5/S1-compression transfer on a log frequency grid.
+    Frf {
+        #[arg(long, default_value_t = 0.1, value_name = "HZ")]
+        fmin: f64,
+        #[arg(long, default_value_t = 40.0, value_name = "HZ")]
+        fmax: f64,
+        #[arg(long, default_value_t = 400)]
+        points: usize,
+        /// Write modulus and unwrapped phase per FRF as CSV.
+        #[arg(long, value_name = "FILE", conflicts_with = "json")]
+        csv: Option<PathBuf>,
+        /// Write the FRFs (modulus, phase, real, imaginary, peak) as JSON.
+        #[arg(long, value_name = "FILE")]
+        json: Option<PathBuf>,
+        /// Write an SVG plot of the moduli.
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<PathBuf>,
+    },
+    /// Time response to seat (and floor) accelerations from CSV; writes all outputs.
+    Simulate {
+        /// CSV with header time,seat_az[,seat_ax,floor_ax,floor_az] (s, m/s²); time strictly
+        /// increasing, spacing may vary. Inputs are linear between samples.
+        #[arg(long, value_name = "IN.csv")]
+        input: PathBuf,
+        /// CSV with time and all outputs at the input sample times.
+        #[arg(long, value_name = "OUT.csv")]
+        output: PathBuf,
+        /// Write an SVG plot of the input and the lumbar forces.
+        #[arg(long, value_name = "FILE.svg")]
+        plot: Option<PathBuf>,
+    },
+    /// The linear model as JSON: M, K, C, state space A, B, C, D, y0 with named signals.
+    Export {
+        /// Output file (default: standard output).
+        #[arg(long, value_name = "FILE")]
+        json: Option<PathBuf>,
+    },
+}
+
+impl Cli {
+    pub fn parameters(&self) -> SeatedHumanParameters {
+        SeatedHumanParameters {
+            body_height_m: self.height,
+            body_mass_kg: self.mass,
+            posture: self.posture,
+            feet_on_seat: !self.feet_on_floor,
+            ..Default::default()
+        }
+    }
+}
+
+/// What the tool needs of an assembled model.
+#[derive(Debug, Clone)]
+pub struct LinearModel {
+    pub parameters: SeatedHumanParameters,
+    pub total_mass_kg: f64,
+    pub coordinate_names: Vec<String>,
+    pub mass: DMatrix<f64>,
+    pub stiffness: DMatrix<f64>,
+    pub damping: DMatrix<f64>,
+    pub modes: Vec<Mode>,
+    pub state_space: StateSpace,
+}
+
+impl From<SeatedHuman> for LinearModel {
+    fn from(m: SeatedHuman) -> Self {
+        LinearModel {
+            parameters: m.parameters,
+            total_mass_kg: m.total_mass_kg,
+            coordinate_names: m.coordinate_names,
+            mass: m.mass,
+            stiffness: m.stiffness,
+            damping: m.damping,
+            modes: m.modes,
+            state_space: m.state_space,
+        }
+    }
+}
+
+/// Assemble the seated-human model for the tool.
+pub fn build_seated_human(parameters: &SeatedHumanParameters) -> Result<LinearModel, CliError> {
+    SeatedHuman::new(parameters).map(LinearModel::from).map_err(|e| error(format!("model: {e}")))
+}
+
+/// Run one command. `build` assembles the model; `stdout` receives tables and JSON.
+pub fn run(
+    cli: &Cli,
+    build: &dyn Fn(&SeatedHumanParameters) -> Result<LinearModel, CliError>,
+    stdout: &mut dyn Write,
+) -> Result<(), CliError> {
+    let parameters = cli.parameters();
+    match &cli.command {
+        Command::Modes { json } => {
+            let model = build(&parameters)?;
+            write_modes(&model, *json, stdout)
+        }
+        Command::Frf { fmin, fmax, points, csv, json, plot } => {
+            let grid = log_grid(*fmin, *fmax, *points).map_err(|e| error(e.to_string()))?;
+            let model = build(&parameters)?;
+            let responses = model_frfs(&model, &grid)?;
+            if let Some(path) = csv {
+                write_file(path, &frf_csv(&responses))?;
+            }
+            if let Some(path) = json {
+                let text = serde_json::to_string_pretty(&frf_json(&model, &responses)).map_err(|e| error(e.to_string()))?;
+                write_file(path, &text)?;
+            }
+            if let Some(path) = plot {
+                plot::frf_svg(path, &responses, &describe_subject(&parameters))?;
+            }
+            write_frf_summary(&responses, stdout)
+        }
+        Command::Simulate { input, output, plot } => {
+            let table = csv_input::read_input_table(input)?;
+            let model = build(&parameters)?;
+            let result = simulate(&model.state_space, &table)?;
+            write_file(output, &result.to_csv())?;
+            if let Some(path) = plot {
+                plot::simulation_svg(path, &table, &result, &describe_subject(&parameters))?;
+            }
+            writeln!(stdout, "{} samples, {} outputs written to {}", result.times_s.len(), result.output_names.len(), output.display())
+                .map_err(io_error)
+        }
+        Command::Export { json } => {
+            let model = build(&parameters)?;
+            let text = serde_json::to_string_pretty(&export_json(&model)).map_err(|e| error(e.to_string()))?;
+            match json {
+                Some(path) => write_file(path, &text),
+                None => writeln!(stdout, "{text}").map_err(io_error),
+            }
+        }
+    }
+}
+
+fn io_error(e: std::io::Error) -> CliError {
+    error(format!("writing output: {e}"))
+}
+
+fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
+    std::fs::write(path, text).map_err(|e| error(format!("{}: {e}", path.display())))
+}
+
+fn describe_subject(p: &SeatedHumanParameters) -> String {
+    format!(
+        "{} kg, {} m, {} posture, feet {}",
+        p.body_mass_kg,
+        p.body_height_m,
+        p.posture.name(),
+        if p.feet_on_seat { "on seat" } else { "on floor" }
+    )
+}
+
+/// `modes`: a table, or the JSON document of the interface contract.
+pub fn write_modes(model: &LinearModel, json: bool, out: &mut dyn Write) -> Result<(), CliError> {
+    if json {
+        let modes: Vec<serde_json::Value> = model
+            .modes
+            .iter()
+            .map(|m| {
+                serde_json::json!({
+                    "index": m.index,
+                    "frequency_hz": m.frequency_hz,
+                    "damping_ratio": m.damping_ratio,
+                    "description": m.description,
+                })
+            })
+            .collect();
+        let text = serde_json::to_string_pretty(&serde_json::json!({ "modes": modes })).map_err(|e| error(e.to_string()))?;
+        return writeln!(out, "{text}").map_err(io_error);
+    }
+    let mut text = format!("{:>5}  {:>14}  {:>9}  description\n", "mode", "frequency [Hz]", "damping %");
+    for m in &model.modes {
+        text += &format!("{:>5}  {:>14.3}  {:>9.1}  {}\n", m.index, m.frequency_hz, 100.0 * m.damping_ratio, m.description);
+    }
+    out.write_all(text.as_bytes()).map_err(io_error)
+}
+
+/// The standard FRFs of the seated body for this model's support configuration.
+pub fn model_frfs(model: &LinearModel, grid: &[f64]) -> Result<Vec<FrequencyResponse>, CliError> {
+    frequency_responses(&model.state_space, &seated_body_frf_specs(model.parameters.feet_on_seat), grid).map_err(|e| error(e.to_string()))
+}
+
+/// CSV: frequency, then modulus and unwrapped phase of each FRF.
+pub fn frf_csv(responses: &[FrequencyResponse]) -> String {
+    let mut text = String::from("frequency_hz");
+    for r in responses {
+        text += &format!(",{0}_modulus,{0}_phase_deg", r.spec.name);
+    }
+    text.push('\n');
+    let columns: Vec<(Vec<f64>, Vec<f64>)> = responses.iter().map(|r| (r.modulus(), r.phase_deg())).collect();
+    let frequencies = responses.first().map(|r| r.frequencies_hz.clone()).unwrap_or_default();
+    for (i, f) in frequencies.iter().enumerate() {
+        text += &f.to_string();
+        for (modulus, phase) in &columns {
+            text += &format!(",{},{}", modulus[i], phase[i]);
+        }
+        text.push('\n');
+    }
+    text
+}
+
+fn frf_json(model: &LinearModel, responses: &[FrequencyResponse]) -> serde_json::Value {
+    let frfs: Vec<serde_json::Value> = responses
+        .iter()
+        .map(|r| {
+            serde_json::json!({
+                "name": r.spec.name,
+                "unit": r.spec.unit,
+                "description": r.spec.description,
+                "outputs": r.spec.outputs,
+                "input": r.spec.input,
+                "modulus": r.modulus(),
+                "phase_deg": r.phase_deg(),
+                "real": r.values.iter().map(|v| v.re).collect::<Vec<_>>(),
+                "imag": r.values.iter().map(|v| v.im).collect::<Vec<_>>(),
+                "peak": r.peak(),
+            })
+        })
+        .collect();
+    serde_json::json!({
+        "parameters": model.parameters,
+        "total_mass_kg": model.total_mass_kg,
+        "frequency_hz": responses.first().map(|r| r.frequencies_hz.clone()).unwrap_or_default(),
+        "frfs": frfs,
+    })
+}
+
+fn write_frf_summary(responses: &[FrequencyResponse], out: &mut dyn Write) -> Result<(), CliError> {
+    let mut text = format!("{:<26} {:>12} {:>14}  unit\n", "frf", "peak [Hz]", "peak modulus");
+    for r in responses {
+        if let Some(p) = r.peak() {
+            text += &format!("{:<26} {:>12.3} {:>14.4}  {}\n", r.spec.name, p.frequency_hz, p.modulus, r.spec.unit);
+        }
+    }
+    out.write_all(text.as_bytes()).map_err(io_error)
+}
+
+/// Time response: outputs at the input sample times.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimulationResult {
+    pub times_s: Vec<f64>,
+    pub output_names: Vec<String>,
+    /// One row per sample time.
+    pub outputs: Vec<Vec<f64>>,
+}
+
+impl SimulationResult {
+    pub fn to_csv(&self) -> String {
+        let mut text = String::from("time");
+        for name in &self.output_names {
+            text.push(',');
+            text += name;
+        }
+        text.push('\n');
+        for (t, row) in self.times_s.iter().zip(&self.outputs) {
+            text += &t.to_string();
+            for v in row {
+                text += &format!(",{v}");
+            }
+            text.push('\n');
+        }
+        text
+    }
+
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let i = self.output_names.iter().position(|n| n == name)?;
+        Some(self.outputs.iter().map(|row| row[i]).collect())
+    }
+}
+
+/// Simulate from equilibrium (state 0) through the samples of `table`: between samples
+/// the input is the straight line through them (first-order hold with the secant slope),
+/// which the exact discretisation integrates without error.
+pub fn simulate(model: &StateSpace, table: &csv_input::InputTable) -> Result<SimulationResult, CliError> {
+    let m = model.input_count();
+    let mut columns = Vec::with_capacity(table.columns.len());
+    for (name, values) in &table.columns {
+        let index = model.input_index(name).map_err(|e| error(format!("{}: {e}", table.source)))?;
+        columns.push((index, values));
+    }
+    let input_at = |k: usize| {
+        let mut u = DVector::zeros(m);
+        for (index, values) in &columns {
+            u[*index] = values[k];
+        }
+        u
+    };
+    let mut simulator = Simulator::new(model.clone()).map_err(|e| error(e.to_string()))?;
+    let zero = vec![0.0; m];
+    let mut outputs = Vec::with_capacity(table.times_s.len());
+    let mut y = vec![0.0; model.output_count()];
+    let mut u = input_at(0);
+    for k in 0..table.times_s.len() {
+        simulator.output_into(u.as_slice(), &mut y).map_err(|e| error(e.to_string()))?;
+        outputs.push(y.clone());
+        if k + 1 < table.times_s.len() {
+            let next = input_at(k + 1);
+            let h = table.times_s[k + 1] - table.times_s[k];
+            let slope = (&next - &u) / h;
+            simulator
+                .step(u.as_slice(), slope.as_slice(), &zero, h)
+                .map_err(|e| error(format!("{}: step at t = {} s: {e}", table.source, table.times_s[k])))?;
+            u = next;
+        }
+    }
+    Ok(SimulationResult { times_s: table.times_s.clone(), output_names: model.outputs.iter().map(|s| s.name.clone()).collect(), outputs })
+}
+
+fn matrix_rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
+    m.row_iter().map(|r| r.iter().copied().collect()).collect()
+}
+
+/// `export`: the linear model with named signals and units.
+pub fn export_json(model: &LinearModel) -> serde_json::Value {
+    let ss = &model.state_space;
+    serde_json::json!({
+        "description": "Linear seated-human model. Second order: M q'' + C q' + K q = f (coordinates relative as named). \
+State space: x' = A x + B u, y = y0 + C x + D u; y0 holds the static part (gravity, muscle force, pelvis moment). SI units.",
+        "parameters": model.parameters,
+        "total_mass_kg": model.total_mass_kg,
+        "coordinates": model.coordinate_names,
+        "mass_matrix": matrix_rows(&model.mass),
+        "stiffness_matrix": matrix_rows(&model.stiffness),
+        "damping_matrix": matrix_rows(&model.damping),
+        "natural_frequencies_hz": model.modes.iter().map(|m| m.frequency_hz).collect::<Vec<_>>(),
+        "modes": model.modes,
+        "state_space": {
+            "states": ss.states,
+            "inputs": ss.inputs,
+            "outputs": ss.outputs,
+            "a": matrix_rows(&ss.a),
+            "b": matrix_rows(&ss.b),
+            "c": matrix_rows(&ss.c),
+            "d": matrix_rows(&ss.d),
+            "y0": ss.output_offset.iter().copied().collect::<Vec<_>>(),
+        },
+    })
+}
