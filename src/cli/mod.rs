@@ -40,7 +40,7 @@ fn parse_posture(name: &str) -> Result<Posture, String> {
 /// Seated human under whole-body vibration: modes, frequency responses, time simulation
 /// and the linear model (SI units throughout).
 #[derive(Debug, Parser)]
-#[command(name = "seated-human", version, about, allow_negative_numbers = true)]
+#[command(name = "seated-human", version, about)]
 pub struct Cli {
     /// Body height [m].
     #[arg(long, global = true, default_value_t = 1.742, value_name = "M")]
@@ -69,6 +69,7 @@ pub enum Command {
     },
     /// Apparent mass, driving-point impedance, seat-to-head transmissibility (z, x) and
     /// seat-to-L5/S1-compression transfer on a log frequency grid.
+    #[command(allow_negative_numbers = true)]
     Frf {
         #[arg(long, default_value_t = 0.1, value_name = "HZ")]
         fmin: f64,
