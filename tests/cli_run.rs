@@ -164,11 +164,11 @@ fn simulate_reproduces_the_frequency_response_of_a_sine() {
     // Fit amplitude and phase over the last 3 s (whole periods).
     let (mut s, mut c) = (0.0, 0.0);
     let start = n - 1 - 3000;
-    for k in start..n - 1 {
+    for (k, y_k) in y.iter().enumerate().take(n - 1).skip(start) {
         let t = k as f64 * 1e-3;
         let w = 2.0 * PI * f * t;
-        s += (y[k] - static_part) * w.sin();
-        c += (y[k] - static_part) * w.cos();
+        s += (y_k - static_part) * w.sin();
+        c += (y_k - static_part) * w.cos();
     }
     let count = (n - 1 - start) as f64;
     let (re, im) = (2.0 * s / count, 2.0 * c / count);

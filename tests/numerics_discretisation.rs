@@ -266,3 +266,44 @@ fn stiff_chain_result_does_not_depend_on_the_communication_step() {
         assert!(err < 1e-11, "h={h}: relative output difference {err:e}");
     }
 }
+
+/// Steady-state response to a sine, stepped with the input's Taylor polynomial (value,
+/// first and second derivative at each step start, as a master passes them), equals the
+/// frequency response — for communication steps of 0.1 ms, 1 ms and 10 ms. The state
+/// starts on the steady-state orbit x(0) = Im((jωI − A)⁻¹B), so no transient has to decay.
+#[test]
+fn sine_response_equals_frequency_response_for_any_step() {
+    use nalgebra::Complex;
+    let model = stiff_chain();
+    let output = 0;
+    for (frequency_hz, steps) in [(2.0, [1e-4, 1e-3, 1e-2]), (5.0, [1e-4, 1e-3, 1e-2])] {
+        let expected = model.frequency_response(frequency_hz).unwrap()[(output, 0)];
+        let w = 2.0 * PI * frequency_hz;
+        let n = model.state_count();
+        let mut resolvent = model.a.map(|v| Complex::new(-v, 0.0));
+        for i in 0..n {
+            resolvent[(i, i)].im += w;
+        }
+        let x_amplitude = resolvent.lu().solve(&model.b.map(|v| Complex::new(v, 0.0))).unwrap();
+        let x0: Vec<f64> = x_amplitude.column(0).iter().map(|v| v.im).collect();
+        for h in steps {
+            let mut sim = Simulator::new(model.clone()).unwrap();
+            sim.set_state(&x0).unwrap();
+            let total = (1.0_f64 / h).round() as usize;
+            let (mut s, mut c) = (0.0, 0.0);
+            for k in 0..total {
+                let t = k as f64 * h;
+                let (sin, cos) = (w * t).sin_cos();
+                let y = sim.output(&[sin]).unwrap()[output];
+                s += y * sin;
+                c += y * cos;
+                sim.step(&[sin], &[w * cos], &[-w * w * sin], h).unwrap();
+            }
+            let measured = Complex::new(2.0 * s / total as f64, 2.0 * c / total as f64);
+            let modulus_error = (measured.norm() - expected.norm()).abs() / expected.norm();
+            let phase_error_deg = (measured / expected).arg().to_degrees().abs();
+            assert!(modulus_error < 0.01, "f={frequency_hz} h={h}: modulus error {modulus_error}");
+            assert!(phase_error_deg < 0.5, "f={frequency_hz} h={h}: phase error {phase_error_deg}°");
+        }
+    }
+}

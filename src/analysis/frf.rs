@@ -8,6 +8,7 @@
 //! - driving-point mechanical impedance Z(jω) = F/v = M(jω)·jω [N·s/m] (v = a/jω);
 //! - transmissibility, e.g. seat-to-head a_head/a_seat [1];
 //! - force transfer, e.g. seat acceleration to L5/S1 compression [N/(m/s²)].
+//!
 //! The output offset (static preload) does not enter: FRFs describe the dynamic part.
 
 use crate::numerics::state_space::{StateSpace, StateSpaceError};
