@@ -7,7 +7,7 @@ fn binary(args: &[&str]) -> std::process::Output {
 }
 
 #[test]
-#[ignore = "needs assembled model"]
+
 fn modes_json_lists_the_table3_modes() {
     let out = binary(&["--height", "1.76", "--mass", "82", "modes", "--json"]);
     assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
@@ -22,7 +22,7 @@ fn modes_json_lists_the_table3_modes() {
 }
 
 #[test]
-#[ignore = "needs assembled model"]
+
 fn apparent_mass_tends_to_total_mass_and_peaks_near_4_hz() {
     let dir = std::env::temp_dir().join(format!("seated-human-cli-model-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -39,7 +39,7 @@ fn apparent_mass_tends_to_total_mass_and_peaks_near_4_hz() {
 }
 
 #[test]
-#[ignore = "needs assembled model"]
+
 fn export_and_simulate_run_on_the_model() {
     let dir = std::env::temp_dir().join(format!("seated-human-cli-model-sim-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

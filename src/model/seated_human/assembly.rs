@@ -18,6 +18,9 @@ pub fn bh_bm(body_height_m: f64, body_mass_kg: f64) -> (f64, f64) {
     (bh, bm)
 }
 
+/// Sum of the Table 1 part masses [kg] (printed total: 74.97).
+pub const TABLE1_MASS_SUM_KG: f64 = 74.98;
+
 /// Scale factors implied by BH and BM: lengths ∝ BH/50, masses ∝ (BH/50)²·(BM/50) (so that
 /// the total mass equals the body mass, and F of equation (3) scales as a weight),
 /// moments of inertia ∝ mass·length².
@@ -29,19 +32,21 @@ pub struct Scaling {
 
 impl Scaling {
     pub fn of(body_height_m: f64, body_mass_kg: f64) -> Scaling {
-        let (bh, bm) = bh_bm(body_height_m, body_mass_kg);
-        Scaling { length: bh / 50.0, mass: (bh / 50.0).powi(2) * (bm / 50.0) }
+        let (bh, _bm) = bh_bm(body_height_m, body_mass_kg);
+        // (BH/50)²(BM/50) = body mass / 74.97 kg; Table 1's parts add up to 74.98 kg, so
+        // the parts are scaled by body mass / 74.98 kg to sum to the body mass exactly.
+        Scaling { length: bh / 50.0, mass: body_mass_kg / TABLE1_MASS_SUM_KG }
     }
     pub fn inertia(&self) -> f64 {
         self.mass * self.length * self.length
     }
-    /// Equation (3): F = (BH/50)²(BM/50) F₀.
+    /// Equation (3): F = (BH/50)²(BM/50) F₀ (= body mass / 74.97 kg).
     pub fn force(&self) -> f64 {
-        self.mass
+        self.mass * TABLE1_MASS_SUM_KG / 74.97
     }
     /// Equation (4): M = (BH/50)³(BM/50) M₀.
     pub fn moment(&self) -> f64 {
-        self.mass * self.length
+        self.force() * self.length
     }
 }
 
@@ -238,6 +243,8 @@ pub fn build(parameters: &SeatedHumanParameters, geometry: &ReconstructedGeometr
     let mut elbow_joint = Joint::pin("elbow", Anchor::Body(upper_arm), Anchor::Body(forearm), elbow);
     elbow_joint.lock_rotation = true;
     a.joints.push(elbow_joint);
+    // Folded arms: the forearms lie against the front of the trunk. The same contact is
+    // kept in the other postures (the seed keeps the Table 2 springs for all postures).
     let contact_point = cog(Segment::Forearm);
     let contact_axis = direction_from_vertical(geometry.forearm_contact_angle_rad + upper_rotation);
     a.springs.push(spring("torso-forearm contact", Anchor::Body(torso), contact_point, Anchor::Body(forearm), contact_point, contact_axis, k.torso_forearm_contact_n_per_m, 0.0, 0.0));

@@ -184,20 +184,20 @@ pub const DEMPSTER_UPPER_ARM_RATIO: f64 = 0.436;
 impl Default for ReconstructedGeometry {
     fn default() -> Self {
         ReconstructedGeometry {
-            l5s1_centre_m: Vector2::new(0.01001, 0.02059),
-            spine_tilt_l5s1_rad: 11.96f64.to_radians(),
+            l5s1_centre_m: Vector2::new(0.01001, 0.02001),
+            spine_tilt_l5s1_rad: 12.23f64.to_radians(),
             lordosis_per_level_rad: 10.00f64.to_radians(),
             vertebra_height_m: 0.027,
             disc_height_m: 0.010,
-            spinous_offset_m: 0.036,
-            back_muscle_offset_m: 0.06750,
-            back_muscle_torso_height_m: 0.26000,
-            back_muscle_pelvis_height_m: 0.02536,
-            viscera_offset_m: 0.05015,
-            seat_contact_from_pelvis_m: Vector2::new(0.03327, -0.08283),
-            hip_from_pelvis_m: Vector2::new(0.07506, -0.02104),
-            shoulder_from_upper_arm_m: Vector2::new(-0.07881, 0.12052),
-            forearm_contact_angle_rad: 102.24f64.to_radians(),
+            spinous_offset_m: 0.03619,
+            back_muscle_offset_m: 0.06527,
+            back_muscle_torso_height_m: 0.25856,
+            back_muscle_pelvis_height_m: 0.02481,
+            viscera_offset_m: 0.04999,
+            seat_contact_from_pelvis_m: Vector2::new(0.03326, -0.08515),
+            hip_from_pelvis_m: Vector2::new(0.06319, -0.01116),
+            shoulder_from_upper_arm_m: Vector2::new(-0.08001, 0.11973),
+            forearm_contact_angle_rad: 100.69f64.to_radians(),
         }
     }
 }

@@ -385,9 +385,14 @@ fn classify(
     let vertical: f64 = per_body.iter().map(|e| e[1]).sum::<f64>() / total;
     let viscera_vertical: f64 = layout.viscera.iter().map(|&i| per_body[i][1]).sum::<f64>();
     let viscera_horizontal: f64 = layout.viscera.iter().map(|&i| per_body[i][0]).sum::<f64>();
-    let character = if arm > 0.5 {
+    // The largest group decides a local mode (arm, viscera); at least 40 % of the kinetic
+    // energy must sit there, so that coupled trunk modes stay trunk modes.
+    let upper_trunk = share(&[layout.head, layout.neck, layout.torso]);
+    let lower_trunk = share(&[layout.pelvis, layout.thigh, layout.lower_leg]);
+    let largest = [arm, viscera, vertebrae, upper_trunk, lower_trunk].into_iter().fold(0.0, f64::max);
+    let character = if arm >= 0.4 && arm == largest {
         Character::Shoulder
-    } else if viscera > 0.5 {
+    } else if viscera >= 0.4 && viscera == largest {
         if viscera_vertical >= viscera_horizontal { Character::VisceraVertical } else { Character::VisceraHorizontal }
     } else if vertebrae > 0.3 || head_neck > 0.6 || legs > 0.6 {
         Character::Local
