@@ -6,11 +6,13 @@
 //! A new FMU is a new `modelDescription/<Id>.xml` plus one `impl CoSimulation`, registered
 //! in [`registry`]; it never copies FMI glue.
 
+pub mod generated;
 pub mod registry;
 pub mod values;
 pub mod variables;
 
 pub use values::{InputDerivatives, Values};
+pub use values::Value;
 pub use variables::{
     Causality, Initial, ModelDescription, StartValue, ValueType, VariableSpec, Variability,
 };

@@ -1,21 +1,45 @@
 //! Current values of all variables of one instance, addressed by value reference.
 
-use super::variables::{ModelDescription, StartValue, ValueType};
+use super::variables::{ModelDescription, StartValue, ValueType, VariableSpec};
+
+/// The value of one variable. Enumerations are held as `Integer`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+impl Value {
+    /// The zero value of a type (for variables without a start value).
+    pub fn zero(value_type: ValueType) -> Value {
+        match value_type {
+            ValueType::Real => Value::Real(0.0),
+            ValueType::Integer | ValueType::Enumeration => Value::Integer(0),
+            ValueType::Boolean => Value::Boolean(false),
+            ValueType::String => Value::String(String::new()),
+        }
+    }
+
+    /// Whether a variable of `value_type` holds this kind of value.
+    pub fn fits(&self, value_type: ValueType) -> bool {
+        matches!(
+            (self, value_type),
+            (Value::Real(_), ValueType::Real)
+                | (Value::Integer(_), ValueType::Integer | ValueType::Enumeration)
+                | (Value::Boolean(_), ValueType::Boolean)
+                | (Value::String(_), ValueType::String)
+        )
+    }
+}
 
 /// Values of every variable, initialised from the start values of the description.
 /// Value references are unique across types (checked by `build.rs`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Values {
     description: &'static ModelDescription,
-    slots: Vec<Slot>,
-}
-
-#[derive(Debug, Clone, PartialEq)]
-enum Slot {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-    String(String),
+    slots: Vec<Value>,
 }
 
 impl Values {
@@ -23,81 +47,128 @@ impl Values {
         let slots = description
             .variables
             .iter()
-            .map(|v| match (v.value_type, v.start) {
-                (_, Some(StartValue::Real(x))) => Slot::Real(x),
-                (_, Some(StartValue::Integer(i))) => Slot::Integer(i),
-                (_, Some(StartValue::Boolean(b))) => Slot::Boolean(b),
-                (_, Some(StartValue::String(s))) => Slot::String(s.to_string()),
-                (ValueType::Real, None) => Slot::Real(0.0),
-                (ValueType::Integer | ValueType::Enumeration, None) => Slot::Integer(0),
-                (ValueType::Boolean, None) => Slot::Boolean(false),
-                (ValueType::String, None) => Slot::String(String::new()),
+            .map(|v| match v.start {
+                Some(StartValue::Real(x)) => Value::Real(x),
+                Some(StartValue::Integer(i)) => Value::Integer(i),
+                Some(StartValue::Boolean(b)) => Value::Boolean(b),
+                Some(StartValue::String(s)) => Value::String(s.to_string()),
+                None => Value::zero(v.value_type),
             })
             .collect();
         Values { description, slots }
+    }
+
+    /// Rebuilds values from [`Values::as_slice`] of the same description (FMU state
+    /// deserialization); refuses a wrong count or a type that does not fit.
+    pub fn from_slots(description: &'static ModelDescription, slots: Vec<Value>) -> Result<Self, String> {
+        if slots.len() != description.variables.len() {
+            return Err(format!(
+                "{} values for {} variables",
+                slots.len(),
+                description.variables.len()
+            ));
+        }
+        for (spec, value) in description.variables.iter().zip(&slots) {
+            if !value.fits(spec.value_type) {
+                return Err(format!("value of {} is not of type {}", spec.name, spec.value_type.name()));
+            }
+        }
+        Ok(Values { description, slots })
     }
 
     pub fn description(&self) -> &'static ModelDescription {
         self.description
     }
 
-    fn index(&self, value_reference: u32) -> usize {
-        self.description
-            .variables
-            .iter()
-            .position(|v| v.value_reference == value_reference)
+    /// All values, in the order of the description's variables.
+    pub fn as_slice(&self) -> &[Value] {
+        &self.slots
+    }
+
+    /// Every variable with its value.
+    pub fn iter(&self) -> impl Iterator<Item = (&'static VariableSpec, &Value)> {
+        self.description.variables.iter().zip(self.slots.iter())
+    }
+
+    /// The value of a variable, `None` for an unknown reference.
+    pub fn get(&self, value_reference: u32) -> Option<&Value> {
+        self.description.index_of(value_reference).map(|i| &self.slots[i])
+    }
+
+    /// Replaces a value and returns the old one; refuses an unknown reference or a value
+    /// of another type. Range checks are the FMI layer's business.
+    pub fn set(&mut self, value_reference: u32, value: Value) -> Result<Value, String> {
+        let i = self
+            .description
+            .index_of(value_reference)
+            .ok_or_else(|| format!("unknown value reference {value_reference}"))?;
+        let spec = &self.description.variables[i];
+        if !value.fits(spec.value_type) {
+            return Err(format!(
+                "value reference {value_reference} ({}) is {}, not {value:?}",
+                spec.name,
+                spec.value_type.name()
+            ));
+        }
+        Ok(std::mem::replace(&mut self.slots[i], value))
+    }
+
+    fn slot(&self, value_reference: u32) -> &Value {
+        self.get(value_reference)
             .unwrap_or_else(|| panic!("unknown value reference {value_reference}"))
+    }
+
+    fn set_or_panic(&mut self, value_reference: u32, value: Value) {
+        if let Err(message) = self.set(value_reference, value) {
+            panic!("{message}");
+        }
     }
 
     /// Value of a Real variable. Panics on an unknown reference or a type mismatch:
     /// models only use the generated `vr::` constants.
     pub fn real(&self, value_reference: u32) -> f64 {
-        match &self.slots[self.index(value_reference)] {
-            Slot::Real(x) => *x,
+        match self.slot(value_reference) {
+            Value::Real(x) => *x,
             other => panic!("value reference {value_reference} is not Real: {other:?}"),
         }
     }
 
     /// Value of an Integer or Enumeration variable.
     pub fn integer(&self, value_reference: u32) -> i32 {
-        match &self.slots[self.index(value_reference)] {
-            Slot::Integer(i) => *i,
+        match self.slot(value_reference) {
+            Value::Integer(i) => *i,
             other => panic!("value reference {value_reference} is not Integer: {other:?}"),
         }
     }
 
     pub fn boolean(&self, value_reference: u32) -> bool {
-        match &self.slots[self.index(value_reference)] {
-            Slot::Boolean(b) => *b,
+        match self.slot(value_reference) {
+            Value::Boolean(b) => *b,
             other => panic!("value reference {value_reference} is not Boolean: {other:?}"),
         }
     }
 
     pub fn string(&self, value_reference: u32) -> &str {
-        match &self.slots[self.index(value_reference)] {
-            Slot::String(s) => s,
+        match self.slot(value_reference) {
+            Value::String(s) => s,
             other => panic!("value reference {value_reference} is not String: {other:?}"),
         }
     }
 
     pub fn set_real(&mut self, value_reference: u32, value: f64) {
-        let i = self.index(value_reference);
-        self.slots[i] = Slot::Real(value);
+        self.set_or_panic(value_reference, Value::Real(value));
     }
 
     pub fn set_integer(&mut self, value_reference: u32, value: i32) {
-        let i = self.index(value_reference);
-        self.slots[i] = Slot::Integer(value);
+        self.set_or_panic(value_reference, Value::Integer(value));
     }
 
     pub fn set_boolean(&mut self, value_reference: u32, value: bool) {
-        let i = self.index(value_reference);
-        self.slots[i] = Slot::Boolean(value);
+        self.set_or_panic(value_reference, Value::Boolean(value));
     }
 
     pub fn set_string(&mut self, value_reference: u32, value: &str) {
-        let i = self.index(value_reference);
-        self.slots[i] = Slot::String(value.to_string());
+        self.set_or_panic(value_reference, Value::String(value.to_string()));
     }
 }
 
@@ -128,6 +199,20 @@ impl InputDerivatives {
                 self.entries.push((value_reference, d));
             }
         }
+    }
+
+    /// Forgets the derivatives of one input (its value was set anew).
+    pub fn remove(&mut self, value_reference: u32) {
+        self.entries.retain(|(vr, _)| *vr != value_reference);
+    }
+
+    /// `(value_reference, [first, second derivative])` of every input that has any.
+    pub fn iter(&self) -> impl Iterator<Item = (u32, [f64; 2])> + '_ {
+        self.entries.iter().copied()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
     }
 
     pub fn clear(&mut self) {
