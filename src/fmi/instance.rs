@@ -1,0 +1,453 @@
+//! One FMU instance in plain Rust: values, the model, time and call-order state. The
+//! exported C functions (`super::exports`) only convert arguments and call these methods.
+
+use super::logger::Logger;
+use super::snapshot::Snapshot;
+use super::state_machine::InstanceState;
+use super::types::fmi2Status;
+use crate::cosim::registry::RegisteredModel;
+use crate::cosim::{
+    Causality, CoSimulation, InputDerivatives, ModelError, Value, ValueType, Values, Variability, VariableSpec,
+};
+use std::ffi::CString;
+use std::path::PathBuf;
+
+/// A failed call: the status to return and the message to log.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    pub status: fmi2Status,
+    pub message: String,
+}
+
+pub type FmiResult<T = fmi2Status> = Result<T, Failure>;
+
+pub fn error(message: impl Into<String>) -> Failure {
+    Failure { status: fmi2Status::fmi2Error, message: message.into() }
+}
+
+pub fn discard(message: impl Into<String>) -> Failure {
+    Failure { status: fmi2Status::fmi2Discard, message: message.into() }
+}
+
+/// Communication points of master and FMU agree if they differ by less than this relative
+/// tolerance (masters accumulate `t += h`, which drifts by a few ulps per step) plus
+/// [`TIME_ABSOLUTE_TOLERANCE`] around zero.
+pub const TIME_RELATIVE_TOLERANCE: f64 = 1e-9;
+pub const TIME_ABSOLUTE_TOLERANCE: f64 = 1e-12;
+
+pub fn same_time(a: f64, b: f64) -> bool {
+    (a - b).abs() <= TIME_RELATIVE_TOLERANCE * a.abs().max(b.abs()) + TIME_ABSOLUTE_TOLERANCE
+}
+
+/// Marks memory as an [`Instance`] (a cheap guard against a foreign pointer passed as
+/// `fmi2Component`, e.g. an FMU state).
+pub const INSTANCE_MARKER: u64 = u64::from_le_bytes(*b"SHinst\0\x01");
+
+pub struct Instance {
+    pub marker: u64,
+    pub model: &'static RegisteredModel,
+    pub logger: Logger,
+    /// The unpacked `resources/` folder, if the importer gave one.
+    pub resource_dir: Option<PathBuf>,
+    pub state: InstanceState,
+    pub(super) values: Values,
+    pub(super) derivatives: InputDerivatives,
+    pub(super) simulation: Option<Box<dyn CoSimulation>>,
+    /// Parameters or inputs changed in initialization mode after the model was built on
+    /// demand: it is built again before it is used.
+    pub(super) simulation_stale: bool,
+    /// The output and calculated-parameter values in `values` match the model.
+    pub(super) outputs_current: bool,
+    pub(super) time: f64,
+    pub(super) start_time: f64,
+    pub(super) stop_time: Option<f64>,
+    pub(super) last_step_status: fmi2Status,
+    /// Strings returned by `fmi2GetString` stay valid until the next call of it.
+    pub(super) string_buffer: Vec<CString>,
+}
+
+impl Instance {
+    pub fn new(model: &'static RegisteredModel, logger: Logger, resource_dir: Option<PathBuf>) -> Instance {
+        let start_time = model.description.default_experiment.start_time.unwrap_or(0.0);
+        Instance {
+            marker: INSTANCE_MARKER,
+            model,
+            logger,
+            resource_dir,
+            state: InstanceState::Instantiated,
+            values: Values::new(model.description),
+            derivatives: InputDerivatives::default(),
+            simulation: None,
+            simulation_stale: false,
+            outputs_current: false,
+            time: start_time,
+            start_time,
+            stop_time: None,
+            last_step_status: fmi2Status::fmi2OK,
+            string_buffer: Vec::new(),
+        }
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn values(&self) -> &Values {
+        &self.values
+    }
+
+    /// `fmi2Reset`: back to the instantiated state with the start values.
+    pub fn reset(&mut self) {
+        let model = self.model;
+        let fresh = Instance::new(model, std::mem::replace(&mut self.logger, Logger::silent()), self.resource_dir.take());
+        *self = fresh;
+    }
+
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>) -> FmiResult {
+        if !start_time.is_finite() {
+            return Err(error(format!("startTime {start_time} is not finite")));
+        }
+        if let Some(stop) = stop_time {
+            if !stop.is_finite() || stop < start_time {
+                return Err(error(format!("stopTime {stop} is not a finite time after startTime {start_time}")));
+            }
+        }
+        if let Some(tolerance) = tolerance {
+            if !(tolerance.is_finite() && tolerance > 0.0) {
+                return Err(error(format!("tolerance {tolerance} is not a positive number")));
+            }
+            // The model is stepped exactly (linear, discretised exactly): no tolerance to apply.
+        }
+        self.start_time = start_time;
+        self.stop_time = stop_time;
+        self.time = start_time;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> FmiResult {
+        self.time = self.start_time;
+        self.state = InstanceState::InitializationMode;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> FmiResult {
+        self.ensure_simulation()?;
+        self.state = InstanceState::StepComplete;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub fn terminate(&mut self) -> FmiResult {
+        self.state = InstanceState::Terminated;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// Builds the model from the current values if there is none or it is stale.
+    pub(super) fn ensure_simulation(&mut self) -> FmiResult<()> {
+        if self.simulation.is_none() || self.simulation_stale {
+            let simulation = (self.model.factory)(&self.values)
+                .map_err(|e| error(format!("cannot build the model from these parameters: {e}")))?;
+            self.simulation = Some(simulation);
+            self.simulation_stale = false;
+            self.outputs_current = false;
+        }
+        Ok(())
+    }
+
+    /// Brings outputs and calculated parameters up to date (building the model on demand
+    /// in initialization mode).
+    fn refresh_outputs(&mut self) -> FmiResult<()> {
+        if self.state == InstanceState::InitializationMode {
+            self.ensure_simulation()?;
+        }
+        if !self.outputs_current {
+            if let Some(simulation) = &self.simulation {
+                simulation.write_outputs(&mut self.values);
+                self.outputs_current = true;
+            }
+        }
+        Ok(())
+    }
+
+    fn variable(&self, value_reference: u32) -> FmiResult<&'static VariableSpec> {
+        self.model.description.variable(value_reference).ok_or_else(|| {
+            error(format!(
+                "unknown value reference {value_reference} (model {})",
+                self.model.description.model_identifier
+            ))
+        })
+    }
+
+    /// Values of the variables `value_references`, which must all be of `value_type`
+    /// (`Integer` also reads enumerations).
+    pub fn get_values(&mut self, value_references: &[u32], value_type: ValueType) -> FmiResult<Vec<Value>> {
+        let mut specs = Vec::with_capacity(value_references.len());
+        for &vr in value_references {
+            let spec = self.variable(vr)?;
+            check_type(spec, value_type)?;
+            specs.push(spec);
+        }
+        if specs.iter().any(|s| matches!(s.causality, Causality::Output | Causality::CalculatedParameter)) {
+            self.refresh_outputs()?;
+        }
+        Ok(value_references.iter().map(|&vr| self.values.get(vr).expect("checked above").clone()).collect())
+    }
+
+    /// Sets variables; all are checked before any is changed, so a refused call changes
+    /// nothing. Setting an input forgets the derivatives given for it: they belonged to
+    /// the previous value (a master sets value, then derivatives, for each step).
+    pub fn set_values(&mut self, value_references: &[u32], new_values: Vec<Value>) -> FmiResult {
+        let mut parameters_changed = false;
+        for (&vr, value) in value_references.iter().zip(&new_values) {
+            let spec = self.variable(vr)?;
+            let expected = match value {
+                Value::Real(_) => ValueType::Real,
+                Value::Integer(_) => ValueType::Integer,
+                Value::Boolean(_) => ValueType::Boolean,
+                Value::String(_) => ValueType::String,
+            };
+            check_type(spec, expected)?;
+            self.check_settable(spec)?;
+            check_value(spec, value)?;
+            parameters_changed |= spec.causality == Causality::Parameter;
+        }
+
+        let mut previous = Vec::with_capacity(new_values.len());
+        for (&vr, value) in value_references.iter().zip(new_values) {
+            let old = self.values.set(vr, value).map_err(error)?;
+            previous.push((vr, old));
+            if self.model.description.variable(vr).is_some_and(|s| s.causality == Causality::Input) {
+                self.derivatives.remove(vr);
+            }
+        }
+        self.outputs_current = false;
+
+        match self.state {
+            InstanceState::InitializationMode => self.simulation_stale = self.simulation.is_some(),
+            InstanceState::StepComplete if parameters_changed => {
+                let simulation = self.simulation.as_mut().expect("a model exists after initialization");
+                if let Err(e) = simulation.retune(&self.values) {
+                    for (vr, old) in previous.into_iter().rev() {
+                        self.values.set(vr, old).expect("restoring a value of the right type");
+                    }
+                    return Err(error(format!("the model refused the new parameter values (restored): {e}")));
+                }
+            }
+            _ => {}
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    fn check_settable(&self, spec: &VariableSpec) -> FmiResult<()> {
+        let state = self.state;
+        let allowed = match (spec.causality, spec.variability) {
+            (Causality::Input, _) => true,
+            (Causality::Parameter, Variability::Fixed) => {
+                matches!(state, InstanceState::Instantiated | InstanceState::InitializationMode)
+            }
+            (Causality::Parameter, Variability::Tunable) => true,
+            _ => {
+                return Err(error(format!(
+                    "value reference {} ({}) has causality {:?} and variability {:?}: it cannot be set",
+                    spec.value_reference, spec.name, spec.causality, spec.variability
+                )))
+            }
+        };
+        if allowed {
+            Ok(())
+        } else {
+            Err(error(format!(
+                "value reference {} ({}) is a fixed parameter: it cannot be set in state {}",
+                spec.value_reference,
+                spec.name,
+                state.name()
+            )))
+        }
+    }
+
+    /// `fmi2SetRealInputDerivatives`: orders 1 and 2 of Real inputs. They hold for the
+    /// next `fmi2DoStep` only (cleared after a successful step).
+    pub fn set_input_derivatives(&mut self, value_references: &[u32], orders: &[i32], values: &[f64]) -> FmiResult {
+        for ((&vr, &order), &value) in value_references.iter().zip(orders).zip(values) {
+            let spec = self.variable(vr)?;
+            if spec.causality != Causality::Input || spec.value_type != ValueType::Real {
+                return Err(error(format!(
+                    "value reference {vr} ({}) is not a Real input: no input derivatives",
+                    spec.name
+                )));
+            }
+            if !(1..=2).contains(&order) {
+                return Err(error(format!(
+                    "derivative order {order} for value reference {vr} ({}): only orders 1 and 2 are accepted",
+                    spec.name
+                )));
+            }
+            if !value.is_finite() {
+                return Err(error(format!(
+                    "derivative of order {order} for value reference {vr} ({}) is {value}: not a finite number",
+                    spec.name
+                )));
+            }
+        }
+        for ((&vr, &order), &value) in value_references.iter().zip(orders).zip(values) {
+            self.derivatives.set(vr, order as usize, value);
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub fn do_step(&mut self, current_time: f64, step_size: f64) -> FmiResult {
+        if !current_time.is_finite() {
+            return Err(error(format!("currentCommunicationPoint {current_time} is not finite")));
+        }
+        if !(step_size.is_finite() && step_size > 0.0) {
+            return Err(error(format!("communicationStepSize {step_size} must be a positive finite number")));
+        }
+        if !same_time(current_time, self.time) {
+            return Err(error(format!(
+                "currentCommunicationPoint {current_time} differs from the FMU time {} (by {:e})",
+                self.time,
+                current_time - self.time
+            )));
+        }
+        let end = current_time + step_size;
+        if let Some(stop) = self.stop_time {
+            if end > stop && !same_time(end, stop) {
+                return Err(error(format!("step to {end} goes beyond stopTime {stop}")));
+            }
+        }
+        let simulation = self.simulation.as_mut().expect("a model exists after initialization");
+        match simulation.do_step(current_time, step_size, &self.values, &self.derivatives) {
+            Ok(()) => {
+                self.time = end;
+                self.derivatives.clear();
+                self.outputs_current = false;
+                self.last_step_status = fmi2Status::fmi2OK;
+                Ok(fmi2Status::fmi2OK)
+            }
+            Err(e @ ModelError::InvalidValue { .. }) => {
+                self.state = InstanceState::StepFailed;
+                self.last_step_status = fmi2Status::fmi2Discard;
+                self.outputs_current = false;
+                Err(discard(format!("step from t = {current_time} by {step_size} s discarded: {e}")))
+            }
+            Err(e @ ModelError::Failed(_)) => {
+                self.last_step_status = fmi2Status::fmi2Error;
+                Err(error(format!("step from t = {current_time} by {step_size} s failed: {e}")))
+            }
+        }
+    }
+
+    /// `fmi2GetFMUstate`.
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            guid: self.model.description.guid,
+            state: self.state,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            last_step_status: self.last_step_status,
+            values: self.values.clone(),
+            derivatives: self.derivatives.clone(),
+            model_state: match &self.simulation {
+                Some(simulation) if !self.simulation_stale => Some(simulation.state()),
+                _ => None,
+            },
+        }
+    }
+
+    /// `fmi2SetFMUstate`: the model is built anew from the saved values and given the saved
+    /// dynamic state, so everything after is bit-identical to the run that saved it.
+    pub fn restore(&mut self, snapshot: &Snapshot) -> FmiResult {
+        if snapshot.guid != self.model.description.guid {
+            return Err(error(format!(
+                "the FMU state belongs to a model with GUID {}, this instance is {}",
+                snapshot.guid, self.model.description.guid
+            )));
+        }
+        let simulation = match &snapshot.model_state {
+            Some(state) => {
+                let mut simulation = (self.model.factory)(&snapshot.values)
+                    .map_err(|e| error(format!("cannot rebuild the model of the FMU state: {e}")))?;
+                simulation
+                    .set_state(state)
+                    .map_err(|e| error(format!("the model refused the saved state: {e}")))?;
+                Some(simulation)
+            }
+            None if matches!(snapshot.state, InstanceState::StepComplete | InstanceState::StepFailed) => Some(
+                (self.model.factory)(&snapshot.values)
+                    .map_err(|e| error(format!("cannot rebuild the model of the FMU state: {e}")))?,
+            ),
+            None => None,
+        };
+        self.simulation = simulation;
+        self.simulation_stale = false;
+        self.outputs_current = false;
+        self.state = snapshot.state;
+        self.time = snapshot.time;
+        self.start_time = snapshot.start_time;
+        self.stop_time = snapshot.stop_time;
+        self.last_step_status = snapshot.last_step_status;
+        self.values = snapshot.values.clone();
+        self.derivatives = snapshot.derivatives.clone();
+        Ok(fmi2Status::fmi2OK)
+    }
+}
+
+fn check_type(spec: &VariableSpec, requested: ValueType) -> FmiResult<()> {
+    let fits = spec.value_type == requested
+        || (requested == ValueType::Integer && spec.value_type == ValueType::Enumeration);
+    if fits {
+        Ok(())
+    } else {
+        Err(error(format!(
+            "value reference {} ({}) is {}, not {}",
+            spec.value_reference,
+            spec.name,
+            spec.value_type.name(),
+            requested.name()
+        )))
+    }
+}
+
+/// Finite, within the declared bounds, an item of its enumeration.
+fn check_value(spec: &VariableSpec, value: &Value) -> FmiResult<()> {
+    let number = match value {
+        Value::Real(x) => {
+            if !x.is_finite() {
+                return Err(error(format!(
+                    "value reference {} ({}): {x} is not a finite number (value not set)",
+                    spec.value_reference, spec.name
+                )));
+            }
+            *x
+        }
+        Value::Integer(i) => {
+            if let Some(enumeration) = spec.enumeration {
+                if enumeration.item(*i).is_none() {
+                    let items: Vec<String> = enumeration.items.iter().map(|i| format!("{}={}", i.name, i.value)).collect();
+                    return Err(error(format!(
+                        "value reference {} ({}): {i} is not an item of {} ({})",
+                        spec.value_reference,
+                        spec.name,
+                        enumeration.name,
+                        items.join(", ")
+                    )));
+                }
+            }
+            f64::from(*i)
+        }
+        Value::Boolean(_) | Value::String(_) => return Ok(()),
+    };
+    let below = spec.min.is_some_and(|min| number < min);
+    let above = spec.max.is_some_and(|max| number > max);
+    if below || above {
+        let unit = spec.unit.map(|u| format!(" {u}")).unwrap_or_default();
+        return Err(error(format!(
+            "value reference {} ({}): {number}{unit} is outside the allowed range [{}, {}] (value not set)",
+            spec.value_reference,
+            spec.name,
+            spec.min.map_or("-inf".to_string(), |m| m.to_string()),
+            spec.max.map_or("inf".to_string(), |m| m.to_string()),
+        )));
+    }
+    Ok(())
+}
