@@ -876,7 +876,7 @@ fn check_model_structure(
         "ModelStructure/InitialUnknowns",
         structure.initial_unknowns.as_ref().unwrap_or(&empty),
         variables,
-        |v| is_initial_unknown(v),
+        is_initial_unknown,
         "an output with initial calculated/approx or a calculated parameter",
         |v| {
             matches!(v.causality, Causality::Input | Causality::Independent)

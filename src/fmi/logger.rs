@@ -91,7 +91,7 @@ impl Logger {
         if status >= fmi2Status::fmi2Error && status != fmi2Status::fmi2Pending {
             return true;
         }
-        self.debug_logging && self.enabled.as_ref().is_none_or(|e| e.iter().any(|c| *c == category))
+        self.debug_logging && self.enabled.as_ref().is_none_or(|e| e.contains(&category))
     }
 
     pub fn log(&self, status: fmi2Status, category: &str, message: &str) {
