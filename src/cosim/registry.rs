@@ -18,7 +18,10 @@ pub struct RegisteredModel {
 
 /// Every model of this library. One shared library serves them all: the packaged
 /// `<modelIdentifier>.so` of each FMU is this same binary.
-pub static MODELS: &[RegisteredModel] = &[];
+pub static MODELS: &[RegisteredModel] = &[RegisteredModel {
+    description: &super::generated::seated_human::DESCRIPTION,
+    factory: crate::model::seated_human::fmu::create,
+}];
 
 pub fn models() -> &'static [RegisteredModel] {
     MODELS

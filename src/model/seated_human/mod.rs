@@ -3,6 +3,7 @@
 //! (Table 3), body height/mass scaling (equations 1–4) and three postures (Tables 1, 4).
 
 pub mod assembly;
+pub mod fmu;
 pub mod geometry;
 pub mod linear;
 pub mod parameters;

@@ -1,0 +1,162 @@
+//! The SeatedHuman FMU: maps the variables of `modelDescription/SeatedHuman.xml` onto the
+//! model parameters, and steps the linear model by exact discretisation (first- or
+//! second-order hold when the master gives input derivatives, zero-order hold otherwise).
+
+use super::{Posture, SeatedHuman, SeatedHumanParameters, INPUTS, OUTPUTS};
+use crate::cosim::generated::seated_human::vr;
+use crate::cosim::{CoSimulation, InputDerivatives, ModelError, Values};
+use crate::numerics::discretisation::Simulator;
+
+/// Value references of the inputs and outputs, in the state-space order.
+const INPUT_VRS: [u32; 4] = [vr::SEAT_AX, vr::SEAT_AZ, vr::FLOOR_AX, vr::FLOOR_AZ];
+const OUTPUT_VRS: [u32; 14] = [
+    vr::L3L4_FC, vr::L3L4_FS, vr::L4L5_FC, vr::L4L5_FS, vr::L5S1_FC, vr::L5S1_FS, vr::SEAT_FX, vr::SEAT_FZ, vr::FEET_FX,
+    vr::FEET_FZ, vr::HEAD_AX, vr::HEAD_AZ, vr::PELVIS_AZ, vr::TORSO_AZ,
+];
+const MODE_VRS: [u32; 8] = [vr::MODE1_F, vr::MODE2_F, vr::MODE3_F, vr::MODE4_F, vr::MODE5_F, vr::MODE6_F, vr::MODE7_F, vr::MODE8_F];
+const DAMPING_VRS: [u32; 8] = [
+    vr::DAMPING_RATIO_MODE1, vr::DAMPING_RATIO_MODE2, vr::DAMPING_RATIO_MODE3, vr::DAMPING_RATIO_MODE4,
+    vr::DAMPING_RATIO_MODE5, vr::DAMPING_RATIO_MODE6, vr::DAMPING_RATIO_MODE7, vr::DAMPING_RATIO_MODE8,
+];
+
+/// The model parameters the variable values describe.
+pub fn parameters_from(values: &Values) -> Result<SeatedHumanParameters, ModelError> {
+    let posture_index = values.integer(vr::POSTURE);
+    let posture = Posture::from_index(posture_index).ok_or_else(|| ModelError::InvalidValue {
+        variable: "posture".into(),
+        message: format!("{posture_index} is not a posture (1 standard, 2 bent_forward, 3 relaxed)"),
+    })?;
+    let mut p = SeatedHumanParameters {
+        body_height_m: values.real(vr::BODY_HEIGHT),
+        body_mass_kg: values.real(vr::BODY_MASS),
+        posture,
+        feet_on_seat: values.boolean(vr::FEET_ON_SEAT),
+        ..Default::default()
+    };
+    let k = &mut p.stiffness;
+    k.head_neck_axial_n_per_m = values.real(vr::HEAD_NECK_AXIAL_STIFFNESS);
+    k.head_neck_torsional_nm_per_rad = values.real(vr::HEAD_NECK_TORSIONAL_STIFFNESS);
+    k.neck_torso_axial_n_per_m = values.real(vr::NECK_TORSO_AXIAL_STIFFNESS);
+    k.neck_torso_torsional_nm_per_rad = values.real(vr::NECK_TORSO_TORSIONAL_STIFFNESS);
+    k.torso_upper_arm_axial_n_per_m = values.real(vr::TORSO_UPPER_ARM_AXIAL_STIFFNESS);
+    k.torso_upper_arm_perpendicular_n_per_m = values.real(vr::TORSO_UPPER_ARM_PERPENDICULAR_STIFFNESS);
+    k.torso_forearm_contact_n_per_m = values.real(vr::TORSO_FOREARM_CONTACT_STIFFNESS);
+    k.torso_l3_disc_axial_n_per_m = values.real(vr::TORSO_L3_DISC_AXIAL_STIFFNESS);
+    k.torso_l3_disc_perpendicular_n_per_m = values.real(vr::TORSO_L3_DISC_PERPENDICULAR_STIFFNESS);
+    k.torso_l3_posterior_n_per_m = values.real(vr::TORSO_L3_POSTERIOR_STIFFNESS);
+    k.lumbar_disc_axial_n_per_m = values.real(vr::LUMBAR_DISC_AXIAL_STIFFNESS);
+    k.lumbar_disc_perpendicular_n_per_m = values.real(vr::LUMBAR_DISC_PERPENDICULAR_STIFFNESS);
+    k.lumbar_posterior_n_per_m = values.real(vr::LUMBAR_POSTERIOR_STIFFNESS);
+    k.back_muscle_n_per_m = values.real(vr::BACK_MUSCLE_STIFFNESS);
+    k.viscera_torso_axial_n_per_m = values.real(vr::VISCERA_TORSO_AXIAL_STIFFNESS);
+    k.viscera_torso_perpendicular_n_per_m = values.real(vr::VISCERA_TORSO_PERPENDICULAR_STIFFNESS);
+    k.viscera_internal_axial_n_per_m = values.real(vr::VISCERA_INTERNAL_AXIAL_STIFFNESS);
+    k.viscera_internal_perpendicular_n_per_m = values.real(vr::VISCERA_INTERNAL_PERPENDICULAR_STIFFNESS);
+    k.viscera_spine_axial_n_per_m = values.real(vr::VISCERA_SPINE_AXIAL_STIFFNESS);
+    k.viscera_spine_perpendicular_n_per_m = values.real(vr::VISCERA_SPINE_PERPENDICULAR_STIFFNESS);
+    k.viscera_pelvis_axial_n_per_m = values.real(vr::VISCERA_PELVIS_AXIAL_STIFFNESS);
+    k.viscera_pelvis_perpendicular_n_per_m = values.real(vr::VISCERA_PELVIS_PERPENDICULAR_STIFFNESS);
+    k.pelvis_seat_axial_n_per_m = values.real(vr::PELVIS_SEAT_AXIAL_STIFFNESS);
+    k.pelvis_seat_perpendicular_n_per_m = values.real(vr::PELVIS_SEAT_PERPENDICULAR_STIFFNESS);
+    k.pelvis_seat_torsional_nm_per_rad = values.real(vr::PELVIS_SEAT_TORSIONAL_STIFFNESS);
+    for (i, r) in DAMPING_VRS.iter().enumerate() {
+        p.damping.table3[i] = values.real(*r);
+    }
+    p.damping.higher_modes = values.real(vr::DAMPING_RATIO_HIGHER_MODES);
+    let l = &mut p.static_loads;
+    l.force_standard_n = values.real(vr::STATIC_FORCE_STANDARD);
+    l.moment_standard_nm = values.real(vr::STATIC_MOMENT_STANDARD);
+    l.force_bent_forward_n = values.real(vr::STATIC_FORCE_BENT_FORWARD);
+    l.moment_bent_forward_nm = values.real(vr::STATIC_MOMENT_BENT_FORWARD);
+    l.force_relaxed_n = values.real(vr::STATIC_FORCE_RELAXED);
+    l.moment_relaxed_nm = values.real(vr::STATIC_MOMENT_RELAXED);
+    Ok(p)
+}
+
+/// One FMU instance: the assembled model and its simulator.
+pub struct SeatedHumanFmu {
+    model: SeatedHuman,
+    simulator: Simulator,
+    /// Work buffers (no allocation per step).
+    u0: [f64; 4],
+    u1: [f64; 4],
+    u2: [f64; 4],
+    y: [f64; 14],
+}
+
+/// The registry's factory for SeatedHuman.
+pub fn create(values: &Values) -> Result<Box<dyn CoSimulation>, ModelError> {
+    let model = SeatedHuman::new(&parameters_from(values)?)?;
+    let simulator = Simulator::new(model.state_space.clone()).map_err(|e| ModelError::Failed(e.to_string()))?;
+    debug_assert_eq!(INPUTS.len(), INPUT_VRS.len());
+    debug_assert_eq!(OUTPUTS.len(), OUTPUT_VRS.len());
+    Ok(Box::new(SeatedHumanFmu { model, simulator, u0: [0.0; 4], u1: [0.0; 4], u2: [0.0; 4], y: [0.0; 14] }))
+}
+
+impl SeatedHumanFmu {
+    fn read_inputs(&mut self, values: &Values, derivatives: &InputDerivatives) -> Result<(), ModelError> {
+        for (i, r) in INPUT_VRS.iter().enumerate() {
+            self.u0[i] = values.real(*r);
+            self.u1[i] = derivatives.get(*r, 1);
+            self.u2[i] = derivatives.get(*r, 2);
+            if !(self.u0[i].is_finite() && self.u1[i].is_finite() && self.u2[i].is_finite()) {
+                return Err(ModelError::InvalidValue { variable: INPUTS[i].into(), message: "input or its derivative is not finite".into() });
+            }
+        }
+        Ok(())
+    }
+}
+
+impl CoSimulation for SeatedHumanFmu {
+    fn retune(&mut self, values: &Values) -> Result<(), ModelError> {
+        let model = SeatedHuman::new(&parameters_from(values)?)?;
+        if model.state_space.a.nrows() != self.model.state_space.a.nrows() {
+            return Err(ModelError::Failed("retuning changed the state size".into()));
+        }
+        self.simulator.set_model(model.state_space.clone()).map_err(|e| ModelError::Failed(e.to_string()))?;
+        self.model = model;
+        Ok(())
+    }
+
+    fn write_outputs(&self, values: &mut Values) {
+        let mut u = [0.0; 4];
+        for (i, r) in INPUT_VRS.iter().enumerate() {
+            u[i] = values.real(*r);
+        }
+        let mut y = self.y;
+        if self.simulator.output_into(&u, &mut y).is_ok() {
+            for (i, r) in OUTPUT_VRS.iter().enumerate() {
+                values.set_real(*r, y[i]);
+            }
+        }
+        values.set_real(vr::TOTAL_MASS, self.model.total_mass_kg);
+        for (name, r) in [
+            ("L3L4_Fc", vr::L3L4_FC_STATIC),
+            ("L3L4_Fs", vr::L3L4_FS_STATIC),
+            ("L4L5_Fc", vr::L4L5_FC_STATIC),
+            ("L4L5_Fs", vr::L4L5_FS_STATIC),
+            ("L5S1_Fc", vr::L5S1_FC_STATIC),
+            ("L5S1_Fs", vr::L5S1_FS_STATIC),
+        ] {
+            values.set_real(r, self.model.static_output(name).unwrap_or(f64::NAN));
+        }
+        for (t, r) in MODE_VRS.iter().enumerate() {
+            let f = self.model.diagnostics.table3_match[t].map_or(f64::NAN, |i| self.model.modes[i].frequency_hz);
+            values.set_real(*r, f);
+        }
+    }
+
+    fn do_step(&mut self, _current_time: f64, step_size: f64, values: &Values, derivatives: &InputDerivatives) -> Result<(), ModelError> {
+        self.read_inputs(values, derivatives)?;
+        let (u0, u1, u2) = (self.u0, self.u1, self.u2);
+        self.simulator.step(&u0, &u1, &u2, step_size).map_err(|e| ModelError::InvalidValue { variable: "step size".into(), message: e.to_string() })
+    }
+
+    fn state(&self) -> Vec<f64> {
+        self.simulator.state().as_slice().to_vec()
+    }
+
+    fn set_state(&mut self, state: &[f64]) -> Result<(), ModelError> {
+        self.simulator.set_state(state).map_err(|e| ModelError::Failed(e.to_string()))
+    }
+}

@@ -1,0 +1,184 @@
+//! The SeatedHuman FMU through its C API (the exported fmi2 functions of this library):
+//! equilibrium, state round trips, independent instances, declared dependencies.
+
+mod common;
+
+use common::{callbacks, Log};
+use seated_human::cosim::generated::seated_human::{vr, DESCRIPTION, GUID};
+use seated_human::fmi::types::*;
+use seated_human::fmi::*;
+use seated_human::model::multibody::GRAVITY_M_PER_S2;
+use seated_human::model::seated_human::{SeatedHuman, SeatedHumanParameters, INPUTS, OUTPUTS};
+use std::ffi::CString;
+
+fn instantiate(log: &Log) -> fmi2Component {
+    let cb = callbacks(log);
+    let name = CString::new("occupant").unwrap();
+    let guid = CString::new(GUID).unwrap();
+    let res = CString::new("file:///tmp/SeatedHuman/resources").unwrap();
+    let c = fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), res.as_ptr(), &cb, fmi2False, fmi2False);
+    assert!(!c.is_null(), "{:?}", log.take());
+    c
+}
+
+fn initialized(log: &Log, mass_kg: f64) -> fmi2Component {
+    let c = instantiate(log);
+    assert_eq!(fmi2SetReal(c, &vr::BODY_MASS, 1, &mass_kg), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
+    assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
+    assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK);
+    c
+}
+
+fn get(c: fmi2Component, r: u32) -> f64 {
+    let mut v = f64::NAN;
+    assert_eq!(fmi2GetReal(c, &r, 1, &mut v), fmi2Status::fmi2OK);
+    v
+}
+
+const OUT: [u32; 14] = [
+    vr::L3L4_FC, vr::L3L4_FS, vr::L4L5_FC, vr::L4L5_FS, vr::L5S1_FC, vr::L5S1_FS, vr::SEAT_FX, vr::SEAT_FZ, vr::FEET_FX,
+    vr::FEET_FZ, vr::HEAD_AX, vr::HEAD_AZ, vr::PELVIS_AZ, vr::TORSO_AZ,
+];
+
+fn outputs(c: fmi2Component) -> Vec<f64> {
+    let mut y = vec![0.0; OUT.len()];
+    assert_eq!(fmi2GetReal(c, OUT.as_ptr(), OUT.len(), y.as_mut_ptr()), fmi2Status::fmi2OK);
+    y
+}
+
+#[test]
+fn with_zero_input_the_outputs_stay_at_static_equilibrium() {
+    let log = Log::default();
+    let c = initialized(&log, 82.0);
+    let start = outputs(c);
+    let weight = get(c, vr::TOTAL_MASS) * GRAVITY_M_PER_S2;
+    assert!(((start[7] + start[9]) / weight - 1.0).abs() < 1e-3, "seat_Fz + feet_Fz = {} vs weight {weight}", start[7] + start[9]);
+    assert_eq!(get(c, vr::L5S1_FC_STATIC), start[4]);
+    let mut t = 0.0;
+    for _ in 0..2000 {
+        assert_eq!(fmi2DoStep(c, t, 1e-3, fmi2True), fmi2Status::fmi2OK);
+        t += 1e-3;
+    }
+    let end = outputs(c);
+    for (i, (a, b)) in start.iter().zip(&end).enumerate() {
+        assert!((a - b).abs() <= 1e-9 * (1.0 + a.abs()), "{} drifted: {a} → {b}", OUTPUTS[i]);
+    }
+    fmi2FreeInstance(c);
+}
+
+#[test]
+fn state_snapshots_and_serialization_round_trip_bit_exactly() {
+    let log = Log::default();
+    let c = initialized(&log, 82.0);
+    let mut t = 0.0;
+    let step = |c, t: &mut f64, n: usize| {
+        for k in 0..n {
+            let a = (2.0 * std::f64::consts::PI * 4.0 * *t).sin() + 0.1 * k as f64 % 0.3;
+            assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ, 1, &a), fmi2Status::fmi2OK);
+            assert_eq!(fmi2DoStep(c, *t, 1e-3, fmi2True), fmi2Status::fmi2OK);
+            *t += 1e-3;
+        }
+    };
+    step(c, &mut t, 300);
+    let mut snapshot: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(fmi2GetFMUstate(c, &mut snapshot), fmi2Status::fmi2OK);
+    let mut size = 0usize;
+    assert_eq!(fmi2SerializedFMUstateSize(c, snapshot, &mut size), fmi2Status::fmi2OK);
+    let mut bytes = vec![0u8; size];
+    assert_eq!(fmi2SerializeFMUstate(c, snapshot, bytes.as_mut_ptr() as *mut _, size), fmi2Status::fmi2OK);
+    let t_snap = t;
+    step(c, &mut t, 200);
+    let reference = outputs(c);
+
+    assert_eq!(fmi2SetFMUstate(c, snapshot), fmi2Status::fmi2OK);
+    let mut t2 = t_snap;
+    step(c, &mut t2, 200);
+    assert_eq!(outputs(c).iter().map(|v| v.to_bits()).collect::<Vec<_>>(), reference.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+
+    let mut restored: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const _, size, &mut restored), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetFMUstate(c, restored), fmi2Status::fmi2OK);
+    let mut t3 = t_snap;
+    step(c, &mut t3, 200);
+    assert_eq!(outputs(c).iter().map(|v| v.to_bits()).collect::<Vec<_>>(), reference.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+    let mut s1 = snapshot;
+    let mut s2 = restored;
+    fmi2FreeFMUstate(c, &mut s1);
+    fmi2FreeFMUstate(c, &mut s2);
+    fmi2FreeInstance(c);
+}
+
+#[test]
+fn two_instances_with_different_parameters_do_not_interfere() {
+    let log = Log::default();
+    let light = initialized(&log, 55.0);
+    let heavy = initialized(&log, 100.0);
+    let alone = initialized(&log, 55.0);
+    let mut t = 0.0;
+    for _ in 0..500 {
+        let a = (2.0 * std::f64::consts::PI * 3.0 * t).sin();
+        for c in [light, heavy, alone] {
+            assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ, 1, &a), fmi2Status::fmi2OK);
+        }
+        assert_eq!(fmi2DoStep(light, t, 1e-3, fmi2True), fmi2Status::fmi2OK);
+        assert_eq!(fmi2DoStep(heavy, t, 1e-3, fmi2True), fmi2Status::fmi2OK);
+        assert_eq!(fmi2DoStep(alone, t, 1e-3, fmi2True), fmi2Status::fmi2OK);
+        t += 1e-3;
+    }
+    assert_eq!(outputs(light), outputs(alone));
+    assert!((get(heavy, vr::TOTAL_MASS) - 100.0).abs() < 1e-9 && (get(light, vr::TOTAL_MASS) - 55.0).abs() < 1e-9);
+    assert_ne!(outputs(light)[7], outputs(heavy)[7]);
+    for c in [light, heavy, alone] {
+        fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn absurd_parameters_and_illegal_calls_are_refused_with_a_message() {
+    let log = Log::default();
+    let c = instantiate(&log);
+    assert_eq!(fmi2DoStep(c, 0.0, 1e-3, fmi2True), fmi2Status::fmi2Error);
+    assert!(log.take().iter().any(|m| m.status == fmi2Status::fmi2Error && !m.text.is_empty()));
+    fmi2FreeInstance(c);
+
+    let c = instantiate(&log);
+    let height = 2.5;
+    assert_eq!(fmi2SetReal(c, &vr::BODY_HEIGHT, 1, &height), fmi2Status::fmi2Error);
+    assert!(log.take().iter().any(|m| m.text.contains("body_height")));
+    fmi2FreeInstance(c);
+
+    let c = instantiate(&log);
+    let mass = -5.0;
+    assert_ne!(fmi2SetReal(c, &vr::BODY_MASS, 1, &mass), fmi2Status::fmi2OK);
+    assert!(log.take().iter().any(|m| m.text.contains("body_mass")));
+    fmi2FreeInstance(c);
+
+    let c = initialized(&log, 82.0);
+    let nan = f64::NAN;
+    assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ, 1, &nan), fmi2Status::fmi2Error);
+    assert!(log.take().iter().any(|m| m.status == fmi2Status::fmi2Error));
+    fmi2FreeInstance(c);
+}
+
+/// The ModelStructure dependencies of the XML are the truth about direct feedthrough:
+/// an output declared without dependencies has a zero row in D, and every non-zero entry
+/// of D is declared.
+#[test]
+fn declared_output_dependencies_match_the_feedthrough_of_the_model() {
+    let input_vrs = [vr::SEAT_AX, vr::SEAT_AZ, vr::FLOOR_AX, vr::FLOOR_AZ];
+    for feet_on_seat in [true, false] {
+        let m = SeatedHuman::new(&SeatedHumanParameters { feet_on_seat, ..Default::default() }).unwrap();
+        let d = &m.state_space.d;
+        for (row, &out_vr) in OUT.iter().enumerate() {
+            let declared = DESCRIPTION.outputs.iter().find(|o| o.output == out_vr).expect("output in ModelStructure");
+            let deps: Vec<u32> = declared.depends_on.map(|d| d.to_vec()).unwrap_or_else(|| input_vrs.to_vec());
+            let scale = d.row(row).amax().max(1.0);
+            for (col, in_vr) in input_vrs.iter().enumerate() {
+                if d[(row, col)].abs() > 1e-9 * scale {
+                    assert!(deps.contains(in_vr), "{} depends on {} (D = {}) but does not declare it", OUTPUTS[row], INPUTS[col], d[(row, col)]);
+                }
+            }
+        }
+    }
+}
