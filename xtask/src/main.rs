@@ -1,1 +1,51 @@
-fn main() {}
+//! Project tasks: `cargo xtask fmu | demo | test` (alias in `.cargo/config.toml`).
+
+mod demo;
+mod docs;
+mod markdown;
+mod model_description;
+mod package;
+mod test;
+mod workspace;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(about = "Build, package, demonstrate and test the SeatedHuman FMU")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Build the library in release and package every modelDescription/*.xml as
+    /// <target>/fmu/<modelIdentifier>.fmu.
+    Fmu,
+    /// Build the FMU, run it through an FMI importer with a seat excitation and write
+    /// <target>/demo/demo.csv and demo.svg.
+    Demo,
+    /// Run all tests: cargo tests, packaging, and the fmpy tests in fmu-tests/ (installs
+    /// their Python virtual environment in fmu-tests/.venv on first use).
+    Test,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Fmu => package::build_fmus().map(|_| ()),
+        Command::Demo => demo::run(),
+        Command::Test => test::run(),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Error type of all tasks: a message for the user.
+pub type Result<T> = std::result::Result<T, String>;

@@ -1,0 +1,85 @@
+//! `cargo xtask test`: every test of the project, in the order that lets each part use the
+//! freshly packaged FMU:
+//! 1. package the FMU (`cargo xtask fmu`);
+//! 2. `cargo test --workspace` (the Rust importer test then drives the packaged FMU);
+//! 3. the fmpy tests in `fmu-tests/`, in a virtual environment `fmu-tests/.venv` created and
+//!    filled from `fmu-tests/requirements.txt` when missing or when the requirements changed.
+//!
+//! Every step runs even when an earlier one failed (so one run shows all failures); the
+//! exit code is non-zero if any failed.
+
+use crate::workspace;
+use std::path::Path;
+use std::process::Command;
+
+pub fn run() -> crate::Result<()> {
+    let root = workspace::root();
+    let mut failures: Vec<String> = Vec::new();
+
+    let fmu = match crate::package::build_fmus() {
+        Ok(fmus) => fmus.into_iter().find(|f| f.info.model_identifier == "SeatedHuman").map(|f| f.path),
+        Err(e) => {
+            failures.push(format!("packaging: {e}"));
+            None
+        }
+    };
+
+    let mut cargo_test = Command::new(workspace::cargo());
+    cargo_test.args(["test", "--workspace"]);
+    if let Some(path) = &fmu {
+        cargo_test.env("SEATED_HUMAN_FMU", path);
+    }
+    if let Err(e) = workspace::run(&mut cargo_test, &root) {
+        failures.push(e);
+    }
+
+    match python_env(&root) {
+        Ok(python) => {
+            let mut pytest = Command::new(python);
+            pytest.args(["-m", "pytest", "fmu-tests", "-q"]);
+            pytest.env("CARGO_TARGET_DIR", workspace::target_dir());
+            if let Some(path) = &fmu {
+                pytest.env("SEATED_HUMAN_FMU", path);
+            }
+            if let Err(e) = workspace::run(&mut pytest, &root) {
+                failures.push(e);
+            }
+        }
+        Err(e) => failures.push(format!("Python environment: {e}")),
+    }
+
+    if failures.is_empty() {
+        eprintln!("xtask: all tests passed");
+        Ok(())
+    } else {
+        Err(format!("{} step(s) failed:\n  {}", failures.len(), failures.join("\n  ")))
+    }
+}
+
+/// The venv's python, created and installed from the pinned requirements if needed.
+/// A stamp file holding the requirements it was installed from avoids reinstalling.
+fn python_env(root: &Path) -> crate::Result<std::path::PathBuf> {
+    let tests = root.join("fmu-tests");
+    let venv = tests.join(".venv");
+    let python = venv.join("bin").join("python");
+    let requirements = tests.join("requirements.txt");
+    let wanted = std::fs::read_to_string(&requirements)
+        .map_err(|e| format!("cannot read {}: {e}", requirements.display()))?;
+    let stamp = venv.join("installed-requirements.txt");
+    if std::fs::read_to_string(&stamp).ok().as_deref() == Some(wanted.as_str()) && python.is_file() {
+        return Ok(python);
+    }
+    if !python.is_file() {
+        let interpreter = std::env::var("PYTHON").unwrap_or_else(|_| "python3".to_string());
+        workspace::run(Command::new(&interpreter).args(["-m", "venv"]).arg(&venv), root)
+            .map_err(|e| format!("{e} (needs python3 with the venv module; Debian: python3-venv)"))?;
+    }
+    workspace::run(
+        Command::new(&python)
+            .args(["-m", "pip", "install", "--disable-pip-version-check", "-q", "-r"])
+            .arg(&requirements),
+        root,
+    )?;
+    std::fs::write(&stamp, &wanted).map_err(|e| format!("cannot write {}: {e}", stamp.display()))?;
+    Ok(python)
+}
