@@ -1,6 +1,6 @@
 //! `cargo xtask test`: every test of the project, in the order that lets each part use the
 //! freshly packaged FMU:
-//! 1. package the FMU (`cargo xtask fmu`);
+//! 1. package the FMU (`cargo xtask fmu`) and build the `seated-human` CLI in release;
 //! 2. `cargo test --workspace` (the Rust importer test then drives the packaged FMU);
 //! 3. the fmpy tests in `fmu-tests/`, in a virtual environment `fmu-tests/.venv` created and
 //!    filled from `fmu-tests/requirements.txt` when missing or when the requirements changed.
@@ -24,6 +24,17 @@ pub fn run() -> crate::Result<()> {
         }
     };
 
+    // the command-line tool, whose `export --json` is the reference of the FRF test
+    let mut cli_build = Command::new(workspace::cargo());
+    cli_build.args(["build", "--release", "-p", "seated-human", "--bin", "seated-human"]);
+    let cli = match workspace::run(&mut cli_build, &root) {
+        Ok(()) => Some(workspace::target_dir().join("release").join("seated-human")),
+        Err(e) => {
+            failures.push(e);
+            None
+        }
+    };
+
     let mut cargo_test = Command::new(workspace::cargo());
     cargo_test.args(["test", "--workspace"]);
     if let Some(path) = &fmu {
@@ -40,6 +51,9 @@ pub fn run() -> crate::Result<()> {
             pytest.env("CARGO_TARGET_DIR", workspace::target_dir());
             if let Some(path) = &fmu {
                 pytest.env("SEATED_HUMAN_FMU", path);
+            }
+            if let Some(path) = &cli {
+                pytest.env("SEATED_HUMAN_CLI", path);
             }
             if let Err(e) = workspace::run(&mut pytest, &root) {
                 failures.push(e);
