@@ -10,11 +10,13 @@ use fmi_rs::fmi2::types::fmi2Status;
 use fmi_rs::fmi2::{CS, FMU2};
 use plotters::prelude::*;
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 const STEP: f64 = 1e-3;
 const DURATION: f64 = 10.0;
+/// Plot every 4th sample (4 ms): enough for the 20 Hz band, a smaller SVG.
+const PLOT_EVERY: usize = 4;
 /// Outputs recorded, in CSV column order.
 const OUTPUTS: [&str; 10] = [
     "L3L4_Fc", "L3L4_Fs", "L4L5_Fc", "L4L5_Fs", "L5S1_Fc", "L5S1_Fs", "seat_Fz", "feet_Fz", "head_az",
@@ -109,20 +111,23 @@ fn check(status: fmi2Status, call: &str) -> crate::Result<()> {
     }
 }
 
-pub fn run() -> crate::Result<()> {
-    let fmus = crate::package::build_fmus()?;
-    let fmu = fmus
-        .iter()
-        .find(|f| f.info.model_identifier == "SeatedHuman")
-        .ok_or("no SeatedHuman FMU was packaged")?;
+pub fn run(fmu: Option<PathBuf>) -> crate::Result<()> {
+    let fmu_path = match fmu {
+        Some(path) => path,
+        None => crate::package::build_fmus()?
+            .into_iter()
+            .find(|f| f.info.model_identifier == "SeatedHuman")
+            .ok_or("no SeatedHuman FMU was packaged")?
+            .path,
+    };
     let out_dir = workspace::target_dir().join("demo");
     let unzip_dir = out_dir.join("SeatedHuman");
     if unzip_dir.exists() {
         std::fs::remove_dir_all(&unzip_dir).map_err(|e| format!("cannot clear {}: {e}", unzip_dir.display()))?;
     }
     std::fs::create_dir_all(&unzip_dir).map_err(|e| format!("cannot create {}: {e}", unzip_dir.display()))?;
-    fmi_rs::zip::extract_zip_archive(&fmu.path, &unzip_dir)
-        .map_err(|e| format!("cannot unzip {}: {e:?}", fmu.path.display()))?;
+    fmi_rs::zip::extract_zip_archive(&fmu_path, &unzip_dir)
+        .map_err(|e| format!("cannot unzip {}: {e:?}", fmu_path.display()))?;
     // What the importer reads: the XML inside the archive.
     let info = ModelInfo::from_path(&unzip_dir.join("modelDescription.xml"))?;
     let (time, seat_az, outputs) = simulate(&unzip_dir, &info)?;
@@ -242,20 +247,34 @@ fn plot(path: &Path, time: &[f64], seat_az: &[f64], outputs: &[Vec<f64>]) -> Res
     for (area, (title, y_label, lines)) in areas.iter().zip(panels) {
         let slices: Vec<&[f64]> = lines.iter().map(|(_, s)| *s).collect();
         let mut chart = ChartBuilder::on(area)
-            .caption(title, ("sans-serif", 18))
+            .caption(title, ("sans-serif", 24))
             .margin(10)
             .x_label_area_size(35)
             .y_label_area_size(70)
             .build_cartesian_2d(0.0..t_end, range(&slices))?;
-        chart.configure_mesh().x_desc("time [s]").y_desc(y_label).draw()?;
+        chart
+            .configure_mesh()
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 16))
+            .x_desc("time [s]")
+            .y_desc(y_label)
+            .draw()?;
         for (k, (name, values)) in lines.iter().enumerate() {
             let color = colors[k % colors.len()];
             chart
-                .draw_series(LineSeries::new(time.iter().cloned().zip(values.iter().cloned()), color))?
+                .draw_series(LineSeries::new(
+                    time.iter().cloned().zip(values.iter().cloned()).step_by(PLOT_EVERY),
+                    color,
+                ))?
                 .label(*name)
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
         }
-        chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+        chart
+            .configure_series_labels()
+            .label_font(("sans-serif", 15))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
     }
     root.present()?;
     Ok(())

@@ -25,7 +25,11 @@ enum Command {
     Fmu,
     /// Build the FMU, run it through an FMI importer with a seat excitation and write
     /// <target>/demo/demo.csv and demo.svg.
-    Demo,
+    Demo {
+        /// Run this FMU instead of building and packaging one.
+        #[arg(long)]
+        fmu: Option<std::path::PathBuf>,
+    },
     /// Run all tests: cargo tests, packaging, and the fmpy tests in fmu-tests/ (installs
     /// their Python virtual environment in fmu-tests/.venv on first use).
     Test,
@@ -35,7 +39,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Fmu => package::build_fmus().map(|_| ()),
-        Command::Demo => demo::run(),
+        Command::Demo { fmu } => demo::run(fmu),
         Command::Test => test::run(),
     };
     match result {
