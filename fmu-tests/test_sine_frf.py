@@ -78,7 +78,10 @@ def state_space(cli, model_description):
     posture = {"1": "standard", "2": "bent-forward", "3": "relaxed"}[str(start["posture"])]
     text = run_cli(cli, "export", "--json", "--height", str(start["body_height"]),
                    "--mass", str(start["body_mass"]), "--posture", posture)
-    doc = json.loads(text)
+    try:
+        doc = json.loads(text)
+    except json.JSONDecodeError as e:
+        pytest.fail(f"`seated-human export --json` did not print JSON ({e}); output: {text[:200]!r}")
     ss = find_state_space(doc)
     assert ss is not None, "no A, B, C, D in `seated-human export --json`"
     A, B, C, D = (as_matrix(ss[k]) for k in "ABCD")

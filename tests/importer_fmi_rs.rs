@@ -4,7 +4,7 @@
 //!
 //! Which FMU: `$SEATED_HUMAN_FMU` when set (`cargo xtask test` sets it to the archive
 //! `cargo xtask fmu` just packaged); otherwise an unzipped FMU laid out from
-//! `modelDescription/SeatedHuman.xml` and the cdylib cargo built for this test run.
+//! the SeatedHuman XML in `modelDescription/` and the cdylib cargo built for this test run.
 
 use fmi_rs::fmi2::log::DefaultLogger;
 use fmi_rs::fmi2::types::fmi2Status;
@@ -31,9 +31,7 @@ fn unzipped_fmu(name: &str) -> PathBuf {
             .unwrap_or_else(|e| panic!("cannot unzip {fmu:?}: {e:?}"));
         return dir;
     }
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    std::fs::copy(root.join("modelDescription/SeatedHuman.xml"), dir.join("modelDescription.xml"))
-        .expect("modelDescription/SeatedHuman.xml");
+    std::fs::copy(model_description_source(), dir.join("modelDescription.xml")).unwrap();
     // The test executable is target/<profile>/deps/<name>-<hash>; cargo puts the cdylib
     // of the package it tests in target/<profile>/.
     let exe = std::env::current_exe().unwrap();
@@ -47,6 +45,21 @@ fn unzipped_fmu(name: &str) -> PathBuf {
     std::fs::copy(&library, binaries.join("SeatedHuman.so")).unwrap();
     std::fs::create_dir_all(dir.join("resources")).unwrap();
     dir
+}
+
+/// The XML in modelDescription/ that describes the SeatedHuman FMU.
+fn model_description_source() -> PathBuf {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "xml"))
+        .collect();
+    files.sort();
+    files
+        .into_iter()
+        .find(|p| std::fs::read_to_string(p).unwrap().contains("modelIdentifier=\"SeatedHuman\""))
+        .unwrap_or_else(|| panic!("no model description with modelIdentifier SeatedHuman in {}", dir.display()))
 }
 
 struct Instance {

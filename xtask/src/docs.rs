@@ -185,9 +185,8 @@ mod tests {
 
     #[test]
     fn lists_every_variable_and_includes_model_md() {
-        let xml = std::fs::read_to_string(crate::workspace::root().join("modelDescription/SeatedHuman.xml"))
-            .expect("modelDescription/SeatedHuman.xml");
-        let info = ModelInfo::parse(&xml).unwrap();
+        let path = crate::package::model_descriptions().unwrap().remove(0);
+        let info = ModelInfo::from_path(&path).unwrap();
         let html = index_html(&info, Some("# Geometry\n\n| a | b |\n|---|---|\n| 1 | 2 |\n"));
         for v in &info.variables {
             assert!(html.contains(&format!("<code>{}</code>", v.name)), "{} missing", v.name);

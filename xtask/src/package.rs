@@ -99,6 +99,12 @@ pub fn build_fmus() -> crate::Result<Vec<Fmu>> {
         let xml = read(&xml_path)?;
         let info = ModelInfo::from_path(&xml_path)?;
         let id = info.model_identifier.clone();
+        if !id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+            return Err(format!("{}: modelIdentifier {id:?} is not a valid C identifier", xml_path.display()));
+        }
+        if fmus.iter().any(|f: &Fmu| f.info.model_identifier == id) {
+            return Err(format!("{}: modelIdentifier {id} is used by two model descriptions", xml_path.display()));
+        }
         let html = crate::docs::index_html(&info, model_md.as_deref());
         let fmu_path = out_dir.join(format!("{id}.fmu"));
         let mut files: Vec<(String, &[u8])> = vec![

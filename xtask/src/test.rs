@@ -1,7 +1,7 @@
 //! `cargo xtask test`: every test of the project, in the order that lets each part use the
 //! freshly packaged FMU:
 //! 1. package the FMU (`cargo xtask fmu`) and build the `seated-human` CLI in release;
-//! 2. `cargo test --workspace` (the Rust importer test then drives the packaged FMU);
+//! 2. `cargo test --workspace --no-fail-fast` (the Rust importer test then drives the packaged FMU);
 //! 3. the fmpy tests in `fmu-tests/`, in a virtual environment `fmu-tests/.venv` created and
 //!    filled from `fmu-tests/requirements.txt` when missing or when the requirements changed.
 //!
@@ -36,7 +36,7 @@ pub fn run() -> crate::Result<()> {
     };
 
     let mut cargo_test = Command::new(workspace::cargo());
-    cargo_test.args(["test", "--workspace"]);
+    cargo_test.args(["test", "--workspace", "--no-fail-fast"]);
     if let Some(path) = &fmu {
         cargo_test.env("SEATED_HUMAN_FMU", path);
     }
