@@ -83,8 +83,9 @@ fn variable_rows(info: &ModelInfo, causality: &str) -> String {
     rows
 }
 
-/// The HTML page. `model_md` is the content of docs/model.md, if present.
-pub fn index_html(info: &ModelInfo, model_md: Option<&str>) -> String {
+/// The HTML page. `model_md` is the content of docs/model.md, if present; `platforms` the
+/// binaries in the archive (`linux64`, `win64`).
+pub fn index_html(info: &ModelInfo, model_md: Option<&str>, platforms: &[&str]) -> String {
     let mut h = String::new();
     let title = format!("{} — FMI 2.0 Co-Simulation FMU", info.model_name);
     h.push_str(&format!(
@@ -129,7 +130,7 @@ pub fn index_html(info: &ModelInfo, model_md: Option<&str>) -> String {
         .collect::<Vec<_>>()
         .join(", ");
     summary.push(("Capabilities", caps));
-    summary.push(("Platforms", "linux64 (win64 when built with the MinGW cross toolchain)".to_string()));
+    summary.push(("Platforms", platforms.join(", ")));
     for (k, v) in summary {
         h.push_str(&format!("<tr><th>{}</th><td>{}</td></tr>\n", escape(k), escape(&v)));
     }
@@ -187,7 +188,7 @@ mod tests {
     fn lists_every_variable_and_includes_model_md() {
         let path = crate::package::model_descriptions().unwrap().remove(0);
         let info = ModelInfo::from_path(&path).unwrap();
-        let html = index_html(&info, Some("# Geometry\n\n| a | b |\n|---|---|\n| 1 | 2 |\n"));
+        let html = index_html(&info, Some("# Geometry\n\n| a | b |\n|---|---|\n| 1 | 2 |\n"), &["linux64"]);
         for v in &info.variables {
             assert!(html.contains(&format!("<code>{}</code>", v.name)), "{} missing", v.name);
         }

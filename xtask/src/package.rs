@@ -105,7 +105,8 @@ pub fn build_fmus() -> crate::Result<Vec<Fmu>> {
         if fmus.iter().any(|f: &Fmu| f.info.model_identifier == id) {
             return Err(format!("{}: modelIdentifier {id} is used by two model descriptions", xml_path.display()));
         }
-        let html = crate::docs::index_html(&info, model_md.as_deref());
+        let platforms: &[&str] = if windows_bytes.is_some() { &["linux64", "win64"] } else { &["linux64"] };
+        let html = crate::docs::index_html(&info, model_md.as_deref(), platforms);
         let fmu_path = out_dir.join(format!("{id}.fmu"));
         let mut files: Vec<(String, &[u8])> = vec![
             ("modelDescription.xml".to_string(), &xml),
