@@ -6,7 +6,7 @@ slope (u(t+h) - u(t))/h, so the FMU interpolates the input linearly within the s
 then calls doStep. After the transient has died out, amplitude and phase of L5S1_Fc and
 of the dynamic part of seat_Fz are fitted by least squares and compared with the
 frequency response H(jw) = C (jwI - A)^-1 B + D of the state-space model exported by
-`seated-human export --json`.
+`seated-human export`.
 
 Linear interpolation of the samples of a sine is itself a (slightly) different input:
 its fundamental is scaled by sinc^2(wh/2) (no phase shift) and it has images at
@@ -54,6 +54,8 @@ def find_state_space(node):
     if isinstance(node, dict):
         if all(k in node for k in "ABCD"):
             return node
+        if all(k in node for k in "abcd"):
+            return {**node, **{k.upper(): node[k] for k in "abcd"}}
         for v in node.values():
             found = find_state_space(v)
             if found is not None:
@@ -76,14 +78,14 @@ def names(value, default):
 def state_space(cli, model_description):
     start = {v.name: v.start for v in model_description.modelVariables}
     posture = {"1": "standard", "2": "bent-forward", "3": "relaxed"}[str(start["posture"])]
-    text = run_cli(cli, "export", "--json", "--height", str(start["body_height"]),
-                   "--mass", str(start["body_mass"]), "--posture", posture)
+    text = run_cli(cli, "--height", str(start["body_height"]),
+                   "--mass", str(start["body_mass"]), "--posture", posture, "export")
     try:
         doc = json.loads(text)
     except json.JSONDecodeError as e:
-        pytest.fail(f"`seated-human export --json` did not print JSON ({e}); output: {text[:200]!r}")
+        pytest.fail(f"`seated-human export` did not print JSON ({e}); output: {text[:200]!r}")
     ss = find_state_space(doc)
-    assert ss is not None, "no A, B, C, D in `seated-human export --json`"
+    assert ss is not None, "no A, B, C, D in `seated-human export`"
     A, B, C, D = (as_matrix(ss[k]) for k in "ABCD")
     inputs = names(ss.get("inputs", doc.get("inputs")), INPUTS)
     outputs = names(ss.get("outputs", doc.get("outputs")), OUTPUTS)
