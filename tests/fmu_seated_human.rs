@@ -167,6 +167,16 @@ fn absurd_parameters_and_illegal_calls_are_refused_with_a_message() {
 #[test]
 fn declared_output_dependencies_match_the_feedthrough_of_the_model() {
     let input_vrs = [vr::SEAT_AX, vr::SEAT_AZ, vr::FLOOR_AX, vr::FLOOR_AZ];
+    // Every declared dependency is real in at least one configuration (not over-declared).
+    let models: Vec<SeatedHuman> = [true, false].iter().map(|&f| SeatedHuman::new(&SeatedHumanParameters { feet_on_seat: f, ..Default::default() }).unwrap()).collect();
+    for (row, &out_vr) in OUT.iter().enumerate() {
+        let declared = DESCRIPTION.outputs.iter().find(|o| o.output == out_vr).expect("output in ModelStructure");
+        for dep in declared.depends_on.expect("dependencies declared for every output") {
+            let col = input_vrs.iter().position(|v| v == dep).expect("outputs depend on inputs only");
+            let used = models.iter().any(|m| m.state_space.d[(row, col)].abs() > 1e-9 * m.state_space.d.row(row).amax().max(1.0));
+            assert!(used, "{} declares a dependency on {} that the model does not have", OUTPUTS[row], INPUTS[col]);
+        }
+    }
     for feet_on_seat in [true, false] {
         let m = SeatedHuman::new(&SeatedHumanParameters { feet_on_seat, ..Default::default() }).unwrap();
         let d = &m.state_space.d;
