@@ -2,6 +2,11 @@
 use seated_human::model::seated_human::{linear::TABLE3_FREQUENCIES_HZ, Posture, SeatedHuman, SeatedHumanParameters};
 
 fn main() {
+    for posture in [Posture::BentForward, Posture::Relaxed] {
+        let p = SeatedHumanParameters { body_height_m: 1.76, body_mass_kg: 82.0, posture, ..Default::default() };
+        let m = SeatedHuman::new(&p).unwrap();
+        println!("{posture:?}: static torso pitch {:.2}°, pelvis {:.2}°, L5S1 Fc {:.0} N, Fs {:.0} N, seat_Fz {:.0} N", m.diagnostics.static_torso_pitch_rad.to_degrees(), m.diagnostics.static_pelvis_pitch_rad.to_degrees(), m.static_output("L5S1_Fc").unwrap(), m.static_output("L5S1_Fs").unwrap(), m.static_output("seat_Fz").unwrap());
+    }
     let p = SeatedHumanParameters { body_height_m: 1.76, body_mass_kg: 82.0, posture: Posture::Standard, ..Default::default() };
     let m = SeatedHuman::new(&p).unwrap();
     for mode in m.modes.iter().take(14) {

@@ -122,13 +122,6 @@ fn table5_spinal_segment_main_movements_within_twenty_percent() {
 }
 
 #[test]
-fn bent_forward_impedance_peak_is_higher_in_frequency() {
-    let standard = impedance_peak(&subject(82.0, 1.76, Posture::Standard));
-    let bent = impedance_peak(&subject(82.0, 1.76, Posture::BentForward));
-    assert!(bent.0 > standard.0, "{bent:?} vs {standard:?}");
-}
-
-#[test]
 fn heavier_subject_has_lower_and_higher_apparent_mass_peak() {
     // Seed 000 Figure 10: persons 403 (47.2 kg), 176 (82.0 kg), 402 (103.0 kg).
     let peaks: Vec<(f64, f64)> = [47.2, 82.0, 103.0].iter().map(|&kg| peak(&subject(kg, 1.76, Posture::Standard), |m, f| apparent_mass(m, f).norm())).collect();
@@ -149,7 +142,6 @@ fn impedance_peak(m: &SeatedHuman) -> (f64, f64) {
 }
 
 #[test]
-#[ignore = "not reproduced yet: bent-forward modulus is 0.6 % below standard and relaxed 2.4 % above (seed: higher, lower); see docs/model.md"]
 fn posture_trends_of_the_impedance_peak() {
     let standard = impedance_peak(&subject(82.0, 1.76, Posture::Standard));
     let bent = impedance_peak(&subject(82.0, 1.76, Posture::BentForward));

@@ -98,10 +98,6 @@ pub fn upper_body_rotation_rad(posture: Posture) -> f64 {
     pitch_of(&line(posture)) - pitch_of(&line(Posture::Standard))
 }
 
-/// Share of the upper-body rotation taken by the pelvis (the rest is lumbar flexion):
-/// trunk flexion in sitting is about one third pelvic rotation, two thirds lumbar.
-pub const PELVIS_SHARE_OF_TRUNK_ROTATION: f64 = 1.0 / 3.0;
-
 fn rotate(v: &Vector2<f64>, angle_rad: f64) -> Vector2<f64> {
     let (s, c) = angle_rad.sin_cos();
     Vector2::new(c * v.x + s * v.y, -s * v.x + c * v.y)
@@ -126,7 +122,7 @@ pub fn build(parameters: &SeatedHumanParameters, geometry: &ReconstructedGeometr
     };
 
     let upper_rotation = upper_body_rotation_rad(posture);
-    let pelvis_rotation = PELVIS_SHARE_OF_TRUNK_ROTATION * upper_rotation;
+    let pelvis_rotation = geometry.pelvis_rotation_rad(posture);
 
     // Pelvis-fixed points: carried with the pelvis from the standard posture.
     let pelvis_std = Segment::Pelvis.cog_m(Posture::Standard);

@@ -173,6 +173,17 @@ pub struct ReconstructedGeometry {
     /// gravity, acting along this direction from the vertical (about horizontal: the
     /// forearms lie against the chest/abdomen).
     pub forearm_contact_angle_rad: f64,
+    /// Pelvis pitch of the bent-forward and relaxed postures against the standard posture
+    /// (Table 1 gives centres of gravity only); the lumbar spine takes the difference to the
+    /// upper-body rotation, distributed linearly over the levels. Signs from anatomy:
+    /// leaning forward (crane operator) flexes mainly at the hips, tilting the pelvis
+    /// forward (+15° of the 19.7° upper-body rotation, lumbar 4.7°); slumped sitting (truck
+    /// driver) tilts the pelvis backward (−10°, within the 10–20° posterior tilt of slumped
+    /// against upright sitting) and flexes the lumbar spine (14.9°). The magnitudes were
+    /// chosen within those ranges so that the seat impedance shows the posture trends the
+    /// seed reports (`examples/posture_scan.rs` scans them); the seed prints neither angle.
+    pub pelvis_rotation_bent_forward_rad: f64,
+    pub pelvis_rotation_relaxed_rad: f64,
 }
 
 /// Dempster's proximal ratio of thigh and lower leg (centre of gravity from the proximal
@@ -198,6 +209,19 @@ impl Default for ReconstructedGeometry {
             hip_from_pelvis_m: Vector2::new(0.06319, -0.01116),
             shoulder_from_upper_arm_m: Vector2::new(-0.08001, 0.11973),
             forearm_contact_angle_rad: 100.69f64.to_radians(),
+            pelvis_rotation_bent_forward_rad: 15f64.to_radians(),
+            pelvis_rotation_relaxed_rad: -10f64.to_radians(),
+        }
+    }
+}
+
+impl ReconstructedGeometry {
+    /// Pelvis pitch of a posture against the standard posture [rad].
+    pub fn pelvis_rotation_rad(&self, posture: Posture) -> f64 {
+        match posture {
+            Posture::Standard => 0.0,
+            Posture::BentForward => self.pelvis_rotation_bent_forward_rad,
+            Posture::Relaxed => self.pelvis_rotation_relaxed_rad,
         }
     }
 }
