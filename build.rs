@@ -285,40 +285,9 @@ struct XmlUnknown {
 // ---------------------------------------------------------------------------------------
 // The checked description, ready for code generation.
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ValueType {
-    Real,
-    Integer,
-    Boolean,
-    String,
-    Enumeration,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Initial {
-    Exact,
-    Approx,
-    Calculated,
-}
+#[path = "src/cosim/variable_kinds.rs"]
+mod variable_kinds;
+pub use variable_kinds::{Causality, Initial, ValueType, Variability};
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum Start {

@@ -9,6 +9,7 @@
 pub mod generated;
 pub mod registry;
 pub mod values;
+pub mod variable_kinds;
 pub mod variables;
 
 pub use values::{InputDerivatives, Values};

@@ -1,54 +1,7 @@
 //! Static description of a model's variables, as `build.rs` generates it from
 //! `modelDescription/<modelIdentifier>.xml` (the single source of truth).
 
-/// FMI 2.0 base type of a scalar variable. Enumerations travel as `fmi2Integer`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ValueType {
-    Real,
-    Integer,
-    Boolean,
-    String,
-    Enumeration,
-}
-
-impl ValueType {
-    /// The FMI element name (`Real`, `Integer`, ...).
-    pub fn name(self) -> &'static str {
-        match self {
-            ValueType::Real => "Real",
-            ValueType::Integer => "Integer",
-            ValueType::Boolean => "Boolean",
-            ValueType::String => "String",
-            ValueType::Enumeration => "Enumeration",
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Initial {
-    Exact,
-    Approx,
-    Calculated,
-}
+pub use super::variable_kinds::{Causality, Initial, ValueType, Variability};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum StartValue {
