@@ -11,6 +11,7 @@
 //! - [`fmi`]: the FMI 2.0 C API adapter.
 
 pub mod analysis;
+pub mod calibration;
 pub mod cli;
 pub mod cosim;
 pub mod fmi;

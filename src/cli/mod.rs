@@ -5,6 +5,7 @@
 //! they can be exercised on hand-built models; [`run`] takes the model builder as an
 //! argument and the binary passes the real assembly.
 
+pub mod calibrate;
 pub mod csv_input;
 pub mod plot;
 
@@ -55,6 +56,10 @@ pub struct Cli {
     /// with the seat.
     #[arg(long, global = true)]
     pub feet_on_floor: bool,
+    /// Model parameters from a JSON file (e.g. a calibration's calibrated.json); replaces
+    /// --height, --mass, --posture and --feet-on-floor.
+    #[arg(long, global = true, value_name = "FILE")]
+    pub parameters: Option<PathBuf>,
     #[command(subcommand)]
     pub command: Command,
 }
@@ -106,6 +111,10 @@ pub enum Command {
         #[arg(long, value_name = "FILE")]
         json: Option<PathBuf>,
     },
+    /// Fit the model to measured data, find and add the missing effect (docs/calibration.md).
+    Calibrate(calibrate::CalibrateArgs),
+    /// Virtual lab: write a synthetic shaker dataset, optionally with an injected effect.
+    Synth(calibrate::SynthArgs),
 }
 
 impl Cli {
@@ -159,8 +168,13 @@ pub fn run(
     build: &dyn Fn(&SeatedHumanParameters) -> Result<LinearModel, CliError>,
     stdout: &mut dyn Write,
 ) -> Result<(), CliError> {
-    let parameters = cli.parameters();
+    let parameters = match &cli.parameters {
+        Some(path) => calibrate::load_parameters(path)?,
+        None => cli.parameters(),
+    };
     match &cli.command {
+        Command::Calibrate(args) => calibrate::run_calibrate(args, &parameters, stdout),
+        Command::Synth(args) => calibrate::run_synth(args, stdout),
         Command::Modes { json } => {
             let model = build(&parameters)?;
             write_modes(&model, *json, stdout)

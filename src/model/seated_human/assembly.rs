@@ -293,6 +293,13 @@ pub fn build(parameters: &SeatedHumanParameters, geometry: &ReconstructedGeometr
     let seat_contact = pelvis_point(pelvis_std + geometry.seat_contact_from_pelvis_m);
     a.springs.push(spring("pelvis-seat", Anchor::Seat, seat_contact, Anchor::Body(pelvis), seat_contact, Vector2::new(0.0, 1.0), k.pelvis_seat_axial_n_per_m, k.pelvis_seat_perpendicular_n_per_m, k.pelvis_seat_torsional_nm_per_rad));
     let seat_spring = a.springs.len() - 1;
+    // Optional backrest / hand contact (off unless its stiffness is positive): added after
+    // the seat spring so the seed's spring numbering is unchanged.
+    let contact_k = parameters.extensions.support_contact_n_per_m;
+    if contact_k > 0.0 {
+        let p = cog(Segment::Torso);
+        a.springs.push(spring("support contact", Anchor::Seat, p, Anchor::Body(torso), p, Vector2::new(1.0, 0.0), contact_k, contact_k, 0.0));
+    }
 
     // Legs: hip carried with the pelvis; knee and ankle from the Table 1 centres of gravity
     // (Dempster); pin joints at hip and knee (Table 2: ∞, ∞, 0), ankle pinned to the

@@ -133,6 +133,25 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     let damping = &mphi * modal * mphi.transpose();
     let damping = (&damping + damping.transpose()) * 0.5;
 
+    // Optional discrete disc dampers (Extensions): internal elements, so they enter the
+    // equation of motion but, unlike the modal damping, have no reaction on the supports
+    // (the seat-force row below keeps the modal damping only).
+    let modal_damping = damping.clone();
+    let mut damping = damping;
+    let c_disc = parameters.extensions.disc_damping_ns_per_m;
+    if c_disc > 0.0 {
+        let t_full = &reduced.basis;
+        let mut discs: Vec<usize> = layout.disc_springs.to_vec();
+        if let Some(top) = assembly.springs.iter().position(|sp| sp.name == "torso/L3 disc") {
+            discs.push(top);
+        }
+        for sp in discs {
+            let g = assembly.spring_strain(&assembly.springs[sp]).rows;
+            let axial = g.view((0, 0), (1, nq)) * t_full; // 1 × n: axial elongation per y
+            damping += axial.transpose() * &axial * c_disc;
+        }
+    }
+
     // ---- State space ----
     let feet_free = !parameters.feet_on_seat;
     let nx = 2 * n + if feet_free { 4 } else { 0 };
@@ -231,7 +250,7 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     let (per_y, per_u, st) = strain(layout.seat_spring);
     let n_ax = seat.axis;
     let n_perp = nalgebra::Vector2::new(-n_ax.y, n_ax.x);
-    let seat_damping = -(s.columns(0, 2).transpose() * &damping); // 2 × n
+    let seat_damping = -(s.columns(0, 2).transpose() * &modal_damping); // 2 × n
     let (row_sx, row_sz, row_fx, row_fz) = (6, 7, 8, 9);
     for (row, dir) in [(row_sx, 0usize), (row_sz, 1usize)] {
         let na = n_ax[dir];

@@ -9,7 +9,7 @@ pub mod linear;
 pub mod parameters;
 pub mod verification;
 
-pub use parameters::{ModalDampingRatios, Posture, SeatedHumanParameters, Stiffnesses, StaticLoads};
+pub use parameters::{Extensions, ModalDampingRatios, Posture, SeatedHumanParameters, Stiffnesses, StaticLoads};
 
 use crate::numerics::state_space::StateSpace;
 use nalgebra::DMatrix;

@@ -216,6 +216,24 @@ pub struct SeatedHumanParameters {
     pub stiffness: Stiffnesses,
     pub damping: ModalDampingRatios,
     pub static_loads: StaticLoads,
+    /// Optional model elements beyond seed 000, all off by default (see [`Extensions`]).
+    pub extensions: Extensions,
+}
+
+/// Optional elements of the body and its support that the seed does not have. Every value
+/// 0 means "element absent": the assembly then is exactly the seed's. Identified by
+/// `seated-human calibrate` (docs/calibration.md).
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct Extensions {
+    /// Viscous dashpot [N·s/m] in parallel with each lumbar disc (L3/L4, L4/L5, L5/S1 and the
+    /// torso/L3 disc), acting on the axial elongation rate: discrete, non-proportional
+    /// damping of viscoelastic discs, in addition to the modal damping.
+    pub disc_damping_ns_per_m: f64,
+    /// Backrest or hand contact: an isotropic spring [N/m] (x and z) from the torso's centre
+    /// of gravity to the seat frame (which moves with the seat pan). Its force is not part
+    /// of `seat_Fx`/`seat_Fz` (the seat-pan force); it closes through `feet_*`.
+    pub support_contact_n_per_m: f64,
 }
 
 impl Default for SeatedHumanParameters {
@@ -229,6 +247,7 @@ impl Default for SeatedHumanParameters {
             stiffness: Stiffnesses::default(),
             damping: ModalDampingRatios::default(),
             static_loads: StaticLoads::default(),
+            extensions: Extensions::default(),
         }
     }
 }
@@ -266,6 +285,14 @@ impl SeatedHumanParameters {
             if !z.is_finite() || *z < 0.0 || *z > 2.0 {
                 let name = if i < 8 { format!("damping_ratio_mode{}", i + 1) } else { "damping_ratio_higher_modes".to_string() };
                 return Err(invalid(&name, format!("damping ratio {z} must be within 0–2")));
+            }
+        }
+        for (name, v, max) in [
+            ("disc_damping", self.extensions.disc_damping_ns_per_m, 1.0e6),
+            ("support_contact_stiffness", self.extensions.support_contact_n_per_m, 1.0e8),
+        ] {
+            if !v.is_finite() || v < 0.0 || v > max {
+                return Err(invalid(name, format!("{v} must be finite, non-negative and at most {max:e}")));
             }
         }
         let l = &self.static_loads;

@@ -1,0 +1,269 @@
+//! Measured data: a dataset folder (`dataset.json` + CSV records) or a single CSV file.
+//! Every rejection names the file, and where it applies the line and column (1-based).
+
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// The subject of a dataset; body mass and height are fixed in the fit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Subject {
+    pub mass_kg: f64,
+    pub height_m: f64,
+    #[serde(default = "default_posture")]
+    pub posture: String,
+    #[serde(default = "default_true")]
+    pub feet_on_seat: bool,
+}
+
+fn default_posture() -> String {
+    "standard".into()
+}
+fn default_true() -> bool {
+    true
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RecordKind {
+    TimeSeries,
+    Frf,
+}
+
+/// One entry of `dataset.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RecordEntry {
+    pub file: String,
+    pub kind: RecordKind,
+    /// Seat acceleration rms [m/s²]; computed from the data when absent (time series).
+    #[serde(default)]
+    pub excitation_rms: Option<f64>,
+    #[serde(default)]
+    pub labels: serde_json::Value,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DatasetFile {
+    pub subject: Subject,
+    pub records: Vec<RecordEntry>,
+}
+
+/// A CSV table: header names and columns of numbers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table {
+    pub source: String,
+    pub names: Vec<String>,
+    pub columns: Vec<Vec<f64>>,
+}
+
+impl Table {
+    pub fn column(&self, name: &str) -> Option<&[f64]> {
+        self.names.iter().position(|n| n == name).map(|i| self.columns[i].as_slice())
+    }
+}
+
+/// A loaded record.
+#[derive(Debug, Clone)]
+pub struct Record {
+    pub name: String,
+    pub kind: RecordKind,
+    pub excitation_rms: Option<f64>,
+    pub labels: serde_json::Value,
+    pub table: Table,
+}
+
+#[derive(Debug, Clone)]
+pub struct Dataset {
+    pub source: PathBuf,
+    pub subject: Subject,
+    pub records: Vec<Record>,
+    /// Findings about the data (NaN runs, gaps) that did not stop the analysis.
+    pub notes: Vec<String>,
+}
+
+pub const TIME_SERIES_CHANNELS: [&str; 7] = ["seat_az", "seat_ax", "seat_Fz", "seat_Fx", "feet_Fz", "head_az", "head_ax"];
+
+/// Parse a CSV with a header row. Empty cells and `nan` are kept as NaN (reported by the
+/// caller); anything else that is not a number is an error naming line and column.
+pub fn parse_csv(source: &str, text: &str) -> Result<Table, String> {
+    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+    let (_, header) = lines.next().ok_or_else(|| format!("{source}: empty file (expected a header row)"))?;
+    let names: Vec<String> = header.split(',').map(|s| s.trim().trim_matches('"').to_string()).collect();
+    for (c, n) in names.iter().enumerate() {
+        if n.is_empty() {
+            return Err(format!("{source}: line 1, column {}: empty column name", c + 1));
+        }
+        if names[..c].contains(n) {
+            return Err(format!("{source}: line 1, column {}: duplicate column '{n}'", c + 1));
+        }
+    }
+    let mut columns = vec![Vec::new(); names.len()];
+    for (i, line) in lines {
+        let cells: Vec<&str> = line.split(',').collect();
+        if cells.len() != names.len() {
+            return Err(format!("{source}: line {}: {} fields, the header has {}", i + 1, cells.len(), names.len()));
+        }
+        for (c, cell) in cells.iter().enumerate() {
+            let t = cell.trim();
+            let v = if t.is_empty() || t.eq_ignore_ascii_case("nan") {
+                f64::NAN
+            } else {
+                t.parse::<f64>().map_err(|_| format!("{source}: line {}, column {} ('{}'): '{t}' is not a number", i + 1, c + 1, names[c]))?
+            };
+            if v.is_infinite() {
+                return Err(format!("{source}: line {}, column {} ('{}'): infinite value", i + 1, c + 1, names[c]));
+            }
+            columns[c].push(v);
+        }
+    }
+    if columns[0].len() < 4 {
+        return Err(format!("{source}: {} data rows, need at least 4", columns[0].len()));
+    }
+    Ok(Table { source: source.to_string(), names, columns })
+}
+
+/// Check a time-series table: `time` uniform and increasing, known channels, NaN runs.
+/// Returns notes; hard problems are errors. A NaN anywhere is an error naming the first
+/// line and column and the number of bad samples (no silent interpolation).
+pub fn check_time_series(t: &Table) -> Result<Vec<String>, String> {
+    let time = t.column("time").ok_or_else(|| format!("{}: no 'time' column (header: {})", t.source, t.names.join(",")))?;
+    for n in &t.names {
+        if n != "time" && !TIME_SERIES_CHANNELS.contains(&n.as_str()) {
+            return Err(format!("{}: line 1: unknown column '{n}' (known: time, {})", t.source, TIME_SERIES_CHANNELS.join(", ")));
+        }
+    }
+    if t.column("seat_az").is_none() {
+        return Err(format!("{}: no 'seat_az' column: the excitation is needed", t.source));
+    }
+    if t.column("seat_Fz").is_none() && t.column("head_az").is_none() {
+        return Err(format!("{}: neither 'seat_Fz' nor 'head_az': nothing to calibrate against", t.source));
+    }
+    for (c, (name, col)) in t.names.iter().zip(&t.columns).enumerate() {
+        let bad: Vec<usize> = col.iter().enumerate().filter(|(_, v)| v.is_nan()).map(|(i, _)| i).collect();
+        if let Some(first) = bad.first() {
+            return Err(format!(
+                "{}: line {}, column {} ('{name}'): missing/NaN value ({} such samples in this column); gaps are not interpolated — cut the record or fill it explicitly",
+                t.source,
+                first + 2,
+                c + 1,
+                bad.len()
+            ));
+        }
+    }
+    let dt0 = time[1] - time[0];
+    if !(dt0 > 0.0) {
+        return Err(format!("{}: line 3, column 1 ('time'): time does not increase", t.source));
+    }
+    for i in 1..time.len() {
+        let dt = time[i] - time[i - 1];
+        if (dt - dt0).abs() > 1e-3 * dt0 + 1e-12 {
+            return Err(format!(
+                "{}: line {}, column 1 ('time'): step {dt} s differs from the first step {dt0} s (a gap or non-uniform sampling; resample first)",
+                t.source,
+                i + 2
+            ));
+        }
+    }
+    Ok(Vec::new())
+}
+
+/// Check an FRF table: `frequency_hz` increasing and positive; `X_mod*`/`X_phase_deg` pairs.
+pub fn check_frf(t: &Table) -> Result<Vec<String>, String> {
+    let f = t.column("frequency_hz").ok_or_else(|| format!("{}: no 'frequency_hz' column", t.source))?;
+    for i in 0..f.len() {
+        if !(f[i] > 0.0) || (i > 0 && f[i] <= f[i - 1]) {
+            return Err(format!("{}: line {}, column 1 ('frequency_hz'): frequencies must be positive and increasing", t.source, i + 2));
+        }
+    }
+    let mut notes = Vec::new();
+    let mut any = false;
+    for (c, name) in t.names.iter().enumerate() {
+        if name == "frequency_hz" {
+            continue;
+        }
+        let channel = frf_channel_of(name).ok_or_else(|| {
+            format!("{}: line 1, column {}: unknown column '{name}' (expected apparent_mass_mod_kg, apparent_mass_phase_deg, sth_mod, sth_phase_deg)", t.source, c + 1)
+        })?;
+        any = true;
+        let col = &t.columns[c];
+        if let Some(i) = col.iter().position(|v| v.is_nan()) {
+            return Err(format!("{}: line {}, column {} ('{name}'): missing/NaN value", t.source, i + 2, c + 1));
+        }
+        if name.contains("_mod") {
+            if let Some(i) = col.iter().position(|v| *v < 0.0) {
+                return Err(format!("{}: line {}, column {} ('{name}'): negative modulus", t.source, i + 2, c + 1));
+            }
+            if phase_column(t, channel).is_none() {
+                return Err(format!("{}: line 1: '{name}' has no matching phase column '{channel}_phase_deg'", t.source));
+            }
+        }
+    }
+    if !any {
+        notes.push(format!("{}: no FRF columns", t.source));
+        return Err(format!("{}: no FRF columns besides frequency_hz", t.source));
+    }
+    Ok(notes)
+}
+
+/// `apparent_mass_mod_kg` → `apparent_mass`, `sth_phase_deg` → `sth`.
+pub fn frf_channel_of(name: &str) -> Option<&'static str> {
+    for ch in ["apparent_mass", "sth"] {
+        if let Some(rest) = name.strip_prefix(ch) {
+            if rest.starts_with("_mod") || rest == "_phase_deg" {
+                return Some(ch);
+            }
+        }
+    }
+    None
+}
+
+pub fn modulus_column<'a>(t: &'a Table, channel: &str) -> Option<&'a [f64]> {
+    t.names.iter().position(|n| n.starts_with(&format!("{channel}_mod"))).map(|i| t.columns[i].as_slice())
+}
+
+pub fn phase_column<'a>(t: &'a Table, channel: &str) -> Option<&'a [f64]> {
+    t.column(&format!("{channel}_phase_deg"))
+}
+
+fn read(path: &Path) -> Result<String, String> {
+    std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Load a dataset folder (with `dataset.json`) or a single CSV (`subject` then comes from
+/// the caller, e.g. the CLI's --mass/--height/--posture).
+pub fn load(path: &Path, subject_for_csv: Option<Subject>) -> Result<Dataset, String> {
+    if path.is_dir() {
+        let json_path = path.join("dataset.json");
+        let text = read(&json_path)?;
+        let file: DatasetFile = serde_json::from_str(&text)
+            .map_err(|e| format!("{}: line {}, column {}: {e}", json_path.display(), e.line(), e.column()))?;
+        if file.records.is_empty() {
+            return Err(format!("{}: 'records' is empty", json_path.display()));
+        }
+        let s = &file.subject;
+        if !(s.mass_kg > 0.0) || !(s.height_m > 0.0) {
+            return Err(format!("{}: subject mass_kg and height_m must be positive", json_path.display()));
+        }
+        let mut records = Vec::new();
+        let mut notes = Vec::new();
+        for r in &file.records {
+            let p = path.join(&r.file);
+            let table = parse_csv(&p.display().to_string(), &read(&p)?)?;
+            notes.extend(match r.kind {
+                RecordKind::TimeSeries => check_time_series(&table)?,
+                RecordKind::Frf => check_frf(&table)?,
+            });
+            records.push(Record { name: r.file.clone(), kind: r.kind, excitation_rms: r.excitation_rms, labels: r.labels.clone(), table });
+        }
+        Ok(Dataset { source: path.to_path_buf(), subject: file.subject, records, notes })
+    } else {
+        let subject = subject_for_csv.ok_or_else(|| format!("{}: a single CSV needs the subject (--mass, --height, --posture)", path.display()))?;
+        let table = parse_csv(&path.display().to_string(), &read(path)?)?;
+        let kind = if table.column("time").is_some() { RecordKind::TimeSeries } else { RecordKind::Frf };
+        let notes = match kind {
+            RecordKind::TimeSeries => check_time_series(&table)?,
+            RecordKind::Frf => check_frf(&table)?,
+        };
+        let name = path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
+        Ok(Dataset { source: path.to_path_buf(), subject, records: vec![Record { name, kind, excitation_rms: None, labels: serde_json::Value::Null, table }], notes })
+    }
+}

@@ -1,0 +1,535 @@
+//! `seated-human calibrate`: fit the model to measured data, analyse the residual, try the
+//! effect library, select by BIC and report (docs/calibration.md).
+//!
+//! Metric. For each channel c (apparent mass seat_Fz/seat_az; seat-to-head
+//! transmissibility head_az/seat_az when measured), e_c² = Σ|H_model − H_meas|² / Σ|H_meas|²
+//! over all records and valid frequency points; the error is e = √(mean_c e_c²): the
+//! normalised RMS of the complex FRF error. The fits minimise exactly e².
+
+pub mod data;
+pub mod lm;
+pub mod model;
+pub mod report;
+pub mod synth;
+pub mod welch;
+
+use model::{Channel, Effect, Measured, ParamSpec};
+use nalgebra::Complex;
+use serde::Serialize;
+
+type C64 = Complex<f64>;
+
+/// Options of a calibration run.
+#[derive(Debug, Clone)]
+pub struct Options {
+    pub f_min_hz: f64,
+    pub f_max_hz: f64,
+    /// Frequency bins with a lower coherence γ² are rejected.
+    pub min_coherence: f64,
+    /// Log-spaced analysis bands per decade.
+    pub bands_per_decade: usize,
+    pub max_iterations: usize,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options { f_min_hz: 0.5, f_max_hz: 20.0, min_coherence: 0.8, bands_per_decade: 20, max_iterations: 40 }
+    }
+}
+
+/// Reduce a dataset to FRFs on log-spaced bands over the valid band.
+pub fn prepare(ds: &data::Dataset, o: &Options) -> Result<(Vec<Measured>, Vec<String>), String> {
+    let mut out = Vec::new();
+    let mut notes = ds.notes.clone();
+    let edges: Vec<f64> = {
+        let decades = (o.f_max_hz / o.f_min_hz).log10();
+        let n = (decades * o.bands_per_decade as f64).ceil() as usize;
+        (0..=n).map(|i| o.f_min_hz * (o.f_max_hz / o.f_min_hz).powf(i as f64 / n as f64)).collect()
+    };
+    for r in &ds.records {
+        let t = &r.table;
+        match r.kind {
+            data::RecordKind::TimeSeries => {
+                let time = t.column("time").unwrap();
+                let fs = 1.0 / (time[1] - time[0]);
+                let x = t.column("seat_az").unwrap();
+                let mean = x.iter().sum::<f64>() / x.len() as f64;
+                let rms = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / x.len() as f64).sqrt();
+                // Segment: ≥ 10 s (0.1 Hz resolution) when the record allows 8 averages.
+                let mut nperseg = ((10.0 * fs) as usize).next_power_of_two();
+                while nperseg > 64 && x.len() < 4 * nperseg {
+                    nperseg /= 2;
+                }
+                let f_top = o.f_max_hz.min(0.4 * fs);
+                let mut channels = Vec::new();
+                let mut freqs_common: Option<Vec<f64>> = None;
+                for (name, col) in [("apparent_mass", "seat_Fz"), ("sth", "head_az")] {
+                    let Some(y) = t.column(col) else { continue };
+                    let est = welch::h1(x, y, fs, nperseg).map_err(|e| format!("{}: {e}", t.source))?;
+                    let mut f_b = Vec::new();
+                    let mut h_b = Vec::new();
+                    let mut g_b = Vec::new();
+                    let mut v_b = Vec::new();
+                    let mut rejected = 0;
+                    for w in edges.windows(2) {
+                        if w[0] > f_top {
+                            break;
+                        }
+                        let bins: Vec<usize> = (0..est.frequencies_hz.len()).filter(|&k| est.frequencies_hz[k] >= w[0] && est.frequencies_hz[k] < w[1]).collect();
+                        if bins.is_empty() {
+                            continue;
+                        }
+                        let good: Vec<usize> = bins.iter().copied().filter(|&k| est.coherence[k] >= o.min_coherence).collect();
+                        if good.len() * 2 < bins.len() || good.is_empty() {
+                            rejected += 1;
+                            f_b.push(f64::NAN);
+                            h_b.push(C64::new(0.0, 0.0));
+                            g_b.push(0.0);
+                            v_b.push(0.0);
+                            continue;
+                        }
+                        let m = good.len() as f64;
+                        f_b.push(good.iter().map(|&k| est.frequencies_hz[k]).sum::<f64>() / m);
+                        let h = good.iter().map(|&k| est.h[k]).sum::<C64>() / m;
+                        h_b.push(h);
+                        g_b.push(good.iter().map(|&k| est.coherence[k]).sum::<f64>() / m);
+                        // Hann, 50 % overlap: adjacent bins correlate; ~m/1.5 independent bins.
+                        let var = good.iter().map(|&k| welch::relative_variance(est.coherence[k], est.segments) * est.h[k].norm_sqr()).sum::<f64>() / (m * m) * 1.5;
+                        v_b.push(var);
+                    }
+                    if rejected > 0 {
+                        notes.push(format!("{} {name}: {rejected} band(s) rejected for coherence below {}", r.name, o.min_coherence));
+                    }
+                    freqs_common = Some(match freqs_common {
+                        None => f_b.clone(),
+                        Some(prev) => prev.iter().zip(&f_b).map(|(a, b)| if a.is_nan() || b.is_nan() { f64::NAN } else { *a }).collect(),
+                    });
+                    channels.push((name, h_b, g_b, v_b));
+                }
+                let freqs = freqs_common.ok_or_else(|| format!("{}: no output channel", t.source))?;
+                let keep: Vec<usize> = (0..freqs.len()).filter(|&i| freqs[i].is_finite()).collect();
+                if keep.len() < 5 {
+                    return Err(format!("{}: only {} frequency bands with coherence ≥ {} in {}–{} Hz", t.source, keep.len(), o.min_coherence, o.f_min_hz, f_top));
+                }
+                out.push(Measured {
+                    name: r.name.clone(),
+                    excitation_rms: Some(r.excitation_rms.unwrap_or(rms)),
+                    frequencies_hz: keep.iter().map(|&i| freqs[i]).collect(),
+                    channels: channels
+                        .into_iter()
+                        .map(|(name, h, g, v)| Channel {
+                            name: name.into(),
+                            h: keep.iter().map(|&i| h[i]).collect(),
+                            coherence: Some(keep.iter().map(|&i| g[i]).collect()),
+                            variance: Some(keep.iter().map(|&i| v[i]).collect()),
+                        })
+                        .collect(),
+                });
+            }
+            data::RecordKind::Frf => {
+                let f = t.column("frequency_hz").unwrap();
+                let keep: Vec<usize> = (0..f.len()).filter(|&i| f[i] >= o.f_min_hz * 0.999 && f[i] <= o.f_max_hz * 1.001).collect();
+                if keep.len() < 5 {
+                    return Err(format!("{}: only {} frequencies in {}–{} Hz", t.source, keep.len(), o.f_min_hz, o.f_max_hz));
+                }
+                let mut channels = Vec::new();
+                for name in ["apparent_mass", "sth"] {
+                    let (Some(m), Some(ph)) = (data::modulus_column(t, name), data::phase_column(t, name)) else { continue };
+                    channels.push(Channel {
+                        name: name.into(),
+                        h: keep.iter().map(|&i| C64::from_polar(m[i], ph[i].to_radians())).collect(),
+                        coherence: None,
+                        variance: None,
+                    });
+                }
+                out.push(Measured { name: r.name.clone(), excitation_rms: r.excitation_rms, frequencies_hz: keep.iter().map(|&i| f[i]).collect(), channels });
+            }
+        }
+    }
+    Ok((out, notes))
+}
+
+/// Normalisation per channel: √(n_channels · Σ|H|²).
+fn channel_norms(records: &[Measured]) -> Vec<(String, f64)> {
+    let mut names: Vec<String> = Vec::new();
+    for r in records {
+        for c in &r.channels {
+            if !names.contains(&c.name) {
+                names.push(c.name.clone());
+            }
+        }
+    }
+    let nc = names.len() as f64;
+    names
+        .iter()
+        .map(|n| {
+            let s: f64 = records.iter().flat_map(|r| r.channels.iter().filter(|c| &c.name == n)).flat_map(|c| c.h.iter().map(|h| h.norm_sqr())).sum();
+            (n.clone(), (nc * s).sqrt())
+        })
+        .collect()
+}
+
+fn pick(pred: &(C64, C64), channel: &str) -> C64 {
+    if channel == "sth" {
+        pred.1
+    } else {
+        pred.0
+    }
+}
+
+/// Residual vector (real, imaginary parts) of the normalised complex errors.
+fn residual_vector(records: &[Measured], pred: &[Vec<(C64, C64)>], norms: &[(String, f64)]) -> Vec<f64> {
+    let mut r = Vec::new();
+    for (rec, p) in records.iter().zip(pred) {
+        for c in &rec.channels {
+            let norm = norms.iter().find(|(n, _)| *n == c.name).unwrap().1;
+            for (i, h) in c.h.iter().enumerate() {
+                let e = (pick(&p[i], &c.name) - h) / norm;
+                r.push(e.re);
+                r.push(e.im);
+            }
+        }
+    }
+    r
+}
+
+/// One fitted candidate.
+#[derive(Debug, Clone, Serialize)]
+pub struct Candidate {
+    pub name: String,
+    pub error: f64,
+    pub bic: f64,
+    pub delta_bic_vs_base: f64,
+    pub parameters: serde_json::Map<String, serde_json::Value>,
+    #[serde(skip)]
+    pub effect: Effect,
+    #[serde(skip)]
+    pub values: Vec<f64>,
+    #[serde(skip)]
+    pub predictions: Vec<Vec<(C64, C64)>>,
+}
+
+fn fit(subject: &crate::model::seated_human::SeatedHumanParameters, effect: Effect, records: &[Measured], start_base: Option<&[f64]>, o: &Options) -> Option<Candidate> {
+    let mut specs: Vec<ParamSpec> = model::base_params();
+    specs.extend(effect.params());
+    let norms = channel_norms(records);
+    let to_values = |u: &[f64]| -> Vec<f64> { specs.iter().zip(u).map(|(s, u)| s.from_unit(*u)).collect() };
+    let mut u0: Vec<f64> = specs.iter().map(|s| s.to_unit(s.start)).collect();
+    if let Some(b) = start_base {
+        for (i, v) in b.iter().enumerate() {
+            u0[i] = specs[i].to_unit(*v);
+        }
+    }
+    let mut res = |u: &[f64]| -> Option<Vec<f64>> {
+        let v = to_values(u);
+        let pred = model::predict(subject, effect, &v, records)?;
+        Some(residual_vector(records, &pred, &norms))
+    };
+    // Effect parameters: try a few starts across their range, keep the best.
+    let n_base = model::base_params().len();
+    let mut starts = vec![u0.clone()];
+    if specs.len() > n_base {
+        for frac in [0.2, 0.5, 0.8] {
+            let mut u = u0.clone();
+            for k in n_base..specs.len() {
+                u[k] = frac;
+            }
+            starts.push(u);
+        }
+    }
+    let mut best: Option<lm::LmResult> = None;
+    for s in starts {
+        if let Some(r) = lm::minimise(&mut res, &s, o.max_iterations) {
+            if best.as_ref().map_or(true, |b| r.cost < b.cost) {
+                best = Some(r);
+            }
+        }
+    }
+    let best = best?;
+    let values = to_values(&best.u);
+    let predictions = model::predict(subject, effect, &values, records)?;
+    let rv = residual_vector(records, &predictions, &norms);
+    let rss: f64 = rv.iter().map(|v| v * v).sum();
+    let n = rv.len() as f64;
+    let k = specs.len() as f64;
+    let mut parameters = serde_json::Map::new();
+    for (s, v) in specs.iter().zip(&values) {
+        parameters.insert(s.name.to_string(), serde_json::json!(v));
+    }
+    Some(Candidate {
+        name: effect.name().into(),
+        error: rss.sqrt(),
+        bic: n * (rss / n).max(1e-300).ln() + k * n.ln(),
+        delta_bic_vs_base: 0.0,
+        parameters,
+        effect,
+        values,
+        predictions,
+    })
+}
+
+/// Residual structure of a fit: where and how large.
+#[derive(Debug, Clone, Serialize)]
+pub struct ResidualAnalysis {
+    /// Share of the residual power per band and the relative rms error in it.
+    pub bands: Vec<serde_json::Value>,
+    pub per_channel: Vec<serde_json::Value>,
+    /// RMS of ln|H_meas/H_model| (magnitude) and of the phase error [deg], apparent mass.
+    pub magnitude_rms_log: f64,
+    pub phase_rms_deg: f64,
+    /// Slope of the apparent-mass phase error vs frequency [deg/Hz]; −360·τ for a delay τ.
+    pub phase_slope_deg_per_hz: f64,
+    pub implied_delay_s: f64,
+    /// Mean real part of H_meas − H_model above 10 Hz [kg]: an added mass shows as a constant.
+    pub high_frequency_mass_offset_kg: f64,
+    /// Regression of ln(peak frequency of the measured apparent mass) on ln(excitation rms):
+    /// negative for softening with level (≈ 0 for a linear body).
+    pub peak_frequency_level_exponent: Option<f64>,
+    pub per_record: Vec<serde_json::Value>,
+    /// Estimated noise level of the error metric (from coherence or point-to-point scatter).
+    pub noise_error: f64,
+    pub largest_misfit: String,
+}
+
+fn regression_slope(x: &[f64], y: &[f64]) -> f64 {
+    let n = x.len() as f64;
+    if x.len() < 2 {
+        return 0.0;
+    }
+    let mx = x.iter().sum::<f64>() / n;
+    let my = y.iter().sum::<f64>() / n;
+    let sxx: f64 = x.iter().map(|v| (v - mx).powi(2)).sum();
+    if sxx == 0.0 {
+        return 0.0;
+    }
+    x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum::<f64>() / sxx
+}
+
+pub fn analyse_residual(records: &[Measured], pred: &[Vec<(C64, C64)>]) -> ResidualAnalysis {
+    let norms = channel_norms(records);
+    let edges = [0.0, 2.0, 4.0, 8.0, 16.0, f64::INFINITY];
+    let mut band_power = vec![0.0; 5];
+    let mut band_ref = vec![0.0; 5];
+    let mut total = 0.0;
+    let mut per_channel = Vec::new();
+    let (mut lm_sq, mut ph_sq, mut count) = (0.0f64, 0.0f64, 0.0f64);
+    let (mut fs, mut phs) = (Vec::new(), Vec::new());
+    let (mut hf_sum, mut hf_n) = (0.0, 0.0);
+    let mut noise = 0.0;
+    let mut per_record = Vec::new();
+    for (name, norm) in &norms {
+        let mut s = 0.0;
+        for (rec, p) in records.iter().zip(pred) {
+            for c in rec.channels.iter().filter(|c| &c.name == name) {
+                let r: Vec<C64> = c.h.iter().enumerate().map(|(i, h)| (pick(&p[i], name) - h) / *norm).collect();
+                match &c.variance {
+                    Some(v) => noise += v.iter().sum::<f64>() / norm / norm,
+                    None => {
+                        // Point-to-point scatter of the residual: white noise doubles in a difference.
+                        let d: f64 = r.windows(2).map(|w| (w[1] - w[0]).norm_sqr()).sum();
+                        noise += d / 2.0 * r.len() as f64 / (r.len() as f64 - 1.0);
+                    }
+                }
+                for (i, e) in r.iter().enumerate() {
+                    let f = rec.frequencies_hz[i];
+                    let b = edges.windows(2).position(|w| f >= w[0] && f < w[1]).unwrap();
+                    band_power[b] += e.norm_sqr();
+                    band_ref[b] += (c.h[i] / *norm).norm_sqr();
+                    total += e.norm_sqr();
+                    s += e.norm_sqr();
+                    if name == "apparent_mass" {
+                        let ratio = c.h[i] / pick(&p[i], name);
+                        lm_sq += ratio.norm().ln().powi(2);
+                        ph_sq += ratio.arg().to_degrees().powi(2);
+                        count += 1.0;
+                        fs.push(f);
+                        phs.push(ratio.arg().to_degrees());
+                        if f >= 10.0 {
+                            hf_sum += (c.h[i] - pick(&p[i], name)).re;
+                            hf_n += 1.0;
+                        }
+                    }
+                }
+            }
+        }
+        per_channel.push(serde_json::json!({"channel": name, "error": (s * norms.len() as f64).sqrt()}));
+    }
+    let mut levels = Vec::new();
+    let mut peaks = Vec::new();
+    for (rec, p) in records.iter().zip(pred) {
+        if let Some(c) = rec.channels.iter().find(|c| c.name == "apparent_mass") {
+            let i = (0..c.h.len()).max_by(|&a, &b| c.h[a].norm().total_cmp(&c.h[b].norm())).unwrap();
+            let j = (0..c.h.len()).max_by(|&a, &b| p[a].0.norm().total_cmp(&p[b].0.norm())).unwrap();
+            let e: f64 = c.h.iter().zip(p).map(|(h, q)| (q.0 - h).norm_sqr()).sum::<f64>() / c.h.iter().map(|h| h.norm_sqr()).sum::<f64>();
+            per_record.push(serde_json::json!({"record": rec.name, "excitation_rms": rec.excitation_rms,
+                "measured_peak_hz": rec.frequencies_hz[i], "model_peak_hz": rec.frequencies_hz[j], "apparent_mass_error": e.sqrt()}));
+            if let Some(a) = rec.excitation_rms {
+                levels.push(a.ln());
+                peaks.push(rec.frequencies_hz[i].ln());
+            }
+        }
+    }
+    let level_spread = levels.iter().cloned().fold(f64::NEG_INFINITY, f64::max) - levels.iter().cloned().fold(f64::INFINITY, f64::min);
+    let peak_exp = if levels.len() >= 2 && level_spread > 0.3 { Some(regression_slope(&levels, &peaks)) } else { None };
+    let band_names = ["< 2 Hz", "2–4 Hz", "4–8 Hz", "8–16 Hz", "> 16 Hz"];
+    let bands: Vec<serde_json::Value> = (0..5)
+        .filter(|&b| band_ref[b] > 0.0)
+        .map(|b| serde_json::json!({"band": band_names[b], "share_of_residual": band_power[b] / total.max(1e-300), "relative_rms_error": (band_power[b] / band_ref[b]).sqrt()}))
+        .collect();
+    let largest = (0..5).filter(|&b| band_ref[b] > 0.0).max_by(|&a, &b| band_power[a].total_cmp(&band_power[b])).map(|b| band_names[b]).unwrap_or("-");
+    let slope = regression_slope(&fs, &phs);
+    let mag = (lm_sq / count.max(1.0)).sqrt();
+    let ph = (ph_sq / count.max(1.0)).sqrt();
+    let kind = if mag * 57.3 > ph { "magnitude" } else { "phase" };
+    ResidualAnalysis {
+        bands,
+        per_channel,
+        magnitude_rms_log: mag,
+        phase_rms_deg: ph,
+        phase_slope_deg_per_hz: slope,
+        implied_delay_s: -slope / 360.0,
+        high_frequency_mass_offset_kg: if hf_n > 0.0 { hf_sum / hf_n } else { 0.0 },
+        peak_frequency_level_exponent: peak_exp,
+        per_record,
+        noise_error: noise.sqrt(),
+        largest_misfit: format!("{largest}, mostly in {kind} (|ln ratio| rms {mag:.3}, phase rms {ph:.1}°)"),
+    }
+}
+
+/// Everything a calibration run produces.
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    pub metric: String,
+    pub error_default: f64,
+    pub error_before: f64,
+    pub error_after: f64,
+    pub noise_error: f64,
+    pub effect_class: String,
+    pub effect_parameters: serde_json::Map<String, serde_json::Value>,
+    pub confidence: f64,
+    pub confidence_basis: String,
+    pub decision: String,
+    pub base_parameters: serde_json::Map<String, serde_json::Value>,
+    pub candidates: Vec<Candidate>,
+    pub residual_before: ResidualAnalysis,
+    pub residual_after: ResidualAnalysis,
+    pub residual: serde_json::Value,
+    pub data_notes: Vec<String>,
+    pub records: Vec<String>,
+    pub subject: data::Subject,
+    pub runtime_s: f64,
+}
+
+pub struct Outcome {
+    pub summary: Summary,
+    pub records: Vec<Measured>,
+    pub default_prediction: Vec<Vec<(C64, C64)>>,
+    pub base: Candidate,
+    pub selected: Candidate,
+    pub calibrated: serde_json::Value,
+}
+
+pub const METRIC: &str = "sqrt(mean over channels c of sum|H_model - H_meas|^2 / sum|H_meas|^2), sums over all records and valid frequency bands; channels: apparent_mass = seat_Fz/seat_az [kg], sth = head_az/seat_az when measured";
+
+/// The whole loop. `progress(step, total, message)` is called as it goes.
+pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Outcome, String> {
+    let t0 = std::time::Instant::now();
+    let subject = model::subject_model(ds.subject.mass_kg, ds.subject.height_m, &ds.subject.posture, ds.subject.feet_on_seat)?;
+    let (records, notes) = prepare(ds, o)?;
+    let total = 2 + Effect::LIBRARY.len();
+    progress(0, total, "base fit");
+    let norms = channel_norms(&records);
+    let start: Vec<f64> = model::base_params().iter().map(|s| s.start).collect();
+    let default_prediction = model::predict(&subject, Effect::None, &start, &records).ok_or("the default model could not be evaluated")?;
+    let error_default = residual_vector(&records, &default_prediction, &norms).iter().map(|v| v * v).sum::<f64>().sqrt();
+    let mut base = fit(&subject, Effect::None, &records, None, o).ok_or("base fit failed")?;
+    let residual_before = analyse_residual(&records, &base.predictions);
+    let noise = residual_before.noise_error;
+    let mut candidates = Vec::new();
+    for (i, e) in Effect::LIBRARY.iter().enumerate() {
+        progress(1 + i, total, e.name());
+        if *e == Effect::AmplitudeNonlinearity && residual_before.peak_frequency_level_exponent.is_none() {
+            continue; // needs records at clearly different levels
+        }
+        if e.is_measurement() && !records.iter().any(|r| r.channels.iter().any(|c| c.name == "apparent_mass")) {
+            continue;
+        }
+        if let Some(c) = fit(&subject, *e, &records, Some(&base.values[..4]), o) {
+            candidates.push(c);
+        }
+    }
+    progress(total - 1, total, "selection");
+    base.delta_bic_vs_base = 0.0;
+    for c in &mut candidates {
+        c.delta_bic_vs_base = c.bic - base.bic;
+    }
+    candidates.sort_by(|a, b| a.bic.total_cmp(&b.bic));
+    // Posterior weights from BIC over {base} ∪ candidates.
+    let min_bic = candidates.iter().map(|c| c.bic).fold(base.bic, f64::min);
+    let weight = |b: f64| (-(b - min_bic) / 2.0).exp();
+    let wsum = weight(base.bic) + candidates.iter().map(|c| weight(c.bic)).sum::<f64>();
+    let e_b = base.error;
+    let at_noise = e_b * e_b <= 2.0 * noise * noise + 1e-4;
+    let (class, selected, confidence, decision) = if at_noise {
+        ("none".to_string(), base.clone(), weight(base.bic) / wsum, format!("base fit error {e_b:.4} is at the noise level ({noise:.4}): nothing added"))
+    } else if let Some(best) = candidates.first().filter(|c| {
+        let excess_before = e_b * e_b - noise * noise;
+        let excess_after = c.error * c.error - noise * noise;
+        c.delta_bic_vs_base < -10.0 && excess_after <= 0.25 * excess_before
+    }) {
+        let second = candidates.get(1).map(|c| format!("; runner-up {} (ΔBIC {:+.1})", c.name, c.bic - best.bic)).unwrap_or_default();
+        (best.name.clone(), best.clone(), weight(best.bic) / wsum, format!("{} lowers BIC by {:.1} and removes {:.0} % of the residual power above noise{second}", best.name, -best.delta_bic_vs_base, 100.0 * (1.0 - (best.error.powi(2) - noise.powi(2)) / (e_b * e_b - noise * noise))))
+    } else {
+        let why = candidates.first().map(|c| format!("best candidate {} reaches {:.4} (ΔBIC {:+.1}), which leaves more than 25 % of the residual power above noise", c.name, c.error, c.delta_bic_vs_base)).unwrap_or_else(|| "no candidate could be fitted".into());
+        ("unexplained".to_string(), base.clone(), 0.0, format!("no effect of the library explains the residual: {why}. Residual: {}", residual_before.largest_misfit))
+    };
+    let residual_after = analyse_residual(&records, &selected.predictions);
+    let mut effect_parameters = serde_json::Map::new();
+    if class != "none" && class != "unexplained" {
+        for s in selected.effect.params() {
+            effect_parameters.insert(s.name.into(), selected.parameters[s.name].clone());
+        }
+    }
+    let mut base_parameters = serde_json::Map::new();
+    for s in model::base_params() {
+        base_parameters.insert(s.name.into(), selected.parameters[s.name].clone());
+    }
+    let core = model::core_parameters(&subject, selected.effect, &selected.values);
+    let calibrated = serde_json::json!({
+        "format": "seated-human-calibration/1",
+        "effect_class": class,
+        "parameters": core,
+        "measurement_model": if selected.effect.is_measurement() { serde_json::json!({"effect": class, "parameters": effect_parameters}) } else { serde_json::Value::Null },
+        "seat_cushion": if selected.effect == Effect::SeatContactCompliance { serde_json::json!(effect_parameters) } else { serde_json::Value::Null },
+        "stiffness_level_law": if selected.effect == Effect::AmplitudeNonlinearity { serde_json::json!({"exponent": effect_parameters.get("stiffness_level_exponent"), "reference_rms_m_per_s2": model::reference_level(&records), "applies_to": "pelvis_seat_* stiffnesses"}) } else { serde_json::Value::Null },
+    });
+    let residual = serde_json::json!({
+        "where": residual_before.largest_misfit,
+        "how_large": base.error,
+        "bands_before": residual_before.bands,
+        "bands_after": residual_after.bands,
+    });
+    let summary = Summary {
+        metric: METRIC.into(),
+        error_default,
+        error_before: base.error,
+        error_after: selected.error,
+        noise_error: noise,
+        effect_class: class,
+        effect_parameters,
+        confidence,
+        confidence_basis: "BIC posterior weight exp(-BIC/2) normalised over the base model and all fitted candidates".into(),
+        decision,
+        base_parameters,
+        candidates,
+        residual_before,
+        residual_after,
+        residual,
+        data_notes: notes,
+        records: records.iter().map(|r| r.name.clone()).collect(),
+        subject: ds.subject.clone(),
+        runtime_s: t0.elapsed().as_secs_f64(),
+    };
+    progress(total, total, "done");
+    Ok(Outcome { summary, records, default_prediction, base, selected, calibrated })
+}

@@ -1,0 +1,371 @@
+//! The model side of the calibration: free parameters, the effect library and the
+//! prediction of the measured FRFs (seat-pan apparent mass seat_Fz/seat_az and
+//! seat-to-head transmissibility head_az/seat_az) for a parameter vector.
+
+use crate::model::seated_human::{Posture, SeatedHuman, SeatedHumanParameters};
+use nalgebra::{Complex, DMatrix};
+use std::f64::consts::PI;
+
+type C64 = Complex<f64>;
+
+/// One free parameter: bounds, scale (log or linear) and start value.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct ParamSpec {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub lower: f64,
+    pub upper: f64,
+    pub log: bool,
+    pub start: f64,
+}
+
+impl ParamSpec {
+    pub fn to_unit(&self, v: f64) -> f64 {
+        if self.log {
+            (v.ln() - self.lower.ln()) / (self.upper.ln() - self.lower.ln())
+        } else {
+            (v - self.lower) / (self.upper - self.lower)
+        }
+    }
+    pub fn from_unit(&self, u: f64) -> f64 {
+        let u = u.clamp(0.0, 1.0);
+        if self.log {
+            (self.lower.ln() + u * (self.upper.ln() - self.lower.ln())).exp()
+        } else {
+            self.lower + u * (self.upper - self.lower)
+        }
+    }
+}
+
+/// Base parameters free in every fit (body mass, height and posture stay the subject's).
+pub fn base_params() -> Vec<ParamSpec> {
+    vec![
+        ParamSpec { name: "pelvis_seat_stiffness_scale", unit: "1", lower: 0.3, upper: 3.0, log: true, start: 1.0 },
+        ParamSpec { name: "lumbar_disc_stiffness_scale", unit: "1", lower: 0.3, upper: 3.0, log: true, start: 1.0 },
+        ParamSpec { name: "damping_ratio_vertical_1", unit: "1", lower: 0.03, upper: 0.9, log: true, start: 0.26 },
+        ParamSpec { name: "damping_ratio_vertical_2", unit: "1", lower: 0.03, upper: 0.9, log: true, start: 0.15 },
+    ]
+}
+
+/// The effect library (see docs/calibration.md for the physics of each element).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Effect {
+    /// Base model only.
+    None,
+    /// Dashpots in parallel with the lumbar discs (discrete, non-proportional damping).
+    TissueViscoelasticity,
+    /// Soft-tissue stiffness under the pelvis falls with excitation level:
+    /// k = k₀·(a_rms/a_ref)^(−p), a_ref = geometric mean of the record levels.
+    AmplitudeNonlinearity,
+    /// A cushion (spring k_c ∥ damper c_c) in series between seat pan and pelvis tissue.
+    SeatContactCompliance,
+    /// Backrest or hand contact: a spring from torso to the seat frame.
+    SupportContact,
+    /// Uncancelled fixture mass m above the force plate: F_meas = F + m·a.
+    MeasurementMass,
+    /// Delay τ of the force channel relative to the acceleration: F_meas = F·e^(−jωτ).
+    MeasurementDelay,
+    /// 2nd-order Butterworth low-pass (cut-off f_c) in the force channel only.
+    SensorFilter,
+}
+
+impl Effect {
+    pub const LIBRARY: [Effect; 7] = [
+        Effect::TissueViscoelasticity,
+        Effect::AmplitudeNonlinearity,
+        Effect::SeatContactCompliance,
+        Effect::SupportContact,
+        Effect::MeasurementMass,
+        Effect::MeasurementDelay,
+        Effect::SensorFilter,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Effect::None => "none",
+            Effect::TissueViscoelasticity => "tissue_viscoelasticity",
+            Effect::AmplitudeNonlinearity => "amplitude_nonlinearity",
+            Effect::SeatContactCompliance => "seat_contact_compliance",
+            Effect::SupportContact => "support_contact",
+            Effect::MeasurementMass => "measurement_mass",
+            Effect::MeasurementDelay => "measurement_delay",
+            Effect::SensorFilter => "sensor_filter",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Effect> {
+        std::iter::once(Effect::None).chain(Effect::LIBRARY).find(|e| e.name() == name)
+    }
+
+    /// True for effects of the measurement chain (corrected in the data, not the model).
+    pub fn is_measurement(self) -> bool {
+        matches!(self, Effect::MeasurementMass | Effect::MeasurementDelay | Effect::SensorFilter)
+    }
+
+    pub fn params(self) -> Vec<ParamSpec> {
+        let p = |name, unit, lower, upper, log, start| ParamSpec { name, unit, lower, upper, log, start };
+        match self {
+            Effect::None => vec![],
+            Effect::TissueViscoelasticity => vec![p("disc_damping_ns_per_m", "N·s/m", 10.0, 1.0e5, true, 1000.0)],
+            Effect::AmplitudeNonlinearity => vec![p("stiffness_level_exponent", "1", -0.5, 1.0, false, 0.0)],
+            Effect::SeatContactCompliance => vec![
+                p("cushion_stiffness_n_per_m", "N/m", 2.0e4, 5.0e6, true, 3.0e5),
+                p("cushion_damping_ns_per_m", "N·s/m", 10.0, 2.0e4, true, 500.0),
+            ],
+            Effect::SupportContact => vec![p("support_contact_n_per_m", "N/m", 100.0, 2.0e5, true, 5000.0)],
+            Effect::MeasurementMass => vec![p("fixture_mass_kg", "kg", -10.0, 30.0, false, 0.0)],
+            Effect::MeasurementDelay => vec![p("force_delay_s", "s", -0.03, 0.03, false, 0.0)],
+            Effect::SensorFilter => vec![p("force_lowpass_hz", "Hz", 2.0, 500.0, true, 100.0)],
+        }
+    }
+}
+
+/// One measured FRF channel on the record's frequency points.
+#[derive(Debug, Clone)]
+pub struct Channel {
+    /// `apparent_mass` [kg] or `sth` [1].
+    pub name: String,
+    pub h: Vec<C64>,
+    pub coherence: Option<Vec<f64>>,
+    /// Random-error variance of h per point [unit²] (from coherence), when known.
+    pub variance: Option<Vec<f64>>,
+}
+
+/// One record reduced to FRFs over its valid band.
+#[derive(Debug, Clone)]
+pub struct Measured {
+    pub name: String,
+    pub excitation_rms: Option<f64>,
+    pub frequencies_hz: Vec<f64>,
+    pub channels: Vec<Channel>,
+}
+
+/// Physical parameter vector: base parameters followed by the effect's.
+pub fn subject_parameters(base: &SeatedHumanParameters, values: &[f64]) -> SeatedHumanParameters {
+    let mut p = base.clone();
+    let d = SeatedHumanParameters::default();
+    p.stiffness.pelvis_seat_axial_n_per_m = d.stiffness.pelvis_seat_axial_n_per_m * values[0];
+    p.stiffness.pelvis_seat_perpendicular_n_per_m = d.stiffness.pelvis_seat_perpendicular_n_per_m * values[0];
+    p.stiffness.pelvis_seat_torsional_nm_per_rad = d.stiffness.pelvis_seat_torsional_nm_per_rad * values[0];
+    p.stiffness.lumbar_disc_axial_n_per_m = d.stiffness.lumbar_disc_axial_n_per_m * values[1];
+    p.stiffness.lumbar_disc_perpendicular_n_per_m = d.stiffness.lumbar_disc_perpendicular_n_per_m * values[1];
+    p.damping.table3[2] = values[2];
+    p.damping.table3[7] = values[3];
+    p
+}
+
+/// The subject's model parameters with the body/support effect applied (measurement effects
+/// and the cushion are outside the model core; the level law is applied per record).
+pub fn core_parameters(subject: &SeatedHumanParameters, effect: Effect, values: &[f64]) -> SeatedHumanParameters {
+    let mut p = subject_parameters(subject, values);
+    match effect {
+        Effect::TissueViscoelasticity => p.extensions.disc_damping_ns_per_m = values[4],
+        Effect::SupportContact => p.extensions.support_contact_n_per_m = values[4],
+        _ => {}
+    }
+    p
+}
+
+/// Solve A X = B for complex square A (Gaussian elimination with partial pivoting).
+fn solve(mut a: Vec<C64>, n: usize, mut b: Vec<C64>, k: usize) -> Option<Vec<C64>> {
+    for col in 0..n {
+        let piv = (col..n).max_by(|&i, &j| a[i * n + col].norm_sqr().total_cmp(&a[j * n + col].norm_sqr()))?;
+        if a[piv * n + col].norm_sqr() == 0.0 {
+            return None;
+        }
+        if piv != col {
+            for c in 0..n {
+                a.swap(piv * n + c, col * n + c);
+            }
+            for c in 0..k {
+                b.swap(piv * k + c, col * k + c);
+            }
+        }
+        let inv = C64::new(1.0, 0.0) / a[col * n + col];
+        for row in col + 1..n {
+            let f = a[row * n + col] * inv;
+            if f.norm_sqr() == 0.0 {
+                continue;
+            }
+            for c in col..n {
+                let v = a[col * n + c];
+                a[row * n + c] -= f * v;
+            }
+            for c in 0..k {
+                let v = b[col * k + c];
+                b[row * k + c] -= f * v;
+            }
+        }
+    }
+    for col in (0..n).rev() {
+        for c in 0..k {
+            let mut s = b[col * k + c];
+            for j in col + 1..n {
+                s -= a[col * n + j] * b[j * k + c];
+            }
+            b[col * k + c] = s / a[col * n + col];
+        }
+    }
+    Some(b)
+}
+
+/// FRF of the listed outputs to the listed inputs, using the second-order structure of the
+/// state space (x = [y; ẏ; extra]): (−ω² I − A₂₁ − jω A₂₂) y = B₂ u, the extra (floor)
+/// states decoupled. Equal to `StateSpace::frequency_response`, at a fraction of the cost.
+pub fn fast_frf(model: &SeatedHuman, outputs: &[usize], inputs: &[usize], frequencies_hz: &[f64]) -> Option<Vec<DMatrix<C64>>> {
+    let ss = &model.state_space;
+    let n = model.mass.nrows();
+    let nx = ss.a.nrows();
+    let k = inputs.len();
+    let mut result = Vec::with_capacity(frequencies_hz.len());
+    for &f in frequencies_hz {
+        let w = 2.0 * PI * f;
+        let mut a = vec![C64::new(0.0, 0.0); n * n];
+        for i in 0..n {
+            for j in 0..n {
+                a[i * n + j] = C64::new(-ss.a[(n + i, j)], -w * ss.a[(n + i, n + j)]);
+            }
+            a[i * n + i].re -= w * w;
+        }
+        let mut b = vec![C64::new(0.0, 0.0); n * k];
+        for i in 0..n {
+            for (c, &inp) in inputs.iter().enumerate() {
+                b[i * k + c] = C64::new(ss.b[(n + i, inp)], 0.0);
+            }
+        }
+        let y = solve(a, n, b, k)?;
+        // Extra states: (jωI − A_ee) x_e = B_e u.
+        let ne = nx - 2 * n;
+        let xe = if ne > 0 {
+            let mut ae = vec![C64::new(0.0, 0.0); ne * ne];
+            for i in 0..ne {
+                for j in 0..ne {
+                    ae[i * ne + j] = C64::new(-ss.a[(2 * n + i, 2 * n + j)], 0.0);
+                }
+                ae[i * ne + i].im += w;
+            }
+            let mut be = vec![C64::new(0.0, 0.0); ne * k];
+            for i in 0..ne {
+                for (c, &inp) in inputs.iter().enumerate() {
+                    be[i * k + c] = C64::new(ss.b[(2 * n + i, inp)], 0.0);
+                }
+            }
+            solve(ae, ne, be, k)?
+        } else {
+            Vec::new()
+        };
+        let jw = C64::new(0.0, w);
+        let mut h = DMatrix::from_element(outputs.len(), k, C64::new(0.0, 0.0));
+        for (r, &out) in outputs.iter().enumerate() {
+            for c in 0..k {
+                let mut s = C64::new(ss.d[(out, inputs[c])], 0.0);
+                for i in 0..n {
+                    s += (ss.c[(out, i)] + jw * ss.c[(out, n + i)]) * y[i * k + c];
+                }
+                for i in 0..ne {
+                    s += ss.c[(out, 2 * n + i)] * xe[i * k + c];
+                }
+                h[(r, c)] = s;
+            }
+        }
+        result.push(h);
+    }
+    Some(result)
+}
+
+/// Predicted (apparent mass, seat-to-head transmissibility) on the record's frequencies.
+fn predict_core(p: &SeatedHumanParameters, effect: Effect, values: &[f64], freqs: &[f64]) -> Option<Vec<(C64, C64)>> {
+    let cushion = effect == Effect::SeatContactCompliance;
+    let feet_move = p.feet_on_seat;
+    let mut p = p.clone();
+    if cushion {
+        p.feet_on_seat = false;
+    }
+    let model = SeatedHuman::new(&p).ok()?;
+    let ss = &model.state_space;
+    let fz = ss.output_index("seat_Fz").ok()?;
+    let hz = ss.output_index("head_az").ok()?;
+    let sz = ss.input_index("seat_az").ok()?;
+    if cushion {
+        let flz = ss.input_index("floor_az").ok()?;
+        let h = fast_frf(&model, &[fz, hz], &[sz, flz], freqs)?;
+        let (kc, cc) = (values[4], values[5]);
+        Some(
+            h.iter()
+                .zip(freqs)
+                .map(|(h, f)| {
+                    let w = 2.0 * PI * f;
+                    let kw = C64::new(kc, w * cc) / (w * w);
+                    let (hsf, tf) = if feet_move { (h[(0, 1)], h[(1, 1)]) } else { (C64::new(0.0, 0.0), C64::new(0.0, 0.0)) };
+                    // Cushion-top acceleration over shaker acceleration (massless cushion).
+                    let rho = -(kw + hsf) / (h[(0, 0)] - kw);
+                    (h[(0, 0)] * rho + hsf, h[(1, 0)] * rho + tf)
+                })
+                .collect(),
+        )
+    } else {
+        let h = fast_frf(&model, &[fz, hz], &[sz], freqs)?;
+        Some(h.iter().map(|h| (h[(0, 0)], h[(1, 0)])).collect())
+    }
+}
+
+/// Apply a measurement-chain effect to the apparent mass.
+pub fn measurement(effect: Effect, values: &[f64], f: f64, am: C64) -> C64 {
+    let w = 2.0 * PI * f;
+    match effect {
+        Effect::MeasurementMass => am + values[4],
+        Effect::MeasurementDelay => am * C64::from_polar(1.0, -w * values[4]),
+        Effect::SensorFilter => {
+            let wc = 2.0 * PI * values[4];
+            let s = C64::new(0.0, w);
+            am * (wc * wc) / (s * s + s * (2f64.sqrt() * wc) + wc * wc)
+        }
+        _ => am,
+    }
+}
+
+/// Reference level for the level law: geometric mean of the record levels.
+pub fn reference_level(records: &[Measured]) -> Option<f64> {
+    let levels: Vec<f64> = records.iter().filter_map(|r| r.excitation_rms).filter(|v| *v > 0.0).collect();
+    if levels.len() < records.len() || levels.is_empty() {
+        return None;
+    }
+    Some((levels.iter().map(|v| v.ln()).sum::<f64>() / levels.len() as f64).exp())
+}
+
+/// Predictions per record: (apparent mass, sth) per frequency point.
+pub fn predict(subject: &SeatedHumanParameters, effect: Effect, values: &[f64], records: &[Measured]) -> Option<Vec<Vec<(C64, C64)>>> {
+    let core = core_parameters(subject, effect, values);
+    let a_ref = reference_level(records);
+    let mut cache: Vec<(Vec<f64>, Vec<(C64, C64)>)> = Vec::new();
+    let mut out = Vec::with_capacity(records.len());
+    for r in records {
+        let mut p = core.clone();
+        if effect == Effect::AmplitudeNonlinearity {
+            let s = (r.excitation_rms? / a_ref?).powf(-values[4]);
+            p.stiffness.pelvis_seat_axial_n_per_m *= s;
+            p.stiffness.pelvis_seat_perpendicular_n_per_m *= s;
+            p.stiffness.pelvis_seat_torsional_nm_per_rad *= s;
+        }
+        let shared = effect != Effect::AmplitudeNonlinearity;
+        let pred = match cache.iter().find(|(f, _)| shared && *f == r.frequencies_hz) {
+            Some((_, v)) => v.clone(),
+            None => {
+                let v = predict_core(&p, effect, values, &r.frequencies_hz)?;
+                cache.push((r.frequencies_hz.clone(), v.clone()));
+                v
+            }
+        };
+        out.push(pred.into_iter().zip(&r.frequencies_hz).map(|((am, sth), f)| (measurement(effect, values, *f, am), sth)).collect());
+    }
+    Some(out)
+}
+
+/// Subject parameters from the dataset's subject.
+pub fn subject_model(mass_kg: f64, height_m: f64, posture: &str, feet_on_seat: bool) -> Result<SeatedHumanParameters, String> {
+    let posture = Posture::from_name(posture).ok_or_else(|| format!("unknown posture '{posture}' (standard, bent-forward, relaxed)"))?;
+    let p = SeatedHumanParameters { body_mass_kg: mass_kg, body_height_m: height_m, posture, feet_on_seat, ..Default::default() };
+    p.validate().map_err(|e| format!("subject: {e}"))?;
+    Ok(p)
+}

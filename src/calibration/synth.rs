@@ -1,0 +1,214 @@
+//! Virtual lab (`seated-human synth`): runs the model as a shaker test and writes a dataset.
+//!
+//! Per record: a seat acceleration (band-limited random 0.5–20 Hz, or a logarithmic sine
+//! sweep) at a given rms; the body's response is the model's exact linear response,
+//! computed per FFT bin as Y(f) = H(f)·X(f) of the periodic excitation (H from the model's
+//! state space, with the optional injected effect); every channel passes the same 4-pole
+//! Butterworth anti-alias filter (f_c = 0.4·f_s), then gets white sensor noise; the force
+//! carries the static preload (weight on the plate). Amplitude-dependent stiffness is
+//! represented per record by its equivalent linear stiffness at that record's level.
+
+use super::model::{self, Effect, Measured};
+use nalgebra::Complex;
+use rustfft::FftPlanner;
+use std::f64::consts::PI;
+use std::path::Path;
+
+type C64 = Complex<f64>;
+
+/// Small deterministic generator (SplitMix64) with Box–Muller normals.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Rng(seed ^ 0x9E37_79B9_7F4A_7C15)
+    }
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    pub fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.uniform()
+    }
+    pub fn normal(&mut self) -> f64 {
+        let u1 = self.uniform().max(1e-300);
+        let u2 = self.uniform();
+        (-2.0 * u1.ln()).sqrt() * (2.0 * PI * u2).cos()
+    }
+}
+
+/// An effect injected into the synthetic data, outside the library included.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Injected {
+    None,
+    /// A library effect with its parameter values (as in `Effect::params`).
+    Library(Effect, Vec<f64>),
+    /// An unmodelled resonance/anti-resonance pair in the force path (a notch at f Hz,
+    /// depth ratio ζ_zero/ζ_pole).
+    Notch { frequency_hz: f64, zeta_zero: f64, zeta_pole: f64 },
+}
+
+#[derive(Debug, Clone)]
+pub struct SynthConfig {
+    pub seed: u64,
+    pub mass_kg: f64,
+    pub height_m: f64,
+    pub posture: String,
+    /// Base parameter values (model::base_params order).
+    pub base_values: Vec<f64>,
+    pub injected: Injected,
+    /// Seat rms accelerations [m/s²], one random record each (plus one sweep at the first).
+    pub levels: Vec<f64>,
+    pub sweep: bool,
+    pub duration_s: f64,
+    pub sample_rate_hz: f64,
+    /// Sensor noise rms as a fraction of each channel's dynamic rms.
+    pub noise_fraction: f64,
+    pub head_channel: bool,
+}
+
+impl SynthConfig {
+    /// A subject drawn within anthropometric ranges (mass 55–100 kg, height 1.60–1.90 m,
+    /// BMI-consistent) with base parameters varied within ±25 % (damping ±30 %).
+    pub fn random(seed: u64, injected: Injected) -> Self {
+        let mut rng = Rng::new(seed);
+        let height_m = rng.range(1.60, 1.90);
+        let mass_kg = (rng.range(20.0, 29.0) * height_m * height_m).clamp(50.0, 110.0);
+        let base_values = vec![rng.range(0.75, 1.3), rng.range(0.75, 1.3), 0.26 * rng.range(0.7, 1.3), 0.15 * rng.range(0.7, 1.3)];
+        SynthConfig {
+            seed,
+            mass_kg,
+            height_m,
+            posture: "standard".into(),
+            base_values,
+            injected,
+            levels: vec![0.25, 0.5, 1.0, 2.0],
+            sweep: true,
+            duration_s: 64.0,
+            sample_rate_hz: 128.0,
+            noise_fraction: 0.03,
+            head_channel: true,
+        }
+    }
+}
+
+fn butterworth4_lowpass(f: f64, fc: f64) -> C64 {
+    // Two biquads with Q = 0.5412 and 1.3066.
+    let s = C64::new(0.0, f / fc);
+    let q1 = 1.0 / (s * s + s / 0.5412 + 1.0);
+    let q2 = 1.0 / (s * s + s / 1.3066 + 1.0);
+    q1 * q2
+}
+
+/// Generate the records and write `dataset.json` and CSV files into `dir`.
+pub fn write_dataset(cfg: &SynthConfig, dir: &Path) -> Result<Vec<String>, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let subject = model::subject_model(cfg.mass_kg, cfg.height_m, &cfg.posture, true)?;
+    let n = (cfg.duration_s * cfg.sample_rate_hz).round() as usize;
+    let fs = cfg.sample_rate_hz;
+    let df = fs / n as f64;
+    let bins = n / 2 + 1;
+    let freqs: Vec<f64> = (0..bins).map(|k| k as f64 * df).collect();
+    let active: Vec<usize> = (1..bins).filter(|&k| freqs[k] >= 0.3 && freqs[k] <= 25.0).collect();
+    let active_f: Vec<f64> = active.iter().map(|&k| freqs[k]).collect();
+    let (effect, mut values) = match &cfg.injected {
+        Injected::Library(e, v) => (*e, v.clone()),
+        _ => (Effect::None, vec![]),
+    };
+    let mut all = cfg.base_values.clone();
+    all.append(&mut values);
+    // Record list: random at each level, a sweep at the first level.
+    let mut kinds: Vec<(f64, bool)> = cfg.levels.iter().map(|l| (*l, false)).collect();
+    if cfg.sweep {
+        kinds.push((cfg.levels[0], true));
+    }
+    let dummy: Vec<Measured> = kinds.iter().map(|(l, _)| Measured { name: String::new(), excitation_rms: Some(*l), frequencies_hz: active_f.clone(), channels: vec![] }).collect();
+    let pred = model::predict(&subject, effect, &all, &dummy).ok_or("model evaluation failed")?;
+    let static_seat = crate::model::seated_human::SeatedHuman::new(&model::core_parameters(&subject, effect, &all))
+        .ok()
+        .and_then(|m| m.static_output("seat_Fz"))
+        .unwrap_or(0.0);
+    let mut rng = Rng::new(cfg.seed.wrapping_mul(7919).wrapping_add(17));
+    let mut planner = FftPlanner::<f64>::new();
+    let fwd = planner.plan_fft_forward(n);
+    let inv = planner.plan_fft_inverse(n);
+    let mut entries = Vec::new();
+    let mut files = Vec::new();
+    for (r, ((level, sweep), p)) in kinds.iter().zip(&pred).enumerate() {
+        // Excitation spectrum.
+        let mut x: Vec<C64> = if *sweep {
+            let (f0, f1, t) = (0.5f64, 20.0f64, cfg.duration_s);
+            let k = (f1 / f0).ln();
+            (0..n).map(|i| {
+                let ti = i as f64 / fs;
+                let taper = (ti / 1.0).min(1.0).min((t - ti) / 1.0).max(0.0);
+                C64::new(taper * (2.0 * PI * f0 * t / k * ((ti / t * k).exp() - 1.0)).sin(), 0.0)
+            }).collect()
+        } else {
+            (0..n).map(|_| C64::new(rng.normal(), 0.0)).collect()
+        };
+        fwd.process(&mut x);
+        for k in 0..n {
+            let f = freqs[k.min(n - k)];
+            if !(0.5..=20.0).contains(&f) && !*sweep {
+                x[k] = C64::new(0.0, 0.0);
+            }
+        }
+        let mut outputs = vec![vec![C64::new(0.0, 0.0); n]; 3];
+        for (j, &k) in active.iter().enumerate() {
+            let f = freqs[k];
+            let mut am = p[j].0;
+            if let Injected::Notch { frequency_hz, zeta_zero, zeta_pole } = cfg.injected {
+                let s = C64::new(0.0, f / frequency_hz);
+                am *= (s * s + s * 2.0 * zeta_zero + 1.0) / (s * s + s * 2.0 * zeta_pole + 1.0);
+            }
+            let aa = butterworth4_lowpass(f, 0.4 * fs);
+            for (c, h) in [(0, C64::new(1.0, 0.0)), (1, am), (2, p[j].1)] {
+                outputs[c][k] = x[k] * h * aa;
+                outputs[c][n - k] = outputs[c][k].conj();
+            }
+        }
+        let mut series = Vec::new();
+        for mut o in outputs {
+            inv.process(&mut o);
+            series.push(o.iter().map(|v| v.re / n as f64).collect::<Vec<f64>>());
+        }
+        let rms = |v: &[f64]| (v.iter().map(|a| a * a).sum::<f64>() / v.len() as f64).sqrt();
+        let scale = level / rms(&series[0]).max(1e-300);
+        for s in &mut series {
+            for v in s.iter_mut() {
+                *v *= scale;
+            }
+        }
+        for s in &mut series {
+            let sigma = cfg.noise_fraction * rms(s);
+            for v in s.iter_mut() {
+                *v += sigma * rng.normal();
+            }
+        }
+        let name = format!("record_{r:02}_{}_{:.3}.csv", if *sweep { "sweep" } else { "random" }, level);
+        let mut text = String::from(if cfg.head_channel { "time,seat_az,seat_Fz,head_az\n" } else { "time,seat_az,seat_Fz\n" });
+        for i in 0..n {
+            text += &format!("{:.6},{:.6},{:.5}", i as f64 / fs, series[0][i], series[1][i] + static_seat);
+            if cfg.head_channel {
+                text += &format!(",{:.6}", series[2][i]);
+            }
+            text.push('\n');
+        }
+        std::fs::write(dir.join(&name), text).map_err(|e| format!("{}: {e}", dir.join(&name).display()))?;
+        entries.push(serde_json::json!({"file": name, "kind": "time_series", "excitation_rms": level, "labels": {"excitation": if *sweep {"sine sweep 0.5-20 Hz"} else {"random 0.5-20 Hz"}}}));
+        files.push(name);
+    }
+    let ds = serde_json::json!({
+        "subject": {"mass_kg": cfg.mass_kg, "height_m": cfg.height_m, "posture": cfg.posture, "feet_on_seat": true},
+        "records": entries,
+    });
+    std::fs::write(dir.join("dataset.json"), serde_json::to_string_pretty(&ds).unwrap()).map_err(|e| e.to_string())?;
+    Ok(files)
+}
