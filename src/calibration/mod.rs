@@ -469,7 +469,9 @@ pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize
     let weight = |b: f64| (-(b - min_bic) / 2.0).exp();
     let wsum = weight(base.bic) + candidates.iter().map(|c| weight(c.bic)).sum::<f64>();
     let e_b = base.error;
-    let at_noise = e_b * e_b <= 2.0 * noise * noise + 1e-4;
+    // At noise level: within twice the noise power plus a model-form tolerance of 1.5 % NRMS
+    // (band averaging and window bias of the estimator stay below it).
+    let at_noise = e_b * e_b <= 2.0 * noise * noise + 0.015f64.powi(2);
     let (class, selected, confidence, decision) = if at_noise {
         ("none".to_string(), base.clone(), weight(base.bic) / wsum, format!("base fit error {e_b:.4} is at the noise level ({noise:.4}): nothing added"))
     } else if let Some(best) = candidates.first().filter(|c| {
