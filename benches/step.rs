@@ -1,0 +1,95 @@
+//! Speed of one communication step and its floor (`cargo bench --bench step`).
+//!
+//! - `fmi/doStep_1ms`: fmi2SetReal (2 inputs) + fmi2DoStep (1 ms) + fmi2GetReal (all 14
+//!   outputs) through the exported C functions;
+//! - `simulator/step_and_outputs`: the same step on the Rust simulator, without the FMI layer;
+//! - `floor/matvec`: the dense products one step needs, as bare nalgebra gemv of the same
+//!   sizes: Φ (56×56)·x + Γ₀ (56×4)·u + C (14×56)·x + D (14×4)·u = 4200 multiply-adds;
+//! - `frf/200_frequencies`: the four seated-body frequency responses at 200 frequencies.
+//!
+//! `cargo xtask bench` runs this and prints ns per step, real-time factor and the ratios.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use nalgebra::{DMatrix, DVector};
+use seated_human::analysis::frf::{frequency_responses, log_grid, seated_body_frf_specs};
+use seated_human::cosim::generated::seated_human::{vr, GUID};
+use seated_human::fmi::types::*;
+use seated_human::fmi::*;
+use seated_human::model::seated_human::{SeatedHuman, SeatedHumanParameters};
+use seated_human::numerics::discretisation::{discretise, Simulator};
+use std::ffi::CString;
+use std::hint::black_box;
+
+const OUTPUT_VRS: [u32; 14] = [
+    vr::L3L4_FC, vr::L3L4_FS, vr::L4L5_FC, vr::L4L5_FS, vr::L5S1_FC, vr::L5S1_FS, vr::SEAT_FX, vr::SEAT_FZ, vr::FEET_FX,
+    vr::FEET_FZ, vr::HEAD_AX, vr::HEAD_AZ, vr::PELVIS_AZ, vr::TORSO_AZ,
+];
+
+fn bench(c: &mut Criterion) {
+    let name = CString::new("bench").unwrap();
+    let guid = CString::new(GUID).unwrap();
+    let comp = fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), std::ptr::null(), fmi2False, fmi2False);
+    assert!(!comp.is_null());
+    assert_eq!(fmi2SetupExperiment(comp, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
+    assert_eq!(fmi2EnterInitializationMode(comp), fmi2Status::fmi2OK);
+    assert_eq!(fmi2ExitInitializationMode(comp), fmi2Status::fmi2OK);
+    let inputs = [vr::SEAT_AX, vr::SEAT_AZ];
+    let mut t = 0.0;
+    let mut k = 0u64;
+    let mut y = [0.0; 14];
+    c.bench_function("fmi/doStep_1ms", |b| {
+        b.iter(|| {
+            k += 1;
+            let u = [0.1 * ((k % 17) as f64 - 8.0), 0.05 * ((k % 23) as f64 - 11.0)];
+            fmi2SetReal(comp, inputs.as_ptr(), 2, u.as_ptr());
+            fmi2DoStep(comp, t, 1e-3, fmi2True);
+            t += 1e-3;
+            fmi2GetReal(comp, OUTPUT_VRS.as_ptr(), 14, y.as_mut_ptr());
+            black_box(&y);
+        })
+    });
+    fmi2FreeInstance(comp);
+
+    let model = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap();
+    let ss = model.state_space.clone();
+    let mut simulator = Simulator::new(ss.clone()).unwrap();
+    let mut out = [0.0; 14];
+    let mut j = 0u64;
+    c.bench_function("simulator/step_and_outputs", |b| {
+        b.iter(|| {
+            j += 1;
+            let u = [0.1 * ((j % 17) as f64 - 8.0), 0.05 * ((j % 23) as f64 - 11.0), 0.0, 0.0];
+            simulator.step_zero_order_hold(&u, 1e-3).unwrap();
+            simulator.output_into(&u, &mut out).unwrap();
+            black_box(&out);
+        })
+    });
+
+    let d = discretise(&ss.a, &ss.b, 1e-3).unwrap();
+    let (phi, gamma, cm, dm): (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) = (d.phi, d.gamma0, ss.c.clone(), ss.d.clone());
+    let mut x = DVector::from_fn(phi.nrows(), |i, _| 1e-3 * i as f64);
+    let mut x_next = DVector::zeros(phi.nrows());
+    let u = DVector::from_vec(vec![0.1, -0.2, 0.1, -0.2]);
+    let mut yv = DVector::zeros(cm.nrows());
+    c.bench_function("floor/matvec", |b| {
+        b.iter(|| {
+            x_next.gemv(1.0, &phi, &x, 0.0);
+            x_next.gemv(1.0, &gamma, &u, 1.0);
+            std::mem::swap(&mut x, &mut x_next);
+            yv.gemv(1.0, &cm, &x, 0.0);
+            yv.gemv(1.0, &dm, &u, 1.0);
+            black_box(&yv);
+        })
+    });
+
+    let specs = seated_body_frf_specs(true);
+    let grid = log_grid(0.1, 50.0, 200).unwrap();
+    c.bench_function("frf/200_frequencies", |b| b.iter(|| black_box(frequency_responses(&ss, &specs, &grid).unwrap())));
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().warm_up_time(std::time::Duration::from_secs(1)).measurement_time(std::time::Duration::from_secs(3));
+    targets = bench
+}
+criterion_main!(benches);
