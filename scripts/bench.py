@@ -1,0 +1,137 @@
+#!/usr/bin/env python3
+"""Speed report: `python3 scripts/bench.py` (with the fmu-tests venv's python, which has numpy
+and scipy: `fmu-tests/.venv/bin/python scripts/bench.py`).
+
+1. `cargo bench --bench step` (criterion; skipped with --no-cargo, then the last results in
+   <target>/criterion are read): ns per doStep through the C API, real-time factor at 1 ms
+   steps, ratio to the bare mat-vec floor, FRF evaluation rate.
+2. The reference a researcher would write: the state-space model of `seated-human export`
+   integrated by scipy.integrate.solve_ivp (BDF, analytic Jacobian) over a 10 s ride with
+   the same piecewise-linear seat acceleration; the FMU runs the same ride through ctypes
+   with first-order input derivatives. Prints the agreement and the speed ratio.
+"""
+
+import ctypes
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import time
+import zipfile
+from pathlib import Path
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+ROOT = Path(__file__).resolve().parent.parent
+TARGET = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+MULTIPLY_ADDS = 56 * 56 + 56 * 4 + 14 * 56 + 14 * 4
+OUTPUTS = ["L3L4_Fc", "L3L4_Fs", "L4L5_Fc", "L4L5_Fs", "L5S1_Fc", "L5S1_Fs", "seat_Fx", "seat_Fz",
+           "feet_Fx", "feet_Fz", "head_ax", "head_az", "pelvis_az", "torso_az"]
+
+
+def estimate_ns(name):
+    doc = json.loads((TARGET / "criterion" / name / "new" / "estimates.json").read_text())
+    return doc["mean"]["point_estimate"]
+
+
+def seat_az(t):
+    return 0.8 * np.sin(2 * np.pi * 4.0 * t) + 0.5 * np.sin(2 * np.pi * 1.3 * t + 0.4) + 0.3 * np.sin(2 * np.pi * 11.0 * t + 1.1)
+
+
+def main():
+    if "--no-cargo" not in sys.argv:
+        subprocess.run(["cargo", "bench", "--bench", "step"], cwd=ROOT, check=True)
+    step_ns = estimate_ns("fmi_doStep_1ms")
+    sim_ns = estimate_ns("simulator_step_and_outputs")
+    floor_ns = estimate_ns("floor_matvec")
+    frf_ns = estimate_ns("frf_200_frequencies")
+    print(f"doStep (SetReal 2 + DoStep 1 ms + GetReal 14) through the C API: {step_ns:8.0f} ns")
+    print(f"  real-time factor at 1 ms steps: {1e6 / step_ns:8.0f} × faster than real time")
+    print(f"  simulator step + outputs (no FMI layer): {sim_ns:8.0f} ns")
+    print(f"  mat-vec floor ({MULTIPLY_ADDS} multiply-adds, nalgebra gemv): {floor_ns:8.0f} ns "
+          f"({MULTIPLY_ADDS / floor_ns:.2f} multiply-adds/ns)")
+    print(f"  ratio doStep / floor: {step_ns / floor_ns:.2f} (goal ≤ 2); simulator / floor: {sim_ns / floor_ns:.2f}")
+    print(f"FRF: 4 responses × 200 frequencies in {frf_ns / 1e6:.2f} ms = {200 / (frf_ns * 1e-9):.0f} frequencies/s")
+
+    # --- reference implementation -------------------------------------------------------
+    cli = TARGET / "release" / "seated-human"
+    doc = json.loads(subprocess.run([str(cli), "export"], capture_output=True, text=True, check=True).stdout)
+    ss = doc["state_space"]
+    A, B, C, D = (np.atleast_2d(np.asarray(ss[k], dtype=float)) for k in "abcd")
+    y0 = np.asarray(ss.get("y0", np.zeros(C.shape[0])), dtype=float).ravel()
+    h, T = 1e-3, 10.0
+    n_steps = int(round(T / h))
+    grid = np.arange(n_steps + 1) * h
+    samples = seat_az(grid)
+    bz = B[:, 1]
+
+    def rhs(t, x):
+        return A @ x + bz * np.interp(t, grid, samples)
+
+    started = time.perf_counter()
+    sol = solve_ivp(rhs, (0.0, T), np.zeros(A.shape[0]), method="BDF", jac=A, rtol=1e-8, atol=1e-12,
+                    t_eval=grid[1:], max_step=h)
+    scipy_s = time.perf_counter() - started
+    assert sol.success, sol.message
+    y_ref = (C @ sol.y).T + np.outer(samples[1:], D[:, 1]) + y0
+
+    # --- the FMU through ctypes -----------------------------------------------------------
+    fmu = TARGET / "fmu" / "SeatedHuman.fmu"
+    with tempfile.TemporaryDirectory() as d, zipfile.ZipFile(fmu) as z:
+        z.extractall(d)
+        md = (Path(d) / "modelDescription.xml").read_text()
+        guid = md.split('guid="', 1)[1].split('"', 1)[0]
+        lib = ctypes.CDLL(str(Path(d) / "binaries" / "linux64" / "SeatedHuman.so"))
+        lib.fmi2Instantiate.restype = ctypes.c_void_p
+        lib.fmi2Instantiate.argtypes = [ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_char_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_int]
+        for f in ["fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2DoStep",
+                  "fmi2SetReal", "fmi2GetReal", "fmi2SetRealInputDerivatives", "fmi2FreeInstance"]:
+            getattr(lib, f).argtypes = None
+        lib.fmi2DoStep.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int]
+        lib.fmi2SetupExperiment.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_double, ctypes.c_double, ctypes.c_int, ctypes.c_double]
+        c = ctypes.c_void_p(lib.fmi2Instantiate(b"bench", 1, guid.encode(), None, None, 0, 0))
+        vrs = {}
+        import re
+        for m in re.finditer(r'name="([^"]+)" valueReference="(\d+)"', md):
+            vrs[m.group(1)] = int(m.group(2))
+        assert lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == 0
+        assert lib.fmi2EnterInitializationMode(c) == 0 and lib.fmi2ExitInitializationMode(c) == 0
+        vin = (ctypes.c_uint * 1)(vrs["seat_az"])
+        vout = (ctypes.c_uint * 14)(*[vrs[o] for o in OUTPUTS])
+        one = (ctypes.c_int * 1)(1)
+        yv = (ctypes.c_double * 14)()
+        val, der = (ctypes.c_double * 1)(), (ctypes.c_double * 1)()
+        y_fmu = np.empty((n_steps, 14))
+        started = time.perf_counter()
+        for k in range(n_steps):
+            val[0] = samples[k]
+            der[0] = (samples[k + 1] - samples[k]) / h
+            lib.fmi2SetReal(c, vin, ctypes.c_size_t(1), val)
+            lib.fmi2SetRealInputDerivatives(c, vin, ctypes.c_size_t(1), one, der)
+            lib.fmi2DoStep(c, k * h, h, 1)
+            lib.fmi2GetReal(c, vout, ctypes.c_size_t(14), yv)
+            y_fmu[k] = yv[:]
+        ctypes_s = time.perf_counter() - started
+        lib.fmi2FreeInstance(c)
+    order = [doc_name for doc_name in OUTPUTS]
+    names = [s["name"] if isinstance(s, dict) else s for s in ss.get("outputs", OUTPUTS)] or OUTPUTS
+    idx = [names.index(o) for o in order]
+    y_ref = y_ref[:, idx]
+    dyn = y_ref - y0[idx]
+    scale = np.max(np.abs(dyn), axis=0)
+    err = np.max(np.abs(y_fmu - y_ref), axis=0) / scale
+    worst = int(np.argmax(err))
+    fmu_native_s = n_steps * step_ns * 1e-9
+    print(f"10 s ride, 1 kHz, seat_az sum of sines, piecewise-linear input:")
+    print(f"  scipy solve_ivp (BDF, analytic Jacobian, rtol 1e-8, atol 1e-12): {scipy_s:.2f} s")
+    print(f"  FMU: {fmu_native_s * 1e3:.1f} ms native (criterion doStep × {n_steps}), {ctypes_s:.2f} s driven from Python/ctypes")
+    print(f"  agreement: largest deviation {err[worst] * 100:.4f} % of the dynamic peak ({OUTPUTS[worst]}); "
+          f"all outputs within {'0.1 %' if err.max() < 1e-3 else 'NOT 0.1 %'}")
+    print(f"  speed ratio scipy / FMU native: {scipy_s / fmu_native_s:.0f}×; scipy / FMU via ctypes: {scipy_s / ctypes_s:.1f}×")
+
+
+if __name__ == "__main__":
+    main()
