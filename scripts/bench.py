@@ -76,7 +76,8 @@ def main():
                     t_eval=grid[1:], max_step=h)
     scipy_s = time.perf_counter() - started
     assert sol.success, sol.message
-    y_ref = (C @ sol.y).T + np.outer(samples[1:], D[:, 1]) + y0
+    # outputs read after step k use the input value last set (samples[k]) for the feedthrough D u
+    y_ref = (C @ sol.y).T + np.outer(samples[:-1], D[:, 1]) + y0
 
     # --- the FMU through ctypes -----------------------------------------------------------
     fmu = TARGET / "fmu" / "SeatedHuman.fmu"
