@@ -18,10 +18,16 @@ pub struct RegisteredModel {
 
 /// Every model of this library. One shared library serves them all: the packaged
 /// `<modelIdentifier>.so` of each FMU is this same binary.
-pub static MODELS: &[RegisteredModel] = &[RegisteredModel {
-    description: &super::generated::seated_human::DESCRIPTION,
-    factory: crate::model::seated_human::fmu::create,
-}];
+pub static MODELS: &[RegisteredModel] = &[
+    RegisteredModel {
+        description: &super::generated::seated_human::DESCRIPTION,
+        factory: crate::model::seated_human::fmu::create,
+    },
+    RegisteredModel {
+        description: &super::generated::seat_vehicle::DESCRIPTION,
+        factory: crate::model::seat_vehicle::fmu::create,
+    },
+];
 
 pub fn models() -> &'static [RegisteredModel] {
     MODELS

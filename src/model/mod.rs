@@ -2,4 +2,5 @@
 //! linearised about its reference configuration, and the model definitions built on it.
 
 pub mod multibody;
+pub mod seat_vehicle;
 pub mod seated_human;
