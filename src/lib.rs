@@ -6,11 +6,13 @@
 //!   eliminated as constraints) and the model definitions built on it;
 //! - [`numerics`]: state-space form, exact discretisation, modes and modal damping;
 //! - [`analysis`]: frequency response functions;
+//! - [`assessment`]: ISO 2631-1/-5 whole-body vibration assessment, crossing and rainflow counts;
 //! - [`cli`]: the `seated-human` command-line tool (modes, FRFs, simulation, export);
 //! - [`cosim`]: what a co-simulation model offers (pure Rust), and the registry of FMUs;
 //! - [`fmi`]: the FMI 2.0 C API adapter.
 
 pub mod analysis;
+pub mod assessment;
 pub mod cli;
 pub mod cosim;
 pub mod fmi;
