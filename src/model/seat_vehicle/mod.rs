@@ -37,6 +37,7 @@
 //! that the acceleration sent to the occupant lags the occupant's force by one
 //! communication step (an O(h) coupling error, measured in `tests/coupling_monolithic.rs`).
 
+pub mod coupled;
 pub mod fmu;
 pub mod road;
 
