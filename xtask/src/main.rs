@@ -5,6 +5,7 @@ mod docs;
 mod markdown;
 mod model_description;
 mod package;
+mod ssp;
 mod test;
 mod workspace;
 
@@ -21,7 +22,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Build the library in release and package every modelDescription/*.xml as
-    /// <target>/fmu/<modelIdentifier>.fmu.
+    /// <target>/fmu/<modelIdentifier>.fmu, plus the coupled system SeatedHumanInVehicle.ssp.
     Fmu,
     /// Build the FMU, run it through an FMI importer with a seat excitation and write
     /// <target>/demo/demo.csv and demo.svg.

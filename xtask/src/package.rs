@@ -120,6 +120,7 @@ pub fn build_fmus() -> crate::Result<Vec<Fmu>> {
         eprintln!("xtask: wrote {}", fmu_path.display());
         fmus.push(Fmu { path: fmu_path, info });
     }
+    crate::ssp::write(&fmus)?;
     Ok(fmus)
 }
 

@@ -1,0 +1,158 @@
+//! The coupled system as an SSP 1.0 archive, `<target>/fmu/SeatedHumanInVehicle.ssp`:
+//! `SystemStructure.ssd` plus `resources/SeatedHuman.fmu` and `resources/SeatVehicle.fmu`.
+//!
+//! Both components are `type="application/x-fmu-sharedlibrary"` and connected by name
+//! (vehicle seat/floor accelerations → human inputs, human seat/feet forces → vehicle
+//! inputs), which is what OMSimulator and `fmpy.ssp` read. Inline parameter bindings (names
+//! relative to the component) put the occupant's feet on the cab floor and level the
+//! seat for the occupant's static seat and feet forces; those two numbers are read from
+//! the packaged SeatedHuman FMU itself (through fmi-rs) so they always match the model.
+
+use crate::package::Fmu;
+use crate::workspace;
+use fmi_rs::fmi2::log::DefaultLogger;
+use fmi_rs::fmi2::types::fmi2Status;
+use fmi_rs::fmi2::{CS, FMU2};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+pub const SSP_NAME: &str = "SeatedHumanInVehicle.ssp";
+
+/// (vehicle output, human input) and (human output, vehicle input) pairs: same names.
+const ACCELERATIONS: [&str; 4] = ["seat_ax", "seat_az", "floor_ax", "floor_az"];
+const FORCES: [&str; 4] = ["seat_Fx", "seat_Fz", "feet_Fx", "feet_Fz"];
+/// Further outputs exposed as connectors so SSP tools record them.
+const HUMAN_RESULTS: [&str; 5] = ["L5S1_Fc", "L5S1_Fs", "L4L5_Fc", "L3L4_Fc", "head_az"];
+const VEHICLE_RESULTS: [&str; 2] = ["seat_deflection", "road_front_z"];
+
+/// Static seat_Fz and feet_Fz of the SeatedHuman FMU with its feet on the floor.
+fn static_loads(human: &Fmu) -> crate::Result<(f64, f64)> {
+    let dir = workspace::target_dir().join("fmu").join("ssp-static-loads");
+    if dir.exists() {
+        std::fs::remove_dir_all(&dir).map_err(|e| format!("cannot clear {}: {e}", dir.display()))?;
+    }
+    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    fmi_rs::zip::extract_zip_archive(&human.path, &dir).map_err(|e| format!("cannot unzip {}: {e:?}", human.path.display()))?;
+    let info = &human.info;
+    let fmu = FMU2::<CS>::new(&dir, &info.model_identifier, "ssp", &info.guid, false, false, false, Arc::new(DefaultLogger::default()), true)
+        .map_err(|e| format!("cannot instantiate {}: {e:?}", human.path.display()))?;
+    let ok = |s: fmi2Status, what: &str| if s == fmi2Status::Ok { Ok(()) } else { Err(format!("{what}: {s:?}")) };
+    ok(fmu.setBoolean(&[info.value_reference("feet_on_seat")?], &[0]), "fmi2SetBoolean feet_on_seat")?;
+    ok(fmu.setupExperiment(None, 0.0, None), "fmi2SetupExperiment")?;
+    ok(fmu.enterInitializationMode(), "fmi2EnterInitializationMode")?;
+    ok(fmu.exitInitializationMode(), "fmi2ExitInitializationMode")?;
+    let mut v = [0.0; 2];
+    ok(fmu.getReal(&[info.value_reference("seat_Fz")?, info.value_reference("feet_Fz")?], &mut v), "fmi2GetReal")?;
+    ok(fmu.terminate(), "fmi2Terminate")?;
+    drop(fmu);
+    let _ = std::fs::remove_dir_all(&dir);
+    Ok((v[0], v[1]))
+}
+
+fn connector(name: &str, kind: &str) -> String {
+    format!("          <ssd:Connector name=\"{name}\" kind=\"{kind}\"><ssc:Real/></ssd:Connector>\n")
+}
+
+/// The SSD text for the given static loads.
+pub fn system_structure(seat_static_load: f64, feet_static_load: f64) -> String {
+    let mut human = String::new();
+    for n in ACCELERATIONS {
+        human += &connector(n, "input");
+    }
+    for n in FORCES.iter().chain(&HUMAN_RESULTS) {
+        human += &connector(n, "output");
+    }
+    let mut vehicle = String::new();
+    for n in FORCES {
+        vehicle += &connector(n, "input");
+    }
+    for n in ACCELERATIONS.iter().chain(&VEHICLE_RESULTS) {
+        vehicle += &connector(n, "output");
+    }
+    let mut connections = String::new();
+    for n in ACCELERATIONS {
+        connections += &format!("      <ssd:Connection startElement=\"vehicle\" startConnector=\"{n}\" endElement=\"human\" endConnector=\"{n}\"/>\n");
+    }
+    for n in FORCES {
+        connections += &format!("      <ssd:Connection startElement=\"human\" startConnector=\"{n}\" endElement=\"vehicle\" endConnector=\"{n}\"/>\n");
+    }
+    format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<!-- Written by `cargo xtask fmu` (xtask/src/ssp.rs): the SeatedHuman occupant on the
+     suspension seat of the SeatVehicle, two-way coupled by name. -->
+<ssd:SystemStructureDescription
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+    version="1.0" name="SeatedHumanInVehicle">
+  <ssd:System name="SeatedHumanInVehicle">
+    <ssd:Elements>
+      <ssd:Component name="vehicle" type="application/x-fmu-sharedlibrary" source="resources/SeatVehicle.fmu">
+        <ssd:Connectors>
+{vehicle}        </ssd:Connectors>
+        <ssd:ParameterBindings>
+          <ssd:ParameterBinding>
+            <ssd:ParameterValues>
+              <ssv:ParameterSet version="1.0" name="vehicle">
+                <ssv:Parameters>
+                  <ssv:Parameter name="seat_static_load"><ssv:Real value="{seat_static_load:?}"/></ssv:Parameter>
+                  <ssv:Parameter name="feet_static_load"><ssv:Real value="{feet_static_load:?}"/></ssv:Parameter>
+                  <ssv:Parameter name="feet_on_seat"><ssv:Boolean value="false"/></ssv:Parameter>
+                </ssv:Parameters>
+              </ssv:ParameterSet>
+            </ssd:ParameterValues>
+          </ssd:ParameterBinding>
+        </ssd:ParameterBindings>
+      </ssd:Component>
+      <ssd:Component name="human" type="application/x-fmu-sharedlibrary" source="resources/SeatedHuman.fmu">
+        <ssd:Connectors>
+{human}        </ssd:Connectors>
+        <ssd:ParameterBindings>
+          <ssd:ParameterBinding>
+            <ssd:ParameterValues>
+              <ssv:ParameterSet version="1.0" name="human">
+                <ssv:Parameters>
+                  <ssv:Parameter name="feet_on_seat"><ssv:Boolean value="false"/></ssv:Parameter>
+                </ssv:Parameters>
+              </ssv:ParameterSet>
+            </ssd:ParameterValues>
+          </ssd:ParameterBinding>
+        </ssd:ParameterBindings>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+{connections}    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="10"/>
+</ssd:SystemStructureDescription>
+"#
+    )
+}
+
+/// Writes the SSP next to the FMUs; returns its path.
+pub fn write(fmus: &[Fmu]) -> crate::Result<PathBuf> {
+    let find = |id: &str| fmus.iter().find(|f| f.info.model_identifier == id).ok_or_else(|| format!("no {id} FMU was packaged"));
+    let (human, vehicle) = (find("SeatedHuman")?, find("SeatVehicle")?);
+    let (seat, feet) = static_loads(human)?;
+    let ssd = system_structure(seat, feet);
+    let path = human.path.parent().unwrap_or(Path::new(".")).join(SSP_NAME);
+    let read = |p: &Path| std::fs::read(p).map_err(|e| format!("cannot read {}: {e}", p.display()));
+    let files: [(&str, Vec<u8>); 3] = [
+        ("SystemStructure.ssd", ssd.into_bytes()),
+        ("resources/SeatedHuman.fmu", read(&human.path)?),
+        ("resources/SeatVehicle.fmu", read(&vehicle.path)?),
+    ];
+    let err = |e: &dyn std::fmt::Display| format!("writing {}: {e}", path.display());
+    let file = std::fs::File::create(&path).map_err(|e| err(&e))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
+    zip.add_directory("resources/", options.unix_permissions(0o755)).map_err(|e| err(&e))?;
+    for (name, bytes) in &files {
+        zip.start_file(*name, options).map_err(|e| err(&e))?;
+        zip.write_all(bytes).map_err(|e| err(&e))?;
+    }
+    zip.finish().map_err(|e| err(&e))?;
+    eprintln!("xtask: wrote {} (seat_static_load {seat:.3} N, feet_static_load {feet:.3} N)", path.display());
+    Ok(path)
+}
