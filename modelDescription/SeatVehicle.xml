@@ -168,7 +168,7 @@
     </ScalarVariable>
     <!-- 26 --><ScalarVariable name="wheel_mass" valueReference="36" causality="parameter" variability="fixed" initial="exact"
         description="Unsprung mass per axle">
-      <Real unit="kg" start="567.5" min="1"/>
+      <Real unit="kg" start="600" min="1"/>
     </ScalarVariable>
     <!-- 27 --><ScalarVariable name="tyre_stiffness" valueReference="37" causality="parameter" variability="fixed" initial="exact"
         description="Tyre vertical stiffness per axle (point contact, always in contact)">

@@ -97,3 +97,20 @@ fn road_class_c_has_the_iso_8608_displacement_rms() {
     let vehicle = SeatVehicle::new(SeatVehicleParameters::default()).unwrap();
     assert!(vehicle.seat_natural_frequency() > 1.0 && vehicle.seat_natural_frequency() < 3.0);
 }
+
+#[test]
+fn xml_start_values_are_the_rust_defaults() {
+    use seated_human::model::seat_vehicle::coupled::coupled_values;
+    use seated_human::model::seated_human::SeatedHumanParameters;
+    let p = SeatVehicleParameters::default();
+    let (_, from_rust) = coupled_values(&SeatedHumanParameters { feet_on_seat: false, ..Default::default() }, &p).unwrap();
+    let xml = Values::new(&seat_vehicle::DESCRIPTION);
+    for ((spec, a), (_, b)) in from_rust.iter().zip(xml.iter()) {
+        if spec.name.ends_with("_static_load") {
+            continue; // the XML holds them rounded to 0.1 N
+        }
+        assert_eq!(a, b, "{}: Rust default {a:?}, XML start {b:?}", spec.name);
+    }
+    let loads = (xml.real(vr::SEAT_STATIC_LOAD), xml.real(vr::FEET_STATIC_LOAD));
+    assert_eq!(loads, (p.seat_static_load, p.feet_static_load));
+}

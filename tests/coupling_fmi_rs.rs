@@ -1,0 +1,151 @@
+//! Rust co-simulation master for the packaged SeatedHuman and SeatVehicle FMUs through the
+//! independent importer crate `fmi-rs`: both shared libraries loaded, connected by name,
+//! outputs exchanged at the end of each step (the scheme of
+//! `seated_human::model::seat_vehicle::coupled`). Checks that it reproduces the in-process
+//! co-simulation and writes its trajectory and the monolithic reference to
+//! `$CARGO_TARGET_TMPDIR/coupling/` for the fmpy and SSP masters in `fmu-tests/`.
+//!
+//! FMUs: next to `$SEATED_HUMAN_FMU` when set (`cargo xtask test` sets it), otherwise laid
+//! out from `modelDescription/` and the cdylib cargo built for this test run.
+
+use fmi_rs::fmi2::log::DefaultLogger;
+use fmi_rs::fmi2::types::fmi2Status;
+use fmi_rs::fmi2::{CS, FMU2};
+use fmi_rs::model_description::fmi2::ModelDescription;
+use seated_human::model::seat_vehicle::coupled::{cosimulate, monolithic, relative_rms_error, Trajectory, RECORDED};
+use seated_human::model::seat_vehicle::SeatVehicleParameters;
+use seated_human::model::seated_human::SeatedHumanParameters;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+const STEP: f64 = 1e-3;
+const STOP: f64 = 3.0;
+const ACCELERATIONS: [&str; 4] = ["seat_ax", "seat_az", "floor_ax", "floor_az"];
+const FORCES: [&str; 4] = ["seat_Fx", "seat_Fz", "feet_Fx", "feet_Fz"];
+
+fn unzipped(id: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("coupling_fmi_rs-{id}"));
+    if dir.exists() {
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+    std::fs::create_dir_all(&dir).unwrap();
+    if let Some(human) = std::env::var_os("SEATED_HUMAN_FMU") {
+        let fmu = Path::new(&human).with_file_name(format!("{id}.fmu"));
+        fmi_rs::zip::extract_zip_archive(&fmu, &dir).unwrap_or_else(|e| panic!("cannot unzip {}: {e:?}", fmu.display()));
+        return dir;
+    }
+    let xml = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription").join(format!("{id}.xml"));
+    std::fs::copy(&xml, dir.join("modelDescription.xml")).unwrap();
+    let exe = std::env::current_exe().unwrap();
+    let profile_dir = exe.parent().and_then(Path::parent).unwrap();
+    let library = [profile_dir.join("libseated_human.so"), exe.parent().unwrap().join("libseated_human.so")]
+        .into_iter()
+        .find(|p| p.is_file())
+        .unwrap_or_else(|| panic!("libseated_human.so not found in {}", profile_dir.display()));
+    std::fs::create_dir_all(dir.join("binaries/linux64")).unwrap();
+    std::fs::copy(&library, dir.join(format!("binaries/linux64/{id}.so"))).unwrap();
+    std::fs::create_dir_all(dir.join("resources")).unwrap();
+    dir
+}
+
+struct Slave {
+    fmu: Arc<FMU2<CS>>,
+    md: ModelDescription,
+}
+
+impl Slave {
+    fn new(id: &str) -> Slave {
+        let dir = unzipped(id);
+        let md = ModelDescription::from_path(&dir.join("modelDescription.xml")).unwrap();
+        let fmu = FMU2::<CS>::new(&dir, id, id, &md.guid, false, false, false, Arc::new(DefaultLogger::default()), true)
+            .unwrap_or_else(|e| panic!("fmi-rs cannot instantiate {id}: {e:?}"));
+        Slave { fmu, md }
+    }
+    fn vrs(&self, names: &[&str]) -> Vec<u32> {
+        names.iter().map(|n| self.md.variable_by_name(n).unwrap_or_else(|_| panic!("no {n}")).valueReference).collect()
+    }
+    fn get(&self, names: &[&str]) -> Vec<f64> {
+        let mut v = vec![0.0; names.len()];
+        assert_eq!(self.fmu.getReal(&self.vrs(names), &mut v), fmi2Status::Ok);
+        v
+    }
+    fn set(&self, names: &[&str], values: &[f64]) {
+        assert_eq!(self.fmu.setReal(&self.vrs(names), values), fmi2Status::Ok);
+    }
+}
+
+fn human_parameters() -> SeatedHumanParameters {
+    SeatedHumanParameters { feet_on_seat: false, ..Default::default() }
+}
+
+/// The master: same scheme as `coupled::cosimulate`.
+fn fmi_rs_master() -> Trajectory {
+    let human = Slave::new("SeatedHuman");
+    let vehicle = Slave::new("SeatVehicle");
+    assert_eq!(human.fmu.setBoolean(&human.vrs(&["feet_on_seat"]), &[0]), fmi2Status::Ok);
+    assert_eq!(vehicle.fmu.setBoolean(&vehicle.vrs(&["feet_on_seat"]), &[0]), fmi2Status::Ok);
+    for s in [&human, &vehicle] {
+        assert_eq!(s.fmu.setupExperiment(None, 0.0, Some(STOP)), fmi2Status::Ok);
+        assert_eq!(s.fmu.enterInitializationMode(), fmi2Status::Ok);
+    }
+    // level the seat for this occupant: its static forces, read in initialization mode
+    let statics = human.get(&["seat_Fz", "feet_Fz"]);
+    vehicle.set(&["seat_static_load", "feet_static_load"], &statics);
+    vehicle.set(&FORCES, &human.get(&FORCES));
+    for s in [&human, &vehicle] {
+        assert_eq!(s.fmu.exitInitializationMode(), fmi2Status::Ok);
+    }
+    let mut trajectory = Trajectory { time: Vec::new(), columns: vec![Vec::new(); RECORDED.len()] };
+    let record = |trajectory: &mut Trajectory, t: f64| {
+        trajectory.time.push(t);
+        for (i, name) in RECORDED.iter().enumerate() {
+            let from = if ["seat_az", "floor_az", "seat_ax"].contains(name) { &vehicle } else { &human };
+            trajectory.columns[i].push(from.get(&[name])[0]);
+        }
+    };
+    record(&mut trajectory, 0.0);
+    let mut accelerations = vehicle.get(&ACCELERATIONS);
+    let mut forces = human.get(&FORCES);
+    let steps = (STOP / STEP).round() as usize;
+    for n in 0..steps {
+        let t = n as f64 * STEP;
+        human.set(&ACCELERATIONS, &accelerations);
+        vehicle.set(&FORCES, &forces);
+        assert_eq!(human.fmu.doStep(t, STEP, 1), fmi2Status::Ok);
+        assert_eq!(vehicle.fmu.doStep(t, STEP, 1), fmi2Status::Ok);
+        accelerations = vehicle.get(&ACCELERATIONS);
+        forces = human.get(&FORCES);
+        record(&mut trajectory, (n + 1) as f64 * STEP);
+    }
+    assert_eq!(human.fmu.terminate(), fmi2Status::Ok);
+    assert_eq!(vehicle.fmu.terminate(), fmi2Status::Ok);
+    trajectory
+}
+
+fn write_csv(path: &Path, t: &Trajectory) {
+    let mut f = std::io::BufWriter::new(std::fs::File::create(path).unwrap());
+    writeln!(f, "time,{}", RECORDED.join(",")).unwrap();
+    for (k, time) in t.time.iter().enumerate() {
+        let row: Vec<String> = t.columns.iter().map(|c| format!("{:.17e}", c[k])).collect();
+        writeln!(f, "{time:.17e},{}", row.join(",")).unwrap();
+    }
+}
+
+#[test]
+fn fmi_rs_master_reproduces_the_in_process_coupling_and_the_reference() {
+    let rust = fmi_rs_master();
+    let in_process = cosimulate(&human_parameters(), &SeatVehicleParameters::default(), STEP, STOP).unwrap();
+    let reference = monolithic(&human_parameters(), &SeatVehicleParameters::default(), STEP, STOP, 1e-4).unwrap();
+    for name in RECORDED {
+        let same = relative_rms_error(rust.column(name), in_process.column(name));
+        let coupling = relative_rms_error(rust.column(name), reference.column(name));
+        println!("{name}: fmi-rs master vs in-process {same:.1e}, vs monolithic reference {coupling:.2e}");
+        assert!(same < 1e-9, "{name}: the FMUs through fmi-rs differ from the in-process models by {same}");
+        assert!(coupling < 0.03, "{name}: coupling error {coupling} at 1 ms");
+    }
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("coupling");
+    std::fs::create_dir_all(&dir).unwrap();
+    write_csv(&dir.join("fmi_rs_master.csv"), &rust);
+    write_csv(&dir.join("monolithic_reference.csv"), &reference);
+}
