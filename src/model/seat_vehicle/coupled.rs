@@ -25,7 +25,8 @@ use crate::numerics::state_space::StateSpace;
 use nalgebra::{DMatrix, DVector};
 
 /// Signals recorded at the communication points.
-pub const RECORDED: [&str; 8] = ["seat_az", "floor_az", "seat_ax", "seat_Fz", "feet_Fz", "L5S1_Fc", "L5S1_Fs", "head_az"];
+pub const RECORDED: [&str; 11] =
+    ["seat_az", "floor_az", "seat_ax", "seat_Fz", "feet_Fz", "L5S1_Fc", "L5S1_Fs", "head_az", "head_ax", "torso_az", "pelvis_az"];
 
 /// A recorded run: time and one column per [`RECORDED`] signal.
 #[derive(Debug, Clone, Default)]
@@ -110,6 +111,9 @@ fn record(trajectory: &mut Trajectory, t: f64, human: &Values, vehicle: &Values)
         human.real(h::L5S1_FC),
         human.real(h::L5S1_FS),
         human.real(h::HEAD_AZ),
+        human.real(h::HEAD_AX),
+        human.real(h::TORSO_AZ),
+        human.real(h::PELVIS_AZ),
     ];
     for (c, x) in trajectory.columns.iter_mut().zip(row) {
         c.push(x);
@@ -242,7 +246,19 @@ pub fn monolithic(human: &SeatedHumanParameters, vehicle: &SeatVehicleParameters
             return Err(ModelError::Failed(format!("seat deflection {d} m leaves the free travel at t = {t} s")));
         }
         trajectory.time.push(t);
-        let row = [u[1], u[3], u[0], y[out("seat_Fz")], y[out("feet_Fz")], y[out("L5S1_Fc")], y[out("L5S1_Fs")], y[out("head_az")]];
+        let row = [
+            u[1],
+            u[3],
+            u[0],
+            y[out("seat_Fz")],
+            y[out("feet_Fz")],
+            y[out("L5S1_Fc")],
+            y[out("L5S1_Fs")],
+            y[out("head_az")],
+            y[out("head_ax")],
+            y[out("torso_az")],
+            y[out("pelvis_az")],
+        ];
         for (c, value) in trajectory.columns.iter_mut().zip(row) {
             c.push(value);
         }

@@ -40,6 +40,7 @@
 pub mod coupled;
 pub mod fmu;
 pub mod road;
+pub mod sweep;
 
 use road::{Bump, Road};
 

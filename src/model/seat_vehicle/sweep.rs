@@ -1,0 +1,220 @@
+//! Parameter sweeps of the coupled occupant and vehicle (seed 002: seat stiffness
+//! 7–24 kN/m at c = 980 N·s/m), run locally on worker threads, one tidy table out.
+//!
+//! Each point is a co-simulation ([`super::coupled::cosimulate`], the same models the
+//! FMUs serve) at communication step `step_s` (1 ms: coupling error ≈ 1.6 % on the seat
+//! acceleration, see README "Vehicle coupling") over `duration_s`, assessed with
+//! [`crate::assessment::report::assess`]; the first `settle_s` seconds (road fade-in) are
+//! left out of the assessment.
+
+use super::coupled::cosimulate;
+use super::SeatVehicleParameters;
+use crate::assessment::report::{assess, Exposure};
+use crate::assessment::{metrics, weight, Weighting};
+use crate::model::seated_human::{Posture, SeatedHuman, SeatedHumanParameters};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+/// One point of the sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Point {
+    pub seat_stiffness: f64,
+    pub seat_damping: f64,
+    pub road_class: i32,
+    pub speed: f64,
+    pub body_mass: f64,
+    pub body_height: f64,
+    pub posture: Posture,
+}
+
+/// The full factorial grid of the given values.
+pub fn grid(k: &[f64], c: &[f64], class: &[i32], speed: &[f64], mass: &[f64], height: &[f64], posture: &[Posture]) -> Vec<Point> {
+    let mut points = Vec::new();
+    for &posture in posture {
+        for &body_height in height {
+            for &body_mass in mass {
+                for &road_class in class {
+                    for &speed in speed {
+                        for &seat_damping in c {
+                            for &seat_stiffness in k {
+                                points.push(Point { seat_stiffness, seat_damping, road_class, speed, body_mass, body_height, posture });
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    points
+}
+
+/// Results of one point (weighted values in m/s², doses in m/s², forces in N).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    pub point: Point,
+    pub seat_awz: f64,
+    pub seat_awx: f64,
+    pub head_awz: f64,
+    pub head_awx: f64,
+    pub torso_awz: f64,
+    pub pelvis_awz: f64,
+    pub seat_vdv_z: f64,
+    pub a8: f64,
+    pub l5s1_fc_dynamic_rms: f64,
+    pub dz_seat: f64,
+    pub dz_l5s1: f64,
+    pub r_l5s1: f64,
+}
+
+pub const COLUMNS: [&str; 19] = [
+    "seat_stiffness", "seat_damping", "road_class", "speed", "body_mass", "body_height", "posture", "seat_awz", "seat_awx",
+    "head_awz", "head_awx", "torso_awz", "pelvis_awz", "seat_vdv_z", "a8", "l5s1_fc_dynamic_rms", "dz_seat", "dz_l5s1", "r_l5s1",
+];
+
+impl Row {
+    pub fn csv(&self) -> String {
+        let p = &self.point;
+        format!(
+            "{},{},{},{},{},{},{},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.4},{:.4},{:.4},{:.5}",
+            p.seat_stiffness, p.seat_damping, p.road_class, p.speed, p.body_mass, p.body_height, p.posture.name(), self.seat_awz,
+            self.seat_awx, self.head_awz, self.head_awx, self.torso_awz, self.pelvis_awz, self.seat_vdv_z, self.a8,
+            self.l5s1_fc_dynamic_rms, self.dz_seat, self.dz_l5s1, self.r_l5s1
+        )
+    }
+}
+
+/// Sweep settings.
+#[derive(Debug, Clone, Copy)]
+pub struct Settings {
+    pub step_s: f64,
+    pub duration_s: f64,
+    pub settle_s: f64,
+    pub threads: usize,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings { step_s: 1e-3, duration_s: 30.0, settle_s: 2.0, threads: std::thread::available_parallelism().map_or(1, |n| n.get()) }
+    }
+}
+
+/// Runs one point.
+pub fn run_point(point: &Point, base: &SeatVehicleParameters, settings: &Settings) -> Result<Row, String> {
+    let human = SeatedHumanParameters {
+        body_mass_kg: point.body_mass,
+        body_height_m: point.body_height,
+        posture: point.posture,
+        feet_on_seat: false,
+        ..Default::default()
+    };
+    let vehicle = SeatVehicleParameters {
+        seat_stiffness: point.seat_stiffness,
+        seat_damping: point.seat_damping,
+        road_class: point.road_class,
+        speed_m_per_s: point.speed,
+        ..base.clone()
+    };
+    let run = cosimulate(&human, &vehicle, settings.step_s, settings.duration_s).map_err(|e| e.to_string())?;
+    let fs = 1.0 / settings.step_s;
+    let skip = (settings.settle_s * fs).round() as usize;
+    let col = |name: &str| run.column(name)[skip.min(run.time.len())..].to_vec();
+    let l5s1_static = SeatedHuman::new(&human).map_err(|e| e.to_string())?.static_output("L5S1_Fc").unwrap();
+    let (ax, az, fc) = (col("seat_ax"), col("seat_az"), col("L5S1_Fc"));
+    let a = assess(fs, &ax, &az, &fc, l5s1_static, Exposure::default());
+    let awz = |name: &str| metrics::rms(&weight(Weighting::Wk, &col(name), fs));
+    let dynamic: Vec<f64> = fc.iter().map(|f| f - l5s1_static).collect();
+    Ok(Row {
+        point: point.clone(),
+        seat_awz: a.seat_z.rms,
+        seat_awx: a.seat_x.rms,
+        head_awz: awz("head_az"),
+        head_awx: metrics::rms(&weight(Weighting::Wd, &col("head_ax"), fs)),
+        torso_awz: awz("torso_az"),
+        pelvis_awz: awz("pelvis_az"),
+        seat_vdv_z: a.seat_z.vdv,
+        a8: a.daily.a8,
+        l5s1_fc_dynamic_rms: metrics::rms(&dynamic),
+        dz_seat: a.dz_seat,
+        dz_l5s1: a.dz_l5s1,
+        r_l5s1: a.risk_l5s1.r,
+    })
+}
+
+/// Runs all points on `settings.threads` workers; `progress(done, total)` after each point.
+/// Rows come back in the order of `points`.
+pub fn run(points: &[Point], base: &SeatVehicleParameters, settings: &Settings, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<Vec<Row>, String> {
+    let next = AtomicUsize::new(0);
+    let done = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<Result<Row, String>>>> = Mutex::new(vec![None; points.len()]);
+    std::thread::scope(|scope| {
+        for _ in 0..settings.threads.max(1).min(points.len().max(1)) {
+            scope.spawn(|| loop {
+                let i = next.fetch_add(1, Ordering::SeqCst);
+                if i >= points.len() {
+                    break;
+                }
+                let row = run_point(&points[i], base, settings);
+                results.lock().unwrap()[i] = Some(row);
+                progress(done.fetch_add(1, Ordering::SeqCst) + 1, points.len());
+            });
+        }
+    });
+    results.into_inner().unwrap().into_iter().map(|r| r.expect("every point ran")).collect()
+}
+
+/// The tidy table: one row per point, [`COLUMNS`] as header.
+pub fn to_csv(rows: &[Row]) -> String {
+    let mut s = COLUMNS.join(",");
+    s.push('\n');
+    for r in rows {
+        s.push_str(&r.csv());
+        s.push('\n');
+    }
+    s
+}
+
+/// SVG plot like seed 002's figure 3: Wk-weighted r.m.s. of head, torso, pelvis and seat vs
+/// seat stiffness (first road class / speed / subject of the rows).
+pub fn plot_svg(rows: &[Row], path: &std::path::Path) -> Result<(), String> {
+    use plotters::prelude::*;
+    let Some(first) = rows.first() else { return Err("no rows to plot".into()) };
+    let same = |r: &&Row| {
+        let (a, b) = (&r.point, &first.point);
+        a.road_class == b.road_class && a.speed == b.speed && a.body_mass == b.body_mass && a.seat_damping == b.seat_damping && a.posture == b.posture && a.body_height == b.body_height
+    };
+    let mut selected: Vec<&Row> = rows.iter().filter(same).collect();
+    selected.sort_by(|a, b| a.point.seat_stiffness.total_cmp(&b.point.seat_stiffness));
+    let series: [(&str, fn(&Row) -> f64, RGBColor); 4] = [
+        ("head", |r| r.head_awz, RED),
+        ("torso", |r| r.torso_awz, BLUE),
+        ("pelvis", |r| r.pelvis_awz, GREEN),
+        ("seat", |r| r.seat_awz, BLACK),
+    ];
+    let kmin = selected.first().unwrap().point.seat_stiffness / 1e3;
+    let kmax = (selected.last().unwrap().point.seat_stiffness / 1e3).max(kmin + 1.0);
+    let ymax = selected.iter().flat_map(|r| series.iter().map(move |s| (s.1)(r))).fold(0.0f64, f64::max) * 1.1 + 1e-9;
+    let root = SVGBackend::new(path, (800, 500)).into_drawing_area();
+    let e = |e: &dyn std::fmt::Display| e.to_string();
+    root.fill(&WHITE).map_err(|x| e(&x))?;
+    let p = &first.point;
+    let title = format!("Wk-weighted rms, road class {}, {} m/s, {} kg, c = {} N·s/m", p.road_class, p.speed, p.body_mass, p.seat_damping);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 18))
+        .margin(15)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(kmin..kmax, 0.0..ymax)
+        .map_err(|x| e(&x))?;
+    chart.configure_mesh().x_desc("seat stiffness k [kN/m]").y_desc("a_wz [m/s²]").draw().map_err(|x| e(&x))?;
+    for (name, f, color) in series {
+        let pts: Vec<(f64, f64)> = selected.iter().map(|r| (r.point.seat_stiffness / 1e3, f(r))).collect();
+        chart
+            .draw_series(LineSeries::new(pts, color))
+            .map_err(|x| e(&x))?
+            .label(name)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+    }
+    chart.configure_series_labels().background_style(WHITE).border_style(BLACK).draw().map_err(|x| e(&x))?;
+    root.present().map_err(|x| e(&x))?;
+    Ok(())
+}
