@@ -46,3 +46,24 @@ fn seat_stiffness_sweep_writes_a_tidy_table_and_a_plot() {
     plot_svg(&rows, &dir.join("weighted_rms_vs_k.svg")).unwrap();
     assert!(std::fs::metadata(dir.join("weighted_rms_vs_k.svg")).unwrap().len() > 1000);
 }
+
+#[test]
+fn sweep_subcommand_parses_and_runs() {
+    use clap::Parser;
+    #[derive(clap::Parser)]
+    struct Cli {
+        #[command(subcommand)]
+        command: Command,
+    }
+    #[derive(clap::Subcommand)]
+    enum Command {
+        Sweep(seated_human::assessment::cli::SweepArgs),
+    }
+    let cli = Cli::try_parse_from(["seated-human", "sweep", "--k", "9000,18000", "--duration", "2", "--step", "0.002", "--threads", "1"]).unwrap();
+    let Command::Sweep(args) = cli.command;
+    let mut out = Vec::new();
+    seated_human::assessment::cli::sweep(&args, &mut out).unwrap();
+    let text = String::from_utf8(out).unwrap();
+    assert_eq!(text.lines().count(), 3, "{text}");
+    assert!(text.lines().nth(1).unwrap().starts_with("9000,980,3,15,85,1.76,standard,"));
+}
