@@ -3,7 +3,7 @@
 //! communication steps 0.1–10 ms. Set SEATED_HUMAN_COUPLING_TABLE=1 for the full table
 //! over a longer run (printed; see README "Vehicle coupling").
 
-use seated_human::model::seat_vehicle::coupled::{cosimulate, monolithic, relative_rms_error, Trajectory};
+use seated_human::model::seat_vehicle::coupled::{cosimulate, cosimulate_with, monolithic, relative_rms_error, Trajectory};
 use seated_human::model::seat_vehicle::SeatVehicleParameters;
 use seated_human::model::seated_human::SeatedHumanParameters;
 
@@ -54,5 +54,33 @@ fn monolithic_reference_is_converged_in_its_internal_step() {
         let e = relative_rms_error(a.column(s), b.column(s));
         println!("reference {s}: dt 0.1 ms vs 0.05 ms: {e:.2e}");
         assert!(e < 1e-3, "{s}: {e}");
+    }
+}
+
+#[test]
+fn input_extrapolation_is_more_accurate_at_small_steps_and_unstable_at_large_ones() {
+    let full = std::env::var_os("SEATED_HUMAN_COUPLING_TABLE").is_some();
+    let stop = if full { 10.0 } else { 2.0 };
+    let vehicle = SeatVehicleParameters::default();
+    let fine = 1e-4;
+    let reference = monolithic(&human(), &vehicle, fine, stop, fine).unwrap();
+    let steps: &[f64] = if full { &[1e-4, 2e-4, 5e-4, 1e-3, 2e-3, 5e-3, 1e-2] } else { &[1e-3, 1e-2] };
+    let signals = ["seat_az", "floor_az", "L5S1_Fc", "L5S1_Fs", "head_az"];
+    println!("with first input derivatives (linear extrapolation of the last two exchanged values), {stop} s");
+    println!("step_ms {}", signals.join(" "));
+    let mut errors = Vec::new();
+    for &h in steps {
+        let e: Vec<f64> = match cosimulate_with(&human(), &vehicle, h, stop, true) {
+            Ok(run) => signals.iter().map(|s| relative_rms_error(run.column(s), &at_step(&reference, fine, h, s))).collect(),
+            Err(_) => vec![f64::INFINITY; signals.len()],
+        };
+        println!("{:7.1} {}", h * 1e3, e.iter().map(|x| format!("{x:.2e}")).collect::<Vec<_>>().join(" "));
+        errors.push((h, e));
+    }
+    let at = |h: f64| &errors.iter().find(|(s, _)| (*s - h).abs() < 1e-12).unwrap().1;
+    for (i, s) in signals.iter().enumerate() {
+        assert!(at(1e-3)[i] < 2e-3, "{s}: {} at 1 ms with extrapolation", at(1e-3)[i]);
+        // the extrapolated explicit coupling loses stability at 10 ms (see README)
+        assert!(!(at(1e-2)[i] < 1.0), "{s}: expected the 10 ms extrapolated run to be unstable");
     }
 }

@@ -122,6 +122,19 @@ fn record(trajectory: &mut Trajectory, t: f64, human: &Values, vehicle: &Values)
 
 /// Co-simulation of the pair with communication step `h` up to `stop_s` (module docs).
 pub fn cosimulate(human: &SeatedHumanParameters, vehicle: &SeatVehicleParameters, h: f64, stop_s: f64) -> Result<Trajectory, ModelError> {
+    cosimulate_with(human, vehicle, h, stop_s, false)
+}
+
+/// As [`cosimulate`]; with `extrapolate`, the master also passes first input derivatives
+/// (`fmi2SetRealInputDerivatives`), the slope of the last two exchanged values, so each
+/// model extrapolates its inputs linearly over the step instead of holding them.
+pub fn cosimulate_with(
+    human: &SeatedHumanParameters,
+    vehicle: &SeatVehicleParameters,
+    h: f64,
+    stop_s: f64,
+    extrapolate: bool,
+) -> Result<Trajectory, ModelError> {
     let (mut hv, mut vv) = coupled_values(human, vehicle)?;
     let mut hm: Box<dyn CoSimulation> = crate::model::seated_human::fmu::create(&hv)?;
     let mut vm: Box<dyn CoSimulation> = super::fmu::create(&vv)?;
@@ -130,7 +143,9 @@ pub fn cosimulate(human: &SeatedHumanParameters, vehicle: &SeatVehicleParameters
     let mut trajectory = Trajectory::new();
     record(&mut trajectory, 0.0, &hv, &vv);
     let steps = (stop_s / h).round() as usize;
-    let none = InputDerivatives::default();
+    let mut human_derivatives = InputDerivatives::default();
+    let mut vehicle_derivatives = InputDerivatives::default();
+    let mut previous: Option<(Vec<f64>, Vec<f64>)> = None;
     for n in 0..steps {
         let t = n as f64 * h;
         let accelerations: Vec<f64> = VEHICLE_OUT.iter().map(|r| vv.real(*r)).collect();
@@ -138,9 +153,14 @@ pub fn cosimulate(human: &SeatedHumanParameters, vehicle: &SeatVehicleParameters
         for i in 0..4 {
             hv.set_real(HUMAN_IN[i], accelerations[i]);
             vv.set_real(VEHICLE_IN[i], forces[i]);
+            if let (true, Some((a0, f0))) = (extrapolate, &previous) {
+                human_derivatives.set(HUMAN_IN[i], 1, (accelerations[i] - a0[i]) / h);
+                vehicle_derivatives.set(VEHICLE_IN[i], 1, (forces[i] - f0[i]) / h);
+            }
         }
-        hm.do_step(t, h, &hv, &none)?;
-        vm.do_step(t, h, &vv, &none)?;
+        previous = Some((accelerations, forces));
+        hm.do_step(t, h, &hv, &human_derivatives)?;
+        vm.do_step(t, h, &vv, &vehicle_derivatives)?;
         hm.write_outputs(&mut hv);
         vm.write_outputs(&mut vv);
         record(&mut trajectory, (n + 1) as f64 * h, &hv, &vv);
