@@ -115,6 +115,8 @@ pub enum Command {
     Calibrate(calibrate::CalibrateArgs),
     /// Virtual lab: write a synthetic shaker dataset, optionally with an injected effect.
     Synth(calibrate::SynthArgs),
+    /// Seat k/c × road × speed × subject sweep of the occupant in SeatVehicle (tidy CSV, plot).
+    Sweep(crate::assessment::cli::SweepArgs),
 }
 
 impl Cli {
@@ -175,6 +177,7 @@ pub fn run(
     match &cli.command {
         Command::Calibrate(args) => calibrate::run_calibrate(args, &parameters, stdout),
         Command::Synth(args) => calibrate::run_synth(args, stdout),
+        Command::Sweep(args) => crate::assessment::cli::sweep(args, stdout).map_err(CliError),
         Command::Modes { json } => {
             let model = build(&parameters)?;
             write_modes(&model, *json, stdout)
