@@ -392,42 +392,38 @@ fn get_values<T>(
     nvr: usize,
     value: *mut T,
     value_type: ValueType,
-    mut write: impl FnMut(&mut Instance, &mut T, Value),
+    mut write: impl FnMut(&mut T, &Value),
 ) -> fmi2Status {
     run(c, function, Call::GetValues, || format!("nvr = {nvr}"), |instance| {
         let references = unsafe { input_slice(vr, nvr, "vr")? };
         let out = unsafe { output_slice(value, nvr, "value")? };
-        let values = instance.get_values(references, value_type)?;
-        for (slot, v) in out.iter_mut().zip(values) {
-            write(instance, slot, v);
-        }
-        Ok(fmi2OK)
+        instance.get_values(references, value_type, |i, v| write(&mut out[i], v))
     })
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
-    get_values(c, "fmi2GetReal", vr, nvr, value, ValueType::Real, |_, slot, v| {
+    get_values(c, "fmi2GetReal", vr, nvr, value, ValueType::Real, |slot, v| {
         if let Value::Real(x) = v {
-            *slot = x;
+            *slot = *x;
         }
     })
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
-    get_values(c, "fmi2GetInteger", vr, nvr, value, ValueType::Integer, |_, slot, v| {
+    get_values(c, "fmi2GetInteger", vr, nvr, value, ValueType::Integer, |slot, v| {
         if let Value::Integer(i) = v {
-            *slot = i;
+            *slot = *i;
         }
     })
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
-    get_values(c, "fmi2GetBoolean", vr, nvr, value, ValueType::Boolean, |_, slot, v| {
+    get_values(c, "fmi2GetBoolean", vr, nvr, value, ValueType::Boolean, |slot, v| {
         if let Value::Boolean(b) = v {
-            *slot = if b { fmi2True } else { fmi2False };
+            *slot = if *b { fmi2True } else { fmi2False };
         }
     })
 }
@@ -435,16 +431,21 @@ pub extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference
 /// The returned strings stay valid until the next `fmi2GetString` on this instance.
 #[no_mangle]
 pub extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
-    let mut first = true;
-    get_values(c, "fmi2GetString", vr, nvr, value, ValueType::String, |instance, slot, v| {
-        if first {
-            instance.string_buffer.clear();
-            first = false;
+    run(c, "fmi2GetString", Call::GetValues, || format!("nvr = {nvr}"), |instance| {
+        let references = unsafe { input_slice(vr, nvr, "vr")? };
+        let out = unsafe { output_slice(value, nvr, "value")? };
+        let mut strings = Vec::with_capacity(nvr);
+        instance.get_values(references, ValueType::String, |_, v| {
+            if let Value::String(s) = v {
+                strings.push(super::logger::c_string(s));
+            }
+        })?;
+        // Moving the CStrings into the buffer keeps their heap data where it is.
+        instance.string_buffer = strings;
+        for (slot, s) in out.iter_mut().zip(&instance.string_buffer) {
+            *slot = s.as_ptr();
         }
-        if let Value::String(s) = v {
-            instance.string_buffer.push(super::logger::c_string(&s));
-            *slot = instance.string_buffer.last().expect("just pushed").as_ptr();
-        }
+        Ok(fmi2OK)
     })
 }
 
@@ -459,8 +460,7 @@ fn set_values<T: Copy>(
     run(c, function, Call::SetValues, || format!("nvr = {nvr}"), |instance| {
         let references = unsafe { input_slice(vr, nvr, "vr")? };
         let given = unsafe { input_slice(value, nvr, "value")? };
-        let values = given.iter().map(|&v| convert(v)).collect::<FmiResult<Vec<Value>>>()?;
-        instance.set_values(references, values)
+        instance.set_values(references, |i| convert(given[i]))
     })
 }
 

@@ -177,28 +177,36 @@ impl Instance {
         })
     }
 
-    /// Values of the variables `value_references`, which must all be of `value_type`
-    /// (`Integer` also reads enumerations).
-    pub fn get_values(&mut self, value_references: &[u32], value_type: ValueType) -> FmiResult<Vec<Value>> {
-        let mut specs = Vec::with_capacity(value_references.len());
+    /// Hands the values of the variables `value_references`, which must all be of
+    /// `value_type` (`Integer` also reads enumerations), to `write(index, value)`. All are
+    /// checked before any is handed out; nothing is allocated (this is the hot path of a
+    /// master's step).
+    pub fn get_values(&mut self, value_references: &[u32], value_type: ValueType, mut write: impl FnMut(usize, &Value)) -> FmiResult {
+        let mut needs_outputs = false;
         for &vr in value_references {
             let spec = self.variable(vr)?;
             check_type(spec, value_type)?;
-            specs.push(spec);
+            needs_outputs |= matches!(spec.causality, Causality::Output | Causality::CalculatedParameter);
         }
-        if specs.iter().any(|s| matches!(s.causality, Causality::Output | Causality::CalculatedParameter)) {
+        if needs_outputs {
             self.refresh_outputs()?;
         }
-        Ok(value_references.iter().map(|&vr| self.values.get(vr).expect("checked above").clone()).collect())
+        for (i, &vr) in value_references.iter().enumerate() {
+            write(i, self.values.get(vr).expect("checked above"));
+        }
+        Ok(fmi2Status::fmi2OK)
     }
 
-    /// Sets variables; all are checked before any is changed, so a refused call changes
-    /// nothing. Setting an input forgets the derivatives given for it: they belonged to
-    /// the previous value (a master sets value, then derivatives, for each step).
-    pub fn set_values(&mut self, value_references: &[u32], new_values: Vec<Value>) -> FmiResult {
+    /// Sets variables, the i-th to `value_at(i)`; all are checked before any is changed,
+    /// so a refused call changes nothing. Setting an input forgets the derivatives given for
+    /// it: they belonged to the previous value (a master sets value, then derivatives, for
+    /// each step). Nothing is allocated unless a tunable parameter changes in step mode (the
+    /// old values are kept then, to restore them if the model refuses the new ones).
+    pub fn set_values(&mut self, value_references: &[u32], value_at: impl Fn(usize) -> FmiResult<Value>) -> FmiResult {
         let mut parameters_changed = false;
-        for (&vr, value) in value_references.iter().zip(&new_values) {
+        for (i, &vr) in value_references.iter().enumerate() {
             let spec = self.variable(vr)?;
+            let value = value_at(i)?;
             let expected = match value {
                 Value::Real(_) => ValueType::Real,
                 Value::Integer(_) => ValueType::Integer,
@@ -207,14 +215,17 @@ impl Instance {
             };
             check_type(spec, expected)?;
             self.check_settable(spec)?;
-            check_value(spec, value)?;
+            check_value(spec, &value)?;
             parameters_changed |= spec.causality == Causality::Parameter;
         }
 
-        let mut previous = Vec::with_capacity(new_values.len());
-        for (&vr, value) in value_references.iter().zip(new_values) {
-            let old = self.values.set(vr, value).map_err(error)?;
-            previous.push((vr, old));
+        let retune = parameters_changed && self.state == InstanceState::StepComplete;
+        let mut previous = Vec::new();
+        for (i, &vr) in value_references.iter().enumerate() {
+            let old = self.values.set(vr, value_at(i)?).map_err(error)?;
+            if retune {
+                previous.push((vr, old));
+            }
             if self.model.description.variable(vr).is_some_and(|s| s.causality == Causality::Input) {
                 self.derivatives.remove(vr);
             }
@@ -223,7 +234,7 @@ impl Instance {
 
         match self.state {
             InstanceState::InitializationMode => self.simulation_stale = self.simulation.is_some(),
-            InstanceState::StepComplete if parameters_changed => {
+            InstanceState::StepComplete if retune => {
                 let simulation = self.simulation.as_mut().expect("a model exists after initialization");
                 if let Err(e) = simulation.retune(&self.values) {
                     for (vr, old) in previous.into_iter().rev() {

@@ -82,6 +82,27 @@ pub struct SeatedHumanFmu {
     u1: [f64; 4],
     u2: [f64; 4],
     y: [f64; 14],
+    /// Calculated parameters (value reference, value): fixed until the next retune.
+    calculated: Vec<(u32, f64)>,
+}
+
+/// Total mass, static disc forces and the Table 3 mode frequencies of a model.
+fn calculated_parameters(model: &SeatedHuman) -> Vec<(u32, f64)> {
+    let mut calculated = vec![(vr::TOTAL_MASS, model.total_mass_kg)];
+    for (name, r) in [
+        ("L3L4_Fc", vr::L3L4_FC_STATIC),
+        ("L3L4_Fs", vr::L3L4_FS_STATIC),
+        ("L4L5_Fc", vr::L4L5_FC_STATIC),
+        ("L4L5_Fs", vr::L4L5_FS_STATIC),
+        ("L5S1_Fc", vr::L5S1_FC_STATIC),
+        ("L5S1_Fs", vr::L5S1_FS_STATIC),
+    ] {
+        calculated.push((r, model.static_output(name).unwrap_or(f64::NAN)));
+    }
+    for (t, r) in MODE_VRS.iter().enumerate() {
+        calculated.push((*r, model.diagnostics.table3_match[t].map_or(f64::NAN, |i| model.modes[i].frequency_hz)));
+    }
+    calculated
 }
 
 /// The registry's factory for SeatedHuman.
@@ -90,7 +111,8 @@ pub fn create(values: &Values) -> Result<Box<dyn CoSimulation>, ModelError> {
     let simulator = Simulator::new(model.state_space.clone()).map_err(|e| ModelError::Failed(e.to_string()))?;
     debug_assert_eq!(INPUTS.len(), INPUT_VRS.len());
     debug_assert_eq!(OUTPUTS.len(), OUTPUT_VRS.len());
-    Ok(Box::new(SeatedHumanFmu { model, simulator, u0: [0.0; 4], u1: [0.0; 4], u2: [0.0; 4], y: [0.0; 14] }))
+    let calculated = calculated_parameters(&model);
+    Ok(Box::new(SeatedHumanFmu { model, simulator, u0: [0.0; 4], u1: [0.0; 4], u2: [0.0; 4], y: [0.0; 14], calculated }))
 }
 
 impl SeatedHumanFmu {
@@ -114,6 +136,7 @@ impl CoSimulation for SeatedHumanFmu {
             return Err(ModelError::Failed("retuning changed the state size".into()));
         }
         self.simulator.set_model(model.state_space.clone()).map_err(|e| ModelError::Failed(e.to_string()))?;
+        self.calculated = calculated_parameters(&model);
         self.model = model;
         Ok(())
     }
@@ -129,20 +152,8 @@ impl CoSimulation for SeatedHumanFmu {
                 values.set_real(*r, y[i]);
             }
         }
-        values.set_real(vr::TOTAL_MASS, self.model.total_mass_kg);
-        for (name, r) in [
-            ("L3L4_Fc", vr::L3L4_FC_STATIC),
-            ("L3L4_Fs", vr::L3L4_FS_STATIC),
-            ("L4L5_Fc", vr::L4L5_FC_STATIC),
-            ("L4L5_Fs", vr::L4L5_FS_STATIC),
-            ("L5S1_Fc", vr::L5S1_FC_STATIC),
-            ("L5S1_Fs", vr::L5S1_FS_STATIC),
-        ] {
-            values.set_real(r, self.model.static_output(name).unwrap_or(f64::NAN));
-        }
-        for (t, r) in MODE_VRS.iter().enumerate() {
-            let f = self.model.diagnostics.table3_match[t].map_or(f64::NAN, |i| self.model.modes[i].frequency_hz);
-            values.set_real(*r, f);
+        for &(r, value) in &self.calculated {
+            values.set_real(r, value);
         }
     }
 
