@@ -5,7 +5,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SeatedHuman"
-  guid="{762826b3-adb1-5ab3-820d-0455609c8730}"
+  guid="{50bf67d8-7caf-571d-ac98-c6ec80a75fae}"
   description="Seated human body under whole-body vibration: 2-D sagittal multibody model with lumbar spine L3-L5 and viscera; lumbar disc forces, seat and feet forces, head and trunk accelerations"
   generationTool="hand-written"
   version="0.1.0"
@@ -31,6 +31,7 @@
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
   </UnitDefinitions>
 
@@ -364,6 +365,18 @@
     <!-- 77 --><ScalarVariable name="torso_az" valueReference="313" causality="output" variability="continuous" initial="calculated"
         description="Absolute upper-torso acceleration, z up">
       <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 78 --><ScalarVariable name="parameter_file" valueReference="60" causality="parameter" variability="fixed" initial="exact"
+        description="JSON parameter file (e.g. calibrated.json of seated-human calibrate); relative names are resolved against the FMU's resources folder. When given, it replaces all other parameters">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- 79 --><ScalarVariable name="disc_damping" valueReference="61" causality="parameter" variability="fixed" initial="exact"
+        description="Viscous dashpot in parallel with each lumbar disc (discrete, non-proportional damping; 0 = absent, as in seed 000)">
+      <Real unit="N.s/m" start="0" min="0" max="1e6"/>
+    </ScalarVariable>
+    <!-- 80 --><ScalarVariable name="support_contact_stiffness" valueReference="62" causality="parameter" variability="fixed" initial="exact"
+        description="Backrest or hand contact: isotropic spring from the torso to the seat frame (0 = absent, as in seed 000); its force closes through feet_*">
+      <Real unit="N/m" start="0" min="0" max="1e8"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -192,3 +192,57 @@ fn declared_output_dependencies_match_the_feedthrough_of_the_model() {
         }
     }
 }
+
+fn instantiate_at(log: &Log, resources: &std::path::Path) -> fmi2Component {
+    let cb = callbacks(log);
+    let name = CString::new("occupant").unwrap();
+    let guid = CString::new(GUID).unwrap();
+    let location = CString::new(format!("file://{}", resources.display())).unwrap();
+    let c = fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), location.as_ptr(), &cb, fmi2False, fmi2False);
+    assert!(!c.is_null(), "{:?}", log.take());
+    c
+}
+
+#[test]
+fn a_parameter_file_in_the_resources_replaces_the_parameters() {
+    let dir = std::env::temp_dir().join(format!("seated-human-parameter-file-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // A calibration result: its "parameters" object is what counts.
+    std::fs::write(
+        dir.join("calibrated.json"),
+        r#"{"parameters": {"body_mass_kg": 90.0, "body_height_m": 1.80, "stiffness": {"pelvis_seat_axial_n_per_m": 80000.0}}, "measurement_model": {}}"#,
+    )
+    .unwrap();
+    std::fs::write(dir.join("broken.json"), "{\"parameters\": {\"body_mass_kg\": }").unwrap();
+    let log = Log::default();
+
+    let c = instantiate_at(&log, &dir);
+    let file = CString::new("calibrated.json").unwrap();
+    let files = [file.as_ptr()];
+    assert_eq!(fmi2SetString(c, &vr::PARAMETER_FILE, 1, files.as_ptr()), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
+    assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
+    assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK, "{:?}", log.take());
+    let mut expected_parameters = SeatedHumanParameters { body_mass_kg: 90.0, body_height_m: 1.80, ..Default::default() };
+    expected_parameters.stiffness.pelvis_seat_axial_n_per_m = 80_000.0;
+    let expected = SeatedHuman::new(&expected_parameters).unwrap();
+    assert!((get(c, vr::TOTAL_MASS) - 90.0).abs() < 1e-9);
+    let i = expected.diagnostics.table3_match[2].unwrap();
+    assert_eq!(get(c, vr::MODE3_F), expected.modes[i].frequency_hz);
+    // With a parameter file, single tunable parameters are refused, not silently ignored.
+    let k = 70_000.0;
+    assert_eq!(fmi2SetReal(c, &vr::PELVIS_SEAT_AXIAL_STIFFNESS, 1, &k), fmi2Status::fmi2Error);
+    assert!(log.take().iter().any(|m| m.text.contains("parameter_file")));
+    fmi2FreeInstance(c);
+
+    let c = instantiate_at(&log, &dir);
+    let file = CString::new("broken.json").unwrap();
+    let files = [file.as_ptr()];
+    assert_eq!(fmi2SetString(c, &vr::PARAMETER_FILE, 1, files.as_ptr()), fmi2Status::fmi2OK);
+    assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
+    assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2Error);
+    let messages = log.take();
+    assert!(messages.iter().any(|m| m.text.contains("broken.json") && m.text.contains("line 1")), "{messages:?}");
+    fmi2FreeInstance(c);
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -21,7 +21,7 @@ fn default_static_loads_are_those_of_the_default_occupant_with_feet_on_the_floor
 
 fn run(values: &Values, steps: usize, h: f64, mut each: impl FnMut(f64, &Values)) {
     let model = registry::find_by_guid(seat_vehicle::GUID).expect("SeatVehicle is registered");
-    let mut instance = (model.factory)(values).unwrap();
+    let mut instance = (model.factory)(values, &Default::default()).unwrap();
     let mut v = values.clone();
     for k in 0..steps {
         instance.do_step(k as f64 * h, h, &v, &InputDerivatives::default()).unwrap();

@@ -57,12 +57,7 @@ fn err(s: impl Into<String>) -> CliError {
 
 /// Parameters from a `calibrated.json` (its `parameters`) or a bare parameter JSON.
 pub fn load_parameters(path: &Path) -> Result<SeatedHumanParameters, CliError> {
-    let text = std::fs::read_to_string(path).map_err(|e| err(format!("{}: {e}", path.display())))?;
-    let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| err(format!("{}: line {}, column {}: {e}", path.display(), e.line(), e.column())))?;
-    let inner = v.get("parameters").cloned().unwrap_or(v);
-    let p: SeatedHumanParameters = serde_json::from_value(inner).map_err(|e| err(format!("{}: {e}", path.display())))?;
-    p.validate().map_err(|e| err(format!("{}: {e}", path.display())))?;
-    Ok(p)
+    SeatedHumanParameters::from_file(path).map_err(|e| err(e.to_string()))
 }
 
 pub fn run_calibrate(a: &CalibrateArgs, subject: &SeatedHumanParameters, out: &mut dyn Write) -> Result<(), CliError> {

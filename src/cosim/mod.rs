@@ -73,5 +73,13 @@ pub trait CoSimulation: Send {
     fn set_state(&mut self, state: &[f64]) -> Result<(), ModelError>;
 }
 
+/// What an instance knows of its surroundings, beyond the variable values.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct ModelContext<'a> {
+    /// The unpacked `resources/` folder of the FMU, when the importer gave one: relative
+    /// file names in parameters are resolved against it.
+    pub resource_dir: Option<&'a std::path::Path>,
+}
+
 /// Creates a model instance from the parameter and input values.
-pub type ModelFactory = fn(&Values) -> Result<Box<dyn CoSimulation>, ModelError>;
+pub type ModelFactory = fn(&Values, &ModelContext) -> Result<Box<dyn CoSimulation>, ModelError>;

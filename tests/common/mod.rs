@@ -27,7 +27,7 @@ pub struct MassSpring {
     velocity: f64,
 }
 
-fn create(values: &Values) -> Result<Box<dyn CoSimulation>, ModelError> {
+fn create(values: &Values, _context: &seated_human::cosim::ModelContext) -> Result<Box<dyn CoSimulation>, ModelError> {
     let mut model = MassSpring {
         mass: values.real(vr::MASS),
         stiffness: 0.0,

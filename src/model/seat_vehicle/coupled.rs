@@ -58,7 +58,7 @@ pub fn coupled_values(human: &SeatedHumanParameters, vehicle: &SeatVehicleParame
     h.set_real(seated_human::vr::BODY_MASS, human.body_mass_kg);
     h.set_integer(seated_human::vr::POSTURE, human.posture as i32);
     h.set_boolean(seated_human::vr::FEET_ON_SEAT, human.feet_on_seat);
-    let model = SeatedHuman::new(&crate::model::seated_human::fmu::parameters_from(&h)?)?;
+    let model = SeatedHuman::new(&crate::model::seated_human::fmu::parameters_from(&h, &Default::default())?)?;
     let mut v = Values::new(&seat_vehicle::DESCRIPTION);
     use seat_vehicle::vr;
     let p = vehicle;
@@ -136,8 +136,8 @@ pub fn cosimulate_with(
     extrapolate: bool,
 ) -> Result<Trajectory, ModelError> {
     let (mut hv, mut vv) = coupled_values(human, vehicle)?;
-    let mut hm: Box<dyn CoSimulation> = crate::model::seated_human::fmu::create(&hv)?;
-    let mut vm: Box<dyn CoSimulation> = super::fmu::create(&vv)?;
+    let mut hm: Box<dyn CoSimulation> = crate::model::seated_human::fmu::create(&hv, &Default::default())?;
+    let mut vm: Box<dyn CoSimulation> = super::fmu::create(&vv, &Default::default())?;
     hm.write_outputs(&mut hv);
     vm.write_outputs(&mut vv);
     let mut trajectory = Trajectory::new();

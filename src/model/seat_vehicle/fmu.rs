@@ -57,7 +57,7 @@ pub struct SeatVehicleFmu {
     time: f64,
 }
 
-pub fn create(values: &Values) -> Result<Box<dyn CoSimulation>, ModelError> {
+pub fn create(values: &Values, _context: &crate::cosim::ModelContext) -> Result<Box<dyn CoSimulation>, ModelError> {
     let vehicle = SeatVehicle::new(parameters_from(values)?).map_err(ModelError::Failed)?;
     // At rest, before the first step, the outputs are those of the static equilibrium.
     let force = [0.0, vehicle.p.seat_static_load, 0.0, vehicle.p.feet_static_load];

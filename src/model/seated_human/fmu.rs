@@ -4,7 +4,7 @@
 
 use super::{Posture, SeatedHuman, SeatedHumanParameters, INPUTS, OUTPUTS};
 use crate::cosim::generated::seated_human::vr;
-use crate::cosim::{CoSimulation, InputDerivatives, ModelError, Values};
+use crate::cosim::{CoSimulation, InputDerivatives, ModelContext, ModelError, Values};
 use crate::numerics::discretisation::Simulator;
 
 /// Value references of the inputs and outputs, in the state-space order.
@@ -19,8 +19,27 @@ const DAMPING_VRS: [u32; 8] = [
     vr::DAMPING_RATIO_MODE5, vr::DAMPING_RATIO_MODE6, vr::DAMPING_RATIO_MODE7, vr::DAMPING_RATIO_MODE8,
 ];
 
-/// The model parameters the variable values describe.
-pub fn parameters_from(values: &Values) -> Result<SeatedHumanParameters, ModelError> {
+/// The model parameters the variable values describe. A `parameter_file` replaces them all
+/// (relative names are resolved against the FMU's resources folder).
+pub fn parameters_from(values: &Values, context: &ModelContext) -> Result<SeatedHumanParameters, ModelError> {
+    let file = values.string(vr::PARAMETER_FILE);
+    if !file.is_empty() {
+        let path = std::path::Path::new(file);
+        let path = if path.is_absolute() {
+            path.to_path_buf()
+        } else {
+            match context.resource_dir {
+                Some(resources) => resources.join(path),
+                None => {
+                    return Err(ModelError::InvalidValue {
+                        variable: "parameter_file".into(),
+                        message: format!("'{file}' is relative, but the importer gave no resources folder"),
+                    })
+                }
+            }
+        };
+        return SeatedHumanParameters::from_file(&path);
+    }
     let posture_index = values.integer(vr::POSTURE);
     let posture = Posture::from_index(posture_index).ok_or_else(|| ModelError::InvalidValue {
         variable: "posture".into(),
@@ -63,6 +82,8 @@ pub fn parameters_from(values: &Values) -> Result<SeatedHumanParameters, ModelEr
         p.damping.table3[i] = values.real(*r);
     }
     p.damping.higher_modes = values.real(vr::DAMPING_RATIO_HIGHER_MODES);
+    p.extensions.disc_damping_ns_per_m = values.real(vr::DISC_DAMPING);
+    p.extensions.support_contact_n_per_m = values.real(vr::SUPPORT_CONTACT_STIFFNESS);
     let l = &mut p.static_loads;
     l.force_standard_n = values.real(vr::STATIC_FORCE_STANDARD);
     l.moment_standard_nm = values.real(vr::STATIC_MOMENT_STANDARD);
@@ -106,8 +127,8 @@ fn calculated_parameters(model: &SeatedHuman) -> Vec<(u32, f64)> {
 }
 
 /// The registry's factory for SeatedHuman.
-pub fn create(values: &Values) -> Result<Box<dyn CoSimulation>, ModelError> {
-    let model = SeatedHuman::new(&parameters_from(values)?)?;
+pub fn create(values: &Values, context: &ModelContext) -> Result<Box<dyn CoSimulation>, ModelError> {
+    let model = SeatedHuman::new(&parameters_from(values, context)?)?;
     let simulator = Simulator::new(model.state_space.clone()).map_err(|e| ModelError::Failed(e.to_string()))?;
     debug_assert_eq!(INPUTS.len(), INPUT_VRS.len());
     debug_assert_eq!(OUTPUTS.len(), OUTPUT_VRS.len());
@@ -131,7 +152,13 @@ impl SeatedHumanFmu {
 
 impl CoSimulation for SeatedHumanFmu {
     fn retune(&mut self, values: &Values) -> Result<(), ModelError> {
-        let model = SeatedHuman::new(&parameters_from(values)?)?;
+        if !values.string(vr::PARAMETER_FILE).is_empty() {
+            return Err(ModelError::InvalidValue {
+                variable: "parameter_file".into(),
+                message: "the parameters come from parameter_file; tunable parameters cannot be changed one by one".into(),
+            });
+        }
+        let model = SeatedHuman::new(&parameters_from(values, &ModelContext::default())?)?;
         if model.state_space.a.nrows() != self.model.state_space.a.nrows() {
             return Err(ModelError::Failed("retuning changed the state size".into()));
         }

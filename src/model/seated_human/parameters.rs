@@ -252,6 +252,30 @@ impl Default for SeatedHumanParameters {
     }
 }
 
+impl SeatedHumanParameters {
+    /// Parameters from JSON: either a parameter object (any field may be left out: the
+    /// default stands) or a calibration result (`calibrated.json`) whose `parameters`
+    /// object is used. Validated; errors name `source`, and line and column for bad JSON.
+    pub fn from_json(text: &str, source: &str) -> Result<SeatedHumanParameters, ModelError> {
+        let failed = |message: String| ModelError::InvalidValue { variable: "parameter_file".into(), message };
+        let value: serde_json::Value = serde_json::from_str(text)
+            .map_err(|e| failed(format!("{source}: line {}, column {}: {e}", e.line(), e.column())))?;
+        let inner = value.get("parameters").cloned().unwrap_or(value);
+        let parameters: SeatedHumanParameters = serde_json::from_value(inner).map_err(|e| failed(format!("{source}: {e}")))?;
+        parameters.validate().map_err(|e| failed(format!("{source}: {e}")))?;
+        Ok(parameters)
+    }
+
+    /// [`SeatedHumanParameters::from_json`] of a file.
+    pub fn from_file(path: &std::path::Path) -> Result<SeatedHumanParameters, ModelError> {
+        let text = std::fs::read_to_string(path).map_err(|e| ModelError::InvalidValue {
+            variable: "parameter_file".into(),
+            message: format!("{}: {e}", path.display()),
+        })?;
+        SeatedHumanParameters::from_json(&text, &path.display().to_string())
+    }
+}
+
 /// Valid range of body height [m] (anthropometric range the scaling of equations 1–4 covers).
 pub const BODY_HEIGHT_RANGE_M: (f64, f64) = (1.4, 2.1);
 /// Valid body mass [kg]: the scaling keeps the body-mass index between about 12 and 60.
