@@ -3,11 +3,14 @@
 //!
 //! Layers, from the physics out:
 //! - [`model`]: planar multibody assembly (rigid bodies, linear springs, rigid joints
-//!   eliminated as constraints) and the model definitions built on it;
+//!   eliminated as constraints) and the model definitions built on it (SeatedHuman,
+//!   SeatVehicle);
 //! - [`numerics`]: state-space form, exact discretisation, modes and modal damping;
 //! - [`analysis`]: frequency response functions;
 //! - [`assessment`]: ISO 2631-1/-5 whole-body vibration assessment, crossing and rainflow counts;
-//! - [`cli`]: the `seated-human` command-line tool (modes, FRFs, simulation, export);
+//! - [`calibration`]: fitting the model to measured data, effect library, model selection;
+//! - [`cli`]: the `seated-human` command-line tool (modes, FRFs, simulation, export,
+//!   calibrate, synth, sweep);
 //! - [`cosim`]: what a co-simulation model offers (pure Rust), and the registry of FMUs;
 //! - [`fmi`]: the FMI 2.0 C API adapter.
 
