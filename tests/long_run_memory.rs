@@ -2,7 +2,7 @@
 //! process must not be disturbed by other tests running in parallel).
 //!
 //! 10⁶ steps on the packaged release binary (`cargo xtask test`) or with
-//! `cargo test --release`; 2·10⁴ in a debug `cargo test` alone. 10⁷ steps (≈ 20 s):
+//! `cargo test --release`; 2·10⁴ in a debug `cargo test` alone. 10⁷ steps (≈ 30 s):
 //! `SEATED_HUMAN_FMU=<target>/fmu/SeatedHuman.fmu RSS_STEPS=10000000 cargo test --test long_run_memory -- --nocapture`.
 
 mod common;
