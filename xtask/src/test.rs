@@ -1,5 +1,7 @@
 //! `cargo xtask test`: every test of the project, in the order that lets each part use the
 //! freshly packaged FMU:
+//! 0. on Debian as root, install `libclang-dev` when missing (bindgen of the `fmi` importer
+//!    crate, a dev-dependency, needs it);
 //! 1. package the FMU (`cargo xtask fmu`) and build the `seated-human` CLI in release;
 //! 2. `cargo test --workspace --no-fail-fast` (the Rust importer test then drives the packaged FMU);
 //! 3. the fmpy tests in `fmu-tests/`, in a virtual environment `fmu-tests/.venv` created and
@@ -15,6 +17,7 @@ use std::process::Command;
 pub fn run() -> crate::Result<()> {
     let root = workspace::root();
     let mut failures: Vec<String> = Vec::new();
+    ensure_libclang();
 
     let fmu = match crate::package::build_fmus() {
         Ok(fmus) => fmus.into_iter().find(|f| f.info.model_identifier == "SeatedHuman").map(|f| f.path),
@@ -96,4 +99,34 @@ fn python_env(root: &Path) -> crate::Result<std::path::PathBuf> {
     )?;
     std::fs::write(&stamp, &wanted).map_err(|e| format!("cannot write {}: {e}", stamp.display()))?;
     Ok(python)
+}
+
+/// The `fmi` importer crate (dev-dependency, tests/importer_fmi_crate.rs) generates its
+/// bindings with bindgen, which needs libclang: install Debian's `libclang-dev` when it is
+/// missing and this runs as root with apt-get; otherwise say what is missing.
+fn ensure_libclang() {
+    let installed = Command::new("dpkg-query")
+        .args(["-W", "-f=${Status}", "libclang-dev"])
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).contains("install ok installed"))
+        .unwrap_or(false);
+    if installed {
+        return;
+    }
+    let root_user = Command::new("id").arg("-u").output().map(|o| String::from_utf8_lossy(&o.stdout).trim() == "0").unwrap_or(false);
+    let apt = Command::new("apt-get").arg("--version").output().is_ok();
+    if !(root_user && apt) {
+        eprintln!("xtask: libclang-dev is not installed and cannot be installed here (needs apt-get as root); the build of fmi-sys (bindgen) needs libclang");
+        return;
+    }
+    eprintln!("xtask: installing libclang-dev (bindgen, for the fmi importer crate)");
+    for args in [&["update", "-qq"][..], &["install", "-y", "-qq", "libclang-dev"][..]] {
+        match Command::new("apt-get").args(args).env("DEBIAN_FRONTEND", "noninteractive").status() {
+            Ok(status) if status.success() => {}
+            other => {
+                eprintln!("xtask: apt-get {} failed: {other:?}", args.join(" "));
+                return;
+            }
+        }
+    }
 }
