@@ -1,7 +1,9 @@
 //! `cargo xtask demo`: package the FMU and run it the way an importer does — unzip, load
 //! `binaries/linux64/<id>.so` through the independent `fmi-rs` importer, instantiate with
 //! the GUID of the packaged XML, step at 1 ms over 10 s with a seat excitation, record the
-//! lumbar forces — then write `<target>/demo/demo.csv` and `demo.svg`.
+//! lumbar forces — then write `<target>/demo/demo.csv` and `demo.svg`. Then the occupant in
+//! the vehicle: both packaged FMUs coupled over a road, assessed by ISO 2631, written to
+//! `coupled.csv` and `report.html` (`crate::coupled_demo`).
 
 use crate::model_description::ModelInfo;
 use crate::workspace;
@@ -112,21 +114,39 @@ fn check(status: fmi2Status, call: &str) -> crate::Result<()> {
 }
 
 pub fn run(fmu: Option<PathBuf>) -> crate::Result<()> {
-    let fmu_path = match fmu {
-        Some(path) => path,
-        None => crate::package::build_fmus()?
-            .into_iter()
-            .find(|f| f.info.model_identifier == "SeatedHuman")
-            .ok_or("no SeatedHuman FMU was packaged")?
-            .path,
+    let started = std::time::Instant::now();
+    let (fmu_path, vehicle_path) = match fmu {
+        // the vehicle FMU is expected next to a given SeatedHuman FMU, as `cargo xtask fmu` lays them out
+        Some(path) => {
+            let vehicle = path.with_file_name("SeatVehicle.fmu");
+            (path, vehicle)
+        }
+        None => {
+            let fmus = crate::package::build_fmus()?;
+            let find = |id: &str| {
+                fmus.iter().find(|f| f.info.model_identifier == id).map(|f| f.path.clone()).ok_or(format!("no {id} FMU was packaged"))
+            };
+            (find("SeatedHuman")?, find("SeatVehicle")?)
+        }
     };
     let out_dir = workspace::target_dir().join("demo");
+    human_alone(&fmu_path, &out_dir)?;
+    if !vehicle_path.is_file() {
+        return Err(format!("{} not found: the coupled demo needs it next to {}", vehicle_path.display(), fmu_path.display()));
+    }
+    crate::coupled_demo::run(&fmu_path, &vehicle_path, &out_dir)?;
+    println!("demo finished in {:.1} s", started.elapsed().as_secs_f64());
+    Ok(())
+}
+
+/// The SeatedHuman FMU alone under the synthetic seat excitation: demo.csv, demo.svg.
+fn human_alone(fmu_path: &Path, out_dir: &Path) -> crate::Result<()> {
     let unzip_dir = out_dir.join("SeatedHuman");
     if unzip_dir.exists() {
         std::fs::remove_dir_all(&unzip_dir).map_err(|e| format!("cannot clear {}: {e}", unzip_dir.display()))?;
     }
     std::fs::create_dir_all(&unzip_dir).map_err(|e| format!("cannot create {}: {e}", unzip_dir.display()))?;
-    fmi_rs::zip::extract_zip_archive(&fmu_path, &unzip_dir)
+    fmi_rs::zip::extract_zip_archive(fmu_path, &unzip_dir)
         .map_err(|e| format!("cannot unzip {}: {e:?}", fmu_path.display()))?;
     // What the importer reads: the XML inside the archive.
     let info = ModelInfo::from_path(&unzip_dir.join("modelDescription.xml"))?;
@@ -217,7 +237,7 @@ fn write_csv(path: &Path, time: &[f64], seat_az: &[f64], outputs: &[Vec<f64>]) -
     w.flush().map_err(err)
 }
 
-fn range(series: &[&[f64]]) -> std::ops::Range<f64> {
+pub(crate) fn range(series: &[&[f64]]) -> std::ops::Range<f64> {
     let lo = series.iter().flat_map(|s| s.iter()).cloned().fold(f64::INFINITY, f64::min);
     let hi = series.iter().flat_map(|s| s.iter()).cloned().fold(f64::NEG_INFINITY, f64::max);
     let pad = ((hi - lo) * 0.05).max(1e-9);

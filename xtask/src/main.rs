@@ -1,5 +1,6 @@
 //! Project tasks: `cargo xtask fmu | demo | test` (alias in `.cargo/config.toml`).
 
+mod coupled_demo;
 mod demo;
 mod docs;
 mod markdown;
@@ -24,10 +25,12 @@ enum Command {
     /// Build the library in release and package every modelDescription/*.xml as
     /// <target>/fmu/<modelIdentifier>.fmu, plus the coupled system SeatedHumanInVehicle.ssp.
     Fmu,
-    /// Build the FMU, run it through an FMI importer with a seat excitation and write
-    /// <target>/demo/demo.csv and demo.svg.
+    /// Build the FMUs, run SeatedHuman through an FMI importer with a seat excitation
+    /// (<target>/demo/demo.csv, demo.svg), then SeatedHuman and SeatVehicle coupled over a
+    /// road with the ISO 2631 assessment (<target>/demo/coupled.csv, report.html).
     Demo {
-        /// Run this FMU instead of building and packaging one.
+        /// Run this SeatedHuman FMU (and the SeatVehicle.fmu next to it) instead of
+        /// building and packaging them.
         #[arg(long)]
         fmu: Option<std::path::PathBuf>,
     },
