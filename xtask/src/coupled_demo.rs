@@ -15,6 +15,9 @@ use plotters::prelude::*;
 use seated_human::assessment::metrics::{ExposureLevel, A8_ACTION, A8_LIMIT, VDV_ACTION, VDV_LIMIT};
 use seated_human::assessment::report::{assess, Assessment, Exposure};
 use seated_human::assessment::weighting::{weight, Weighting};
+use seated_human::model::seat_vehicle::coupled::{cosimulate, relative_rms_error};
+use seated_human::model::seat_vehicle::SeatVehicleParameters;
+use seated_human::model::seated_human::SeatedHumanParameters;
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -198,6 +201,28 @@ pub fn simulate(human_fmu: &Path, vehicle_fmu: &Path, work_dir: &Path, s: &Scena
         return Err(format!("coupled run: {name} is not finite"));
     }
     Ok(run)
+}
+
+/// The same scenario co-simulated in process (`seat_vehicle::coupled::cosimulate`, no FMI
+/// calls): the largest relative r.m.s. difference of the fmi-rs run from it over the seat
+/// acceleration and the L5/S1 forces. The two use the same models and master scheme, so
+/// this is round-off (0.0 in practice); anything larger points at the FMI path.
+pub fn in_process_difference(run: &Run, s: &Scenario) -> crate::Result<f64> {
+    let human = SeatedHumanParameters { body_mass_kg: s.body_mass, body_height_m: s.body_height, feet_on_seat: false, ..Default::default() };
+    let vehicle = SeatVehicleParameters {
+        speed_m_per_s: s.speed,
+        road_class: s.road_class,
+        road_seed: s.road_seed as u64,
+        seat_stiffness: s.seat_stiffness,
+        seat_damping: s.seat_damping,
+        feet_on_seat: false,
+        ..Default::default()
+    };
+    let reference = cosimulate(&human, &vehicle, s.step, s.duration).map_err(|e| format!("in-process co-simulation: {e}"))?;
+    Ok(["seat_az", "seat_ax", "L5S1_Fc", "L5S1_Fs"]
+        .iter()
+        .map(|name| relative_rms_error(run.column(name), reference.column(name)))
+        .fold(0.0, f64::max))
 }
 
 /// The assessment of the part after `settle`.
@@ -394,6 +419,7 @@ pub fn run(human_fmu: &Path, vehicle_fmu: &Path, out_dir: &Path) -> crate::Resul
     let started = std::time::Instant::now();
     let run = simulate(human_fmu, vehicle_fmu, &out_dir.join("coupled-fmus"), &s)?;
     let simulated = started.elapsed().as_secs_f64();
+    let difference = in_process_difference(&run, &s)?;
     let seat_az_wk = weight(Weighting::Wk, run.column("seat_az"), 1.0 / s.step);
     let a = assessment(&run, &s);
     let csv_path: PathBuf = out_dir.join("coupled.csv");
@@ -425,6 +451,10 @@ pub fn run(human_fmu: &Path, vehicle_fmu: &Path, out_dir: &Path) -> crate::Resul
         a.dz_seat, a.risk_seat.r, a.dz_l5s1, a.risk_l5s1.r
     );
     println!("L5S1_Fc crossings per class boundary: {:?}", a.crossings);
+    println!("fmi-rs master vs in-process co-simulation: largest relative r.m.s. difference {difference:.1e}");
+    if difference > 1e-9 {
+        eprintln!("xtask: warning: the FMUs through fmi-rs differ from the in-process models by {difference:.1e}");
+    }
     println!("wrote {}", csv_path.display());
     println!("wrote {}", html_path.display());
     Ok(())
