@@ -98,11 +98,6 @@ pub fn parameters_from(values: &Values, context: &ModelContext) -> Result<Seated
 pub struct SeatedHumanFmu {
     model: SeatedHuman,
     simulator: Simulator,
-    /// Work buffers (no allocation per step).
-    u0: [f64; 4],
-    u1: [f64; 4],
-    u2: [f64; 4],
-    y: [f64; 14],
     /// Calculated parameters (value reference, value): fixed until the next retune.
     calculated: Vec<(u32, f64)>,
 }
@@ -133,21 +128,22 @@ pub fn create(values: &Values, context: &ModelContext) -> Result<Box<dyn CoSimul
     debug_assert_eq!(INPUTS.len(), INPUT_VRS.len());
     debug_assert_eq!(OUTPUTS.len(), OUTPUT_VRS.len());
     let calculated = calculated_parameters(&model);
-    Ok(Box::new(SeatedHumanFmu { model, simulator, u0: [0.0; 4], u1: [0.0; 4], u2: [0.0; 4], y: [0.0; 14], calculated }))
+    Ok(Box::new(SeatedHumanFmu { model, simulator, calculated }))
 }
 
-impl SeatedHumanFmu {
-    fn read_inputs(&mut self, values: &Values, derivatives: &InputDerivatives) -> Result<(), ModelError> {
-        for (i, r) in INPUT_VRS.iter().enumerate() {
-            self.u0[i] = values.real(*r);
-            self.u1[i] = derivatives.get(*r, 1);
-            self.u2[i] = derivatives.get(*r, 2);
-            if !(self.u0[i].is_finite() && self.u1[i].is_finite() && self.u2[i].is_finite()) {
-                return Err(ModelError::InvalidValue { variable: INPUTS[i].into(), message: "input or its derivative is not finite".into() });
-            }
+/// Input values and their first and second derivatives, in the state-space order (on the
+/// stack: nothing is allocated per step).
+fn read_inputs(values: &Values, derivatives: &InputDerivatives) -> Result<[[f64; 4]; 3], ModelError> {
+    let mut u = [[0.0; 4]; 3];
+    for (i, r) in INPUT_VRS.iter().enumerate() {
+        u[0][i] = values.real(*r);
+        u[1][i] = derivatives.get(*r, 1);
+        u[2][i] = derivatives.get(*r, 2);
+        if !(u[0][i].is_finite() && u[1][i].is_finite() && u[2][i].is_finite()) {
+            return Err(ModelError::InvalidValue { variable: INPUTS[i].into(), message: "input or its derivative is not finite".into() });
         }
-        Ok(())
     }
+    Ok(u)
 }
 
 impl CoSimulation for SeatedHumanFmu {
@@ -173,7 +169,7 @@ impl CoSimulation for SeatedHumanFmu {
         for (i, r) in INPUT_VRS.iter().enumerate() {
             u[i] = values.real(*r);
         }
-        let mut y = self.y;
+        let mut y = [0.0; 14];
         if self.simulator.output_into(&u, &mut y).is_ok() {
             for (i, r) in OUTPUT_VRS.iter().enumerate() {
                 values.set_real(*r, y[i]);
@@ -185,8 +181,7 @@ impl CoSimulation for SeatedHumanFmu {
     }
 
     fn do_step(&mut self, _current_time: f64, step_size: f64, values: &Values, derivatives: &InputDerivatives) -> Result<(), ModelError> {
-        self.read_inputs(values, derivatives)?;
-        let (u0, u1, u2) = (self.u0, self.u1, self.u2);
+        let [u0, u1, u2] = read_inputs(values, derivatives)?;
         self.simulator.step(&u0, &u1, &u2, step_size).map_err(|e| ModelError::InvalidValue { variable: "step size".into(), message: e.to_string() })
     }
 
