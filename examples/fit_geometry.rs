@@ -1,4 +1,4 @@
-//! Reproduces the reconstruction of the geometry seed 000 does not print: a bounded
+//! Reproduces the reconstruction of the geometry Pankoke et al. does not print: a bounded
 //! Nelder–Mead search over the anatomical unknowns (within their anatomical ranges) that
 //! matches the Table 3 natural frequencies by mode character for the 82 kg / 1.76 m subject
 //! and keeps torso and pelvis level under gravity with the Table 4 F₀/M₀.

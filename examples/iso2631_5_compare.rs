@@ -1,10 +1,10 @@
 //! Compare the model's normalised seat_az → L5S1_Fc transfer with ISO 2631-5:2018 clause 5
-//! H(s) (shared/data/iso2631-5-2018-clause5-H.csv); prints the normalised RMS complex error.
-//! Usage: cargo run --release --example iso2631_5_compare -- PATH/iso2631-5-2018-clause5-H.csv
+//! H(s) (`tests/data/iso2631-5-2018-clause5-H.csv`); prints the normalised RMS complex error.
+//! Usage: cargo run --release --example iso2631_5_compare [-- PATH/iso2631-5-2018-clause5-H.csv]
 use seated_human::model::seated_human::{SeatedHuman, SeatedHumanParameters};
 
 fn main() {
-    let path = std::env::args().nth(1).unwrap_or_else(|| "../shared/data/iso2631-5-2018-clause5-H.csv".into());
+    let path = std::env::args().nth(1).unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/iso2631-5-2018-clause5-H.csv").into());
     let text = std::fs::read_to_string(&path).expect("reading the ISO table");
     let rows: Vec<(f64, f64, f64)> = text.lines().skip(1).filter(|l| !l.trim().is_empty()).map(|l| {
         let v: Vec<f64> = l.split(',').map(|x| x.trim().parse().unwrap()).collect();

@@ -1,4 +1,4 @@
-//! Prints the modes of the 82 kg / 1.76 m subject against seed 000 Table 3.
+//! Prints the modes of the 82 kg / 1.76 m subject against Table 3. of Pankoke et al.
 use seated_human::model::seated_human::{linear::TABLE3_FREQUENCIES_HZ, Posture, SeatedHuman, SeatedHumanParameters};
 
 fn main() {

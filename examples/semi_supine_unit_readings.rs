@@ -1,4 +1,4 @@
-//! Evaluates unit readings of seed 003 Tables 1–4 against the numbers the paper prints
+//! Evaluates unit readings of Tables 1–4 of Govindan et al. against the numbers the paper prints
 //! (modes, apparent-mass peaks). Every reading of the form "lever arms in unit L, inertias in
 //! unit U_I, rotational stiffness in U_kr, rotational damping in U_cr" (translational values
 //! in SI) is the SI model with the Table 1 lever arms in metres and I, kr, cr multiplied by

@@ -1,7 +1,7 @@
 """The Dask sweep runner (sweep/seated_human_sweep.py): a small sweep on an embedded
 LocalCluster equals the same cases run serially without Dask and the Rust `seated-human
 sweep` (in-process co-simulation, same master scheme, same assessment) where their columns
-overlap; the tidy table and the plots are written; and the trend of seed 002 over its
+overlap; the tidy table and the plots are written; and the trend of Gągorowski over its
 stiffness range is checked on the Rust sweep."""
 
 import subprocess
@@ -131,7 +131,7 @@ def test_command_line_serial_run(fmu_dir, cli, tmp_path):
 
 
 def test_seed_002_stiffness_range_trend(cli, tmp_path):
-    """Seed 002 (k = 7–24 kN/m at c = 980 N·s/m, one random road) reports a strongly
+    """Gągorowski (k = 7–24 kN/m at c = 980 N·s/m, one random road) reports a strongly
     nonlinear dependence with several peaks of the head's weighted r.m.s. (z: at 15, 20,
     24 kN/m; minima at 7, 16, 19, 21 kN/m), which it ties to resonances of its multibody
     model. This model does not reproduce those peaks: on a class C road at 15 m/s the
@@ -139,7 +139,7 @@ def test_seed_002_stiffness_range_trend(cli, tmp_path):
     and monotonically with k (a stiffer seat moves its suspension frequency √(k/m) from
     about 1.5 to 2.8 Hz with the 20 kg seat and the occupant's 58 kg on it, up into the
     Wk-emphasised band: less isolation). What is asserted
-    is that trend and that the change over the seed's range is large (seat +32 %, head z
+    is that trend and that the change over the paper's range is large (seat +32 %, head z
     +37 % over 30 s rides; README "Vehicle coupling")."""
     out = tmp_path / "range.csv"
     k = [7000, 10000, 13000, 16000, 19000, 22000, 24000]

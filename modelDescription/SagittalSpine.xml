@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Hand-written, the single source of truth for the variables of SagittalSpine.fmu.
      build.rs checks it and generates the Rust value-reference table from it.
-     Inputs are the seat point's velocities (the seed's U, W, p). Outputs are evaluated from
+     Inputs are the seat point's velocities (the paper's U, W, p). Outputs are evaluated from
      the state and the inputs the last step ended with (extrapolated with their derivatives),
      so no output depends directly on an input. -->
 <fmiModelDescription
@@ -54,7 +54,7 @@
 
   <ModelVariables>
     <!-- 1 --><ScalarVariable name="body_mass" valueReference="1" causality="parameter" variability="fixed" initial="exact"
-        description="Body mass; segment masses are de Leva (1996) male fractions of it (seed 001 section 2.7)">
+        description="Body mass; segment masses are de Leva (1996) male fractions of it (section 2.7 of the bond-graph sagittal-spine paper)">
       <Real unit="kg" start="73" min="30" max="150"/>
     </ScalarVariable>
     <!-- 2 --><ScalarVariable name="lumbar_axial_stiffness" valueReference="10" causality="parameter" variability="fixed" initial="exact"
@@ -142,15 +142,15 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 23 --><ScalarVariable name="vehicle_forward_velocity" valueReference="100" causality="input" variability="continuous"
-        description="Seed's U: forward velocity of the seat reference point, inertial frame">
+        description="The paper's U: forward velocity of the seat reference point, inertial frame">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 24 --><ScalarVariable name="vehicle_upward_velocity" valueReference="101" causality="input" variability="continuous"
-        description="Seed's W: upward (heave) velocity of the seat reference point, inertial frame">
+        description="The paper's W: upward (heave) velocity of the seat reference point, inertial frame">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 25 --><ScalarVariable name="vehicle_pitch_rate" valueReference="102" causality="input" variability="continuous"
-        description="Seed's p: pitch rate of the vehicle, nose up (x towards z) positive">
+        description="The paper's p: pitch rate of the vehicle, nose up (x towards z) positive">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
     <!-- 26 --><ScalarVariable name="L3L4_axial_displacement" valueReference="200" causality="output" variability="continuous" initial="calculated"

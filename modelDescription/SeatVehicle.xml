@@ -91,11 +91,11 @@
       <Real unit="m" start="30" min="0"/>
     </ScalarVariable>
     <!-- 7 --><ScalarVariable name="seat_stiffness" valueReference="10" causality="parameter" variability="fixed" initial="exact"
-        description="Seat suspension spring k (seed 002 sweeps 7000 ... 24000 N/m)">
+        description="Seat suspension spring k (Gągorowski sweeps 7000 ... 24000 N/m)">
       <Real unit="N/m" start="15000" min="1"/>
     </ScalarVariable>
     <!-- 8 --><ScalarVariable name="seat_damping" valueReference="11" causality="parameter" variability="fixed" initial="exact"
-        description="Seat suspension damper c (seed 002: 980 N.s/m)">
+        description="Seat suspension damper c (Gągorowski: 980 N.s/m)">
       <Real unit="N.s/m" start="980" min="0"/>
     </ScalarVariable>
     <!-- 9 --><ScalarVariable name="seat_mass" valueReference="12" causality="parameter" variability="fixed" initial="exact"

@@ -372,15 +372,15 @@
       <String start=""/>
     </ScalarVariable>
     <!-- 79 --><ScalarVariable name="disc_damping" valueReference="61" causality="parameter" variability="fixed" initial="exact"
-        description="Viscous dashpot in parallel with each lumbar disc (discrete, non-proportional damping; 0 = absent, as in seed 000)">
+        description="Viscous dashpot in parallel with each lumbar disc (discrete, non-proportional damping; 0 = absent, as in Pankoke et al.)">
       <Real unit="N.s/m" start="0" min="0" max="1e6"/>
     </ScalarVariable>
     <!-- 80 --><ScalarVariable name="support_contact_stiffness" valueReference="62" causality="parameter" variability="fixed" initial="exact"
-        description="Backrest or hand contact: isotropic spring from the torso to the seat frame (0 = absent, as in seed 000); its force closes through feet_*">
+        description="Backrest or hand contact: isotropic spring from the torso to the seat frame (0 = absent, as in Pankoke et al.); its force closes through feet_*">
       <Real unit="N/m" start="0" min="0" max="1e8"/>
     </ScalarVariable>
     <!-- 81 --><ScalarVariable name="cushion_stiffness" valueReference="63" causality="parameter" variability="fixed" initial="exact"
-        description="Seat cushion under the pelvis: spring in series with the pelvis-seat tissue, parallel to cushion_damping (0 = absent: rigid seat, as in seed 000); static forces unchanged">
+        description="Seat cushion under the pelvis: spring in series with the pelvis-seat tissue, parallel to cushion_damping (0 = absent: rigid seat, as in Pankoke et al.); static forces unchanged">
       <Real unit="N/m" start="0" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 82 --><ScalarVariable name="cushion_damping" valueReference="64" causality="parameter" variability="fixed" initial="exact"
@@ -388,7 +388,7 @@
       <Real unit="N.s/m" start="0" min="0" max="1e7"/>
     </ScalarVariable>
     <!-- 83 --><ScalarVariable name="pelvis_tissue_softening" valueReference="65" causality="parameter" variability="fixed" initial="exact"
-        description="Amplitude-dependent pelvis-seat tissue: axial force k*e*s(e) in the dynamic deflection e, s = 1/(1+b|e|) for b &gt; 0 (softening with vibration magnitude), 1+|b||e| for b &lt; 0 (hardening); 0 = linear, as in seed 000">
+        description="Amplitude-dependent pelvis-seat tissue: axial force k*e*s(e) in the dynamic deflection e, s = 1/(1+b|e|) for b &gt; 0 (softening with vibration magnitude), 1+|b||e| for b &lt; 0 (hardening); 0 = linear, as in Pankoke et al.">
       <Real unit="1/m" start="0" min="-1e4" max="1e4"/>
     </ScalarVariable>
   </ModelVariables>

@@ -6,7 +6,7 @@
   fmiVersion="2.0"
   modelName="SemiSupineHuman"
   guid="{646268c7-7211-59d7-867c-61d985a3968c}"
-  description="Semi-supine human body under vertical (and fore-aft) support vibration: linear 15-DOF sagittal model of five segments on tissue springs (seed 003); support forces, tissue forces under each segment, segment accelerations"
+  description="Semi-supine human body under vertical (and fore-aft) support vibration: linear 15-DOF sagittal model of five segments on tissue springs (Govindan et al.); support forces, tissue forces under each segment, segment accelerations"
   generationTool="hand-written"
   version="0.1.0"
   variableNamingConvention="flat"
@@ -38,7 +38,7 @@
   </UnitDefinitions>
 
   <TypeDefinitions>
-    <SimpleType name="LeverArmUnit" description="Unit of the Table 1 lever arms in the equations of motion (seed 003)">
+    <SimpleType name="LeverArmUnit" description="Unit of the Table 1 lever arms in the equations of motion (Govindan et al.)">
       <Enumeration>
         <Item name="millimetre" value="1" description="As the paper computed its results: I, kr and cr act multiplied by 1e-6 in SI"/>
         <Item name="metre" value="2" description="Table values read as SI throughout"/>
@@ -64,187 +64,187 @@
       <Enumeration declaredType="LeverArmUnit" start="1"/>
     </ScalarVariable>
     <!-- 2 --><ScalarVariable name="mass_head" valueReference="10" causality="parameter" variability="tunable" initial="exact"
-        description="Mass of the head-neck segment; seed 003 Table 2 m1">
+        description="Mass of the head-neck segment; Table 2 of Govindan et al. m1">
       <Real unit="kg" start="5.693" min="1e-9" max="1e9"/>
     </ScalarVariable>
     <!-- 3 --><ScalarVariable name="mass_torso" valueReference="11" causality="parameter" variability="tunable" initial="exact"
-        description="Mass of the torso-arms segment; seed 003 Table 2 m2">
+        description="Mass of the torso-arms segment; Table 2 of Govindan et al. m2">
       <Real unit="kg" start="26.858" min="1e-9" max="1e9"/>
     </ScalarVariable>
     <!-- 4 --><ScalarVariable name="mass_pelvis" valueReference="12" causality="parameter" variability="tunable" initial="exact"
-        description="Mass of the pelvis segment; seed 003 Table 2 m3">
+        description="Mass of the pelvis segment; Table 2 of Govindan et al. m3">
       <Real unit="kg" start="11.302" min="1e-9" max="1e9"/>
     </ScalarVariable>
     <!-- 5 --><ScalarVariable name="mass_thighs" valueReference="13" causality="parameter" variability="tunable" initial="exact"
-        description="Mass of the thighs segment; seed 003 Table 2 m4">
+        description="Mass of the thighs segment; Table 2 of Govindan et al. m4">
       <Real unit="kg" start="18.193" min="1e-9" max="1e9"/>
     </ScalarVariable>
     <!-- 6 --><ScalarVariable name="mass_legs" valueReference="14" causality="parameter" variability="tunable" initial="exact"
-        description="Mass of the legs segment; seed 003 Table 2 m5">
+        description="Mass of the legs segment; Table 2 of Govindan et al. m5">
       <Real unit="kg" start="4.352" min="1e-9" max="1e9"/>
     </ScalarVariable>
     <!-- 7 --><ScalarVariable name="inertia_head" valueReference="20" causality="parameter" variability="tunable" initial="exact"
-        description="Pitch moment of inertia of the head-neck segment about its centre of gravity (Table 2 value; see lever_arm_unit); seed 003 Table 2 I1">
+        description="Pitch moment of inertia of the head-neck segment about its centre of gravity (Table 2 value; see lever_arm_unit); Table 2 of Govindan et al. I1">
       <Real unit="kg.m2" start="1.352" min="1e-9" max="1e9"/>
     </ScalarVariable>
     <!-- 8 --><ScalarVariable name="inertia_torso" valueReference="21" causality="parameter" variability="tunable" initial="exact"
-        description="Pitch moment of inertia of the torso-arms segment about its centre of gravity (Table 2 value; see lever_arm_unit); seed 003 Table 2 I2">
+        description="Pitch moment of inertia of the torso-arms segment about its centre of gravity (Table 2 value; see lever_arm_unit); Table 2 of Govindan et al. I2">
       <Real unit="kg.m2" start="1.03" min="1e-9" max="1e9"/>
     </ScalarVariable>
     <!-- 9 --><ScalarVariable name="inertia_pelvis" valueReference="22" causality="parameter" variability="tunable" initial="exact"
-        description="Pitch moment of inertia of the pelvis segment about its centre of gravity (Table 2 value; see lever_arm_unit); seed 003 Table 2 I3">
+        description="Pitch moment of inertia of the pelvis segment about its centre of gravity (Table 2 value; see lever_arm_unit); Table 2 of Govindan et al. I3">
       <Real unit="kg.m2" start="0.977" min="1e-9" max="1e9"/>
     </ScalarVariable>
     <!-- 10 --><ScalarVariable name="inertia_thighs" valueReference="23" causality="parameter" variability="tunable" initial="exact"
-        description="Pitch moment of inertia of the thighs segment about its centre of gravity (Table 2 value; see lever_arm_unit); seed 003 Table 2 I4">
+        description="Pitch moment of inertia of the thighs segment about its centre of gravity (Table 2 value; see lever_arm_unit); Table 2 of Govindan et al. I4">
       <Real unit="kg.m2" start="0.926" min="1e-9" max="1e9"/>
     </ScalarVariable>
     <!-- 11 --><ScalarVariable name="inertia_legs" valueReference="24" causality="parameter" variability="tunable" initial="exact"
-        description="Pitch moment of inertia of the legs segment about its centre of gravity (Table 2 value; see lever_arm_unit); seed 003 Table 2 I5">
+        description="Pitch moment of inertia of the legs segment about its centre of gravity (Table 2 value; see lever_arm_unit); Table 2 of Govindan et al. I5">
       <Real unit="kg.m2" start="0.98" min="1e-9" max="1e9"/>
     </ScalarVariable>
     <!-- 12 --><ScalarVariable name="contact_horizontal_stiffness_head" valueReference="30" causality="parameter" variability="tunable" initial="exact"
-        description="Horizontal stiffness of the tissue between the head-neck segment and the support; seed 003 Table 3 kh1">
+        description="Horizontal stiffness of the tissue between the head-neck segment and the support; Table 3 of Govindan et al. kh1">
       <Real unit="N/m" start="6790.025" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 13 --><ScalarVariable name="contact_horizontal_stiffness_torso" valueReference="31" causality="parameter" variability="tunable" initial="exact"
-        description="Horizontal stiffness of the tissue between the torso-arms segment and the support; seed 003 Table 3 kh2">
+        description="Horizontal stiffness of the tissue between the torso-arms segment and the support; Table 3 of Govindan et al. kh2">
       <Real unit="N/m" start="7863.712" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 14 --><ScalarVariable name="contact_horizontal_stiffness_pelvis" valueReference="32" causality="parameter" variability="tunable" initial="exact"
-        description="Horizontal stiffness of the tissue between the pelvis segment and the support; seed 003 Table 3 kh3">
+        description="Horizontal stiffness of the tissue between the pelvis segment and the support; Table 3 of Govindan et al. kh3">
       <Real unit="N/m" start="1864.758" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 15 --><ScalarVariable name="contact_horizontal_stiffness_thighs" valueReference="33" causality="parameter" variability="tunable" initial="exact"
-        description="Horizontal stiffness of the tissue between the thighs segment and the support; seed 003 Table 3 kh4">
+        description="Horizontal stiffness of the tissue between the thighs segment and the support; Table 3 of Govindan et al. kh4">
       <Real unit="N/m" start="1619.151" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 16 --><ScalarVariable name="contact_horizontal_stiffness_legs" valueReference="34" causality="parameter" variability="tunable" initial="exact"
-        description="Horizontal stiffness of the tissue between the legs segment and the support; seed 003 Table 3 kh5">
+        description="Horizontal stiffness of the tissue between the legs segment and the support; Table 3 of Govindan et al. kh5">
       <Real unit="N/m" start="5223.895" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 17 --><ScalarVariable name="contact_vertical_stiffness_head" valueReference="40" causality="parameter" variability="tunable" initial="exact"
-        description="Vertical stiffness of the tissue between the head-neck segment and the support; seed 003 Table 3 kv1">
+        description="Vertical stiffness of the tissue between the head-neck segment and the support; Table 3 of Govindan et al. kv1">
       <Real unit="N/m" start="36381.671" min="1e-9" max="1e9"/>
     </ScalarVariable>
     <!-- 18 --><ScalarVariable name="contact_vertical_stiffness_torso" valueReference="41" causality="parameter" variability="tunable" initial="exact"
-        description="Vertical stiffness of the tissue between the torso-arms segment and the support; seed 003 Table 3 kv2">
+        description="Vertical stiffness of the tissue between the torso-arms segment and the support; Table 3 of Govindan et al. kv2">
       <Real unit="N/m" start="66774.301" min="1e-9" max="1e9"/>
     </ScalarVariable>
     <!-- 19 --><ScalarVariable name="contact_vertical_stiffness_pelvis" valueReference="42" causality="parameter" variability="tunable" initial="exact"
-        description="Vertical stiffness of the tissue between the pelvis segment and the support; seed 003 Table 3 kv3">
+        description="Vertical stiffness of the tissue between the pelvis segment and the support; Table 3 of Govindan et al. kv3">
       <Real unit="N/m" start="158837.653" min="1e-9" max="1e9"/>
     </ScalarVariable>
     <!-- 20 --><ScalarVariable name="contact_vertical_stiffness_thighs" valueReference="43" causality="parameter" variability="tunable" initial="exact"
-        description="Vertical stiffness of the tissue between the thighs segment and the support; seed 003 Table 3 kv4">
+        description="Vertical stiffness of the tissue between the thighs segment and the support; Table 3 of Govindan et al. kv4">
       <Real unit="N/m" start="179134.918" min="1e-9" max="1e9"/>
     </ScalarVariable>
     <!-- 21 --><ScalarVariable name="contact_vertical_stiffness_legs" valueReference="44" causality="parameter" variability="tunable" initial="exact"
-        description="Vertical stiffness of the tissue between the legs segment and the support; seed 003 Table 3 kv5">
+        description="Vertical stiffness of the tissue between the legs segment and the support; Table 3 of Govindan et al. kv5">
       <Real unit="N/m" start="12597.343" min="1e-9" max="1e9"/>
     </ScalarVariable>
     <!-- 22 --><ScalarVariable name="joint_stiffness_neck" valueReference="50" causality="parameter" variability="tunable" initial="exact"
-        description="Translational stiffness (x and z) of bushing joint J1 head-neck/torso; seed 003 Table 3 k1">
+        description="Translational stiffness (x and z) of bushing joint J1 head-neck/torso; Table 3 of Govindan et al. k1">
       <Real unit="N/m" start="23859.866" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 23 --><ScalarVariable name="joint_stiffness_lumbar" valueReference="51" causality="parameter" variability="tunable" initial="exact"
-        description="Translational stiffness (x and z) of bushing joint J2 torso/pelvis; seed 003 Table 3 k2">
+        description="Translational stiffness (x and z) of bushing joint J2 torso/pelvis; Table 3 of Govindan et al. k2">
       <Real unit="N/m" start="12332.309" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 24 --><ScalarVariable name="joint_stiffness_hip" valueReference="52" causality="parameter" variability="tunable" initial="exact"
-        description="Translational stiffness (x and z) of bushing joint J3 pelvis/thighs (hip); seed 003 Table 3 k3">
+        description="Translational stiffness (x and z) of bushing joint J3 pelvis/thighs (hip); Table 3 of Govindan et al. k3">
       <Real unit="N/m" start="11863.965" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 25 --><ScalarVariable name="joint_stiffness_knee" valueReference="53" causality="parameter" variability="tunable" initial="exact"
-        description="Translational stiffness (x and z) of bushing joint J4 thighs/legs (knee); seed 003 Table 3 k4">
+        description="Translational stiffness (x and z) of bushing joint J4 thighs/legs (knee); Table 3 of Govindan et al. k4">
       <Real unit="N/m" start="32093.861" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 26 --><ScalarVariable name="joint_rotational_stiffness_neck" valueReference="60" causality="parameter" variability="tunable" initial="exact"
-        description="Rotational stiffness of bushing joint J1 head-neck/torso (Table 4 value; see lever_arm_unit); seed 003 Table 4 kr1">
+        description="Rotational stiffness of bushing joint J1 head-neck/torso (Table 4 value; see lever_arm_unit); Table 4 of Govindan et al. kr1">
       <Real unit="N.m/rad" start="101.8995" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 27 --><ScalarVariable name="joint_rotational_stiffness_lumbar" valueReference="61" causality="parameter" variability="tunable" initial="exact"
-        description="Rotational stiffness of bushing joint J2 torso/pelvis (Table 4 value; see lever_arm_unit); seed 003 Table 4 kr2">
+        description="Rotational stiffness of bushing joint J2 torso/pelvis (Table 4 value; see lever_arm_unit); Table 4 of Govindan et al. kr2">
       <Real unit="N.m/rad" start="107.4917" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 28 --><ScalarVariable name="joint_rotational_stiffness_hip" valueReference="62" causality="parameter" variability="tunable" initial="exact"
-        description="Rotational stiffness of bushing joint J3 pelvis/thighs (hip) (Table 4 value; see lever_arm_unit); seed 003 Table 4 kr3">
+        description="Rotational stiffness of bushing joint J3 pelvis/thighs (hip) (Table 4 value; see lever_arm_unit); Table 4 of Govindan et al. kr3">
       <Real unit="N.m/rad" start="378.457" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 29 --><ScalarVariable name="joint_rotational_stiffness_knee" valueReference="63" causality="parameter" variability="tunable" initial="exact"
-        description="Rotational stiffness of bushing joint J4 thighs/legs (knee) (Table 4 value; see lever_arm_unit); seed 003 Table 4 kr4">
+        description="Rotational stiffness of bushing joint J4 thighs/legs (knee) (Table 4 value; see lever_arm_unit); Table 4 of Govindan et al. kr4">
       <Real unit="N.m/rad" start="130.7559" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 30 --><ScalarVariable name="contact_horizontal_damping_head" valueReference="70" causality="parameter" variability="tunable" initial="exact"
-        description="Horizontal damping of the tissue between the head-neck segment and the support; seed 003 Table 3 ch1">
+        description="Horizontal damping of the tissue between the head-neck segment and the support; Table 3 of Govindan et al. ch1">
       <Real unit="N.s/m" start="100.047" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 31 --><ScalarVariable name="contact_horizontal_damping_torso" valueReference="71" causality="parameter" variability="tunable" initial="exact"
-        description="Horizontal damping of the tissue between the torso-arms segment and the support; seed 003 Table 3 ch2">
+        description="Horizontal damping of the tissue between the torso-arms segment and the support; Table 3 of Govindan et al. ch2">
       <Real unit="N.s/m" start="100.257" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 32 --><ScalarVariable name="contact_horizontal_damping_pelvis" valueReference="72" causality="parameter" variability="tunable" initial="exact"
-        description="Horizontal damping of the tissue between the pelvis segment and the support; seed 003 Table 3 ch3">
+        description="Horizontal damping of the tissue between the pelvis segment and the support; Table 3 of Govindan et al. ch3">
       <Real unit="N.s/m" start="3567.244" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 33 --><ScalarVariable name="contact_horizontal_damping_thighs" valueReference="73" causality="parameter" variability="tunable" initial="exact"
-        description="Horizontal damping of the tissue between the thighs segment and the support; seed 003 Table 3 ch4">
+        description="Horizontal damping of the tissue between the thighs segment and the support; Table 3 of Govindan et al. ch4">
       <Real unit="N.s/m" start="688.992" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 34 --><ScalarVariable name="contact_horizontal_damping_legs" valueReference="74" causality="parameter" variability="tunable" initial="exact"
-        description="Horizontal damping of the tissue between the legs segment and the support; seed 003 Table 3 ch5">
+        description="Horizontal damping of the tissue between the legs segment and the support; Table 3 of Govindan et al. ch5">
       <Real unit="N.s/m" start="780.596" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 35 --><ScalarVariable name="contact_vertical_damping_head" valueReference="80" causality="parameter" variability="tunable" initial="exact"
-        description="Vertical damping of the tissue between the head-neck segment and the support; seed 003 Table 3 cv1">
+        description="Vertical damping of the tissue between the head-neck segment and the support; Table 3 of Govindan et al. cv1">
       <Real unit="N.s/m" start="3996.853" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 36 --><ScalarVariable name="contact_vertical_damping_torso" valueReference="81" causality="parameter" variability="tunable" initial="exact"
-        description="Vertical damping of the tissue between the torso-arms segment and the support; seed 003 Table 3 cv2">
+        description="Vertical damping of the tissue between the torso-arms segment and the support; Table 3 of Govindan et al. cv2">
       <Real unit="N.s/m" start="676.217" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 37 --><ScalarVariable name="contact_vertical_damping_pelvis" valueReference="82" causality="parameter" variability="tunable" initial="exact"
-        description="Vertical damping of the tissue between the pelvis segment and the support; seed 003 Table 3 cv3">
+        description="Vertical damping of the tissue between the pelvis segment and the support; Table 3 of Govindan et al. cv3">
       <Real unit="N.s/m" start="1515.299" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 38 --><ScalarVariable name="contact_vertical_damping_thighs" valueReference="83" causality="parameter" variability="tunable" initial="exact"
-        description="Vertical damping of the tissue between the thighs segment and the support; seed 003 Table 3 cv4">
+        description="Vertical damping of the tissue between the thighs segment and the support; Table 3 of Govindan et al. cv4">
       <Real unit="N.s/m" start="1723.84" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 39 --><ScalarVariable name="contact_vertical_damping_legs" valueReference="84" causality="parameter" variability="tunable" initial="exact"
-        description="Vertical damping of the tissue between the legs segment and the support; seed 003 Table 3 cv5">
+        description="Vertical damping of the tissue between the legs segment and the support; Table 3 of Govindan et al. cv5">
       <Real unit="N.s/m" start="3998.378" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 40 --><ScalarVariable name="joint_damping_neck" valueReference="90" causality="parameter" variability="tunable" initial="exact"
-        description="Translational damping (x and z) of bushing joint J1 head-neck/torso; seed 003 Table 3 c1">
+        description="Translational damping (x and z) of bushing joint J1 head-neck/torso; Table 3 of Govindan et al. c1">
       <Real unit="N.s/m" start="102.387" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 41 --><ScalarVariable name="joint_damping_lumbar" valueReference="91" causality="parameter" variability="tunable" initial="exact"
-        description="Translational damping (x and z) of bushing joint J2 torso/pelvis; seed 003 Table 3 c2">
+        description="Translational damping (x and z) of bushing joint J2 torso/pelvis; Table 3 of Govindan et al. c2">
       <Real unit="N.s/m" start="215.739" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 42 --><ScalarVariable name="joint_damping_hip" valueReference="92" causality="parameter" variability="tunable" initial="exact"
-        description="Translational damping (x and z) of bushing joint J3 pelvis/thighs (hip); seed 003 Table 3 c3">
+        description="Translational damping (x and z) of bushing joint J3 pelvis/thighs (hip); Table 3 of Govindan et al. c3">
       <Real unit="N.s/m" start="2362.078" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 43 --><ScalarVariable name="joint_damping_knee" valueReference="93" causality="parameter" variability="tunable" initial="exact"
-        description="Translational damping (x and z) of bushing joint J4 thighs/legs (knee); seed 003 Table 3 c4">
+        description="Translational damping (x and z) of bushing joint J4 thighs/legs (knee); Table 3 of Govindan et al. c4">
       <Real unit="N.s/m" start="3999.625" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 44 --><ScalarVariable name="joint_rotational_damping_neck" valueReference="100" causality="parameter" variability="tunable" initial="exact"
-        description="Rotational damping of bushing joint J1 head-neck/torso (Table 4 value; see lever_arm_unit); seed 003 Table 4 cr1">
+        description="Rotational damping of bushing joint J1 head-neck/torso (Table 4 value; see lever_arm_unit); Table 4 of Govindan et al. cr1">
       <Real unit="N.m.s/rad" start="431.852" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 45 --><ScalarVariable name="joint_rotational_damping_lumbar" valueReference="101" causality="parameter" variability="tunable" initial="exact"
-        description="Rotational damping of bushing joint J2 torso/pelvis (Table 4 value; see lever_arm_unit); seed 003 Table 4 cr2">
+        description="Rotational damping of bushing joint J2 torso/pelvis (Table 4 value; see lever_arm_unit); Table 4 of Govindan et al. cr2">
       <Real unit="N.m.s/rad" start="305.533" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 46 --><ScalarVariable name="joint_rotational_damping_hip" valueReference="102" causality="parameter" variability="tunable" initial="exact"
-        description="Rotational damping of bushing joint J3 pelvis/thighs (hip) (Table 4 value; see lever_arm_unit); seed 003 Table 4 cr3">
+        description="Rotational damping of bushing joint J3 pelvis/thighs (hip) (Table 4 value; see lever_arm_unit); Table 4 of Govindan et al. cr3">
       <Real unit="N.m.s/rad" start="675.375" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 47 --><ScalarVariable name="joint_rotational_damping_knee" valueReference="103" causality="parameter" variability="tunable" initial="exact"
-        description="Rotational damping of bushing joint J4 thighs/legs (knee) (Table 4 value; see lever_arm_unit); seed 003 Table 4 cr4">
+        description="Rotational damping of bushing joint J4 thighs/legs (knee) (Table 4 value; see lever_arm_unit); Table 4 of Govindan et al. cr4">
       <Real unit="N.m.s/rad" start="369.707" min="0" max="1e9"/>
     </ScalarVariable>
     <!-- 48 --><ScalarVariable name="total_mass" valueReference="200" causality="calculatedParameter" variability="tunable" initial="calculated"

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Hand-written, the single source of truth for the variables of StandingHuman.fmu (build.rs checks it and generates the value-reference table). The six-segment vertical chain of seed 004 (src/model/standing/mod.rs); start values are the literature subject of StandingHumanParameters::default() (75 kg). -->
+<!-- Hand-written, the single source of truth for the variables of StandingHuman.fmu (build.rs checks it and generates the value-reference table). The six-segment vertical chain of Barbu (src/model/standing/mod.rs); start values are the literature subject of StandingHumanParameters::default() (75 kg). -->
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StandingHuman"
@@ -44,7 +44,7 @@
 
   <ModelVariables>
     <!-- 1 --><ScalarVariable name="head_mass" valueReference="1" causality="parameter" variability="fixed" initial="exact"
-        description="Mass of the head (and neck), seed 004 m1">
+        description="Mass of the head (and neck), Barbu m1">
       <Real unit="kg" start="6.075" min="0.01"/>
     </ScalarVariable>
     <!-- 2 --><ScalarVariable name="viscera_mass" valueReference="2" causality="parameter" variability="fixed" initial="exact"

@@ -1,10 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Hand-written, the single source of truth for the variables of SuspendedDriver.fmu (build.rs checks it and generates the value-reference table). The 14-mass driver of seed 002 Tables 1-8 on a suspension seat, vertical (src/model/suspended_driver/mod.rs); start values are SuspendedDriverParameters::default(). -->
+<!-- Hand-written, the single source of truth for the variables of SuspendedDriver.fmu (build.rs checks it and generates the value-reference table). The 14-mass driver of Tables 1-8 of Gągorowski on a suspension seat, vertical (src/model/suspended_driver/mod.rs); start values are SuspendedDriverParameters::default(). -->
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SuspendedDriver"
   guid="{97374706-916f-543f-b216-d4fd8f1472c9}"
-  description="Vehicle driver as the 14-mass model of Gagorowski (seed 002, Tables 1-8) on a suspension seat (spring k, damper c, cushion) on the cab floor, vertical; cab floor acceleration in, floor force and head, L3, L4, L5, pelvis and seat accelerations out"
+  description="Vehicle driver as the 14-mass model of Gagorowski (Gągorowski, Tables 1-8) on a suspension seat (spring k, damper c, cushion) on the cab floor, vertical; cab floor acceleration in, floor force and head, L3, L4, L5, pelvis and seat accelerations out"
   generationTool="hand-written"
   version="0.1.0"
   variableNamingConvention="flat"
@@ -44,11 +44,11 @@
 
   <ModelVariables>
     <!-- 1 --><ScalarVariable name="seat_stiffness" valueReference="10" causality="parameter" variability="fixed" initial="exact"
-        description="Seat suspension spring k between cab floor and seat frame (seed 002 sweeps 7000 ... 24000 N/m)">
+        description="Seat suspension spring k between cab floor and seat frame (Gągorowski sweeps 7000 ... 24000 N/m)">
       <Real unit="N/m" start="15000" min="1"/>
     </ScalarVariable>
     <!-- 2 --><ScalarVariable name="seat_damping" valueReference="11" causality="parameter" variability="fixed" initial="exact"
-        description="Seat suspension damper c (seed 002: 980 N.s/m)">
+        description="Seat suspension damper c (Gągorowski: 980 N.s/m)">
       <Real unit="N.s/m" start="980" min="0"/>
     </ScalarVariable>
     <!-- 3 --><ScalarVariable name="seat_mass" valueReference="12" causality="parameter" variability="fixed" initial="exact"
@@ -56,15 +56,15 @@
       <Real unit="kg" start="20" min="0.1"/>
     </ScalarVariable>
     <!-- 4 --><ScalarVariable name="cushion_stiffness" valueReference="13" causality="parameter" variability="fixed" initial="exact"
-        description="Cushion spring between seat frame and pelvis (seed 002's M1; not printed there, assumed)">
+        description="Cushion spring between seat frame and pelvis (Gągorowski's M1; not printed there, assumed)">
       <Real unit="N/m" start="60000" min="1"/>
     </ScalarVariable>
     <!-- 5 --><ScalarVariable name="cushion_damping" valueReference="14" causality="parameter" variability="fixed" initial="exact"
-        description="Cushion damper between seat frame and pelvis (not printed in seed 002, assumed)">
+        description="Cushion damper between seat frame and pelvis (not printed in Gągorowski, assumed)">
       <Real unit="N.s/m" start="850" min="0"/>
     </ScalarVariable>
     <!-- 6 --><ScalarVariable name="total_mass" valueReference="20" causality="calculatedParameter" variability="fixed" initial="calculated"
-        description="Mass of the driver, seed 002 Table 1 (85 kg)">
+        description="Mass of the driver, Table 1 of Gągorowski (85 kg)">
       <Real unit="kg"/>
     </ScalarVariable>
     <!-- 7 --><ScalarVariable name="seat_static_load" valueReference="21" causality="calculatedParameter" variability="fixed" initial="calculated"

@@ -361,7 +361,7 @@ def write_table(rows, path):
 
 def plot(frame, folder):
     """PNG plots vs seat stiffness, one line per combination of the other swept
-    parameters: like seed 002's figure 3, (a) Wk-weighted r.m.s. of head and seat (z) and
+    parameters: like Gągorowski's figure 3, (a) Wk-weighted r.m.s. of head and seat (z) and
     Wd-weighted head x; (b) the dynamic r.m.s. of the L3/L4, L4/L5, L5/S1 compression; and
     the ISO 2631-5 dose D_z from L5/S1 and from the seat vs k."""
     import matplotlib
@@ -416,7 +416,7 @@ def plot(frame, folder):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--k", default="7000:24000:1000", help="seat stiffness [N/m] (seed 002: 7–24 kN/m)")
+    parser.add_argument("--k", default="7000:24000:1000", help="seat stiffness [N/m] (Gągorowski: 7–24 kN/m)")
     parser.add_argument("--c", default="980", help="seat damping [N·s/m]")
     parser.add_argument("--road-class", default="3", help="ISO 8608 class 1 (A) … 5 (E)")
     parser.add_argument("--speed", default="15", help="speed [m/s]")

@@ -1,4 +1,4 @@
-//! The assessment of a coupled run and a small seat-stiffness sweep (seed 002).
+//! The assessment of a coupled run and a small seat-stiffness sweep (Gągorowski).
 
 use seated_human::assessment::report::{assess, Exposure};
 use seated_human::model::seat_vehicle::coupled::cosimulate;

@@ -1,7 +1,6 @@
 //! ISO 2631-1 weightings and evaluation values, ISO 2631-5 dose and risk, and the
-//! counting methods, against the standards' numbers in /work/shared/data (the same files
-//! are copied nowhere: the tests read them where the project keeps its reference data,
-//! falling back to the values quoted in the comments when that directory is absent).
+//! counting methods, against the standards' numbers in `tests/data/` (sources in
+//! `tests/data/README.md`: ISO 2631-5:2018 clause 5, ISO 2631-1:1997 Table A.2).
 
 use seated_human::assessment::counting::{class_boundary_crossings, rainflow};
 use seated_human::assessment::iso2631_5::{self, Population, Sex};
@@ -11,7 +10,7 @@ use std::f64::consts::PI;
 
 /// Rows of a reference CSV (header skipped).
 fn csv(name: &str) -> Vec<Vec<f64>> {
-    let path = std::env::var("SEATED_HUMAN_DATA").unwrap_or_else(|_| "/work/shared/data".into());
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data");
     let text = std::fs::read_to_string(format!("{path}/{name}")).unwrap_or_else(|e| panic!("{path}/{name}: {e}"));
     text.lines().skip(1).filter(|l| !l.trim().is_empty()).map(|l| l.split(',').map(|x| x.trim().parse().unwrap()).collect()).collect()
 }

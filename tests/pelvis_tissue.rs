@@ -115,7 +115,7 @@ fn softening_lowers_and_hardening_raises_the_resonance_with_level() {
     let e = linear.pelvis_tissue_deflection_m(&drive(5, 32.0, 1.0), FS, PELVIS_TISSUE_SUBSTEP_S).unwrap();
     eprintln!("pelvis-seat axial deflection rms at 1 m/s² (0.5–20 Hz random): {:.3} mm", rms(&e) * 1e3);
     // β = 150 1/m: about the softening reported for seated people (the resonance falls by
-    // about 1 Hz over a tenfold rise of magnitude; shared/data/README.md).
+    // about 1 Hz over a tenfold rise of magnitude; tests/data/README.md).
     let soft = model(150.0);
     let hard = model(-150.0);
     let (s_low, s_high) = (apparent_mass_peak_hz(&soft, &x_low), apparent_mass_peak_hz(&soft, &x_high));

@@ -1,5 +1,5 @@
 //! Drives the SagittalSpine FMU through an independent FMI 2.0 importer, the `fmi-rs` crate,
-//! and compares the seed's L3 impulse with the pure-Rust model.
+//! and compares the paper's L3 impulse with the pure-Rust model.
 //!
 //! Which FMU: `SagittalSpine.fmu` next to `$SEATED_HUMAN_FMU` when that is set (`cargo xtask
 //! test` packages every FMU there); otherwise an unzipped FMU laid out from

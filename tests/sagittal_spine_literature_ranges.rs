@@ -1,7 +1,7 @@
-//! How far the seed's L3/L4 peak-to-peak values (section 3) are reachable with the lumbar
+//! How far the paper's L3/L4 peak-to-peak values (section 3) are reachable with the lumbar
 //! disc stiffnesses of the literature it cites: the L3 impulse over the corners and middle
 //! of the documented ranges (parameters.rs) of axial 0.7–2.5 MN/m, shear 100–200 N/mm and
-//! rotary 1.5–3 N·m/deg stiffness. The seed's shear lies inside the range spanned; its
+//! rotary 1.5–3 N·m/deg stiffness. the paper's shear lies inside the range spanned; its
 //! axial and rotation values do not (docs/models/sagittal_spine.md discusses why).
 
 use seated_human::model::sagittal_spine::parameters::*;
@@ -44,6 +44,6 @@ fn the_seeds_shear_is_within_the_literature_range_its_axial_and_rotation_are_not
     }
     eprintln!("ranges: axial {:.3}–{:.3} mm (seed 0.7), shear {:.3}–{:.3} mm (seed 3.5), rotation {:.3}–{:.3}° (seed 1.8)", lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]);
     assert!(lo[1] <= 3.5 && 3.5 <= hi[1], "seed shear 3.5 mm outside {:.3}–{:.3} mm", lo[1], hi[1]);
-    assert!(hi[0] < 0.7, "the seed's axial 0.7 mm is now reachable (max {:.3} mm): update the documentation", hi[0]);
-    assert!(lo[2] > 1.8, "the seed's rotation 1.8° is now reachable (min {:.3}°): update the documentation", lo[2]);
+    assert!(hi[0] < 0.7, "the paper's axial 0.7 mm is now reachable (max {:.3} mm): update the documentation", hi[0]);
+    assert!(lo[2] > 1.8, "the paper's rotation 1.8° is now reachable (min {:.3}°): update the documentation", lo[2]);
 }

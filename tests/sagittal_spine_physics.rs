@@ -1,5 +1,5 @@
-//! SagittalSpine (seed 001) physics: the static equilibrium start of the seed's section 2.6,
-//! the response to the seed's 1.8414 m/s posteroanterior velocity at L3 (section 3, figs.
+//! SagittalSpine (the bond-graph sagittal-spine paper) physics: the static equilibrium start of the paper's section 2.6,
+//! the response to the paper's 1.8414 m/s posteroanterior velocity at L3 (section 3, figs.
 //! 10–12), energy conservation without damping, integrator convergence, and the
 //! large-rotation kinematics under vehicle motion.
 
@@ -67,16 +67,16 @@ fn l3_posteroanterior_impulse_gives_the_seeds_l3l4_peak_to_peak_displacements_in
         "L3/L4 peak-to-peak: axial {:.3} mm (seed 0.7), shear {:.3} mm (seed 3.5), rotation {:.3} deg (seed 1.8)",
         axial * 1e3, shear * 1e3, rotation
     );
-    // With the literature parameters (parameters.rs; the seed prints its own set nowhere) the
+    // With the literature parameters (parameters.rs; the paper prints its own set nowhere) the
     // shear, the direct response to the push, agrees within 10 %. The rotation (through the
     // interface offsets D) is within a factor of 3, the axial compression (a second-order
     // geometric coupling: it differs by 25 % between a forward and a backward push) within a
     // factor of 4. docs/models/sagittal_spine.md gives the range over the literature's
-    // parameter ranges; neither reaches the seed's value.
+    // parameter ranges; neither reaches the paper's value.
     assert!((shear / SEED_SHEAR_PP_M - 1.0).abs() < 0.10, "shear {shear:e} m");
     for (name, value, seed, factor) in [("axial", axial, SEED_AXIAL_PP_M, 4.0), ("rotation", rotation, SEED_ROTATION_PP_DEG, 3.0)] {
         let ratio = value / seed;
-        assert!((1.0 / factor..factor).contains(&ratio), "{name}: {value:e} is {ratio:.2} × the seed's {seed:e}");
+        assert!((1.0 / factor..factor).contains(&ratio), "{name}: {value:e} is {ratio:.2} × the paper's {seed:e}");
     }
     // The response is over within the window: the last 0.1 s moves less than 2 % of the peak.
     let start = model.with_anterior_velocity(L3, L3_VELOCITY_M_PER_S);

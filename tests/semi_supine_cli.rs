@@ -11,7 +11,7 @@ fn run_args(args: &[&str]) -> String {
 }
 
 /// `modes --json` lists the 15 modes with effective masses; ten lie below 20 Hz with the
-/// millimetre lever arms (seed 003, section 5), fourteen with `--lever-arms-in-metres`.
+/// millimetre lever arms (Govindan et al., section 5), fourteen with `--lever-arms-in-metres`.
 #[test]
 fn modes_in_both_lever_arm_units() {
     let count_below_20 = |text: &str| {

@@ -1,4 +1,4 @@
-//! Seed 003, Appendix A: the mass, stiffness and damping matrices and the support coefficient
+//! Govindan et al., Appendix A: the mass, stiffness and damping matrices and the support coefficient
 //! vectors f_k, f_c of equation (14), written out entry by entry as printed and compared
 //! element-wise with the matrices the multibody assembly produces.
 //!

@@ -1,4 +1,4 @@
-//! Seed 003: natural frequencies, effective modal masses (section 5, Fig. 8), vertical
+//! Govindan et al.: natural frequencies, effective modal masses (section 5, Fig. 8), vertical
 //! apparent mass (section 3, Fig. 3a) and transmissibilities (Fig. 5) of the model with
 //! the published parameters, against the numbers the paper prints. Each test prints the
 //! comparison it makes (`cargo test --test semi_supine_response -- --nocapture`).

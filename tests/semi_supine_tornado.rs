@@ -1,4 +1,4 @@
-//! Seed 003, section 4: the sensitivity (tornado) analysis of the peak vertical apparent mass
+//! Govindan et al., section 4: the sensitivity (tornado) analysis of the peak vertical apparent mass
 //! (R1) and its frequency (R2) to ±10 % perturbations of the parameters χ of equation (28).
 
 use seated_human::analysis::frf;

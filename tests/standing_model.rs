@@ -1,11 +1,11 @@
-//! StandingHuman (seed 004): the assembled chain against the paper's printed equations of
+//! StandingHuman (Barbu): the assembled chain against the paper's printed equations of
 //! motion, its eigen-solution, the printed decoupled reduction and the apparent mass.
 
 use nalgebra::DMatrix;
 use seated_human::model::standing::{self, StandingHumanParameters, HEAD, PELVIS};
 use seated_human::numerics::modal::undamped_modes;
 
-/// The printed equations of motion (seed 004, section 2.2), coded term by term from the
+/// The printed equations of motion (Barbu, section 2.2), coded term by term from the
 /// paper: rows are equations 1 … 6, columns the displacements y1 … y6. `g` is a
 /// coefficient (k or c) vector; `double_2` doubles the second one (the equations carry
 /// 2 k2 but c2 once).
@@ -64,7 +64,7 @@ fn assembled_mass_damping_and_stiffness_are_the_printed_equations() {
     }
 }
 
-/// [M]{ÿ} + [K]{y} = 0 (seed 004, section 3.1): the eigen-solution of the assembled model
+/// [M]{ÿ} + [K]{y} = 0 (Barbu, section 3.1): the eigen-solution of the assembled model
 /// is that of the printed matrices, and each pair satisfies K φ = ω² M φ.
 #[test]
 fn eigen_solution_of_the_model_is_that_of_the_printed_equations() {
@@ -87,7 +87,7 @@ fn eigen_solution_of_the_model_is_that_of_the_printed_equations() {
     assert!(model.natural_frequencies_hz[5] < 80.0);
 }
 
-/// Seed 004, section 3.2: reduced masses = segment masses, reduced rigidities
+/// Barbu, section 3.2: reduced masses = segment masses, reduced rigidities
 /// k_r = (k1, 2k2, k1+2k2+k3+k5, k3+k4, k4, k5+k6) — the diagonal of the printed K, i.e.
 /// each segment oscillating with its neighbours held; p_r = √(k_r/m_r).
 #[test]
@@ -157,7 +157,7 @@ fn at_rest_the_floor_carries_the_weight() {
     }
 }
 
-/// Seed 004, section 3.2, sine excitation: after the transient the time response of the
+/// Barbu, section 3.2, sine excitation: after the transient the time response of the
 /// exactly discretised model is the steady state H(jω)·A·sin(ωt + ∠H) of its FRF.
 #[test]
 fn sine_response_settles_on_the_frequency_response() {

@@ -1,11 +1,11 @@
-//! SuspendedDriver (seed 002): the assembled driver against the paper's Tables 1–8, its
+//! SuspendedDriver (Gągorowski): the assembled driver against the paper's Tables 1–8, its
 //! static loads, modes and seat transmissibility.
 
 use seated_human::model::multibody::GRAVITY_M_PER_S2;
 use seated_human::model::suspended_driver::{self as driver, SuspendedDriverParameters, ELEMENT_ENDS, MASSES_KG};
 use seated_human::numerics::modal::undamped_modes;
 
-/// Seed 002, Table 1: "Total mass M = 85" kg.
+/// Gągorowski, Table 1: "Total mass M = 85" kg.
 #[test]
 fn table_1_masses_sum_to_the_printed_total() {
     let total = driver::driver_mass_kg();

@@ -1,4 +1,4 @@
-//! Seed 002, section 2: seat stiffness 7–24 kN/m at c = 980 N·s/m, the driver in the
+//! Gągorowski, section 2: seat stiffness 7–24 kN/m at c = 980 N·s/m, the driver in the
 //! vehicle on a random road, Wk-weighted r.m.s. of head, L3, L4, L5.
 
 use seated_human::model::seat_vehicle::sweep::Settings;
@@ -25,7 +25,7 @@ fn seat_stiffness_sweep_of_section_2() {
         // the response grows up the spine: L5 < L4 < L3 < head (vertical, every k)
         assert!(r.l5_awz < r.l4_awz && r.l4_awz < r.l3_awz && r.l3_awz < r.head_awz, "{r:?}");
     }
-    // Seed 002 (Fig. 3(c), text): vertical head vibration has minima at k = 7000, 16000,
+    // Gągorowski (Fig. 3(c), text): vertical head vibration has minima at k = 7000, 16000,
     // 19000, 21000 N/m and peaks at 15000, 20000, 24000 N/m. This linear model reproduces
     // the lowest level at 7000 N/m and the highest at 24000 N/m (within 1 %: no other
     // stiffness is lower / higher); the intermediate extrema are not reproduced — its head

@@ -11,7 +11,7 @@ use std::path::PathBuf;
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct SweepArgs {
-    /// Seat stiffnesses [N/m], comma separated (default: seed 002, 7000 … 24000 by 1000).
+    /// Seat stiffnesses [N/m], comma separated (default: Gągorowski, 7000 … 24000 by 1000).
     #[arg(long, value_delimiter = ',')]
     pub k: Option<Vec<f64>>,
     /// Seat damping [N·s/m].

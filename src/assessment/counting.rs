@@ -1,6 +1,6 @@
 //! Counting methods for load-time functions (disc forces).
 
-/// Class-boundary crossing count of seed 000 (equation 6): `classes` classes spaced
+/// Class-boundary crossing count of Pankoke et al. (equation 6): `classes` classes spaced
 /// equally between the minimum and maximum of the signal, boundaries b₀ = min … b_classes
 /// = max; a crossing of b_j is counted when fⁱ < b_j < fⁱ⁺¹ (rising, strict). Returns the
 /// boundaries and the count per boundary (the outer two are never crossed by definition).

@@ -1,5 +1,5 @@
 //! ISO 2631-5:2018 compressive dose of the lumbar spine (method of clause 5, as given in
-//! `/work/shared/data/README.md`):
+//! `tests/data/README.md`):
 //!
 //! H(s) = (1 + 2·0.35·s/34 + (s/34)²) / Πₖ (1 + 2ζₖ s/ωₖ + (s/ωₖ)²),
 //! (ωₖ [rad/s], ζₖ) = (31, 0.21), (230, 0.88), (260, 0.80), (320, 0.40), (380, 0.75), (420, 0.65);

@@ -6,7 +6,7 @@
 //!   action and limit values;
 //! - [`iso2631_5`]: ISO 2631-5:2018 compressive dose D_z from the clause-5 lumbar response,
 //!   S_d, R and the injury probability P, and the same dose from a model's L5/S1 force;
-//! - [`counting`]: the class-boundary crossing count of seed 000 (equation 6) and a
+//! - [`counting`]: the class-boundary crossing count of Pankoke et al. (equation 6) and a
 //!   rainflow count (ASTM E1049 four-point method) for fatigue;
 //! - [`report`]: all of the above for one seated exposure.
 

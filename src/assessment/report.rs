@@ -39,7 +39,7 @@ pub struct Assessment {
     pub dz_l5s1: f64,
     pub risk_seat: Risk,
     pub risk_l5s1: Risk,
-    /// L5/S1 compression: class boundaries [N] and rising crossings per boundary (seed 000, eq. 6).
+    /// L5/S1 compression: class boundaries [N] and rising crossings per boundary (Pankoke et al., eq. 6).
     pub crossing_boundaries: Vec<f64>,
     pub crossings: Vec<usize>,
     /// Rainflow cycles of the L5/S1 compression.

@@ -118,11 +118,11 @@ pub enum Command {
     Synth(calibrate::SynthArgs),
     /// Seat k/c × road × speed × subject sweep of the occupant in SeatVehicle (tidy CSV, plot).
     Sweep(crate::assessment::cli::SweepArgs),
-    /// The semi-supine human model of seed 003: modes, section 4 sensitivity (tornado) analysis.
+    /// The semi-supine human model of Govindan et al.: modes, section 4 sensitivity (tornado) analysis.
     SemiSupine(semi_supine::SemiSupineArgs),
     /// ISO 2631-1 weighted values, vector sum, A(8) and ISO 2631-5 dose of signals in a CSV (JSON).
     Assess(crate::assessment::cli::AssessArgs),
-    /// Seed 002 seat-stiffness sweep of the 14-mass SuspendedDriver in SeatVehicle (tidy CSV).
+    /// Gągorowski seat-stiffness sweep of the 14-mass SuspendedDriver in SeatVehicle (tidy CSV).
     DriverSweep(crate::model::suspended_driver::sweep::DriverSweepArgs),
 }
 

@@ -1,4 +1,4 @@
-//! `semi-supine` subcommands: the model of seed 003 (modes, and the section 4 tornado
+//! `semi-supine` subcommands: the model of Govindan et al. (modes, and the section 4 tornado
 //! analysis with its table and plot).
 
 use super::CliError;

@@ -395,7 +395,7 @@ pub fn report_html(run: &Run, seat_az_wk: &[f64], a: &Assessment, s: &Scenario) 
         );
     }
     let _ = writeln!(w, "</table>");
-    let _ = writeln!(w, "<h2>L5/S1 compression: class-boundary crossings (seed 000, equation 6)</h2>");
+    let _ = writeln!(w, "<h2>L5/S1 compression: class-boundary crossings (Pankoke et al., equation 6)</h2>");
     let _ = writeln!(w, "<p>10 classes between the minimum and maximum of the assessed part; rising crossings per boundary.</p>");
     let _ = write!(w, "<table><tr><th>boundary [N]</th>");
     for b in &a.crossing_boundaries {

@@ -22,15 +22,15 @@ const SIGN_CONVENTIONS: &[&str] = &[
 const ASSUMPTIONS: &[&str] = &[
     "Two-dimensional (sagittal) model of rigid bodies connected by linear springs: head, neck, upper torso, upper arm, forearm, pelvis, thigh, lower leg, foot, lumbar vertebrae L3, L4, L5 and a three-mass viscera chain.",
     "Linear, time-invariant: small motions about the static seated posture. Gravity acts as a preload only (it sets the static forces, not the stiffness).",
-    "Rigid joints of the seed's stiffness table (\"∞\") are exact constraints, not penalty springs.",
-    "Energy dissipation by modal damping: the seed's damping ratios are assigned to the undamped modes; modes above mode 8 use `damping_ratio_higher_modes`.",
-    "Body height and mass adaptation by the seed's scaling equations; three postures (standard, bent forward, relaxed) with their static muscle force and pelvis moment.",
+    "Rigid joints of the paper's stiffness table (\"∞\") are exact constraints, not penalty springs.",
+    "Energy dissipation by modal damping: the paper's damping ratios are assigned to the undamped modes; modes above mode 8 use `damping_ratio_higher_modes`.",
+    "Body height and mass adaptation by the paper's scaling equations; three postures (standard, bent forward, relaxed) with their static muscle force and pelvis moment.",
     "With `feet_on_seat = true` (default) the footrest moves with the seat and the floor inputs are not used; with `false` the feet follow the floor inputs.",
     "Time stepping by exact discretisation of the state-space model (first-order hold when input derivatives are given, zero-order hold otherwise): the result does not depend on the communication step size.",
 ];
 
 const REFERENCES: &[&str] = &[
-    "Seed 000: a two-dimensional dynamic finite-element model of sitting man with an anatomic representation of the lower lumbar spine (L3–L5), torso, neck, head, arms, pelvis, legs and viscera; Tables 1–5 (inertia, stiffness, modal damping, static forces, spinal-segment verification).",
+    "Pankoke et al.: a two-dimensional dynamic finite-element model of sitting man with an anatomic representation of the lower lumbar spine (L3–L5), torso, neck, head, arms, pelvis, legs and viscera; Tables 1–5 (inertia, stiffness, modal damping, static forces, spinal-segment verification).",
     "M. H. Berkson 1979, Journal of Biomechanical Engineering 101, 53–57: mechanical properties of human lumbar spine motion segments, part II: response in compression and shear.",
     "A. B. Schultz 1979, Journal of Biomechanical Engineering 101, 46–52: mechanical properties of human lumbar spine motion segments, part I: flexion, extension, lateral bending and torsion.",
     "H. Seidel 1995, Schriftenreihe der Bundesanstalt für Arbeitsmedizin Berlin: Belastung der Lendenwirbelsäule durch stoßhaltige Ganzkörperschwingungen (measurements used for identification).",

@@ -85,7 +85,7 @@ fn motion_values(u: &VehicleMotion) -> [f64; 3] {
 pub fn create(values: &Values, _context: &ModelContext) -> Result<Box<dyn CoSimulation>, ModelError> {
     let model = SagittalSpine::new(parameters_from(values)?).map_err(ModelError::Failed)?;
     let input = motion(INPUT_VRS.map(|r| values.real(r)));
-    // At rest under gravity, moving with the seat; then the seed's L3 impulse, if any.
+    // At rest under gravity, moving with the seat; then the paper's L3 impulse, if any.
     let mut state = model.with_rigid_motion(&input);
     let anterior = values.real(vr::L3_INITIAL_ANTERIOR_VELOCITY);
     if !anterior.is_finite() {

@@ -1,4 +1,4 @@
-//! SagittalSpine: the 22-DOF curvilinear model of the seated sagittal spine of seed 001
+//! SagittalSpine: the 22-DOF curvilinear model of the seated sagittal spine of the bond-graph sagittal-spine paper
 //! (bond-graph derivation, eqs. 1–24), with large-rotation kinematics.
 //!
 //! Bodies, bottom to top: pelvis (vertical DOF only, on the seat cushion), the lumbar
@@ -17,7 +17,7 @@
 //! current compliance directions, as in the bond graph; they are not recomputed from the
 //! positions.
 //!
-//! # Conventions (and where the seed's printed equations disagree)
+//! # Conventions (and where the paper's printed equations disagree)
 //! x forward, z up, angles counter-clockwise seen from the subject's right. The tangent of
 //! a body is `e_t = (cos θ, sin θ)`, the normal `e_n = (−sin θ, cos θ)` (the tangent turned
 //! +90°): this is the normal for which eqs. 6–9 (interface velocity and projections) and
@@ -34,20 +34,20 @@
 //! where `F_n` is the joint force's normal component on that body. They are included;
 //! without them the model does not conserve energy.
 //!
-//! The seed's eq. 24 uses the absolute angle. Here the soft-tissue moment acts on the
+//! the paper's eq. 24 uses the absolute angle. Here the soft-tissue moment acts on the
 //! angle relative to the rest posture carried along by the vehicle pitch:
 //! `M_p = k_p (θ − θ₀ − β) + b_p (ω − p)`, which is eq. 24 when the vehicle does not pitch.
 //!
 //! # Inputs
-//! The seed's vehicle motion (section 2.1, fig. 3) as velocities of the seat reference
+//! the paper's vehicle motion (section 2.1, fig. 3) as velocities of the seat reference
 //! point in the inertial frame: `U` forward [m/s], `W` up [m/s], and the pitch rate `p`
 //! [rad/s], counter-clockwise (x towards z, nose up) positive. The seat moves the pelvis
 //! forward with `U` and turns it with `p`; vertically the pelvis is free and rests on the
 //! cushion spring–damper whose compression rate is `W − V_z,pelvis`. The pelvis slides
-//! vertically in the inertial frame (small-pitch assumption of the seed's fig. 3).
+//! vertically in the inertial frame (small-pitch assumption of the paper's fig. 3).
 //!
 //! # Static equilibrium
-//! As the seed's section 2.6: all velocities zero, positions and angles at the literature
+//! As the paper's section 2.6: all velocities zero, positions and angles at the literature
 //! posture, and the compliance displacements solved from the steady-state equations
 //! (a linear system in the 22 displacements, since the geometry is given).
 
@@ -75,7 +75,7 @@ pub fn body_offset(b: usize) -> usize {
     6 * (b - 1)
 }
 
-/// Velocities of the seat reference point (the seed's U, W, p).
+/// Velocities of the seat reference point (the paper's U, W, p).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct VehicleMotion {
     /// U: forward velocity [m/s].
@@ -379,7 +379,7 @@ impl SagittalSpine {
     }
 
     /// The equilibrium state with body `b` given an extra velocity `anterior_m_per_s`
-    /// forward along its normal (−e_n, the posteroanterior push of the seed's section 3).
+    /// forward along its normal (−e_n, the posteroanterior push of the paper's section 3).
     pub fn with_anterior_velocity(&self, b: usize, anterior_m_per_s: f64) -> [f64; STATE_SIZE] {
         let mut s = self.equilibrium;
         s[body_offset(b) + 1] -= anterior_m_per_s;

@@ -1,6 +1,6 @@
-//! Parameters of the SagittalSpine model (seed 001). The seed prints no numbers: it names
+//! Parameters of the SagittalSpine model (the bond-graph sagittal-spine paper). The paper prints no numbers: it names
 //! the literature it takes them from (section 2.7 and 2.6). Each value below states the
-//! source used and, where the seed's sources disagree, the range they span.
+//! source used and, where the paper's sources disagree, the range they span.
 //!
 //! Conventions: x forward, z up, angles counter-clockwise seen from the subject's right
 //! (x towards z), 90° = vertical. Body order bottom to top: pelvis, L5, L4, L3, L2, L1,
@@ -135,9 +135,9 @@ pub const LUMBAR_ROTARY_STIFFNESS_NM_PER_RAD: f64 = 2.0 * 180.0 / std::f64::cons
 pub const DISC_DAMPING_TIME_CONSTANT_S: f64 = 8.0e-4;
 
 /// Lumped cervical spine between thorax and head: axial stiffness [N/m], of the order of
-/// 10⁵ N/m that lumped seated-occupant models use for the head–neck link (the seed cites
+/// 10⁵ N/m that lumped seated-occupant models use for the head–neck link (the paper cites
 /// such models: Cho & Yoon 2001; Kim, Kim & Yoon 2005); the value is recalled, not taken
-/// from a table of the seed's sources.
+/// from a table of the paper's sources.
 pub const NECK_AXIAL_STIFFNESS_N_PER_M: f64 = 3.1e5;
 /// Neck shear stiffness [N/m] (same order as the axial one, lumped cervical column).
 pub const NECK_SHEAR_STIFFNESS_N_PER_M: f64 = 1.0e5;
@@ -156,7 +156,7 @@ pub const LUMBAR_SOFT_TISSUE_STIFFNESS_NM_PER_RAD: f64 = 10.0;
 /// an assumed value for the resting trunk (passive torso stiffness, McGill et al. 1994, plus
 /// resting muscle tone), not a measured one. Below about 30 N·m/rad the passive column
 /// buckles under the upper body's weight (linearised model unstable at 25 N·m/rad, as a
-/// ligamentous spine is without muscles); the seed's L3 impulse response changes by under
+/// ligamentous spine is without muscles); the paper's L3 impulse response changes by under
 /// 2 % between 50 and 1000 N·m/rad.
 pub const THORAX_SOFT_TISSUE_STIFFNESS_NM_PER_RAD: f64 = 500.0;
 /// Soft-tissue damping time constant b_p/k_p [s] (same as the discs' τ ×10: muscle tissue
@@ -174,7 +174,7 @@ fn degrees(d: f64) -> f64 {
 
 impl SagittalSpineParameters {
     /// The model for a subject of `body_mass_kg`, segment masses of de Leva (1996),
-    /// sitting posture of the seed's section 2.6 sources (Pearsall et al. 1996; Bazrgari,
+    /// sitting posture of the paper's section 2.6 sources (Pearsall et al. 1996; Bazrgari,
     /// Shirazi-Adl & Arjmand 2007): lumbar lordosis of 16° from L5 to L1 (sitting
     /// flattens the standing lordosis of about 30–40°), pelvis tilted back.
     pub fn for_body_mass(body_mass_kg: f64) -> Self {

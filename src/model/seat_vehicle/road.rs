@@ -12,7 +12,7 @@
 //! w(x) fades the roughness in over the first [`FADE_IN_M`] metres (half cosine), so the
 //! vehicle starts from its static equilibrium on a level road.
 //!
-//! The random numbers come from SplitMix64 seeded with the seed: the same seed gives the
+//! The random numbers come from SplitMix64 seeded with the paper: the same seed gives the
 //! same road on every platform.
 
 use std::f64::consts::PI;

@@ -1,4 +1,4 @@
-//! Parameter sweeps of the coupled occupant and vehicle (seed 002: seat stiffness
+//! Parameter sweeps of the coupled occupant and vehicle (Gągorowski: seat stiffness
 //! 7–24 kN/m at c = 980 N·s/m), run locally on worker threads, one tidy table out.
 //!
 //! Each point is a co-simulation ([`super::coupled::cosimulate`], the same models the
@@ -185,7 +185,7 @@ pub fn to_csv(rows: &[Row]) -> String {
     s
 }
 
-/// SVG plot like seed 002's figure 3: Wk-weighted r.m.s. of head, torso, pelvis and seat vs
+/// SVG plot like Gągorowski's figure 3: Wk-weighted r.m.s. of head, torso, pelvis and seat vs
 /// seat stiffness (first road class / speed / subject of the rows).
 pub fn plot_svg(rows: &[Row], path: &std::path::Path) -> Result<(), String> {
     use plotters::prelude::*;

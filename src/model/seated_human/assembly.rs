@@ -1,4 +1,4 @@
-//! Builds the multibody assembly of seed 000 for one subject and posture: bodies of
+//! Builds the multibody assembly of Pankoke et al. for one subject and posture: bodies of
 //! Table 1 (scaled by equations 1–2), springs of Table 2, rigid joints as constraints,
 //! static muscle force F and pelvis moment M (equations 3–4, Table 4).
 
@@ -11,7 +11,7 @@ use super::parameters::{Posture, SeatedHumanParameters};
 use crate::model::multibody::{Anchor, Assembly, Body, Joint, Load, Spring};
 use nalgebra::Vector2;
 
-/// Equations (1)–(2) of seed 000: the model parameters BH and BM [%] of a subject.
+/// Equations (1)–(2) of Pankoke et al.: the model parameters BH and BM [%] of a subject.
 pub fn bh_bm(body_height_m: f64, body_mass_kg: f64) -> (f64, f64) {
     let bh = body_height_m / 1.742 * 50.0;
     let bm = body_mass_kg / 74.97 * (50.0f64.powi(3) / (bh * bh));
@@ -240,7 +240,7 @@ pub fn build(parameters: &SeatedHumanParameters, geometry: &ReconstructedGeometr
     elbow_joint.lock_rotation = true;
     a.joints.push(elbow_joint);
     // Folded arms: the forearms lie against the front of the trunk. The same contact is
-    // kept in the other postures (the seed keeps the Table 2 springs for all postures).
+    // kept in the other postures (the paper keeps the Table 2 springs for all postures).
     let contact_point = cog(Segment::Forearm);
     let contact_axis = direction_from_vertical(geometry.forearm_contact_angle_rad + upper_rotation);
     a.springs.push(spring("torso-forearm contact", Anchor::Body(torso), contact_point, Anchor::Body(forearm), contact_point, contact_axis, k.torso_forearm_contact_n_per_m, 0.0, 0.0));
@@ -294,7 +294,7 @@ pub fn build(parameters: &SeatedHumanParameters, geometry: &ReconstructedGeometr
     a.springs.push(spring("pelvis-seat", Anchor::Seat, seat_contact, Anchor::Body(pelvis), seat_contact, Vector2::new(0.0, 1.0), k.pelvis_seat_axial_n_per_m, k.pelvis_seat_perpendicular_n_per_m, k.pelvis_seat_torsional_nm_per_rad));
     let seat_spring = a.springs.len() - 1;
     // Optional backrest / hand contact (off unless its stiffness is positive): added after
-    // the seat spring so the seed's spring numbering is unchanged.
+    // the seat spring so the paper's spring numbering is unchanged.
     let contact_k = parameters.extensions.support_contact_n_per_m;
     if contact_k > 0.0 {
         let p = cog(Segment::Torso);

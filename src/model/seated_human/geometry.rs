@@ -1,5 +1,5 @@
-//! Geometry and inertia of the seated-human model: Table 1 of seed 000 (masses, pitch
-//! inertias, centres of gravity per posture), and the geometry the seed does not print,
+//! Geometry and inertia of the seated-human model: Table 1 of Pankoke et al. (masses, pitch
+//! inertias, centres of gravity per posture), and the geometry the paper does not print,
 //! reconstructed from anatomy. Every reconstructed number is here, with its reasoning.
 //!
 //! Frame: the frame of Table 1 (x forward, z up, metres here), 50th-percentile male
@@ -49,7 +49,7 @@ impl Segment {
         }
     }
 
-    /// Mass [kg], seed 000 Table 1 (50th-percentile male).
+    /// Mass [kg], Table 1 of Pankoke et al. (50th-percentile male).
     pub fn mass_kg(self) -> f64 {
         match self {
             Segment::Head => 4.42,
@@ -64,7 +64,7 @@ impl Segment {
         }
     }
 
-    /// Pitch moment of inertia about the centre of gravity [kg·m²], seed 000 Table 1.
+    /// Pitch moment of inertia about the centre of gravity [kg·m²], Table 1. of Pankoke et al.
     pub fn inertia_kg_m2(self) -> f64 {
         match self {
             Segment::Head => 2.96e-2,
@@ -79,7 +79,7 @@ impl Segment {
         }
     }
 
-    /// Centre of gravity [m] per posture, seed 000 Table 1.
+    /// Centre of gravity [m] per posture, Table 1. of Pankoke et al.
     pub fn cog_m(self, posture: Posture) -> Vector2<f64> {
         let (x, z) = match (self, posture) {
             (Segment::Head, Posture::Standard) => (24.2, 632.2),
@@ -115,7 +115,7 @@ impl Segment {
 }
 
 /// Viscera (total 8.00 kg, Table 1) as a chain of three equal point masses, one in front
-/// of each modelled vertebra (the seed's "elastic three-mass chain", each mass connected
+/// of each modelled vertebra (the paper's "elastic three-mass chain", each mass connected
 /// to the adjacent vertebral body).
 pub const VISCERA_MASS_KG: f64 = 8.00;
 pub const VISCERA_MASSES: usize = 3;
@@ -126,7 +126,7 @@ pub const VISCERA_MASSES: usize = 3;
 pub const LUMBAR_SPINE_MASS_KG: f64 = 0.17;
 pub const VERTEBRA_INERTIA_PER_KG_M2: f64 = (3.0 * 0.02 * 0.02 + 0.027 * 0.027) / 12.0;
 
-/// The geometry the seed does not print (standard posture, 50th-percentile male, metres,
+/// The geometry the paper does not print (standard posture, 50th-percentile male, metres,
 /// radians). Defaults are the anatomical reconstruction; each field says where it comes from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReconstructedGeometry {
@@ -145,7 +145,7 @@ pub struct ReconstructedGeometry {
     /// Lumbar disc height, ≈ 10 mm.
     pub disc_height_m: f64,
     /// Distance of the spinous-process springs behind the line of endplate midpoints.
-    /// Pinned by the seed's Table 5: with the Table 2 stiffnesses, flexion of 4.7 N·m gives
+    /// Pinned by the paper's Table 5: with the Table 2 stiffnesses, flexion of 4.7 N·m gives
     /// 5.5° only with ≈ 36 mm (bending stiffness ≈ k_disc·k_post/(k_disc+k_post)·d²).
     pub spinous_offset_m: f64,
     /// Back-muscle line: behind the disc line by this much (erector spinae moment arm
@@ -181,7 +181,7 @@ pub struct ReconstructedGeometry {
     /// driver) tilts the pelvis backward (−10°, within the 10–20° posterior tilt of slumped
     /// against upright sitting) and flexes the lumbar spine (14.9°). The magnitudes were
     /// chosen within those ranges so that the seat impedance shows the posture trends the
-    /// seed reports (`examples/posture_scan.rs` scans them); the seed prints neither angle.
+    /// seed reports (`examples/posture_scan.rs` scans them); the paper prints neither angle.
     pub pelvis_rotation_bent_forward_rad: f64,
     pub pelvis_rotation_relaxed_rad: f64,
 }

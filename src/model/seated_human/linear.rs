@@ -53,13 +53,13 @@ pub const TABLE3_CHARACTERS: [(Character, usize); 8] = [
     (Character::Vertical, 1),
 ];
 
-/// Seed 000 Table 3 natural frequencies [Hz] (person 176, 82.0 kg, standard posture).
+/// Table 3 of Pankoke et al. natural frequencies [Hz] (person 176, 82.0 kg, standard posture).
 pub const TABLE3_FREQUENCIES_HZ: [f64; 8] = [0.594, 2.747, 4.681, 7.775, 11.420, 14.341, 15.392, 18.376];
 
 /// Diagnostics of the assembled model, for reports and tests.
 #[derive(Debug, Clone)]
 pub struct Diagnostics {
-    /// Static pitch of torso and pelvis under gravity, F and M [rad] (the seed's F and M
+    /// Static pitch of torso and pelvis under gravity, F and M [rad] (the paper's F and M
     /// keep the torso erect: both should be small).
     pub static_torso_pitch_rad: f64,
     pub static_pelvis_pitch_rad: f64,

@@ -1,4 +1,4 @@
-//! The seated-human model of seed 000 (2-D dynamic FE model of sitting man): 14 rigid
+//! The seated-human model of Pankoke et al. (2-D dynamic FE model of sitting man): 14 rigid
 //! bodies, L3–L5 lumbar spine, viscera chain, linear springs (Table 2), modal damping
 //! (Table 3), body height/mass scaling (equations 1–4) and three postures (Tables 1, 4).
 

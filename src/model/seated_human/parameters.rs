@@ -1,11 +1,11 @@
-//! User-facing parameters of the seated-human model, with the values of seed 000 as
+//! User-facing parameters of the seated-human model, with the values of Pankoke et al. as
 //! defaults: Table 2 (stiffnesses), Table 3 (modal damping ratios), Table 4 (static muscle
 //! force F₀ and pelvis moment M₀ of the 50th-percentile male), and the 50th-percentile
 //! subject of equations (1)–(2) (1.742 m, 74.97 kg).
 
 use crate::cosim::ModelError;
 
-/// The three postures of seed 000, Table 1 / Figure 5 (numbering as the FMU enumeration).
+/// The three postures of Pankoke et al., Table 1 / Figure 5 (numbering as the FMU enumeration).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Posture {
@@ -39,7 +39,7 @@ impl Posture {
     }
 }
 
-/// Spring stiffnesses of seed 000, Table 2. Translational in N/m, torsional in N·m/rad.
+/// Spring stiffnesses of Pankoke et al., Table 2. Translational in N/m, torsional in N·m/rad.
 /// "Axial" is along the connection's axis, "perpendicular" across it, in the sagittal plane.
 /// Entries of Table 2 that are ∞ (rigid joints) or 0 are not parameters: rigid joints are
 /// constraints of the assembly (head–neck and neck–torso across the axis, elbow, hip, knee).
@@ -79,7 +79,7 @@ pub struct Stiffnesses {
 }
 
 impl Default for Stiffnesses {
-    /// Seed 000, Table 2.
+    /// Pankoke et al., Table 2.
     fn default() -> Self {
         Stiffnesses {
             head_neck_axial_n_per_m: 120_000.0,
@@ -144,7 +144,7 @@ impl Stiffnesses {
     }
 }
 
-/// Modal damping ratios (fraction of critical), seed 000 Table 3, assigned to the undamped
+/// Modal damping ratios (fraction of critical), Table 3 of Pankoke et al., assigned to the undamped
 /// modes by mode character (see `assembly`), plus one ratio for all modes above mode 8.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
@@ -152,7 +152,7 @@ pub struct ModalDampingRatios {
     /// Modes 1–8 of Table 3: 1st spinal bending, 2nd spinal bending, 1st vertical,
     /// 3rd spinal bending, shoulder, viscera vertical, viscera horizontal, 2nd vertical.
     pub table3: [f64; 8],
-    /// Modes above mode 8 (local modes of neck, vertebrae, legs; 20 Hz … 1 kHz). The seed
+    /// Modes above mode 8 (local modes of neck, vertebrae, legs; 20 Hz … 1 kHz). The paper
     /// prints none; 15 % continues the ratio of its highest mode (mode 8) so that these
     /// stiff local modes stay well damped without dominating the response.
     pub higher_modes: f64,
@@ -165,7 +165,7 @@ impl Default for ModalDampingRatios {
 }
 
 /// Static muscle force F₀ [N] and pelvis moment M₀ [N·m] of the 50th-percentile male per
-/// posture, seed 000 Table 4; scaled by equations (3)–(4).
+/// posture, Table 4 of Pankoke et al.; scaled by equations (3)–(4).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
 pub struct StaticLoads {
@@ -210,18 +210,18 @@ pub struct SeatedHumanParameters {
     /// Body mass [kg].
     pub body_mass_kg: f64,
     pub posture: Posture,
-    /// true: the footrest moves with the seat pan (the seed's rig), floor inputs are unused;
+    /// true: the footrest moves with the seat pan (the paper's rig), floor inputs are unused;
     /// false: the feet follow the floor inputs.
     pub feet_on_seat: bool,
     pub stiffness: Stiffnesses,
     pub damping: ModalDampingRatios,
     pub static_loads: StaticLoads,
-    /// Optional model elements beyond seed 000, all off by default (see [`Extensions`]).
+    /// Optional model elements beyond Pankoke et al., all off by default (see [`Extensions`]).
     pub extensions: Extensions,
 }
 
-/// Optional elements of the body and its support that the seed does not have. Every value
-/// 0 means "element absent": the assembly then is exactly the seed's. Identified by
+/// Optional elements of the body and its support that the paper does not have. Every value
+/// 0 means "element absent": the assembly then is exactly the paper's. Identified by
 /// `seated-human calibrate` (docs/calibration.md).
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
@@ -237,7 +237,7 @@ pub struct Extensions {
     /// Seat cushion under the pelvis: a massless spring [N/m] ∥ damper
     /// [`Extensions::cushion_damping_ns_per_m`] in series between the seat pan and the
     /// pelvis–seat tissue, vertical (its top's deflection is one more state). 0 = absent
-    /// (rigid seat, as in seed 000). The seat height is taken as set so that the loaded
+    /// (rigid seat, as in Pankoke et al.). The seat height is taken as set so that the loaded
     /// cushion top is where the rigid seat was: the static forces do not change.
     pub cushion_stiffness_n_per_m: f64,
     /// Damper of the seat cushion [N·s/m]; must be positive when the cushion is present.
@@ -246,7 +246,7 @@ pub struct Extensions {
     /// spring is k_a·e·σ(e) in its dynamic axial deflection e (from the static
     /// equilibrium), with the secant factor σ = 1/(1 + β|e|) for β > 0 (the tissue softens
     /// with vibration magnitude, the resonance falls with level) and σ = 1 + |β||e| for
-    /// β < 0 (hardening). 0 = linear, as in seed 000. The modes and FRFs of the model are
+    /// β < 0 (hardening). 0 = linear, as in Pankoke et al.. The modes and FRFs of the model are
     /// those at small amplitude (σ = 1); time responses (the FMU, `simulate`) integrate the
     /// law ([`crate::numerics::feedback`]).
     pub pelvis_tissue_softening_per_m: f64,
@@ -257,7 +257,7 @@ pub struct Extensions {
 pub const MAX_PELVIS_TISSUE_SOFTENING_PER_M: f64 = 1.0e4;
 
 impl Default for SeatedHumanParameters {
-    /// The 50th-percentile male of seed 000 (equations 1–2) in standard posture.
+    /// The 50th-percentile male of Pankoke et al. (equations 1–2) in standard posture.
     fn default() -> Self {
         SeatedHumanParameters {
             body_height_m: 1.742,

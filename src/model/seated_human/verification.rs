@@ -1,7 +1,7 @@
-//! Static verification of a spinal segment, seed 000 Table 5: the L4/L5 segment of the
+//! Static verification of a spinal segment, Table 5 of Pankoke et al.: the L4/L5 segment of the
 //! model (disc spring between endplate midpoints, posterior spring between spinous tips,
 //! with the Table 2 lumbar stiffnesses), L5 held fixed, loads on L4 as in the in-vitro
-//! tests the seed compares with.
+//! tests the paper compares with.
 //!
 //! Loads (the maxima of the cited protocols): compression 400 N and anterior shear 150 N
 //! (Berkson et al. 1979), flexion moment 4.7 N·m (Schultz et al. 1979). The forces act on
@@ -23,14 +23,14 @@ pub enum LoadCase {
     Flexion,
 }
 
-/// One row of Table 5: measured (in vitro) and the seed's own model result.
+/// One row of Table 5: measured (in vitro) and the paper's own model result.
 #[derive(Debug, Clone, Copy)]
 pub struct Table5Row {
     pub case: LoadCase,
     pub source: &'static str,
     /// (z [mm], x [mm], pitch [°]) measured.
     pub measured: (f64, f64, f64),
-    /// (z, x, pitch) of the seed's model.
+    /// (z, x, pitch) of the paper's model.
     pub seed_model: (f64, f64, f64),
     /// Which component is the main movement: 0 = z, 1 = x, 2 = pitch.
     pub main: usize,

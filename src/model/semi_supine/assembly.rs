@@ -1,4 +1,4 @@
-//! The 15-DOF five-segment assembly of seed 003 on the shared multibody core.
+//! The 15-DOF five-segment assembly of Govindan et al. on the shared multibody core.
 //!
 //! Each segment is a rigid body with (x, z, θ) of its centre of gravity — the coordinates q
 //! of equation (14) in the paper's order. Joint J_k is a bushing between segments k and

@@ -1,4 +1,4 @@
-//! The semi-supine human model of seed 003: a linear 15-DOF sagittal model of five rigid
+//! The semi-supine human model of Govindan et al.: a linear 15-DOF sagittal model of five rigid
 //! segments (head-neck, torso-arms, pelvis, thighs, legs) on bushing joints, resting on a
 //! rigid support through translational tissue springs and dampers (Fig. 1, equations 7–14).
 //!

@@ -1,4 +1,4 @@
-//! Parameters of the semi-supine human model of seed 003: geometry of Table 1 and the
+//! Parameters of the semi-supine human model of Govindan et al.: geometry of Table 1 and the
 //! optimised masses, inertias, stiffnesses and damping coefficients of Tables 2–4.
 //!
 //! Segments (index 0…4 here, 1…5 in the paper): head-neck, torso-arms, pelvis, thighs,
@@ -28,7 +28,7 @@ pub struct Geometry {
 }
 
 impl Default for Geometry {
-    /// Seed 003, Table 1 (printed in mm).
+    /// Govindan et al., Table 1 (printed in mm).
     fn default() -> Self {
         let mm = |x: f64, z: f64| Vector2::new(x * 1e-3, z * 1e-3);
         Geometry {

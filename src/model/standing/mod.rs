@@ -1,8 +1,8 @@
-//! StandingHuman: the vertical lumped chain of seed 004 (Barbu 2007) for a standing subject.
+//! StandingHuman: the vertical lumped chain of Barbu (MediTech 2007) for a standing subject.
 //!
 //! Six masses move vertically: head `m1`, internal viscera `m2`, thorax `m3`, scapular
 //! girdle `m4`, superior member (forearm and hand) `m5`, pelvis with the legs `m6`. The
-//! springs and dampers are those of the printed equations of motion (seed 004, section 2.2):
+//! springs and dampers are those of the printed equations of motion (Barbu, section 2.2):
 //!
 //! ```text
 //! m1 ÿ1 + c1 (ẏ1 − ẏ3) + k1 (y1 − y3) = 0                                   head – thorax
@@ -73,7 +73,7 @@ pub const SPINAL_COLUMN_AXIAL_HZ: f64 = 11.0;
 
 /// Principal resonance of the apparent mass of standing subjects [Hz]: about 5.5 Hz in
 /// normal upright posture, Matsumoto & Griffin, "Dynamic response of the standing human
-/// body exposed to vertical vibration", J. Sound Vib. 212 (1), 1998 (seed 004's ref. [5]).
+/// body exposed to vertical vibration", J. Sound Vib. 212 (1), 1998 (Barbu's ref. [5]).
 /// The leg (ground) stiffness k6 is set from it like the other springs: the whole body
 /// mass alone on k6 resonates at this frequency. (Coupled to the local subsystems, the
 /// model's apparent-mass peak falls lower; measured in `docs/models/standing.md`.)
@@ -151,7 +151,7 @@ impl StandingHumanParameters {
         Ok(())
     }
 
-    /// The reduced rigidities of the paper's decoupled solution (seed 004, section 3.2):
+    /// The reduced rigidities of the paper's decoupled solution (Barbu, section 3.2):
     /// k_r1 = k1, k_r2 = 2 k2, k_r3 = k1 + 2 k2 + k3 + k5, k_r4 = k3 + k4, k_r5 = k4,
     /// k_r6 = k5 + k6, with the reduced masses equal to the segment masses.
     pub fn reduced_rigidities_n_per_m(&self) -> [f64; 6] {

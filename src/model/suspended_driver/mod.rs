@@ -1,4 +1,4 @@
-//! SuspendedDriver: the 14-mass driver of seed 002 (Gągorowski) on a suspension seat
+//! SuspendedDriver: the 14-mass driver of Gągorowski on a suspension seat
 //! (spring k, damper c) on the cab floor, vertical motion.
 //!
 //! The human is the paper's Tables 1–8: fourteen masses (Table 1) and the 27 springs and
@@ -53,14 +53,14 @@ pub const SHINS_FEET: usize = 13;
 /// Index of the seat frame body in the assembly (after the 14 human masses).
 pub const SEAT_FRAME: usize = 14;
 
-/// Seed 002, Table 1: masses m1 … m14 [kg] (total 85 kg).
+/// Gągorowski, Table 1: masses m1 … m14 [kg] (total 85 kg).
 pub const MASSES_KG: [f64; 14] = [5.27, 25.05, 4.76, 2.89, 1.02, 2.38, 2.54, 2.62, 0.12, 0.13, 0.14, 0.3, 28.09, 9.69];
 
-/// Seed 002, Table 2: moments of inertia I1 … I14 [kg·m²] (not used by the vertical model).
+/// Gągorowski, Table 2: moments of inertia I1 … I14 [kg·m²] (not used by the vertical model).
 pub const INERTIAS_KG_M2: [f64; 14] =
     [0.022, 0.362, 0.031, 0.016, 8.470e-4, 0.005, 0.005, 0.005, 5.883e-5, 6.304e-5, 7.223e-5, 3.428e-4, 0.584, 0.138];
 
-/// Seed 002, Tables 3, 5, 7: stiffnesses k1 … k27 [N/m] (discs k1–k8, spinal muscles and
+/// Gągorowski, Tables 3, 5, 7: stiffnesses k1 … k27 [N/m] (discs k1–k8, spinal muscles and
 /// ligaments k9–k16, abdominal muscles k17–k27).
 pub const STIFFNESSES_N_PER_M: [f64; 27] = [
     86520.0, 86520.0, 92000.0, 92000.0, 70000.0, 70000.0, 55760.0, 55760.0, // Table 3
@@ -68,7 +68,7 @@ pub const STIFFNESSES_N_PER_M: [f64; 27] = [
     54600.0, 89940.0, 89940.0, 38400.0, 42000.0, 42000.0, 22800.0, 67966.0, 67966.0, 28800.0, 58000.0, // Table 7
 ];
 
-/// Seed 002, Tables 4, 6, 8: dampings c1 … c27 [N·s/m], same elements as the stiffnesses.
+/// Gągorowski, Tables 4, 6, 8: dampings c1 … c27 [N·s/m], same elements as the stiffnesses.
 pub const DAMPINGS_N_S_PER_M: [f64; 27] = [
     217.0, 217.0, 102.0, 102.0, 111.0, 111.0, 126.0, 126.0, // Table 4
     70.0, 90.0, 98.0, 64.0, 90.0, 95.0, 93.0, 72.0, // Table 6
@@ -111,13 +111,13 @@ const SEAT_FRAME_HEIGHT_M: f64 = 0.40;
 /// The seat and the parameters the paper leaves open.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SuspendedDriverParameters {
-    /// Suspension spring k [N/m] (seed 002 sweeps 7000 … 24000 N/m).
+    /// Suspension spring k [N/m] (Gągorowski sweeps 7000 … 24000 N/m).
     pub seat_stiffness_n_per_m: f64,
-    /// Suspension damper c [N·s/m] (seed 002: 980 N·s/m, "optimal", its ref. [13]).
+    /// Suspension damper c [N·s/m] (Gągorowski: 980 N·s/m, "optimal", its ref. [13]).
     pub seat_damping_n_s_per_m: f64,
     /// Suspended seat frame mass [kg]: the SeatVehicle default (`SeatVehicleParameters`).
     pub seat_mass_kg: f64,
-    /// Cushion (M1) stiffness [N/m]: not printed in seed 002; assumed 60 kN/m, which puts
+    /// Cushion (M1) stiffness [N/m]: not printed in Gągorowski; assumed 60 kN/m, which puts
     /// the 75.3 kg seated mass alone on the cushion at 4.5 Hz.
     pub cushion_stiffness_n_per_m: f64,
     /// Cushion damping [N·s/m]: not printed; assumed 850 N·s/m (damping ratio 0.2 of the

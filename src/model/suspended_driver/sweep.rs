@@ -1,4 +1,4 @@
-//! Seed 002, section 2: the driver on the suspension seat in the vehicle on a random road,
+//! Gągorowski, section 2: the driver on the suspension seat in the vehicle on a random road,
 //! Wk-weighted r.m.s. accelerations (ISO 2631-1) of head, L3, L4, L5 as functions of the
 //! suspension stiffness k (7–24 kN/m at c = 980 N·s/m).
 //!
@@ -21,12 +21,12 @@ use crate::model::seat_vehicle::sweep::Settings;
 use crate::model::seat_vehicle::SeatVehicleParameters;
 use crate::model::seated_human::SeatedHumanParameters;
 
-/// Seed 002's seat stiffnesses: 7000, 8000, … 24000 N/m.
+/// Gągorowski's seat stiffnesses: 7000, 8000, … 24000 N/m.
 pub fn seed_stiffnesses_n_per_m() -> Vec<f64> {
     (7..=24).map(|k| k as f64 * 1000.0).collect()
 }
 
-/// Seed 002's suspension damping [N·s/m].
+/// Gągorowski's suspension damping [N·s/m].
 pub const SEED_DAMPING_N_S_PER_M: f64 = 980.0;
 
 /// Signals recorded at the communication points.
@@ -169,11 +169,11 @@ pub fn to_csv(rows: &[Row]) -> String {
     s
 }
 
-/// `seated-human driver-sweep`: the seed 002 stiffness sweep of SuspendedDriver in
+/// `seated-human driver-sweep`: the Gągorowski stiffness sweep of SuspendedDriver in
 /// SeatVehicle from the command line (tidy CSV).
 #[derive(Debug, Clone, clap::Args)]
 pub struct DriverSweepArgs {
-    /// Seat stiffnesses [N/m], comma separated (default: seed 002, 7000 … 24000 by 1000).
+    /// Seat stiffnesses [N/m], comma separated (default: Gągorowski, 7000 … 24000 by 1000).
     #[arg(long, value_delimiter = ',')]
     pub k: Option<Vec<f64>>,
     /// Seat damping [N·s/m].

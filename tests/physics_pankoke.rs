@@ -1,4 +1,4 @@
-//! Physics of the seated-human model against seed 000 (tables and trends it prints) and
+//! Physics of the seated-human model against Pankoke et al. (tables and trends it prints) and
 //! against mechanics (equilibrium, low-frequency limit).
 
 use seated_human::model::multibody::GRAVITY_M_PER_S2;
@@ -63,7 +63,7 @@ fn static_lumbar_compression_is_the_upper_body_weight_plus_the_muscle_force() {
         let f = m.static_output(level).unwrap();
         assert!(f > 0.6 * upper_weight && f < upper_weight + 8.0 * scale.mass * GRAVITY_M_PER_S2 + 2.0 * muscle, "{level} {f} N");
     }
-    // F and M hold torso and pelvis level (seed 000 section 2.2).
+    // F and M hold torso and pelvis level (section 2.2 of Pankoke et al.).
     assert!(m.diagnostics.static_torso_pitch_rad.abs() < 1f64.to_radians());
     assert!(m.diagnostics.static_pelvis_pitch_rad.abs() < 1f64.to_radians());
 }
@@ -123,7 +123,7 @@ fn table5_spinal_segment_main_movements_within_twenty_percent() {
 
 #[test]
 fn heavier_subject_has_lower_and_higher_apparent_mass_peak() {
-    // Seed 000 Figure 10: persons 403 (47.2 kg), 176 (82.0 kg), 402 (103.0 kg).
+    // Figure 10 of Pankoke et al.: persons 403 (47.2 kg), 176 (82.0 kg), 402 (103.0 kg).
     let peaks: Vec<(f64, f64)> = [47.2, 82.0, 103.0].iter().map(|&kg| peak(&subject(kg, 1.76, Posture::Standard), |m, f| apparent_mass(m, f).norm())).collect();
     println!("apparent-mass peaks (Hz, kg): {peaks:?}");
     assert!(peaks[0].0 > peaks[1].0 && peaks[1].0 > peaks[2].0, "peak frequency falls with mass");
@@ -133,7 +133,7 @@ fn heavier_subject_has_lower_and_higher_apparent_mass_peak() {
 }
 
 /// Driving-point impedance at the seat pan (seat force per seat velocity): the input
-/// impedance the seed compares with measurements (force plate under the buttocks).
+/// impedance the paper compares with measurements (force plate under the buttocks).
 fn impedance_peak(m: &SeatedHuman) -> (f64, f64) {
     peak(m, |m, f| {
         let h = m.state_space.frequency_response(f).expect("regular");
