@@ -11,6 +11,9 @@
   description="Nonlinear 22-DOF curvilinear sagittal spine of the seated passenger (pelvis, L5-L1, thorax, head; axial, shear and rotary disc compliance, soft tissue, gravity, large rotations); vehicle U, W, p velocities in, lumbar joint loads and displacements, head and thorax motion out"
   generationTool="hand-written"
   version="0.1.0"
+  author="SeatedHuman developers"
+  copyright="Copyright 2026 SeatedHuman developers"
+  license="Apache-2.0: Apache License, Version 2.0 (documentation/licenses/LICENSE.txt)"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
 

@@ -12,6 +12,9 @@
   description="Half-car on an ISO 8608 random road with a cab on mounts and a suspension seat with end stops; seat and floor accelerations out, occupant seat and feet forces in"
   generationTool="hand-written"
   version="0.1.0"
+  author="SeatedHuman developers"
+  copyright="Copyright 2026 SeatedHuman developers"
+  license="Apache-2.0: Apache License, Version 2.0 (documentation/licenses/LICENSE.txt)"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
 

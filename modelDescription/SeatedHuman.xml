@@ -9,6 +9,9 @@
   description="Seated human body under whole-body vibration: 2-D sagittal multibody model with lumbar spine L3-L5 and viscera; lumbar disc forces, seat and feet forces, head and trunk accelerations"
   generationTool="hand-written"
   version="0.1.0"
+  author="SeatedHuman developers"
+  copyright="Copyright 2026 SeatedHuman developers"
+  license="Apache-2.0: Apache License, Version 2.0 (documentation/licenses/LICENSE.txt)"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
 

@@ -9,6 +9,9 @@
   description="Semi-supine human body under vertical (and fore-aft) support vibration: linear 15-DOF sagittal model of five segments on tissue springs (Govindan et al.); support forces, tissue forces under each segment, segment accelerations"
   generationTool="hand-written"
   version="0.1.0"
+  author="SeatedHuman developers"
+  copyright="Copyright 2026 SeatedHuman developers"
+  license="Apache-2.0: Apache License, Version 2.0 (documentation/licenses/LICENSE.txt)"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
 

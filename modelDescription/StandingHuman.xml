@@ -7,6 +7,9 @@
   description="Standing human body as the vertical six-mass chain of Barbu (2007): head, viscera, thorax, scapular girdle, superior member, pelvis; floor acceleration in, floor force and segment motions out"
   generationTool="hand-written"
   version="0.1.0"
+  author="SeatedHuman developers"
+  copyright="Copyright 2026 SeatedHuman developers"
+  license="Apache-2.0: Apache License, Version 2.0 (documentation/licenses/LICENSE.txt)"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
 

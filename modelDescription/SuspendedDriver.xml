@@ -7,6 +7,9 @@
   description="Vehicle driver as the 14-mass model of Gagorowski (Gągorowski, Tables 1-8) on a suspension seat (spring k, damper c, cushion) on the cab floor, vertical; cab floor acceleration in, floor force and head, L3, L4, L5, pelvis and seat accelerations out"
   generationTool="hand-written"
   version="0.1.0"
+  author="SeatedHuman developers"
+  copyright="Copyright 2026 SeatedHuman developers"
+  license="Apache-2.0: Apache License, Version 2.0 (documentation/licenses/LICENSE.txt)"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
 

@@ -13,10 +13,16 @@
 //!   calibrate, synth, sweep);
 //! - [`cosim`]: what a co-simulation model offers (pure Rust), and the registry of FMUs;
 //! - [`fmi`]: the FMI 2.0 C API adapter.
+//!
+//! The cargo feature `cli` (on by default) adds the command-line tool, calibration, the
+//! sweeps and their reports with the crates only they need (clap, plotters, rustfft,
+//! indicatif); the FMU binaries are built without it.
 
 pub mod analysis;
 pub mod assessment;
+#[cfg(feature = "cli")]
 pub mod calibration;
+#[cfg(feature = "cli")]
 pub mod cli;
 pub mod cosim;
 pub mod fmi;

@@ -122,7 +122,7 @@ pub fn run(fmu: Option<PathBuf>) -> crate::Result<()> {
             (path, vehicle)
         }
         None => {
-            let fmus = crate::package::build_fmus()?;
+            let fmus = crate::package::build_fmus_with(crate::package::Binaries::Host)?;
             let find = |id: &str| {
                 fmus.iter().find(|f| f.info.model_identifier == id).map(|f| f.path.clone()).ok_or(format!("no {id} FMU was packaged"))
             };

@@ -104,7 +104,7 @@ pub fn documentation_file(model_identifier: &str) -> std::path::PathBuf {
 }
 
 /// The HTML page. `model_md` is the content of the model's documentation file, if present;
-/// `platforms` the binaries in the archive (`linux64`, `win64`).
+/// `platforms` the binaries in the archive (`linux64`, `win64`, `darwin64`).
 pub fn index_html(info: &ModelInfo, model_md: Option<&str>, platforms: &[&str]) -> String {
     let seated_human = info.model_identifier == "SeatedHuman";
     let mut h = String::new();

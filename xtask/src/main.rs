@@ -6,6 +6,7 @@ mod docs;
 mod markdown;
 mod model_description;
 mod package;
+mod platforms;
 mod ssp;
 mod test;
 mod workspace;
@@ -22,9 +23,14 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Build the library in release and package every modelDescription/*.xml as
-    /// <target>/fmu/<modelIdentifier>.fmu, plus the coupled system SeatedHumanInVehicle.ssp.
-    Fmu,
+    /// Build the library in release for linux64, win64 and darwin64 and package every
+    /// modelDescription/*.xml as <target>/fmu/<modelIdentifier>.fmu, plus the coupled system
+    /// SeatedHumanInVehicle.ssp.
+    Fmu {
+        /// Comma-separated platforms to build, of linux64, win64, darwin64 (default: all).
+        #[arg(long, value_name = "LIST")]
+        platforms: Option<String>,
+    },
     /// Build the FMUs, run SeatedHuman through an FMI importer with a seat excitation
     /// (<target>/demo/demo.csv, demo.svg), then SeatedHuman and SeatVehicle coupled over a
     /// road with the ISO 2631 assessment (<target>/demo/coupled.csv, report.html).
@@ -42,7 +48,7 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Fmu => package::build_fmus().map(|_| ()),
+        Command::Fmu { platforms } => fmu(platforms.as_deref()),
         Command::Demo { fmu } => demo::run(fmu),
         Command::Test => test::run(),
     };
@@ -53,6 +59,14 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+fn fmu(platforms: Option<&str>) -> Result<()> {
+    let chosen = match platforms {
+        Some(list) => platforms::parse(list)?,
+        None => platforms::ALL.to_vec(),
+    };
+    package::build_fmus_with(package::Binaries::Platforms(&chosen)).map(|_| ())
 }
 
 /// Error type of all tasks: a message for the user.

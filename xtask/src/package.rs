@@ -1,15 +1,13 @@
-//! `cargo xtask fmu`: build the cdylib and zip one FMU per `modelDescription/*.xml`.
+//! `cargo xtask fmu`: build the cdylib for every platform (`crate::platforms`) and zip one
+//! FMU per `modelDescription/*.xml`, with the license in `documentation/licenses/`.
 
 use crate::model_description::ModelInfo;
+use crate::platforms::{self, read, Platform};
 use crate::workspace;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 use zip::write::SimpleFileOptions;
 use zip::CompressionMethod;
-
-const WINDOWS_TARGET: &str = "x86_64-pc-windows-gnu";
-const MINGW_GCC: &str = "x86_64-w64-mingw32-gcc";
 
 /// One packaged FMU.
 pub struct Fmu {
@@ -32,64 +30,32 @@ pub fn model_descriptions() -> crate::Result<Vec<PathBuf>> {
     Ok(files)
 }
 
-/// Why the win64 binary cannot be built here, or None when it can.
-fn windows_unavailable() -> Option<String> {
-    let installed = Command::new("rustup")
-        .args(["target", "list", "--installed"])
-        .output()
-        .ok()
-        .filter(|o| o.status.success())
-        .map(|o| String::from_utf8_lossy(&o.stdout).lines().any(|l| l.trim() == WINDOWS_TARGET));
-    match installed {
-        None => Some(format!("rustup is not available to list the installed {WINDOWS_TARGET} target")),
-        Some(false) => Some(format!("Rust target {WINDOWS_TARGET} is not installed (rustup target add {WINDOWS_TARGET})")),
-        Some(true) if !workspace::on_path(MINGW_GCC) => {
-            Some(format!("{MINGW_GCC} is not on PATH (Debian: gcc-mingw-w64-x86-64)"))
-        }
-        Some(true) => None,
-    }
+/// Which binaries the archives carry.
+pub enum Binaries<'a> {
+    /// cross-built for these platforms (`cargo xtask fmu`, `cargo xtask test`)
+    Platforms(&'a [Platform]),
+    /// the host's own plain build only (`cargo xtask demo`), into `<target>/fmu-host`
+    Host,
 }
 
-fn build_library(target: Option<&str>) -> crate::Result<()> {
-    let mut cmd = Command::new(workspace::cargo());
-    cmd.args(["build", "--release", "-p", "seated-human", "--lib"]);
-    if let Some(t) = target {
-        cmd.args(["--target", t]);
-        if t == WINDOWS_TARGET {
-            cmd.env("CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER", MINGW_GCC);
-        }
-    }
-    workspace::run(&mut cmd, &workspace::root())
-}
-
-fn read(path: &Path) -> crate::Result<Vec<u8>> {
-    std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
-}
-
-/// Build and package all FMUs; returns them.
+/// Build the binaries of every platform and package all FMUs into `<target>/fmu`.
 pub fn build_fmus() -> crate::Result<Vec<Fmu>> {
+    build_fmus_with(Binaries::Platforms(&platforms::ALL))
+}
+
+/// Build the binaries and package all FMUs into `<target>/fmu` (`<target>/fmu-host` for the
+/// host build); returns them.
+pub fn build_fmus_with(which: Binaries) -> crate::Result<Vec<Fmu>> {
     let root = workspace::root();
-    let target = workspace::target_dir();
     let descriptions = model_descriptions()?;
-
-    build_library(None)?;
-    let linux_lib = target.join("release").join("libseated_human.so");
-    let linux_bytes = read(&linux_lib)?;
-
-    let windows_bytes = match windows_unavailable() {
-        Some(reason) => {
-            eprintln!("xtask: win64 binary skipped: {reason}");
-            None
-        }
-        None => {
-            build_library(Some(WINDOWS_TARGET))?;
-            Some(read(&target.join(WINDOWS_TARGET).join("release").join("seated_human.dll"))?)
-        }
+    let (binaries, out_dir) = match which {
+        Binaries::Platforms(platforms) => (platforms::build(platforms)?, workspace::target_dir().join("fmu")),
+        Binaries::Host => (vec![platforms::build_host()?], workspace::target_dir().join("fmu-host")),
     };
-
-    let out_dir = target.join("fmu");
     std::fs::create_dir_all(&out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
+    let license = read(&root.join("LICENSE"))?;
+    let folders: Vec<&str> = binaries.iter().map(|(p, _)| p.folder()).collect();
 
     let mut fmus = Vec::new();
     for xml_path in descriptions {
@@ -102,23 +68,23 @@ pub fn build_fmus() -> crate::Result<Vec<Fmu>> {
         if fmus.iter().any(|f: &Fmu| f.info.model_identifier == id) {
             return Err(format!("{}: modelIdentifier {id} is used by two model descriptions", xml_path.display()));
         }
-        let platforms: &[&str] = if windows_bytes.is_some() { &["linux64", "win64"] } else { &["linux64"] };
         let model_md = std::fs::read_to_string(root.join(crate::docs::documentation_file(&id))).ok();
         if model_md.is_none() {
             eprintln!("xtask: {id}: no {} (documentation/index.html lists the variables only)", crate::docs::documentation_file(&id).display());
         }
-        let html = crate::docs::index_html(&info, model_md.as_deref(), platforms);
+        let html = crate::docs::index_html(&info, model_md.as_deref(), &folders);
         let fmu_path = out_dir.join(format!("{id}.fmu"));
         let mut files: Vec<(String, &[u8])> = vec![
             ("modelDescription.xml".to_string(), &xml),
-            (format!("binaries/linux64/{id}.so"), &linux_bytes),
             ("documentation/index.html".to_string(), html.as_bytes()),
+            ("documentation/licenses/LICENSE.txt".to_string(), &license),
         ];
-        if let Some(dll) = &windows_bytes {
-            files.push((format!("binaries/win64/{id}.dll"), dll));
+        for (platform, bytes) in &binaries {
+            files.push((format!("binaries/{}/{}", platform.folder(), platform.binary_name(&id)), bytes));
         }
         write_zip(&fmu_path, &files)?;
-        eprintln!("xtask: wrote {}", fmu_path.display());
+        let size = std::fs::metadata(&fmu_path).map(|m| m.len()).unwrap_or(0);
+        eprintln!("xtask: wrote {} ({:.0} KiB)", fmu_path.display(), size as f64 / 1024.0);
         fmus.push(Fmu { path: fmu_path, info });
     }
     crate::ssp::write(&fmus)?;

@@ -134,6 +134,7 @@ fn python_env(root: &Path) -> crate::Result<std::path::PathBuf> {
 fn ensure_system_packages() {
     let missing: Vec<&str> = [("libclang-dev", "bindgen of the fmi importer crate"), ("valgrind", "the memcheck run of the fmu-tests")]
         .into_iter()
+        .chain(crate::platforms::SYSTEM_PACKAGES)
         .filter(|(package, _)| {
             !Command::new("dpkg-query")
                 .args(["-W", "-f=${Status}", package])

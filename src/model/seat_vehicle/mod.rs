@@ -40,6 +40,7 @@
 pub mod coupled;
 pub mod fmu;
 pub mod road;
+#[cfg(feature = "cli")]
 pub mod sweep;
 
 use road::{Bump, Road};

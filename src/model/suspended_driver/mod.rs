@@ -27,6 +27,7 @@
 //! The backrest (M2) acts fore-aft and is left out with the x direction.
 
 pub mod fmu;
+#[cfg(feature = "cli")]
 pub mod sweep;
 
 use crate::model::multibody::{Anchor, Assembly, Body, Damper, Joint, Spring, GRAVITY_M_PER_S2};
