@@ -123,7 +123,9 @@ def pe_exports_and_imports(dll):
 def test_win64_exports_exactly_the_fmi2_functions_and_imports_system_dlls_only(unpacked):
     exports, imports = pe_exports_and_imports(binary(unpacked, "SeatedHuman", "win64", "dll"))
     assert exports == FMI2_FUNCTIONS, f"unexpected: {set(exports) - set(FMI2_FUNCTIONS)}, missing: {set(FMI2_FUNCTIONS) - set(exports)}"
-    assert imports and imports <= SYSTEM_DLLS, f"imports beyond the system DLLs: {sorted(imports - SYSTEM_DLLS)}"
+    # the Universal C Runtime's API sets are part of every Windows 10
+    beyond = {name for name in imports - SYSTEM_DLLS if not name.startswith("api-ms-win-crt-")}
+    assert imports and not beyond, f"imports beyond the system DLLs: {sorted(beyond)}"
 
 
 def wine_program():
