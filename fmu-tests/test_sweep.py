@@ -140,7 +140,7 @@ def test_seed_002_stiffness_range_trend(cli, tmp_path):
     about 1.5 to 2.8 Hz with the 20 kg seat and the occupant's 58 kg on it, up into the
     Wk-emphasised band: less isolation). What is asserted
     is that trend and that the change over the paper's range is large (seat +32 %, head z
-    +37 % over 30 s rides; README "Vehicle coupling")."""
+    +37 % over 30 s rides; docs/coupling.md)."""
     out = tmp_path / "range.csv"
     k = [7000, 10000, 13000, 16000, 19000, 22000, 24000]
     subprocess.run([cli, "sweep", "--k", ",".join(map(str, k)), "--duration", "12", "--csv", str(out)],

@@ -58,15 +58,15 @@
       <Real unit="kg" start="73" min="30" max="150"/>
     </ScalarVariable>
     <!-- 2 --><ScalarVariable name="lumbar_axial_stiffness" valueReference="10" causality="parameter" variability="fixed" initial="exact"
-        description="Axial stiffness k_a of each lumbar motion segment L5/S1 ... T12/L1 (seed eq. 18; Markolf 1970, Stokes et al. 2002: 0.7-2.5 MN/m)">
+        description="Axial stiffness k_a of each lumbar motion segment L5/S1 ... T12/L1 (eq. 18 of the bond-graph spine paper; Markolf 1970, Stokes et al. 2002: 0.7-2.5 MN/m)">
       <Real unit="N/m" start="1500000" min="1"/>
     </ScalarVariable>
     <!-- 3 --><ScalarVariable name="lumbar_shear_stiffness" valueReference="11" causality="parameter" variability="fixed" initial="exact"
-        description="Antero-posterior shear stiffness k_s of each lumbar motion segment (seed eq. 19; Stokes et al. 2002: 100-200 N/mm)">
+        description="Antero-posterior shear stiffness k_s of each lumbar motion segment (eq. 19 of the bond-graph spine paper; Stokes et al. 2002: 100-200 N/mm)">
       <Real unit="N/m" start="150000" min="1"/>
     </ScalarVariable>
     <!-- 4 --><ScalarVariable name="lumbar_rotary_stiffness" valueReference="12" causality="parameter" variability="fixed" initial="exact"
-        description="Flexion/extension stiffness k_r of each lumbar motion segment (seed eq. 20; Stokes et al. 2002: 1.5-3 N.m/deg)">
+        description="Flexion/extension stiffness k_r of each lumbar motion segment (eq. 20 of the bond-graph spine paper; Stokes et al. 2002: 1.5-3 N.m/deg)">
       <Real unit="N.m/rad" start="114.59155902616465" min="0.001"/>
     </ScalarVariable>
     <!-- 5 --><ScalarVariable name="disc_damping_time_constant" valueReference="13" causality="parameter" variability="fixed" initial="exact"
@@ -90,15 +90,15 @@
       <Real unit="s" start="0.0013" min="0"/>
     </ScalarVariable>
     <!-- 10 --><ScalarVariable name="lumbar_soft_tissue_stiffness" valueReference="30" causality="parameter" variability="fixed" initial="exact"
-        description="Passive soft-tissue restoring stiffness k_p on each lumbar vertebra (seed eq. 24)">
+        description="Passive soft-tissue restoring stiffness k_p on each lumbar vertebra (eq. 24 of the bond-graph spine paper)">
       <Real unit="N.m/rad" start="10" min="0"/>
     </ScalarVariable>
     <!-- 11 --><ScalarVariable name="thorax_soft_tissue_stiffness" valueReference="31" causality="parameter" variability="fixed" initial="exact"
-        description="Passive soft-tissue restoring stiffness k_p on the thorax (seed eq. 24); below about 30 N.m/rad the passive column buckles">
+        description="Passive soft-tissue restoring stiffness k_p on the thorax (eq. 24 of the bond-graph spine paper); below about 30 N.m/rad the passive column buckles">
       <Real unit="N.m/rad" start="500" min="0"/>
     </ScalarVariable>
     <!-- 12 --><ScalarVariable name="soft_tissue_damping_time_constant" valueReference="32" causality="parameter" variability="fixed" initial="exact"
-        description="b_p/k_p of the soft tissue (seed eq. 24)">
+        description="b_p/k_p of the soft tissue (eq. 24 of the bond-graph spine paper)">
       <Real unit="s" start="0.008" min="0"/>
     </ScalarVariable>
     <!-- 13 --><ScalarVariable name="cushion_stiffness" valueReference="40" causality="parameter" variability="fixed" initial="exact"
@@ -110,7 +110,7 @@
       <Real unit="N.s/m" start="2475" min="0"/>
     </ScalarVariable>
     <!-- 15 --><ScalarVariable name="l3_initial_anterior_velocity" valueReference="50" causality="parameter" variability="fixed" initial="exact"
-        description="Velocity given to L3 at t = 0 along its normal, forward (seed section 3: 1.8414 m/s, the posteroanterior impulse of Keller et al. 2002); 0: start at rest">
+        description="Velocity given to L3 at t = 0 along its normal, forward (section 3 of the bond-graph spine paper: 1.8414 m/s, the posteroanterior impulse of Keller et al. 2002); 0: start at rest">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 16 --><ScalarVariable name="relative_tolerance" valueReference="60" causality="parameter" variability="fixed" initial="exact"
@@ -154,27 +154,27 @@
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
     <!-- 26 --><ScalarVariable name="L3L4_axial_displacement" valueReference="200" causality="output" variability="continuous" initial="calculated"
-        description="Axial compression q_a of the L3/L4 compliance from its static value (seed fig. 10)">
+        description="Axial compression q_a of the L3/L4 compliance from its static value (fig. 10 of the bond-graph spine paper)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 27 --><ScalarVariable name="L3L4_shear_displacement" valueReference="201" causality="output" variability="continuous" initial="calculated"
-        description="Shear displacement q_s of the L3/L4 compliance from its static value (seed fig. 11)">
+        description="Shear displacement q_s of the L3/L4 compliance from its static value (fig. 11 of the bond-graph spine paper)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 28 --><ScalarVariable name="L3L4_rotation" valueReference="202" causality="output" variability="continuous" initial="calculated"
-        description="Rotary displacement q_r of the L3/L4 compliance from its static value (seed fig. 12)">
+        description="Rotary displacement q_r of the L3/L4 compliance from its static value (fig. 12 of the bond-graph spine paper)">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 29 --><ScalarVariable name="L3L4_axial_force" valueReference="203" causality="output" variability="continuous" initial="calculated"
-        description="Axial force of the L3/L4 compliance, compression positive, static part included (seed eq. 18)">
+        description="Axial force of the L3/L4 compliance, compression positive, static part included (eq. 18 of the bond-graph spine paper)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 30 --><ScalarVariable name="L3L4_shear_force" valueReference="204" causality="output" variability="continuous" initial="calculated"
-        description="Shear force of the L3/L4 compliance, static part included (seed eq. 19)">
+        description="Shear force of the L3/L4 compliance, static part included (eq. 19 of the bond-graph spine paper)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 31 --><ScalarVariable name="L3L4_moment" valueReference="205" causality="output" variability="continuous" initial="calculated"
-        description="Rotary moment of the L3/L4 compliance, static part included (seed eq. 20)">
+        description="Rotary moment of the L3/L4 compliance, static part included (eq. 20 of the bond-graph spine paper)">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 32 --><ScalarVariable name="L4L5_axial_force" valueReference="206" causality="output" variability="continuous" initial="calculated"

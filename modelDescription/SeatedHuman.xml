@@ -37,7 +37,7 @@
   </UnitDefinitions>
 
   <TypeDefinitions>
-    <SimpleType name="Posture" description="Sitting posture of seed Table 1">
+    <SimpleType name="Posture" description="Sitting posture of Table 1 of Pankoke et al.">
       <Enumeration>
         <Item name="standard" value="1" description="Erect torso, arms folded in front of the chest"/>
         <Item name="bent_forward" value="2" description="Bent forward, typical for crane operators"/>
@@ -60,15 +60,15 @@
 
   <ModelVariables>
     <!-- 1 --><ScalarVariable name="body_height" valueReference="1" causality="parameter" variability="fixed" initial="exact"
-        description="Body height BH of the subject; scales segment lengths (seed equations 1-4)">
+        description="Body height BH of the subject; scales segment lengths (equations 1-4 of Pankoke et al.)">
       <Real unit="m" start="1.742" min="1.4" max="2.1"/>
     </ScalarVariable>
     <!-- 2 --><ScalarVariable name="body_mass" valueReference="2" causality="parameter" variability="fixed" initial="exact"
-        description="Body mass BM of the subject; scales segment masses and inertias (seed equations 1-4)">
+        description="Body mass BM of the subject; scales segment masses and inertias (equations 1-4 of Pankoke et al.)">
       <Real unit="kg" start="74.97" min="30" max="250"/>
     </ScalarVariable>
     <!-- 3 --><ScalarVariable name="posture" valueReference="3" causality="parameter" variability="fixed" initial="exact"
-        description="Sitting posture (seed Table 1): 1 standard, 2 bent forward, 3 relaxed">
+        description="Sitting posture (Table 1 of Pankoke et al.): 1 standard, 2 bent forward, 3 relaxed">
       <Enumeration declaredType="Posture" start="1"/>
     </ScalarVariable>
     <!-- 4 --><ScalarVariable name="feet_on_seat" valueReference="4" causality="parameter" variability="fixed" initial="exact"
@@ -76,135 +76,135 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- 5 --><ScalarVariable name="head_neck_axial_stiffness" valueReference="10" causality="parameter" variability="tunable" initial="exact"
-        description="Axial stiffness head-neck (seed Table 2)">
+        description="Axial stiffness head-neck (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="120000" min="0"/>
     </ScalarVariable>
     <!-- 6 --><ScalarVariable name="head_neck_torsional_stiffness" valueReference="11" causality="parameter" variability="tunable" initial="exact"
-        description="Torsional stiffness head-neck (seed Table 2)">
+        description="Torsional stiffness head-neck (Table 2 of Pankoke et al.)">
       <Real unit="N.m/rad" start="1200" min="0"/>
     </ScalarVariable>
     <!-- 7 --><ScalarVariable name="neck_torso_axial_stiffness" valueReference="12" causality="parameter" variability="tunable" initial="exact"
-        description="Axial stiffness neck-upper torso (seed Table 2)">
+        description="Axial stiffness neck-upper torso (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="120000" min="0"/>
     </ScalarVariable>
     <!-- 8 --><ScalarVariable name="neck_torso_torsional_stiffness" valueReference="13" causality="parameter" variability="tunable" initial="exact"
-        description="Torsional stiffness neck-upper torso (seed Table 2)">
+        description="Torsional stiffness neck-upper torso (Table 2 of Pankoke et al.)">
       <Real unit="N.m/rad" start="1200" min="0"/>
     </ScalarVariable>
     <!-- 9 --><ScalarVariable name="torso_upper_arm_axial_stiffness" valueReference="14" causality="parameter" variability="tunable" initial="exact"
-        description="Axial stiffness upper torso-upper arm (shoulder) (seed Table 2)">
+        description="Axial stiffness upper torso-upper arm (shoulder) (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="66650" min="0"/>
     </ScalarVariable>
     <!-- 10 --><ScalarVariable name="torso_upper_arm_perpendicular_stiffness" valueReference="15" causality="parameter" variability="tunable" initial="exact"
-        description="Perpendicular (shear) stiffness upper torso-upper arm (shoulder) (seed Table 2)">
+        description="Perpendicular (shear) stiffness upper torso-upper arm (shoulder) (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="75740" min="0"/>
     </ScalarVariable>
     <!-- 11 --><ScalarVariable name="torso_forearm_contact_stiffness" valueReference="16" causality="parameter" variability="tunable" initial="exact"
-        description="Contact stiffness forearm-torso contact of the folded arms (seed Table 2)">
+        description="Contact stiffness forearm-torso contact of the folded arms (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="100000" min="0"/>
     </ScalarVariable>
     <!-- 12 --><ScalarVariable name="torso_L3_disc_axial_stiffness" valueReference="17" causality="parameter" variability="tunable" initial="exact"
-        description="Axial stiffness upper torso-L3 disc (seed Table 2)">
+        description="Axial stiffness upper torso-L3 disc (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="266000" min="0"/>
     </ScalarVariable>
     <!-- 13 --><ScalarVariable name="torso_L3_disc_perpendicular_stiffness" valueReference="18" causality="parameter" variability="tunable" initial="exact"
-        description="Perpendicular (shear) stiffness upper torso-L3 disc (seed Table 2)">
+        description="Perpendicular (shear) stiffness upper torso-L3 disc (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="66000" min="0"/>
     </ScalarVariable>
     <!-- 14 --><ScalarVariable name="torso_L3_posterior_stiffness" valueReference="19" causality="parameter" variability="tunable" initial="exact"
-        description="Linear stiffness upper torso-L3 posterior elements (seed Table 2)">
+        description="Linear stiffness upper torso-L3 posterior elements (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="12800" min="0"/>
     </ScalarVariable>
     <!-- 15 --><ScalarVariable name="lumbar_disc_axial_stiffness" valueReference="20" causality="parameter" variability="tunable" initial="exact"
-        description="Axial stiffness lumbar discs L3/L4, L4/L5, L5/S1 (seed Table 2)">
+        description="Axial stiffness lumbar discs L3/L4, L4/L5, L5/S1 (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="800000" min="0"/>
     </ScalarVariable>
     <!-- 16 --><ScalarVariable name="lumbar_disc_perpendicular_stiffness" valueReference="21" causality="parameter" variability="tunable" initial="exact"
-        description="Perpendicular (shear) stiffness lumbar discs L3/L4, L4/L5, L5/S1 (seed Table 2)">
+        description="Perpendicular (shear) stiffness lumbar discs L3/L4, L4/L5, L5/S1 (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="200000" min="0"/>
     </ScalarVariable>
     <!-- 17 --><ScalarVariable name="lumbar_posterior_stiffness" valueReference="22" causality="parameter" variability="tunable" initial="exact"
-        description="Linear stiffness lumbar posterior elements (between spinous-process tips) (seed Table 2)">
+        description="Linear stiffness lumbar posterior elements (between spinous-process tips) (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="38000" min="0"/>
     </ScalarVariable>
     <!-- 18 --><ScalarVariable name="back_muscle_stiffness" valueReference="23" causality="parameter" variability="tunable" initial="exact"
-        description="Linear stiffness back muscles (seed Table 2)">
+        description="Linear stiffness back muscles (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="10000" min="0"/>
     </ScalarVariable>
     <!-- 19 --><ScalarVariable name="viscera_torso_axial_stiffness" valueReference="24" causality="parameter" variability="tunable" initial="exact"
-        description="Axial stiffness viscera-upper torso (seed Table 2)">
+        description="Axial stiffness viscera-upper torso (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="32000" min="0"/>
     </ScalarVariable>
     <!-- 20 --><ScalarVariable name="viscera_torso_perpendicular_stiffness" valueReference="25" causality="parameter" variability="tunable" initial="exact"
-        description="Perpendicular (shear) stiffness viscera-upper torso (seed Table 2)">
+        description="Perpendicular (shear) stiffness viscera-upper torso (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="22000" min="0"/>
     </ScalarVariable>
     <!-- 21 --><ScalarVariable name="viscera_internal_axial_stiffness" valueReference="26" causality="parameter" variability="tunable" initial="exact"
-        description="Axial stiffness between the viscera masses (seed Table 2)">
+        description="Axial stiffness between the viscera masses (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="32000" min="0"/>
     </ScalarVariable>
     <!-- 22 --><ScalarVariable name="viscera_internal_perpendicular_stiffness" valueReference="27" causality="parameter" variability="tunable" initial="exact"
-        description="Perpendicular (shear) stiffness between the viscera masses (seed Table 2)">
+        description="Perpendicular (shear) stiffness between the viscera masses (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="22000" min="0"/>
     </ScalarVariable>
     <!-- 23 --><ScalarVariable name="viscera_spine_axial_stiffness" valueReference="28" causality="parameter" variability="tunable" initial="exact"
-        description="Axial stiffness viscera-lumbar spine (seed Table 2)">
+        description="Axial stiffness viscera-lumbar spine (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="22000" min="0"/>
     </ScalarVariable>
     <!-- 24 --><ScalarVariable name="viscera_spine_perpendicular_stiffness" valueReference="29" causality="parameter" variability="tunable" initial="exact"
-        description="Perpendicular (shear) stiffness viscera-lumbar spine (seed Table 2)">
+        description="Perpendicular (shear) stiffness viscera-lumbar spine (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="1000" min="0"/>
     </ScalarVariable>
     <!-- 25 --><ScalarVariable name="viscera_pelvis_axial_stiffness" valueReference="30" causality="parameter" variability="tunable" initial="exact"
-        description="Axial stiffness viscera-pelvis (seed Table 2)">
+        description="Axial stiffness viscera-pelvis (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="32000" min="0"/>
     </ScalarVariable>
     <!-- 26 --><ScalarVariable name="viscera_pelvis_perpendicular_stiffness" valueReference="31" causality="parameter" variability="tunable" initial="exact"
-        description="Perpendicular (shear) stiffness viscera-pelvis (seed Table 2)">
+        description="Perpendicular (shear) stiffness viscera-pelvis (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="22000" min="0"/>
     </ScalarVariable>
     <!-- 27 --><ScalarVariable name="pelvis_seat_axial_stiffness" valueReference="32" causality="parameter" variability="tunable" initial="exact"
-        description="Axial stiffness pelvis-seat (buttocks) (seed Table 2)">
+        description="Axial stiffness pelvis-seat (buttocks) (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="64000" min="0"/>
     </ScalarVariable>
     <!-- 28 --><ScalarVariable name="pelvis_seat_perpendicular_stiffness" valueReference="33" causality="parameter" variability="tunable" initial="exact"
-        description="Perpendicular (shear) stiffness pelvis-seat (buttocks) (seed Table 2)">
+        description="Perpendicular (shear) stiffness pelvis-seat (buttocks) (Table 2 of Pankoke et al.)">
       <Real unit="N/m" start="132000" min="0"/>
     </ScalarVariable>
     <!-- 29 --><ScalarVariable name="pelvis_seat_torsional_stiffness" valueReference="34" causality="parameter" variability="tunable" initial="exact"
-        description="Torsional stiffness pelvis-seat (buttocks) (seed Table 2)">
+        description="Torsional stiffness pelvis-seat (buttocks) (Table 2 of Pankoke et al.)">
       <Real unit="N.m/rad" start="147.4" min="0"/>
     </ScalarVariable>
     <!-- 30 --><ScalarVariable name="damping_ratio_mode1" valueReference="40" causality="parameter" variability="tunable" initial="exact"
-        description="Modal damping ratio of natural mode 1 (seed Table 3)">
+        description="Modal damping ratio of natural mode 1 (Table 3 of Pankoke et al.)">
       <Real unit="1" start="0.1" min="0" max="2"/>
     </ScalarVariable>
     <!-- 31 --><ScalarVariable name="damping_ratio_mode2" valueReference="41" causality="parameter" variability="tunable" initial="exact"
-        description="Modal damping ratio of natural mode 2 (seed Table 3)">
+        description="Modal damping ratio of natural mode 2 (Table 3 of Pankoke et al.)">
       <Real unit="1" start="0.35" min="0" max="2"/>
     </ScalarVariable>
     <!-- 32 --><ScalarVariable name="damping_ratio_mode3" valueReference="42" causality="parameter" variability="tunable" initial="exact"
-        description="Modal damping ratio of natural mode 3 (seed Table 3)">
+        description="Modal damping ratio of natural mode 3 (Table 3 of Pankoke et al.)">
       <Real unit="1" start="0.26" min="0" max="2"/>
     </ScalarVariable>
     <!-- 33 --><ScalarVariable name="damping_ratio_mode4" valueReference="43" causality="parameter" variability="tunable" initial="exact"
-        description="Modal damping ratio of natural mode 4 (seed Table 3)">
+        description="Modal damping ratio of natural mode 4 (Table 3 of Pankoke et al.)">
       <Real unit="1" start="0.2" min="0" max="2"/>
     </ScalarVariable>
     <!-- 34 --><ScalarVariable name="damping_ratio_mode5" valueReference="44" causality="parameter" variability="tunable" initial="exact"
-        description="Modal damping ratio of natural mode 5 (seed Table 3)">
+        description="Modal damping ratio of natural mode 5 (Table 3 of Pankoke et al.)">
       <Real unit="1" start="0.05" min="0" max="2"/>
     </ScalarVariable>
     <!-- 35 --><ScalarVariable name="damping_ratio_mode6" valueReference="45" causality="parameter" variability="tunable" initial="exact"
-        description="Modal damping ratio of natural mode 6 (seed Table 3)">
+        description="Modal damping ratio of natural mode 6 (Table 3 of Pankoke et al.)">
       <Real unit="1" start="0.1" min="0" max="2"/>
     </ScalarVariable>
     <!-- 36 --><ScalarVariable name="damping_ratio_mode7" valueReference="46" causality="parameter" variability="tunable" initial="exact"
-        description="Modal damping ratio of natural mode 7 (seed Table 3)">
+        description="Modal damping ratio of natural mode 7 (Table 3 of Pankoke et al.)">
       <Real unit="1" start="0.1" min="0" max="2"/>
     </ScalarVariable>
     <!-- 37 --><ScalarVariable name="damping_ratio_mode8" valueReference="47" causality="parameter" variability="tunable" initial="exact"
-        description="Modal damping ratio of natural mode 8 (seed Table 3)">
+        description="Modal damping ratio of natural mode 8 (Table 3 of Pankoke et al.)">
       <Real unit="1" start="0.15" min="0" max="2"/>
     </ScalarVariable>
     <!-- 38 --><ScalarVariable name="damping_ratio_higher_modes" valueReference="48" causality="parameter" variability="tunable" initial="exact"
@@ -212,27 +212,27 @@
       <Real unit="1" start="0.15" min="0" max="2"/>
     </ScalarVariable>
     <!-- 39 --><ScalarVariable name="static_force_standard" valueReference="50" causality="parameter" variability="tunable" initial="exact"
-        description="Static back-muscle force F0, standard posture (seed Table 4)">
+        description="Static back-muscle force F0, standard posture (Table 4 of Pankoke et al.)">
       <Real unit="N" start="218" min="0"/>
     </ScalarVariable>
     <!-- 40 --><ScalarVariable name="static_moment_standard" valueReference="51" causality="parameter" variability="tunable" initial="exact"
-        description="Static pelvis moment M0, standard posture (seed Table 4)">
+        description="Static pelvis moment M0, standard posture (Table 4 of Pankoke et al.)">
       <Real unit="N.m" start="9"/>
     </ScalarVariable>
     <!-- 41 --><ScalarVariable name="static_force_bent_forward" valueReference="52" causality="parameter" variability="tunable" initial="exact"
-        description="Static back-muscle force F0, bent-forward posture (seed Table 4)">
+        description="Static back-muscle force F0, bent-forward posture (Table 4 of Pankoke et al.)">
       <Real unit="N" start="605" min="0"/>
     </ScalarVariable>
     <!-- 42 --><ScalarVariable name="static_moment_bent_forward" valueReference="53" causality="parameter" variability="tunable" initial="exact"
-        description="Static pelvis moment M0, bent-forward posture (seed Table 4)">
+        description="Static pelvis moment M0, bent-forward posture (Table 4 of Pankoke et al.)">
       <Real unit="N.m" start="45"/>
     </ScalarVariable>
     <!-- 43 --><ScalarVariable name="static_force_relaxed" valueReference="54" causality="parameter" variability="tunable" initial="exact"
-        description="Static back-muscle force F0, relaxed posture (seed Table 4)">
+        description="Static back-muscle force F0, relaxed posture (Table 4 of Pankoke et al.)">
       <Real unit="N" start="317" min="0"/>
     </ScalarVariable>
     <!-- 44 --><ScalarVariable name="static_moment_relaxed" valueReference="55" causality="parameter" variability="tunable" initial="exact"
-        description="Static pelvis moment M0, relaxed posture (seed Table 4)">
+        description="Static pelvis moment M0, relaxed posture (Table 4 of Pankoke et al.)">
       <Real unit="N.m" start="10"/>
     </ScalarVariable>
     <!-- 45 --><ScalarVariable name="total_mass" valueReference="100" causality="calculatedParameter" variability="fixed" initial="calculated"

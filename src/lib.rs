@@ -1,5 +1,6 @@
-//! SeatedHuman: the seated human body under whole-body vibration (seed model of a 2-D
-//! dynamic FE model of sitting man), as a pure-Rust core and an FMI 2.0 co-simulation FMU.
+//! SeatedHuman: the seated human body under whole-body vibration (the 2-D dynamic FE model
+//! of sitting man of Pankoke, Buck & Wölfel, J. Sound Vib. 1998), as a pure-Rust core and
+//! an FMI 2.0 co-simulation FMU. The papers behind every model: `docs/references.md`.
 //!
 //! Layers, from the physics out:
 //! - [`model`]: planar multibody assembly (rigid bodies, linear springs, rigid joints

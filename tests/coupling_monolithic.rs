@@ -1,7 +1,7 @@
 //! Coupling error of the SeatedHuman–SeatVehicle co-simulation against the monolithic
 //! reference of the same linear system (same road, end stops not reached), for
 //! communication steps 0.1–10 ms. Set SEATED_HUMAN_COUPLING_TABLE=1 for the full table
-//! over a longer run (printed; see README "Vehicle coupling").
+//! over a longer run (printed; see docs/coupling.md).
 
 use seated_human::model::seat_vehicle::coupled::{cosimulate, cosimulate_with, monolithic, relative_rms_error, Trajectory};
 use seated_human::model::seat_vehicle::SeatVehicleParameters;
@@ -80,7 +80,7 @@ fn input_extrapolation_is_more_accurate_at_small_steps_and_unstable_at_large_one
     let at = |h: f64| &errors.iter().find(|(s, _)| (*s - h).abs() < 1e-12).unwrap().1;
     for (i, s) in signals.iter().enumerate() {
         assert!(at(1e-3)[i] < 2e-3, "{s}: {} at 1 ms with extrapolation", at(1e-3)[i]);
-        // the extrapolated explicit coupling loses stability at 10 ms (see README)
+        // the extrapolated explicit coupling loses stability at 10 ms (docs/coupling.md)
         assert!(!(at(1e-2)[i] < 1.0), "{s}: expected the 10 ms extrapolated run to be unstable");
     }
 }

@@ -43,7 +43,7 @@ fn the_seeds_shear_is_within_the_literature_range_its_axial_and_rotation_are_not
         }
     }
     eprintln!("ranges: axial {:.3}–{:.3} mm (seed 0.7), shear {:.3}–{:.3} mm (seed 3.5), rotation {:.3}–{:.3}° (seed 1.8)", lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]);
-    assert!(lo[1] <= 3.5 && 3.5 <= hi[1], "seed shear 3.5 mm outside {:.3}–{:.3} mm", lo[1], hi[1]);
+    assert!(lo[1] <= 3.5 && 3.5 <= hi[1], "paper shear 3.5 mm outside {:.3}–{:.3} mm", lo[1], hi[1]);
     assert!(hi[0] < 0.7, "the paper's axial 0.7 mm is now reachable (max {:.3} mm): update the documentation", hi[0]);
     assert!(lo[2] > 1.8, "the paper's rotation 1.8° is now reachable (min {:.3}°): update the documentation", lo[2]);
 }

@@ -103,7 +103,7 @@ pub fn html(o: &Outcome) -> String {
 }
 
 /// One SVG figure (modulus above, phase below) of the first channel of a record: measured,
-/// default, base fit and the selected model, e.g. for the README's worked example.
+/// default, base fit and the selected model, e.g. for the worked example of docs/calibration-example.md.
 pub fn overview_svg(o: &Outcome, record: usize) -> Option<String> {
     let rec = o.records.get(record)?;
     let ch = rec.channels.first()?;

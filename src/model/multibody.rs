@@ -56,7 +56,7 @@ pub struct Spring {
 
 /// A linear viscous bushing between two anchors: the geometry of a [`Spring`], with damping
 /// coefficients on the relative velocities instead of stiffnesses (the discrete dampers of
-/// lumped models such as seeds 002–004, as opposed to the modal damping of Pankoke et al.).
+/// lumped models such as those of Gągorowski, Govindan et al. and Barbu, as opposed to the modal damping of Pankoke et al.).
 #[derive(Debug, Clone)]
 pub struct Damper {
     pub name: String,

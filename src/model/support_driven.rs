@@ -1,6 +1,6 @@
 //! The linear response of a [`multibody`](super::multibody) assembly driven through its
 //! supports by prescribed accelerations: the state-space builder shared by the lumped models
-//! (the vertical chains and segment models of the seeds), so that a model definition is its
+//! (the vertical chains and segment models of the papers), so that a model definition is its
 //! bodies, springs and dampers, and the choice of outputs.
 //!
 //! Coordinates. With reduced coordinates η (q = Tη + Pu) and support displacements u, the

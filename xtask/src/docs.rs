@@ -30,9 +30,9 @@ const ASSUMPTIONS: &[&str] = &[
 ];
 
 const REFERENCES: &[&str] = &[
-    "Pankoke et al.: a two-dimensional dynamic finite-element model of sitting man with an anatomic representation of the lower lumbar spine (L3–L5), torso, neck, head, arms, pelvis, legs and viscera; Tables 1–5 (inertia, stiffness, modal damping, static forces, spinal-segment verification).",
-    "M. H. Berkson 1979, Journal of Biomechanical Engineering 101, 53–57: mechanical properties of human lumbar spine motion segments, part II: response in compression and shear.",
-    "A. B. Schultz 1979, Journal of Biomechanical Engineering 101, 46–52: mechanical properties of human lumbar spine motion segments, part I: flexion, extension, lateral bending and torsion.",
+    "S. Pankoke, B. Buck, H. P. Wölfel 1998, Journal of Sound and Vibration 215 (4), 827–839: Dynamic FE model of sitting man adjustable to body height, body mass and posture used for calculating internal forces in the lumbar vertebral disks. Tables 1–5 (inertia, stiffness, modal damping, static forces, spinal-segment verification).",
+    "M. H. Berkson, A. Nachemson, A. B. Schultz 1979, Journal of Biomechanical Engineering 101, 53–57: mechanical properties of human lumbar spine motion segments, part II: response in compression and shear.",
+    "A. B. Schultz, D. N. Warwick, M. H. Berkson, A. L. Nachemson 1979, Journal of Biomechanical Engineering 101, 46–52: mechanical properties of human lumbar spine motion segments, part I: flexion, extension, lateral bending and torsion.",
     "H. Seidel 1995, Schriftenreihe der Bundesanstalt für Arbeitsmedizin Berlin: Belastung der Lendenwirbelsäule durch stoßhaltige Ganzkörperschwingungen (measurements used for identification).",
     "FMI 2.0 standard (Functional Mock-up Interface for Model Exchange and Co-Simulation, Modelica Association).",
 ];

@@ -4,7 +4,7 @@
 //! Bodies, bottom to top: pelvis (vertical DOF only, on the seat cushion), the lumbar
 //! vertebrae L5 … L1, a rigid thorax and the head, each of the seven upper bodies with
 //! tangential, normal and rotational velocity (7·3 + 1 = 22 DOF). Consecutive bodies are
-//! connected by all-DOF compliances (axial, shear, rotary spring and damper, seed fig. 4)
+//! connected by all-DOF compliances (axial, shear, rotary spring and damper, fig. 4 of the bond-graph spine paper)
 //! acting between their disc interfaces, which sit a half-thickness D along the tangent
 //! from each centre of mass (eqs. 6–7). Soft tissue pulls each vertebra back with a passive
 //! rotary moment (eq. 24).
@@ -178,7 +178,7 @@ impl SagittalSpine {
         a
     }
 
-    /// Static compliance displacements: zero accelerations at rest (seed section 2.6).
+    /// Static compliance displacements: zero accelerations at rest (section 2.6 of the bond-graph spine paper).
     fn solve_equilibrium(&self) -> Result<[f64; STATE_SIZE], String> {
         let base = self.rest_state();
         let r0 = self.accelerations(&base);

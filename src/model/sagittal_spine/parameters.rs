@@ -35,7 +35,7 @@ pub mod de_leva_male {
     pub const BODY_MASS_KG: f64 = 73.0;
 }
 
-/// Stiffness and damping of one all-DOF compliance (seed fig. 4, eqs. 18–20).
+/// Stiffness and damping of one all-DOF compliance (fig. 4 of the bond-graph spine paper, eqs. 18–20).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JointParameters {
     /// Axial (compression) stiffness k_a [N/m].
@@ -80,16 +80,16 @@ pub struct BodyParameters {
     /// Sagittal moment of inertia J about the centre of mass [kg·m²].
     pub inertia_kg_m2: f64,
     /// Distance along the tangent from the centre of mass down to the lower disc interface
-    /// (D_T of the joint below; seed eq. 7) [m].
+    /// (D_T of the joint below; eq. 7 of the bond-graph spine paper) [m].
     pub half_thickness_below_m: f64,
     /// Distance along the tangent from the centre of mass up to the upper disc interface
-    /// (D_B of the joint above; seed eq. 6) [m].
+    /// (D_B of the joint above; eq. 6 of the bond-graph spine paper) [m].
     pub half_thickness_above_m: f64,
     /// Initial tangent angle θ₀ from the forward horizontal, counter-clockwise [rad].
     pub tangent_angle_rad: f64,
-    /// Passive soft-tissue rotary stiffness k_p (seed eq. 24) [N·m/rad].
+    /// Passive soft-tissue rotary stiffness k_p (eq. 24 of the bond-graph spine paper) [N·m/rad].
     pub soft_tissue_stiffness_nm_per_rad: f64,
-    /// Passive soft-tissue rotary damping b_p (seed eq. 24) [N·m·s/rad].
+    /// Passive soft-tissue rotary damping b_p (eq. 24 of the bond-graph spine paper) [N·m·s/rad].
     pub soft_tissue_damping_nms_per_rad: f64,
 }
 

@@ -3,7 +3,7 @@
 //!
 //! Each point is a co-simulation ([`super::coupled::cosimulate`], the same models the
 //! FMUs serve) at communication step `step_s` (1 ms: coupling error ≈ 1.6 % on the seat
-//! acceleration, see README "Vehicle coupling") over `duration_s`, assessed with
+//! acceleration, see docs/coupling.md) over `duration_s`, assessed with
 //! [`crate::assessment::report::assess`]; the first `settle_s` seconds (road fade-in) are
 //! left out of the assessment.
 

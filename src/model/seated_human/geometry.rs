@@ -181,7 +181,7 @@ pub struct ReconstructedGeometry {
     /// driver) tilts the pelvis backward (−10°, within the 10–20° posterior tilt of slumped
     /// against upright sitting) and flexes the lumbar spine (14.9°). The magnitudes were
     /// chosen within those ranges so that the seat impedance shows the posture trends the
-    /// seed reports (`examples/posture_scan.rs` scans them); the paper prints neither angle.
+    /// paper reports (`examples/posture_scan.rs` scans them); the paper prints neither angle.
     pub pelvis_rotation_bent_forward_rad: f64,
     pub pelvis_rotation_relaxed_rad: f64,
 }
