@@ -242,14 +242,18 @@
       <Unknown index="41" dependencies=""/> <!-- road_front_z -->
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="30"/> <!-- road_gd_n0 -->
-      <Unknown index="31"/> <!-- seat_natural_frequency -->
-      <Unknown index="36"/> <!-- seat_ax -->
-      <Unknown index="37"/> <!-- seat_az -->
-      <Unknown index="38"/> <!-- floor_ax -->
-      <Unknown index="39"/> <!-- floor_az -->
-      <Unknown index="40"/> <!-- seat_deflection -->
-      <Unknown index="41"/> <!-- road_front_z -->
+      <!-- In initialization mode the outputs are those of the static equilibrium under
+           seat_static_load/feet_static_load: they depend on the parameters (1-29) and on no
+           input, so a master that solves the initial exchange (OMSimulator) finds no
+           algebraic loop with the occupant's feet forces, which depend on floor_az. -->
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/> <!-- road_gd_n0 -->
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/> <!-- seat_natural_frequency -->
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/> <!-- seat_ax -->
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/> <!-- seat_az -->
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/> <!-- floor_ax -->
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/> <!-- floor_az -->
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/> <!-- seat_deflection -->
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/> <!-- road_front_z -->
     </InitialUnknowns>
   </ModelStructure>
 

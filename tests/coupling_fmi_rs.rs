@@ -2,8 +2,9 @@
 //! independent importer crate `fmi-rs`: both shared libraries loaded, connected by name,
 //! outputs exchanged at the end of each step (the scheme of
 //! `seated_human::model::seat_vehicle::coupled`). Checks that it reproduces the in-process
-//! co-simulation and writes its trajectory and the monolithic reference to
-//! `$CARGO_TARGET_TMPDIR/coupling/` for the fmpy and SSP masters in `fmu-tests/`.
+//! co-simulation and writes its trajectory (a 5 s ride: fmu-tests/test_omsimulator.py
+//! compares OMSimulator with it over 1–5 s) and the monolithic reference (3 s) to
+//! `$CARGO_TARGET_TMPDIR/coupling/` for the fmpy, SSP and OMSimulator masters in `fmu-tests/`.
 //!
 //! FMUs: next to `$SEATED_HUMAN_FMU` when set (`cargo xtask test` sets it), otherwise laid
 //! out from `modelDescription/` and the cdylib cargo built for this test run.
@@ -22,7 +23,10 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 const STEP: f64 = 1e-3;
+/// Length of the checks against the in-process coupling and the monolithic reference.
 const STOP: f64 = 3.0;
+/// Length of the recorded fmi-rs ride (the first `STOP` seconds are the ones checked here).
+const RIDE: f64 = 5.0;
 const ACCELERATIONS: [&str; 4] = ["seat_ax", "seat_az", "floor_ax", "floor_az"];
 const FORCES: [&str; 4] = ["seat_Fx", "seat_Fz", "feet_Fx", "feet_Fz"];
 
@@ -61,13 +65,13 @@ fn human_parameters() -> SeatedHumanParameters {
 }
 
 /// The master: same scheme as `coupled::cosimulate`.
-fn fmi_rs_master() -> Trajectory {
+fn fmi_rs_master(stop: f64) -> Trajectory {
     let human = Slave::new("SeatedHuman");
     let vehicle = Slave::new("SeatVehicle");
     assert_eq!(human.fmu.setBoolean(&human.vrs(&["feet_on_seat"]), &[0]), fmi2Status::Ok);
     assert_eq!(vehicle.fmu.setBoolean(&vehicle.vrs(&["feet_on_seat"]), &[0]), fmi2Status::Ok);
     for s in [&human, &vehicle] {
-        assert_eq!(s.fmu.setupExperiment(None, 0.0, Some(STOP)), fmi2Status::Ok);
+        assert_eq!(s.fmu.setupExperiment(None, 0.0, Some(stop)), fmi2Status::Ok);
         assert_eq!(s.fmu.enterInitializationMode(), fmi2Status::Ok);
     }
     // level the seat for this occupant: its static forces, read in initialization mode
@@ -88,7 +92,7 @@ fn fmi_rs_master() -> Trajectory {
     record(&mut trajectory, 0.0);
     let mut accelerations = vehicle.get(&ACCELERATIONS);
     let mut forces = human.get(&FORCES);
-    let steps = (STOP / STEP).round() as usize;
+    let steps = (stop / STEP).round() as usize;
     for n in 0..steps {
         let t = n as f64 * STEP;
         human.set(&ACCELERATIONS, &accelerations);
@@ -115,7 +119,7 @@ fn write_csv(path: &Path, t: &Trajectory) {
 
 #[test]
 fn fmi_rs_master_reproduces_the_in_process_coupling_and_the_reference() {
-    let rust = fmi_rs_master();
+    let rust = fmi_rs_master(RIDE);
     let in_process = cosimulate(&human_parameters(), &SeatVehicleParameters::default(), STEP, STOP).unwrap();
     let reference = monolithic(&human_parameters(), &SeatVehicleParameters::default(), STEP, STOP, 1e-4).unwrap();
     for name in RECORDED {

@@ -7,6 +7,17 @@
 //! relative to the component) put the occupant's feet on the cab floor and level the
 //! seat for the occupant's static seat and feet forces; those two numbers are read from
 //! the packaged SeatedHuman FMU itself (through fmi-rs) so they always match the model.
+//! The same bindings start the vehicle's force inputs at those static forces, so the
+//! vehicle is at equilibrium in initialization mode whatever a master does with the
+//! connections before the first step (SSP 1.0 connectors carry no start value).
+//!
+//! The system ends with OMSimulator's vendor annotation (`org.openmodelica`: the system
+//! is a weakly coupled co-simulation, fixed step 1 ms), without which OMSimulator cannot
+//! create the system, and the default experiment carries its simulation information
+//! (record every communication point), without which it warns of deprecated content; SSP
+//! 1.0 allows vendor annotations and other tools skip them. The SSD is valid against the
+//! SSP 1.0 schemas (`fmu-tests/schema/ssp1/`, test_omsimulator.py). docs/coupling.md
+//! compares OMSimulator, fmpy.ssp and the Rust master on it.
 
 use crate::package::Fmu;
 use crate::workspace;
@@ -22,6 +33,8 @@ pub const SSP_NAME: &str = "SeatedHumanInVehicle.ssp";
 /// (vehicle output, human input) and (human output, vehicle input) pairs: same names.
 const ACCELERATIONS: [&str; 4] = ["seat_ax", "seat_az", "floor_ax", "floor_az"];
 const FORCES: [&str; 4] = ["seat_Fx", "seat_Fz", "feet_Fx", "feet_Fz"];
+/// The communication step of the vendor annotation (the step the couplings are measured at).
+const STEP_SIZE_S: f64 = 1e-3;
 /// Further outputs exposed as connectors so SSP tools record them.
 const HUMAN_RESULTS: [&str; 5] = ["L5S1_Fc", "L5S1_Fs", "L4L5_Fc", "L3L4_Fc", "head_az"];
 const VEHICLE_RESULTS: [&str; 2] = ["seat_deflection", "road_front_z"];
@@ -110,6 +123,9 @@ pub fn system_structure(seat_static_load: f64, feet_static_load: f64) -> String 
             ("seat_static_load", Parameter::Real(seat_static_load)),
             ("feet_static_load", Parameter::Real(feet_static_load)),
             ("feet_on_seat", Parameter::Boolean(false)),
+            // start values of the force inputs: the occupant at rest
+            ("seat_Fz", Parameter::Real(seat_static_load)),
+            ("feet_Fz", Parameter::Real(feet_static_load)),
         ],
     );
     let human = component("human", "SeatedHuman.fmu", &ACCELERATIONS, &human_outputs, &[("feet_on_seat", Parameter::Boolean(false))]);
@@ -128,14 +144,32 @@ pub fn system_structure(seat_static_load: f64, feet_static_load: f64) -> String 
     xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
     xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
     xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+    xmlns:oms="https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
     version="1.0" name="SeatedHumanInVehicle">
   <ssd:System name="SeatedHumanInVehicle">
     <ssd:Elements>
 {vehicle}{human}    </ssd:Elements>
     <ssd:Connections>
 {connections}    </ssd:Connections>
+    <ssd:Annotations>
+      <ssc:Annotation type="org.openmodelica">
+        <oms:Annotations>
+          <oms:SimulationInformation>
+            <oms:FixedStepMaster description="oms-ma" stepSize="{STEP_SIZE_S:?}" relativeTolerance="0.0001"/>
+          </oms:SimulationInformation>
+        </oms:Annotations>
+      </ssc:Annotation>
+    </ssd:Annotations>
   </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime="10"/>
+  <ssd:DefaultExperiment startTime="0" stopTime="10">
+    <ssd:Annotations>
+      <ssc:Annotation type="org.openmodelica">
+        <oms:Annotations>
+          <oms:SimulationInformation loggingInterval="{STEP_SIZE_S:?}"/>
+        </oms:Annotations>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:DefaultExperiment>
 </ssd:SystemStructureDescription>
 "#
     )
