@@ -26,7 +26,7 @@ from conftest import target_dirs
 ACCELERATIONS = ["seat_ax", "seat_az", "floor_ax", "floor_az"]
 FORCES = ["seat_Fx", "seat_Fz", "feet_Fx", "feet_Fz"]
 RECORDED = ["seat_az", "floor_az", "seat_ax", "seat_Fz", "feet_Fz", "L5S1_Fc", "L5S1_Fs", "head_az"]
-FROM_VEHICLE = {"seat_az", "floor_az", "seat_ax"}
+FROM_VEHICLE = {"seat_az", "floor_az", "seat_ax", "road_front_z", "seat_deflection"}
 STEP = 1e-3
 STOP = 3.0
 SSP_NAME = "SeatedHumanInVehicle.ssp"
@@ -124,10 +124,17 @@ def component_parameter_set(ssd):
     return out
 
 
-def ssp_master(ssp_path, step=STEP, stop=STOP):
+def ssp_master(ssp_path, step=STEP, stop=STOP, recorded=RECORDED, sorted_exchange=False):
+    """The archive stepped with fmpy.ssp: initial connection values = the outputs after
+    initialization, one row at the end of each step with the outputs read right after
+    doStep. With `sorted_exchange`, the connections are updated in dependency order as
+    OMSimulator's master does (docs/coupling.md): the vehicle's accelerations (no direct
+    feedthrough) are set on the occupant first, then the occupant's forces, re-read with
+    those inputs (feet_F* depend directly on floor_az), go to the vehicle; otherwise all
+    at once (Jacobi, the scheme of the other masters here)."""
     from fmpy import extract
     from fmpy.ssp.ssd import read_ssd, find_components, get_connections
-    from fmpy.ssp.simulation import add_path, instantiate_fmu, do_step, get_value, free_fmu
+    from fmpy.ssp.simulation import add_path, instantiate_fmu, do_step, get_value, set_value, free_fmu
 
     ssd = read_ssd(ssp_path)  # validates against the SSP 1.0 schema
     add_path(ssd.system)
@@ -148,17 +155,29 @@ def ssp_master(ssp_path, step=STEP, stop=STOP):
         component = components["vehicle" if name in FROM_VEHICLE else "human"]
         return next(x.value for x in component.connectors if x.name == name and x.kind == "output")
 
-    rows = [[value(n) for n in RECORDED]]
+    def exchange(source):
+        for start, end in connections:
+            if start.parent.name == source:
+                end.value = start.value
+
+    human = components["human"]
+    rows = [[value(n) for n in recorded]]
     n = int(round(stop / step))
     for k in range(n):
         for c in components.values():
             do_step(c, k * step, step)
-        for start, end in connections:
-            end.value = start.value
-        rows.append([value(n) for n in RECORDED])
+        rows.append([value(n) for n in recorded])
+        exchange("vehicle")
+        if sorted_exchange:
+            for connector in human.connectors:
+                if connector.kind == "input":
+                    set_value(human, connector.name, connector.value)
+                else:
+                    connector.value = get_value(human, connector.name)
+        exchange("human")
     for c in components.values():
         free_fmu(c)
-    return {name: np.array([r[i] for r in rows]) for i, name in enumerate(RECORDED)}
+    return {name: np.array([r[i] for r in rows]) for i, name in enumerate(recorded)}
 
 
 @pytest.fixture(scope="module")

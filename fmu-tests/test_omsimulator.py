@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 from conftest import ROOT
-from test_coupling import SSP_NAME, fmpy_master, rust_csv, sibling, ssp_master
+from test_coupling import FROM_VEHICLE, SSP_NAME, rust_csv, sibling, ssp_master
 
 SCHEMAS = ROOT / "fmu-tests" / "schema" / "ssp1"
 SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
@@ -29,8 +29,6 @@ RIDE = 5.0
 # The comparison window of the acceptance: after the road's fade-in (5 m at 15 m/s) and the
 # start, to the end of the ride.
 WINDOW = (1.0, 5.0)
-COMPARED = ["L5S1_Fc", "seat_Fz", "feet_Fz", "seat_az", "floor_az", "road_front_z"]
-FROM_VEHICLE = {"seat_az", "floor_az", "seat_ax", "road_front_z", "seat_deflection"}
 FMUS = ["SeatedHuman", "SeatVehicle", "SagittalSpine", "SemiSupineHuman", "StandingHuman", "SuspendedDriver"]
 
 
@@ -120,57 +118,6 @@ def test_ssd_is_valid_against_the_schemas_omsimulator_ships(fmu_path, omsimulato
     assert schema.validate(root), str(schema.error_log)
 
 
-def ssp_ride(ssp_path, recorded, stop=RIDE, step=STEP, sorted_exchange=False):
-    """The SSP stepped with fmpy.ssp (initial connection values = the outputs after
-    initialization, rows at the end of each step, outputs read right after doStep as the
-    Rust master does). With `sorted_exchange`, the connections are updated in dependency
-    order as OMSimulator's master does: the vehicle's accelerations (no direct feedthrough)
-    are set on the occupant first, then the occupant's forces, re-read with those
-    inputs (feet_F* depend directly on floor_az), go to the vehicle."""
-    from fmpy import extract
-    from fmpy.ssp.ssd import read_ssd, find_components, get_connections
-    from fmpy.ssp.simulation import add_path, instantiate_fmu, do_step, get_value, set_value, free_fmu
-    from test_coupling import component_parameter_set
-
-    ssd = read_ssd(ssp_path)
-    add_path(ssd.system)
-    components = {c.name: c for c in find_components(ssd.system)}
-    connections = get_connections(ssd.system)
-    for c in components.values():
-        instantiate_fmu(c, extract(ssp_path), 0.0, stop, component_parameter_set(ssd))
-    for c in components.values():
-        for connector in c.connectors:
-            connector.value = get_value(c, connector.name)
-    for start, end in connections:
-        end.value = start.value
-
-    def value(name):
-        component = components["vehicle" if name in FROM_VEHICLE else "human"]
-        return next(x.value for x in component.connectors if x.name == name and x.kind == "output")
-
-    rows = [[value(n) for n in recorded]]
-    human = components["human"]
-    for k in range(int(round(stop / step))):
-        for c in components.values():
-            do_step(c, k * step, step)
-        rows.append([value(n) for n in recorded])
-        for start, end in connections:
-            if start.parent.name == "vehicle":
-                end.value = start.value
-        if sorted_exchange:
-            for connector in human.connectors:
-                if connector.kind == "input":
-                    set_value(human, connector.name, connector.value)
-                else:
-                    connector.value = get_value(human, connector.name)
-        for start, end in connections:
-            if start.parent.name == "human":
-                end.value = start.value
-    for c in components.values():
-        free_fmu(c)
-    return {name: np.array([r[i] for r in rows]) for i, name in enumerate(recorded)}
-
-
 def assert_clean_log(log, what):
     """OMSimulator's log of a clean run: no error, no warning (it prints "info: N warnings"
     / "N errors" summaries only when there were some), no algebraic loop."""
@@ -224,29 +171,31 @@ def test_ssp_runs_in_omsimulator_unmodified(omsimulator_ride):
 
 def omsimulator_signals(data, names):
     """Per communication point: the first row (outputs right after fmi2DoStep, what the
-    Rust and fmpy masters record) of each signal, keyed by step number."""
+    Rust and fmpy masters record) of each signal, keyed by step number. The stop time has
+    one row only, written after the inputs were updated (feet_F* then differ by their
+    direct feedthrough): it is left out."""
     time = data["time"]
     k = np.rint(time / STEP).astype(int)
     first = np.insert(k[1:] != k[:-1], 0, True)
+    first[-1] = first[-1] and k[-1] == 0
     rows = data[first]
     return k[first], {n: rows[f"SeatedHumanInVehicle.SeatedHumanInVehicle.{'vehicle' if n in FROM_VEHICLE else 'human'}.{n}"] for n in names}
 
 
 def test_omsimulator_equals_fmpy_ssp_with_its_exchange_order(fmu_path, omsimulator_ride):
     """fmpy.ssp stepping the archive with OMSimulator's exchange order (connections
-    updated in dependency order, see ssp_ride) reproduces OMSimulator's ride: 1e-8 of the
-    dynamic r.m.s. over 1–5 s (measured ≤ 5e-11; feet_Fz, which OMSimulator records
-    once more after the inputs changed, 3e-4: see docs/coupling.md) and from the start on
-    (no start transient: both start from equilibrium)."""
+    updated in dependency order, see test_coupling.ssp_master) reproduces OMSimulator's ride: 1e-8 of the
+    dynamic r.m.s. over 1–5 s and over 0–1 s (measured ≤ 1e-10: the same calls in the same
+    order, round-off of the CSV's 12 digits; no start transient, both start from
+    equilibrium)."""
     k, oms = omsimulator_signals(omsimulator_ride[1], RIDE_RECORDED)
-    ssp = ssp_ride(sibling(fmu_path, SSP_NAME), RIDE_RECORDED, sorted_exchange=True)
+    ssp = ssp_master(sibling(fmu_path, SSP_NAME), stop=RIDE, recorded=RIDE_RECORDED, sorted_exchange=True)
     time = k * STEP
     for name in RIDE_RECORDED:
         late = rel_rms_window(oms[name], ssp[name][k], time)
         start = rel_rms_window(oms[name], ssp[name][k], time, (0.0, 1.0))
         print(f"{name}: OMSimulator vs fmpy.ssp (OMSimulator's order) {late:.1e} over 1-5 s, {start:.1e} over 0-1 s")
-        limit = 1e-3 if name == "feet_Fz" else 1e-8
-        assert late < limit and start < 10 * limit, name
+        assert late < 1e-8 and start < 1e-8, name
 
 
 def test_omsimulator_agrees_with_the_rust_master(omsimulator_ride):
