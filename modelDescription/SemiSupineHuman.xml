@@ -5,7 +5,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SemiSupineHuman"
-  guid="{646268c7-7211-59d7-867c-61d985a3968c}"
+  guid="{ee72ff0a-126c-59b7-8164-bdad5f1889a3}"
   description="Semi-supine human body under vertical (and fore-aft) support vibration: linear 15-DOF sagittal model of five segments on tissue springs (Govindan et al.); support forces, tissue forces under each segment, segment accelerations"
   generationTool="hand-written"
   version="0.1.0"
@@ -42,6 +42,12 @@
       <Enumeration>
         <Item name="millimetre" value="1" description="As the paper computed its results: I, kr and cr act multiplied by 1e-6 in SI"/>
         <Item name="metre" value="2" description="Table values read as SI throughout"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="GeometryReading" description="Signs of the Table 1 coordinates (Govindan et al.; the printed table lost every minus sign)">
+      <Enumeration>
+        <Item name="posture" value="1" description="Signs from the semi-supine posture: head and torso opposite the legs across the lumbar joint, torso and pelvis contacts below the spine"/>
+        <Item name="all_positive" value="2" description="Every coordinate positive as printed: the lower legs lie over the abdomen"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -374,6 +380,10 @@
     <!-- 79 --><ScalarVariable name="legs_az" valueReference="416" causality="output" variability="continuous" initial="calculated"
         description="Absolute vertical acceleration of the legs centre of gravity (gravity not included)">
       <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 80 --><ScalarVariable name="geometry_reading" valueReference="2" causality="parameter" variability="fixed" initial="exact"
+        description="Signs of the Table 1 coordinates: 1 posture (head and torso opposite the legs across the lumbar joint, as the semi-supine posture implies), 2 all positive (as printed; the lower legs over the abdomen)">
+      <Enumeration declaredType="GeometryReading" start="1"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -3,7 +3,7 @@
 
 use super::CliError;
 use crate::model::semi_supine::sensitivity::{self, Effects, Group, Tornado};
-use crate::model::semi_supine::{LeverArmUnit, SemiSupineHuman, SemiSupineParameters};
+use crate::model::semi_supine::{Geometry, GeometryReading, LeverArmUnit, SemiSupineHuman, SemiSupineParameters};
 use plotters::prelude::*;
 use std::fmt::Write as _;
 use std::io::Write;
@@ -15,6 +15,10 @@ pub struct SemiSupineArgs {
     /// correspond to millimetres; see docs/models/semi_supine.md).
     #[arg(long, global = true)]
     pub lever_arms_in_metres: bool,
+    /// Read Table 1 with every coordinate positive, as printed (the lower legs over the
+    /// abdomen), instead of the signs of the semi-supine posture.
+    #[arg(long, global = true)]
+    pub all_positive_geometry: bool,
     #[command(subcommand)]
     pub command: SemiSupineCommand,
 }
@@ -51,7 +55,8 @@ fn error(message: String) -> CliError {
 
 pub fn run(args: &SemiSupineArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
     let unit = if args.lever_arms_in_metres { LeverArmUnit::Metre } else { LeverArmUnit::Millimetre };
-    let parameters = SemiSupineParameters { lever_arm_unit: unit, ..SemiSupineParameters::default() };
+    let reading = if args.all_positive_geometry { GeometryReading::AllPositive } else { GeometryReading::Posture };
+    let parameters = SemiSupineParameters { lever_arm_unit: unit, geometry: Geometry::of_reading(reading), ..SemiSupineParameters::default() };
     let io = |e: std::io::Error| error(format!("writing output: {e}"));
     match &args.command {
         SemiSupineCommand::Modes { json } => {

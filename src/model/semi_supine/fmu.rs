@@ -2,7 +2,7 @@
 //! onto [`SemiSupineParameters`] and hands the state-space model to the generic linear
 //! adapter ([`crate::cosim::linear_fmu`]).
 
-use super::parameters::{all_parameters, LeverArmUnit, SemiSupineParameters};
+use super::parameters::{all_parameters, Geometry, GeometryReading, LeverArmUnit, SemiSupineParameters};
 use super::SemiSupineHuman;
 use crate::cosim::generated::semi_supine_human::{vr, DESCRIPTION};
 use crate::cosim::linear_fmu::{self, LinearDefinition};
@@ -54,7 +54,12 @@ pub fn parameters_from(values: &Values) -> Result<SemiSupineParameters, ModelErr
         variable: "lever_arm_unit".into(),
         message: format!("{index} is not a lever-arm unit (1 millimetre, 2 metre)"),
     })?;
-    let mut parameters = SemiSupineParameters { lever_arm_unit, ..SemiSupineParameters::default() };
+    let index = values.integer(vr::GEOMETRY_READING);
+    let reading = GeometryReading::from_index(index).ok_or_else(|| ModelError::InvalidValue {
+        variable: "geometry_reading".into(),
+        message: format!("{index} is not a geometry reading (1 posture, 2 all positive)"),
+    })?;
+    let mut parameters = SemiSupineParameters { lever_arm_unit, geometry: Geometry::of_reading(reading), ..SemiSupineParameters::default() };
     for id in all_parameters() {
         let name = id.variable_name();
         let variable = DESCRIPTION

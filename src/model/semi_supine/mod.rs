@@ -12,7 +12,7 @@ pub mod fmu;
 pub mod parameters;
 pub mod sensitivity;
 
-pub use parameters::{LeverArmUnit, ParameterId, ParameterKind, SemiSupineParameters};
+pub use parameters::{Geometry, GeometryReading, LeverArmUnit, ParameterId, ParameterKind, SemiSupineParameters};
 
 use crate::analysis::frf::{self, FrfSpec, Peak};
 use crate::cosim::ModelError;

@@ -19,7 +19,7 @@ pub const SEGMENT_NAMES: [&str; SEGMENTS] = ["head", "torso", "pelvis", "thighs"
 pub const JOINT_NAMES: [&str; JOINTS] = ["neck", "lumbar", "hip", "knee"];
 
 /// Table 1 (mm → m): centres of gravity G1…G5, joints J1…J4 and contact points C1…C5 in the
-/// sagittal plane (x along the body towards the head, z up from the support surface).
+/// sagittal plane (x along the body towards the head, z up, origin at the lumbar joint J2).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Geometry {
     pub cog_m: [Vector2<f64>; SEGMENTS],
@@ -27,15 +27,66 @@ pub struct Geometry {
     pub contact_m: [Vector2<f64>; SEGMENTS],
 }
 
-impl Default for Geometry {
-    /// Govindan et al., Table 1 (printed in mm).
-    fn default() -> Self {
-        let mm = |x: f64, z: f64| Vector2::new(x * 1e-3, z * 1e-3);
-        Geometry {
-            cog_m: [mm(610.0, 108.0), mm(391.0, 64.0), mm(21.0, 49.0), mm(67.0, 217.0), mm(241.0, 429.0)],
-            joint_m: [mm(567.0, 97.0), mm(0.0, 0.0), mm(55.0, 67.0), mm(87.0, 413.0)],
-            contact_m: [mm(610.0, 18.0), mm(391.0, 26.0), mm(21.0, 66.0), mm(149.0, 217.0), mm(241.0, 384.0)],
+/// How the signs of the Table 1 coordinates are read: the printed table has lost every
+/// minus sign, so only the magnitudes are known.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GeometryReading {
+    /// Signs from the posture the paper describes (default; FMU enumeration value 1): head
+    /// and torso on the +x side of the lumbar joint, pelvis, thighs and legs on the −x
+    /// side; the contacts of torso and pelvis below the spine. The reasons for every sign
+    /// are in docs/models/semi_supine.md.
+    Posture = 1,
+    /// Every coordinate positive, as the table is printed (FMU enumeration value 2): the
+    /// lower legs then lie over the abdomen and the pelvis contact above its centre of
+    /// gravity.
+    AllPositive = 2,
+}
+
+impl GeometryReading {
+    pub fn from_index(index: i32) -> Option<GeometryReading> {
+        [GeometryReading::Posture, GeometryReading::AllPositive].into_iter().find(|r| *r as i32 == index)
+    }
+}
+
+/// Table 1 as printed, in mm: (x, z) of G1…G5, J1…J4, C1…C5.
+const TABLE_1_COG_MM: [(f64, f64); SEGMENTS] = [(610.0, 108.0), (391.0, 64.0), (21.0, 49.0), (67.0, 217.0), (241.0, 429.0)];
+const TABLE_1_JOINT_MM: [(f64, f64); JOINTS] = [(567.0, 97.0), (0.0, 0.0), (55.0, 67.0), (87.0, 413.0)];
+const TABLE_1_CONTACT_MM: [(f64, f64); SEGMENTS] = [(610.0, 18.0), (391.0, 26.0), (21.0, 66.0), (149.0, 217.0), (241.0, 384.0)];
+
+/// Signs of the posture reading, (x, z) per point, in the order of the Table 1 arrays.
+/// x: head and torso (G1, G2, J1, C1, C2) towards the head, everything from the pelvis on
+/// (G3…G5, J3, J4, C3…C5) on the other side of the lumbar joint J2 at the origin.
+/// z: positive except the contacts of torso and pelvis (C2, C3), which lie on the support
+/// below the spine.
+const POSTURE_COG_SIGNS: [(f64, f64); SEGMENTS] = [(1.0, 1.0), (1.0, 1.0), (-1.0, 1.0), (-1.0, 1.0), (-1.0, 1.0)];
+const POSTURE_JOINT_SIGNS: [(f64, f64); JOINTS] = [(1.0, 1.0), (1.0, 1.0), (-1.0, 1.0), (-1.0, 1.0)];
+const POSTURE_CONTACT_SIGNS: [(f64, f64); SEGMENTS] = [(1.0, 1.0), (1.0, -1.0), (-1.0, -1.0), (-1.0, 1.0), (-1.0, 1.0)];
+
+impl Geometry {
+    /// Govindan et al., Table 1 with the signs of `reading`.
+    pub fn of_reading(reading: GeometryReading) -> Geometry {
+        fn points<const N: usize>(mm: &[(f64, f64); N], signs: &[(f64, f64); N], reading: GeometryReading) -> [Vector2<f64>; N] {
+            std::array::from_fn(|i| {
+                let (sx, sz) = match reading {
+                    GeometryReading::Posture => signs[i],
+                    GeometryReading::AllPositive => (1.0, 1.0),
+                };
+                Vector2::new(sx * mm[i].0 * 1e-3, sz * mm[i].1 * 1e-3)
+            })
         }
+        Geometry {
+            cog_m: points(&TABLE_1_COG_MM, &POSTURE_COG_SIGNS, reading),
+            joint_m: points(&TABLE_1_JOINT_MM, &POSTURE_JOINT_SIGNS, reading),
+            contact_m: points(&TABLE_1_CONTACT_MM, &POSTURE_CONTACT_SIGNS, reading),
+        }
+    }
+}
+
+impl Default for Geometry {
+    /// Govindan et al., Table 1 read with the signs of the posture ([`GeometryReading::Posture`]).
+    fn default() -> Self {
+        Geometry::of_reading(GeometryReading::Posture)
     }
 }
 
