@@ -117,3 +117,34 @@ fn retuning_the_torso_stiffness_moves_the_peak() {
     assert_ne!(fmi2SetReal(c, &vr::MASS_TORSO, 1, &zero), fmi2Status::fmi2OK);
     fmi2FreeInstance(c);
 }
+
+/// `geometry_reading` selects the sign reading of Table 1: 2 (all positive, as printed) gives
+/// the modes of the pure-Rust all-positive model; a value outside the enumeration is refused
+/// naming the parameter.
+#[test]
+fn geometry_reading_selects_the_table_1_signs() {
+    use seated_human::model::semi_supine::{Geometry, GeometryReading};
+    let log = Log::default();
+    let c = common::instantiate_fmu(&log, GUID);
+    assert_eq!(common::set_integer(c, vr::GEOMETRY_READING, 2), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
+    assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
+    assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK);
+    let all_positive = SemiSupineParameters { geometry: Geometry::of_reading(GeometryReading::AllPositive), ..SemiSupineParameters::default() };
+    let model = SemiSupineHuman::new(&all_positive).unwrap();
+    assert!((get(c, vr::MODE1_F) - model.modes[0].frequency_hz).abs() < 1e-9);
+    let posture = SemiSupineHuman::new(&SemiSupineParameters::default()).unwrap();
+    assert!((get(c, vr::MODE1_F) - posture.modes[0].frequency_hz).abs() > 0.1);
+    fmi2FreeInstance(c);
+
+    let log = Log::default();
+    let c = common::instantiate_fmu(&log, GUID);
+    assert_eq!(common::set_integer(c, vr::GEOMETRY_READING, 3), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
+    let entered = fmi2EnterInitializationMode(c);
+    let status = if entered == fmi2Status::fmi2OK { fmi2ExitInitializationMode(c) } else { entered };
+    assert_ne!(status, fmi2Status::fmi2OK);
+    let messages = format!("{:?}", log.take());
+    assert!(messages.contains("geometry_reading"), "{messages}");
+    fmi2FreeInstance(c);
+}
