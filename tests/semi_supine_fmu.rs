@@ -139,10 +139,15 @@ fn geometry_reading_selects_the_table_1_signs() {
 
     let log = Log::default();
     let c = common::instantiate_fmu(&log, GUID);
-    assert_eq!(common::set_integer(c, vr::GEOMETRY_READING, 3), fmi2Status::fmi2OK);
-    assert_eq!(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
-    let entered = fmi2EnterInitializationMode(c);
-    let status = if entered == fmi2Status::fmi2OK { fmi2ExitInitializationMode(c) } else { entered };
+    // refused when set (outside the enumeration) or, at the latest, when the model is built
+    let mut status = common::set_integer(c, vr::GEOMETRY_READING, 3);
+    if status == fmi2Status::fmi2OK {
+        assert_eq!(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
+        status = fmi2EnterInitializationMode(c);
+        if status == fmi2Status::fmi2OK {
+            status = fmi2ExitInitializationMode(c);
+        }
+    }
     assert_ne!(status, fmi2Status::fmi2OK);
     let messages = format!("{:?}", log.take());
     assert!(messages.contains("geometry_reading"), "{messages}");

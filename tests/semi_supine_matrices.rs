@@ -16,7 +16,7 @@
 //! compared after the congruence Tᵀ K T with T = diag(1, 1, m / length unit, …).
 
 use nalgebra::{DMatrix, DVector};
-use seated_human::model::semi_supine::{LeverArmUnit, SemiSupineHuman, SemiSupineParameters};
+use seated_human::model::semi_supine::{Geometry, GeometryReading, LeverArmUnit, SemiSupineHuman, SemiSupineParameters};
 
 /// Appendix A, A1.1–A1.4 for one set of coefficients: `stiff` stands for (kh, kv, k, kr) of
 /// the stiffness matrix or (ch, cv, c, cr) of the damping matrix. Returns the 15 × 15 matrix
@@ -111,7 +111,13 @@ fn relative_difference(model: &DMatrix<f64>, reference: &DMatrix<f64>) -> f64 {
 }
 
 fn check(unit: LeverArmUnit) {
-    let p = SemiSupineParameters { lever_arm_unit: unit, ..SemiSupineParameters::default() };
+    for reading in [GeometryReading::Posture, GeometryReading::AllPositive] {
+        check_reading(unit, reading);
+    }
+}
+
+fn check_reading(unit: LeverArmUnit, reading: GeometryReading) {
+    let p = SemiSupineParameters { lever_arm_unit: unit, geometry: Geometry::of_reading(reading), ..SemiSupineParameters::default() };
     let model = SemiSupineHuman::new(&p).unwrap();
     let unit_m = unit.length_unit_m();
     let t = congruence(unit_m);

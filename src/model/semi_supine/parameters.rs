@@ -131,7 +131,8 @@ pub struct SemiSupineParameters {
 /// lever arms in metres and the pitch inertias I_i, rotational stiffnesses kr_k and rotational
 /// damping cr_k multiplied by 10⁻⁶ (the pitch coordinate is then the true rotation in rad).
 /// With the lever arms in metres and the tables read as SI, the model is the literal SI
-/// reading of the paper, and its apparent-mass peak lies at 8.61 Hz instead.
+/// reading of the paper, and its apparent-mass peak lies at 8.52 Hz (posture signs; 8.61 Hz
+/// all positive) instead.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum LeverArmUnit {
