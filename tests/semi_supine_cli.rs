@@ -35,3 +35,20 @@ fn tornado_rejects_a_perturbation_outside_0_1() {
     let err = run(&cli, &build_seated_human, &mut out).unwrap_err();
     assert!(err.0.contains("perturbation"), "{}", err.0);
 }
+
+/// `--all-positive-geometry` reads Table 1 as printed: its first horizontal mode is the
+/// all-positive model's (2.21 Hz), not the posture reading's (1.45 Hz).
+#[test]
+fn all_positive_geometry_flag_selects_the_printed_signs() {
+    use seated_human::model::semi_supine::{Geometry, GeometryReading, SemiSupineHuman, SemiSupineParameters};
+    let first = |text: &str| {
+        let json: serde_json::Value = serde_json::from_str(text).unwrap();
+        json["modes"][0]["frequency_hz"].as_f64().unwrap()
+    };
+    let printed = SemiSupineParameters { geometry: Geometry::of_reading(GeometryReading::AllPositive), ..SemiSupineParameters::default() };
+    let expected = SemiSupineHuman::new(&printed).unwrap().modes[0].frequency_hz;
+    let default = SemiSupineHuman::new(&SemiSupineParameters::default()).unwrap().modes[0].frequency_hz;
+    assert!((first(&run_args(&["semi-supine", "--all-positive-geometry", "modes", "--json"])) - expected).abs() < 1e-12);
+    assert!((first(&run_args(&["semi-supine", "modes", "--json"])) - default).abs() < 1e-12);
+    assert!((expected - default).abs() > 0.5, "{expected} vs {default}");
+}
