@@ -1,7 +1,16 @@
-"""scripts/memcheck.py can fail: a faulty library placed where an FMU's binary lives
-(`binaries/linux64/`), loaded by the interpreter under valgrind, makes it report an invalid
-read and a definite leak attributed to the FMU binaries, while the interpreter's own reports
-stay outside. Skipped when this run is itself under valgrind."""
+"""Both memcheck passes can fail.
+
+The C driver pass (test_valgrind.py): a faulty FMU binary, which serves every call with the
+real binary but reads past a block in fmi2DoStep and drops a block in fmi2FreeInstance,
+passes every check of the driver and is still failed by memcheck, with both errors in its
+code.
+
+The whole-suite pass (scripts/memcheck.py, `cargo xtask test --full`): a faulty library
+placed where an FMU's binary lives (`binaries/linux64/`), loaded by the interpreter under
+valgrind, makes it report an invalid read and a definite leak attributed to the FMU
+binaries, while the interpreter's own reports stay outside.
+
+Skipped when this run is itself under valgrind."""
 
 import os
 import shutil
@@ -11,6 +20,9 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
+
+import fmi2_driver
+from conftest import MODEL_IDENTIFIER
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "scripts"))
 import memcheck  # noqa: E402
@@ -29,6 +41,55 @@ void *faulty_leak(void) {
     return NULL;
 }
 """
+
+
+# the real binary's functions, with two memory errors in front of two of them
+FAULTY_FMU = r"""
+#include <dlfcn.h>
+#include <stdlib.h>
+static void *real(const char *name) {
+    static void *library;
+    if (!library) library = dlopen(REAL_BINARY, RTLD_NOW | RTLD_LOCAL);
+    return dlsym(library, name);
+}
+int fmi2DoStep(void *c, double t, double h, int no_prior) {
+    int *block = malloc(4 * sizeof(int));
+    volatile int past_the_end = block[4];   /* invalid read */
+    (void)past_the_end;
+    free(block);
+    return ((int (*)(void *, double, double, int))real("fmi2DoStep"))(c, t, h, no_prior);
+}
+void fmi2FreeInstance(void *c) {
+    void *lost = malloc(64);                 /* definite leak */
+    (void)lost;
+    ((void (*)(void *))real("fmi2FreeInstance"))(c);
+}
+"""
+
+
+def test_the_driver_pass_fails_a_binary_with_memory_errors(tmp_path):
+    if os.environ.get("SEATED_HUMAN_UNDER_VALGRIND"):
+        pytest.skip("already under valgrind")
+    _, compiler = fmi2_driver.tools()
+    from fmpy import read_model_description
+    from test_valgrind import unpacked
+
+    fmu, binary, resources = unpacked(MODEL_IDENTIFIER, tmp_path / "fmu")
+    source = tmp_path / "faulty_fmu.c"
+    source.write_text(FAULTY_FMU)
+    faulty = tmp_path / "Faulty.so"
+    # linked against the real binary (kept by --no-as-needed although no symbol of it is
+    # used here), so that every function not defined here resolves to it
+    subprocess.run([compiler, "-g", "-O0", "-shared", "-fPIC", f'-DREAL_BINARY="{binary}"', "-o", str(faulty),
+                    str(source), "-Wl,--no-as-needed", str(binary), f"-Wl,-rpath,{binary.parent}", "-ldl"], check=True)
+    driver = fmi2_driver.compile_driver(tmp_path)
+    spec = fmi2_driver.write_spec(read_model_description(str(fmu)), resources, tmp_path / "spec.txt", steps=20)
+    result, errors = fmi2_driver.run(driver, faulty, spec, tmp_path / "memcheck.xml")
+    assert "driver done" in result.stdout, result.stderr[-4000:]
+    assert errors, "memcheck found nothing in the faulty binary"
+    in_faulty = [e for e in errors if "fmi2DoStep (Faulty.so)" in e or "fmi2FreeInstance (Faulty.so)" in e]
+    assert any(e.startswith("InvalidRead") for e in in_faulty), errors
+    assert any(e.startswith("Leak_DefinitelyLost") for e in in_faulty), errors
 
 
 def test_errors_in_an_fmu_binary_are_attributed_to_it(tmp_path):

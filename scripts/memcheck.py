@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The whole fmu-tests suite under valgrind memcheck: `python scripts/memcheck.py` with the
-fmu-tests venv's python (`cargo xtask test` runs it after the plain pytest run).
+fmu-tests venv's python (`cargo xtask test --full` runs it after the plain pytest run; it
+takes about 20 minutes on 2 cores).
 
 The Python interpreter runs pytest under memcheck (PYTHONMALLOC=malloc so that valgrind sees
 every allocation); every FMU that fmpy or ctypes loads in that process is checked. Errors
@@ -10,8 +11,10 @@ writes, use of uninitialised values, invalid frees, overlapping copies, and defi
 Errors of the interpreter or of numpy/scipy themselves are counted and listed, not failed.
 Child processes (the `seated-human` CLI the tests start) are not traced.
 
-The test of the packaged binary under valgrind with a C driver (test_valgrind.py) skips
-itself here: valgrind does not run inside valgrind.
+The default memcheck pass of `cargo xtask test` is fmu-tests/test_valgrind.py: a C importer
+(fmu-tests/c/fmi2_driver.c) runs the whole FMI API of every packaged FMU under memcheck with
+the options and report reader of this module, without an interpreter's allocations around
+it. It skips itself here: valgrind does not run inside valgrind.
 
 Exit status 0 when no FMU error was found; prints one summary line per category.
 """
@@ -28,6 +31,17 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 OUR_MARKERS = ("binaries/linux64/", "seated_human", "SeatedHuman", "SeatVehicle")
+# every error kind counts; of the leaks only definite ones (an FMU cannot free what the
+# dynamic loader or the importer keeps reachable)
+OPTIONS = [
+    "--tool=memcheck", "--leak-check=full", "--show-leak-kinds=definite", "--errors-for-leak-kinds=definite",
+    "--num-callers=40", "--xml=yes",
+]
+
+
+def read_report(path):
+    """The <error> elements of one memcheck XML report."""
+    return list(ET.parse(path).getroot().iter("error"))
 
 
 def frames(error):
@@ -55,14 +69,11 @@ def main():
     if valgrind is None:
         print("memcheck: valgrind is not installed (Debian: apt-get install valgrind)", file=sys.stderr)
         return 2
-    pytest_args = sys.argv[1:] or ["fmu-tests", "-q", "-p", "no:cacheprovider"]
+    # one process: pytest-xdist workers would not be traced
+    pytest_args = sys.argv[1:] or ["fmu-tests", "-q", "-p", "no:cacheprovider", "-p", "no:xdist"]
     with tempfile.TemporaryDirectory() as d:
         env = dict(os.environ, PYTHONMALLOC="malloc", SEATED_HUMAN_UNDER_VALGRIND="1")
-        command = [
-            valgrind, "--tool=memcheck", "--leak-check=full", "--show-leak-kinds=definite",
-            "--errors-for-leak-kinds=definite", "--num-callers=40", "--xml=yes",
-            f"--xml-file={d}/memcheck.%p.xml", sys.executable, "-m", "pytest", *pytest_args,
-        ]
+        command = [valgrind, *OPTIONS, f"--xml-file={d}/memcheck.%p.xml", sys.executable, "-m", "pytest", *pytest_args]
         print("memcheck: " + " ".join(command), flush=True)
         tests = subprocess.run(command, cwd=ROOT, env=env)
         ours, foreign = [], Counter()

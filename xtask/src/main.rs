@@ -34,9 +34,16 @@ enum Command {
         #[arg(long)]
         fmu: Option<std::path::PathBuf>,
     },
-    /// Run all tests: cargo tests, packaging, and the fmpy tests in fmu-tests/ (installs
-    /// their Python virtual environment in fmu-tests/.venv on first use).
-    Test,
+    /// Run all tests: packaging, cargo tests, and the fmpy tests in fmu-tests/ with every
+    /// packaged FMU binary under valgrind memcheck through a C importer (installs
+    /// libclang-dev and valgrind on Debian as root, and the Python virtual environment in
+    /// fmu-tests/.venv on first use). Prints the wall time of every step.
+    Test {
+        /// Also run the whole fmu-tests suite with the Python interpreter under valgrind
+        /// memcheck (scripts/memcheck.py; about 20 more minutes on 2 cores).
+        #[arg(long)]
+        full: bool,
+    },
 }
 
 fn main() -> ExitCode {
@@ -44,7 +51,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Fmu => package::build_fmus().map(|_| ()),
         Command::Demo { fmu } => demo::run(fmu),
-        Command::Test => test::run(),
+        Command::Test { full } => test::run(full),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

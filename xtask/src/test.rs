@@ -1,87 +1,143 @@
-//! `cargo xtask test`: every test of the project, in the order that lets each part use the
-//! freshly packaged FMU:
-//! 0. on Debian as root, install `libclang-dev` (bindgen of the `fmi` importer crate, a
-//!    dev-dependency, needs it) and `valgrind` (step 4) when missing;
-//! 1. package the FMU (`cargo xtask fmu`) and build the `seated-human` CLI in release;
-//! 2. `cargo test --workspace --no-fail-fast` (the Rust importer test then drives the packaged FMU);
-//! 3. the fmpy tests in `fmu-tests/`, in a virtual environment `fmu-tests/.venv` created and
-//!    filled from `fmu-tests/requirements.txt` (then `requirements-ignore-requires-python.txt`
-//!    with `--no-deps --ignore-requires-python`: phonometry declares Python ≥ 3.13 but its
+//! `cargo xtask test [--full]`: every test of the project, as one list of stages ([`stages`]).
+//! The stages run one after another; the steps of one stage run at the same time, because
+//! each leaves one of the two cores of a CI machine mostly idle (a release build while
+//! pip downloads; the cargo test binaries, most of which run one test at a time, while the
+//! fmpy tests run). The steps:
+//! 1. on Debian as root, install `libclang-dev` (bindgen of the `fmi` importer crate, a
+//!    dev-dependency, needs it) and `valgrind` when missing;
+//! 2. package the FMUs (`cargo xtask fmu`) and build the `seated-human` CLI in release,
+//!    while the virtual environment `fmu-tests/.venv` is created and filled from
+//!    `fmu-tests/requirements.txt` (then `requirements-ignore-requires-python.txt` with
+//!    `--no-deps --ignore-requires-python`: phonometry declares Python ≥ 3.13 but its
 //!    vibration modules run on 3.11) when missing or when the requirements changed;
-//! 4. the same fmpy tests with the interpreter under valgrind memcheck (`scripts/memcheck.py`:
-//!    any invalid access, uninitialised use or definite leak in an FMU binary fails).
+//! 3. `cargo test --workspace --no-fail-fast` (the Rust importer tests drive the packaged
+//!    FMU), while the fmpy tests in `fmu-tests/` run; among them the memcheck pass: a C
+//!    importer runs every packaged FMU binary under valgrind (`fmu-tests/test_valgrind.py`);
+//! 4. with `--full` only: the whole fmu-tests suite once more with the interpreter under
+//!    valgrind memcheck (`scripts/memcheck.py`, about 20 minutes on 2 cores).
 //!
-//! Every step runs even when an earlier one failed (so one run shows all failures); the
-//! exit code is non-zero if any failed.
+//! Every step runs even when an earlier one failed (so one run shows all failures; a step
+//! whose input is missing fails saying so); the exit code is non-zero if any failed. The
+//! output of the first step of a stage is shown as it comes, that of the others (in
+//! `<target>/xtask-test/<step>.log`) when the stage is over. At the end: the wall time of
+//! every step and of the whole run.
 
 use crate::workspace;
-use std::path::Path;
-use std::process::Command;
+use std::fs::File;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
 
-pub fn run() -> crate::Result<()> {
-    let root = workspace::root();
-    let mut failures: Vec<String> = Vec::new();
-    ensure_system_packages();
+/// What earlier steps made for later ones.
+#[derive(Default)]
+struct Products {
+    /// The packaged SeatedHuman FMU (the others lie beside it).
+    fmu: OnceLock<PathBuf>,
+    /// The release build of the `seated-human` CLI.
+    cli: OnceLock<PathBuf>,
+    /// The fmu-tests venv's interpreter.
+    python: OnceLock<PathBuf>,
+}
 
-    let fmu = match crate::package::build_fmus() {
-        Ok(fmus) => fmus.into_iter().find(|f| f.info.model_identifier == "SeatedHuman").map(|f| f.path),
-        Err(e) => {
-            failures.push(format!("packaging: {e}"));
-            None
-        }
-    };
-
-    // the command-line tool, whose `export --json` is the reference of the FRF test
-    let mut cli_build = Command::new(workspace::cargo());
-    cli_build.args(["build", "--release", "-p", "seated-human", "--bin", "seated-human"]);
-    let cli = match workspace::run(&mut cli_build, &root) {
-        Ok(()) => Some(workspace::target_dir().join("release").join("seated-human")),
-        Err(e) => {
-            failures.push(e);
-            None
-        }
-    };
-
-    let mut cargo_test = Command::new(workspace::cargo());
-    cargo_test.args(["test", "--workspace", "--no-fail-fast"]);
-    if let Some(path) = &fmu {
-        cargo_test.env("SEATED_HUMAN_FMU", path);
+impl Products {
+    fn needed<'a>(item: &'a OnceLock<PathBuf>, what: &str) -> crate::Result<&'a PathBuf> {
+        item.get().ok_or_else(|| format!("not run: {what} is missing (an earlier step failed)"))
     }
-    if let Err(e) = workspace::run(&mut cargo_test, &root) {
-        failures.push(e);
-    }
+}
 
-    match python_env(&root) {
-        Ok(python) => {
-            let mut pytest = Command::new(&python);
-            pytest.args(["-m", "pytest", "fmu-tests", "-q"]);
-            pytest.env("CARGO_TARGET_DIR", workspace::target_dir());
-            if let Some(path) = &fmu {
-                pytest.env("SEATED_HUMAN_FMU", path);
-            }
-            if let Some(path) = &cli {
-                pytest.env("SEATED_HUMAN_CLI", path);
-            }
-            if let Err(e) = workspace::run(&mut pytest, &root) {
-                failures.push(e);
-            }
-            // 4. the same fmu-tests once more, the interpreter under valgrind memcheck
-            let mut memcheck = Command::new(&python);
-            memcheck.arg("scripts/memcheck.py");
-            memcheck.env("CARGO_TARGET_DIR", workspace::target_dir());
-            if let Some(path) = &fmu {
-                memcheck.env("SEATED_HUMAN_FMU", path);
-            }
-            if let Some(path) = &cli {
-                memcheck.env("SEATED_HUMAN_CLI", path);
-            }
-            if let Err(e) = workspace::run(&mut memcheck, &root) {
-                failures.push(format!("memcheck: {e}"));
+/// Where a step's commands write: the terminal, or a log shown when its stage is over.
+enum Output {
+    Terminal,
+    Log(PathBuf),
+}
+
+impl Output {
+    fn run(&self, command: &mut Command) -> crate::Result<()> {
+        if let Output::Log(path) = self {
+            let log = File::options().create(true).append(true).open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+            let copy = log.try_clone().map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+            command.stdin(Stdio::null()).stdout(log).stderr(copy);
+        }
+        workspace::run(command, &workspace::root())
+    }
+}
+
+struct Step {
+    name: &'static str,
+    run: fn(&Products, &Output) -> crate::Result<()>,
+}
+
+/// The whole test run; see the module documentation.
+fn stages(full: bool) -> Vec<Vec<Step>> {
+    let mut stages = vec![
+        vec![Step { name: "system packages", run: |_, _| ensure_system_packages() }],
+        vec![Step { name: "package FMUs, build CLI", run: package_and_cli }, Step { name: "Python environment", run: python_env }],
+        vec![Step { name: "cargo test", run: cargo_test }, Step { name: "fmu-tests (pytest, C driver memcheck)", run: pytest }],
+    ];
+    if full {
+        stages.push(vec![Step { name: "fmu-tests under valgrind (scripts/memcheck.py)", run: memcheck_whole_suite }]);
+    }
+    stages
+}
+
+pub fn run(full: bool) -> crate::Result<()> {
+    let logs = workspace::target_dir().join("xtask-test");
+    std::fs::create_dir_all(&logs).map_err(|e| format!("cannot create {}: {e}", logs.display()))?;
+    let products = Products::default();
+    let started = Instant::now();
+    let mut times: Vec<(&str, Duration, Option<String>)> = Vec::new();
+    let mut stage_cpu: Vec<String> = Vec::new();
+    for stage in stages(full) {
+        let cpu_before = children_cpu_seconds();
+        let outputs: Vec<Output> = stage
+            .iter()
+            .enumerate()
+            .map(|(i, step)| if i == 0 { Output::Terminal } else { Output::Log(logs.join(log_name(step.name))) })
+            .collect();
+        for output in &outputs {
+            if let Output::Log(path) = output {
+                let _ = std::fs::remove_file(path);
             }
         }
-        Err(e) => failures.push(format!("Python environment: {e}")),
+        let results: Vec<(Duration, crate::Result<()>)> = std::thread::scope(|scope| {
+            let handles: Vec<_> = stage
+                .iter()
+                .zip(&outputs)
+                .map(|(step, output)| {
+                    let products = &products;
+                    scope.spawn(move || {
+                        let t = Instant::now();
+                        let result = (step.run)(products, output);
+                        (t.elapsed(), result)
+                    })
+                })
+                .collect();
+            handles.into_iter().map(|h| h.join().unwrap_or_else(|_| (Duration::ZERO, Err("panicked".into())))).collect()
+        });
+        for ((step, output), (elapsed, result)) in stage.iter().zip(&outputs).zip(results) {
+            if let Output::Log(path) = output {
+                show_log(step.name, path);
+            }
+            eprintln!("xtask: step '{}' {} after {:.0} s", step.name, if result.is_ok() { "passed" } else { "FAILED" }, elapsed.as_secs_f64());
+            times.push((step.name, elapsed, result.err()));
+        }
+        if let (Some(before), Some(after)) = (cpu_before, children_cpu_seconds()) {
+            let names: Vec<&str> = stage.iter().map(|s| s.name).collect();
+            stage_cpu.push(format!("{:>7.1} s  {}", after - before, names.join(" + ")));
+        }
     }
-
+    eprintln!("xtask: wall time per step (steps of one stage ran at the same time):");
+    for (name, elapsed, error) in &times {
+        eprintln!("xtask:   {:>7.1} s  {name}{}", elapsed.as_secs_f64(), if error.is_some() { "  FAILED" } else { "" });
+    }
+    eprintln!("xtask:   {:>7.1} s  total", started.elapsed().as_secs_f64());
+    // on a shared machine the wall time says little; the CPU time says what the run costs
+    eprintln!("xtask: CPU time (user + system) of the commands per stage:");
+    for line in &stage_cpu {
+        eprintln!("xtask:   {line}");
+    }
+    let failures: Vec<String> = times.into_iter().filter_map(|(name, _, e)| e.map(|e| format!("{name}: {e}"))).collect();
     if failures.is_empty() {
         eprintln!("xtask: all tests passed");
         Ok(())
@@ -90,9 +146,88 @@ pub fn run() -> crate::Result<()> {
     }
 }
 
+/// CPU seconds (user + system) used so far by the finished child processes and the
+/// descendants they waited for.
+#[cfg(unix)]
+fn children_cpu_seconds() -> Option<f64> {
+    // SAFETY: rusage is plain data; getrusage fills the struct it is given.
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    if unsafe { libc::getrusage(libc::RUSAGE_CHILDREN, &mut usage) } != 0 {
+        return None;
+    }
+    let seconds = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
+    Some(seconds(usage.ru_utime) + seconds(usage.ru_stime))
+}
+
+#[cfg(not(unix))]
+fn children_cpu_seconds() -> Option<f64> {
+    None
+}
+
+fn log_name(step: &str) -> String {
+    let name: String = step.chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '-' }).collect();
+    format!("{name}.log")
+}
+
+fn show_log(step: &str, path: &Path) {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| format!("(no output: {e})\n"));
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    let _ = writeln!(out, "xtask: ---- output of '{step}' ({}) ----\n{text}xtask: ---- end of '{step}' ----", path.display());
+    let _ = out.flush();
+}
+
+fn package_and_cli(products: &Products, output: &Output) -> crate::Result<()> {
+    let packaged = crate::package::build_fmus().map(|fmus| {
+        if let Some(fmu) = fmus.into_iter().find(|f| f.info.model_identifier == "SeatedHuman") {
+            let _ = products.fmu.set(fmu.path);
+        }
+    });
+    // the command-line tool, whose `export --json` is the reference of the FRF test
+    let mut cli_build = Command::new(workspace::cargo());
+    cli_build.args(["build", "--release", "-p", "seated-human", "--bin", "seated-human"]);
+    let built = output.run(&mut cli_build);
+    if built.is_ok() {
+        let _ = products.cli.set(workspace::target_dir().join("release").join("seated-human"));
+    }
+    packaged.map_err(|e| format!("packaging: {e}")).and(built)
+}
+
+fn cargo_test(products: &Products, output: &Output) -> crate::Result<()> {
+    let mut cargo_test = Command::new(workspace::cargo());
+    cargo_test.args(["test", "--workspace", "--no-fail-fast"]);
+    // without a packaged FMU the tests that need it fail, saying so; the others still run
+    if let Some(fmu) = products.fmu.get() {
+        cargo_test.env("SEATED_HUMAN_FMU", fmu);
+    }
+    output.run(&mut cargo_test)
+}
+
+/// A command of the fmu-tests venv's python, told where the FMU and the CLI are.
+fn python_command(products: &Products) -> crate::Result<Command> {
+    let mut command = Command::new(Products::needed(&products.python, "the Python environment")?);
+    command.env("CARGO_TARGET_DIR", workspace::target_dir());
+    command.env("SEATED_HUMAN_FMU", Products::needed(&products.fmu, "the packaged FMU")?);
+    command.env("SEATED_HUMAN_CLI", Products::needed(&products.cli, "the seated-human CLI")?);
+    Ok(command)
+}
+
+fn pytest(products: &Products, output: &Output) -> crate::Result<()> {
+    let mut pytest = python_command(products)?;
+    pytest.args(["-m", "pytest", "fmu-tests", "-q", "-p", "no:cacheprovider", "--durations=15"]);
+    output.run(&mut pytest)
+}
+
+fn memcheck_whole_suite(products: &Products, output: &Output) -> crate::Result<()> {
+    let mut memcheck = python_command(products)?;
+    memcheck.arg("scripts/memcheck.py");
+    output.run(&mut memcheck).map_err(|e| format!("memcheck: {e}"))
+}
+
 /// The venv's python, created and installed from the pinned requirements if needed.
 /// A stamp file holding the requirements it was installed from avoids reinstalling.
-fn python_env(root: &Path) -> crate::Result<std::path::PathBuf> {
+fn python_env(products: &Products, output: &Output) -> crate::Result<()> {
+    let root = workspace::root();
     let tests = root.join("fmu-tests");
     let venv = tests.join(".venv");
     let python = venv.join("bin").join("python");
@@ -103,36 +238,31 @@ fn python_env(root: &Path) -> crate::Result<std::path::PathBuf> {
     let read = |path: &Path| std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()));
     let wanted = read(&requirements)? + &read(&unchecked)?;
     let stamp = venv.join("installed-requirements.txt");
-    if std::fs::read_to_string(&stamp).ok().as_deref() == Some(wanted.as_str()) && python.is_file() {
-        return Ok(python);
+    if std::fs::read_to_string(&stamp).ok().as_deref() != Some(wanted.as_str()) || !python.is_file() {
+        if !python.is_file() {
+            let interpreter = std::env::var("PYTHON").unwrap_or_else(|_| "python3".to_string());
+            output
+                .run(Command::new(&interpreter).args(["-m", "venv"]).arg(&venv))
+                .map_err(|e| format!("{e} (needs python3 with the venv module; Debian: python3-venv)"))?;
+        }
+        output.run(Command::new(&python).args(["-m", "pip", "install", "--disable-pip-version-check", "-q", "-r"]).arg(&requirements))?;
+        output.run(
+            Command::new(&python)
+                .args(["-m", "pip", "install", "--disable-pip-version-check", "-q", "--no-deps", "--ignore-requires-python", "-r"])
+                .arg(&unchecked),
+        )?;
+        std::fs::write(&stamp, &wanted).map_err(|e| format!("cannot write {}: {e}", stamp.display()))?;
     }
-    if !python.is_file() {
-        let interpreter = std::env::var("PYTHON").unwrap_or_else(|_| "python3".to_string());
-        workspace::run(Command::new(&interpreter).args(["-m", "venv"]).arg(&venv), root)
-            .map_err(|e| format!("{e} (needs python3 with the venv module; Debian: python3-venv)"))?;
-    }
-    workspace::run(
-        Command::new(&python)
-            .args(["-m", "pip", "install", "--disable-pip-version-check", "-q", "-r"])
-            .arg(&requirements),
-        root,
-    )?;
-    workspace::run(
-        Command::new(&python)
-            .args(["-m", "pip", "install", "--disable-pip-version-check", "-q", "--no-deps", "--ignore-requires-python", "-r"])
-            .arg(&unchecked),
-        root,
-    )?;
-    std::fs::write(&stamp, &wanted).map_err(|e| format!("cannot write {}: {e}", stamp.display()))?;
-    Ok(python)
+    let _ = products.python.set(python);
+    Ok(())
 }
 
 /// Debian packages the tests need: `libclang-dev` for the bindings of the `fmi` importer
 /// crate (a dev-dependency, tests/importer_fmi_crate.rs; bindgen needs libclang) and
-/// `valgrind` for the memcheck run of the fmu-tests. Installed when missing and this runs
-/// as root with apt-get; otherwise says what is missing.
-fn ensure_system_packages() {
-    let missing: Vec<&str> = [("libclang-dev", "bindgen of the fmi importer crate"), ("valgrind", "the memcheck run of the fmu-tests")]
+/// `valgrind` for the memcheck tests of the FMU binaries. Installed when missing and this
+/// runs as root with apt-get; otherwise says what is missing (the tests needing them fail).
+fn ensure_system_packages() -> crate::Result<()> {
+    let missing: Vec<&str> = [("libclang-dev", "bindgen of the fmi importer crate"), ("valgrind", "the memcheck tests of the FMU binaries")]
         .into_iter()
         .filter(|(package, _)| {
             !Command::new("dpkg-query")
@@ -147,24 +277,21 @@ fn ensure_system_packages() {
         })
         .collect();
     if missing.is_empty() {
-        return;
+        return Ok(());
     }
     let root_user = Command::new("id").arg("-u").output().map(|o| String::from_utf8_lossy(&o.stdout).trim() == "0").unwrap_or(false);
     let apt = Command::new("apt-get").arg("--version").output().is_ok();
     if !(root_user && apt) {
         eprintln!("xtask: cannot install {} here (needs apt-get as root)", missing.join(", "));
-        return;
+        return Ok(());
     }
     eprintln!("xtask: installing {}", missing.join(", "));
     let mut install = vec!["install", "-y", "-qq"];
     install.extend(&missing);
     for args in [&["update", "-qq"][..], &install[..]] {
-        match Command::new("apt-get").args(args).env("DEBIAN_FRONTEND", "noninteractive").status() {
-            Ok(status) if status.success() => {}
-            other => {
-                eprintln!("xtask: apt-get {} failed: {other:?}", args.join(" "));
-                return;
-            }
-        }
+        let mut apt_get = Command::new("apt-get");
+        apt_get.args(args).env("DEBIAN_FRONTEND", "noninteractive");
+        workspace::run(&mut apt_get, &workspace::root())?;
     }
+    Ok(())
 }
