@@ -87,9 +87,13 @@ def test_the_driver_pass_fails_a_binary_with_memory_errors(tmp_path):
     result, errors = fmi2_driver.run(driver, faulty, spec, tmp_path / "memcheck.xml")
     assert "driver done" in result.stdout, result.stderr[-4000:]
     assert errors, "memcheck found nothing in the faulty binary"
-    in_faulty = [e for e in errors if "fmi2DoStep (Faulty.so)" in e or "fmi2FreeInstance (Faulty.so)" in e]
-    assert any(e.startswith("InvalidRead") for e in in_faulty), errors
-    assert any(e.startswith("Leak_DefinitelyLost") for e in in_faulty), errors
+    assert any(e.startswith("InvalidRead") and "fmi2DoStep (Faulty.so)" in e for e in errors), errors
+    # memcheck's stack of a lost block skips the frames of the wrapper (its unwinder starts
+    # from malloc's replacement), so the leaks are known by their size: one 64-byte block
+    # per fmi2FreeInstance (two life cycles, two instances at once); the real binary under
+    # the same driver loses none (test_valgrind.py)
+    leaks = [e for e in errors if e.startswith("Leak_DefinitelyLost: 64 bytes in 1 blocks")]
+    assert len(leaks) == 4, errors
 
 
 def test_errors_in_an_fmu_binary_are_attributed_to_it(tmp_path):
