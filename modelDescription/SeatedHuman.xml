@@ -368,7 +368,7 @@
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 78 --><ScalarVariable name="parameter_file" valueReference="60" causality="parameter" variability="fixed" initial="exact"
-        description="JSON parameter file (e.g. calibrated.json of seated-human calibrate); relative names are resolved against the FMU's resources folder. When given, it replaces all other parameters">
+        description="JSON parameter file (e.g. calibrated.json of seated-human calibrate); relative names are resolved against the FMU's resources folder. When given, it sets every parameter and the parameters read back its values; a parameter set to neither the file's value nor its start value is refused (both named)">
       <String start=""/>
     </ScalarVariable>
     <!-- 79 --><ScalarVariable name="disc_damping" valueReference="61" causality="parameter" variability="fixed" initial="exact"

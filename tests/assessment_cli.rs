@@ -9,16 +9,39 @@ use std::f64::consts::PI;
 fn the_command_line_definition_is_consistent() {
     // clap's own checks, e.g. a subcommand option that shadows a global one
     Cli::command().debug_assert();
-    let cli = Cli::try_parse_from(["seated-human", "sweep", "--k", "7000,15000", "--body-mass", "60,90", "--body-posture", "standard,relaxed"])
+    // The subject options have one name in every command; `sweep` takes them as lists.
+    use seated_human::model::seated_human::Posture;
+    let cli = Cli::try_parse_from(["seated-human", "sweep", "--k", "7000,15000", "--mass", "60,90", "--posture", "standard,relaxed", "--road-class", "B,4"])
         .unwrap();
-    match cli.command {
+    assert_eq!(cli.mass, Some(vec![60.0, 90.0]));
+    assert_eq!(cli.posture, Some(vec![Posture::Standard, Posture::Relaxed]));
+    match &cli.command {
         Command::Sweep(args) => {
             assert_eq!(args.k, Some(vec![7000.0, 15000.0]));
-            assert_eq!(args.body_mass, vec![60.0, 90.0]);
-            assert_eq!(args.body_posture, vec!["standard", "relaxed"]);
+            assert_eq!(args.road_class.iter().map(|c| c.number()).collect::<Vec<_>>(), vec![2, 4]);
         }
         other => panic!("parsed as {other:?}"),
     }
+    // A list where one subject is meant, a subject option for a command without one, and
+    // --parameters with --mass are refused, not ignored.
+    let refused = |args: &[&str]| {
+        let cli = Cli::try_parse_from(args).unwrap();
+        let mut out = Vec::new();
+        run(&cli, &build_seated_human, &mut out).unwrap_err().0
+    };
+    assert!(refused(&["seated-human", "--mass", "60,90", "modes"]).contains("--mass takes one value"));
+    assert!(refused(&["seated-human", "assess", "--input", "x.csv", "--mass", "80"]).contains("--mass would be ignored"));
+    let both = refused(&["seated-human", "--parameters", "p.json", "--mass", "80", "modes"]);
+    assert!(both.contains("--parameters p.json") && both.contains("--mass"), "{both}");
+    // Closed sets list their choices.
+    let e = Cli::try_parse_from(["seated-human", "assess", "--input", "x.csv", "--weighting", "Wq"]).unwrap_err().to_string();
+    assert!(e.contains("Wk") && e.contains("Wb"), "{e}");
+    assert!(Cli::try_parse_from(["seated-human", "assess", "--input", "x.csv", "--weighting", "wk", "--sex", "Female"]).is_ok());
+    let e = Cli::try_parse_from(["seated-human", "--posture", "slouched", "modes"]).unwrap_err().to_string();
+    assert!(e.contains("bent-forward"), "{e}");
+    // Plots are SVG: another extension is refused at parsing.
+    let e = Cli::try_parse_from(["seated-human", "frf", "--plot", "x.png"]).unwrap_err().to_string();
+    assert!(e.contains(".svg"), "{e}");
     assert!(Cli::try_parse_from(["seated-human", "assess", "--input", "x.csv", "--l5s1", "L5S1_Fc"]).is_err(), "--l5s1 needs --l5s1-static");
 }
 

@@ -62,7 +62,12 @@ fn sweep_subcommand_parses_and_runs() {
     let cli = Cli::try_parse_from(["seated-human", "sweep", "--k", "9000,18000", "--duration", "2", "--step", "0.002", "--threads", "1"]).unwrap();
     let Command::Sweep(args) = cli.command;
     let mut out = Vec::new();
-    seated_human::assessment::cli::sweep(&args, &mut out).unwrap();
+    let subjects = seated_human::assessment::cli::SweepSubjects {
+        mass_kg: vec![85.0],
+        height_m: vec![1.76],
+        postures: vec![seated_human::model::seated_human::Posture::Standard],
+    };
+    seated_human::assessment::cli::sweep(&args, &subjects, &mut out).unwrap();
     let text = String::from_utf8(out).unwrap();
     assert_eq!(text.lines().count(), 3, "{text}");
     assert!(text.lines().nth(1).unwrap().starts_with("9000,980,3,15,85,1.76,standard,"));

@@ -3,6 +3,9 @@
 //! command-line subcommand; and `seated-human assess`, the ISO 2631 evaluation of signals
 //! from a CSV file as JSON.
 
+use crate::assessment::iso2631_5::Sex;
+use crate::assessment::Weighting;
+use crate::cli::options::RoadClass;
 use crate::model::seat_vehicle::sweep::{grid, plot_svg, run, to_csv, Settings};
 use crate::model::seat_vehicle::SeatVehicleParameters;
 use crate::model::seated_human::Posture;
@@ -17,21 +20,12 @@ pub struct SweepArgs {
     /// Seat damping [N·s/m].
     #[arg(long, value_delimiter = ',', default_value = "980")]
     pub c: Vec<f64>,
-    /// ISO 8608 road classes, 1 (A) … 5 (E).
-    #[arg(long, value_delimiter = ',', default_value = "3")]
-    pub road_class: Vec<i32>,
+    /// ISO 8608 road classes (smooth, A … E, or 0 … 5), comma separated.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "C")]
+    pub road_class: Vec<RoadClass>,
     /// Speeds [m/s].
     #[arg(long, value_delimiter = ',', default_value = "15")]
     pub speed: Vec<f64>,
-    /// Body masses [kg] (not the global --mass, which sets one subject).
-    #[arg(long, value_delimiter = ',', default_value = "85")]
-    pub body_mass: Vec<f64>,
-    /// Body heights [m].
-    #[arg(long, value_delimiter = ',', default_value = "1.76")]
-    pub body_height: Vec<f64>,
-    /// Postures: standard, bent-forward, relaxed.
-    #[arg(long, value_delimiter = ',', default_value = "standard")]
-    pub body_posture: Vec<String>,
     /// Simulated road time per point [s].
     #[arg(long, default_value_t = 30.0)]
     pub duration: f64,
@@ -42,21 +36,25 @@ pub struct SweepArgs {
     #[arg(long)]
     pub threads: Option<usize>,
     /// Write the tidy table here (default: stdout).
-    #[arg(long)]
+    #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
-    /// Write the weighted-r.m.s.-vs-k plot (SVG) here.
-    #[arg(long)]
+    /// Write the weighted-r.m.s.-vs-k plot here (SVG: the name must end in .svg).
+    #[arg(long, value_name = "FILE.svg", value_parser = crate::cli::options::svg_path)]
     pub plot: Option<PathBuf>,
 }
 
-pub fn sweep(args: &SweepArgs, stdout: &mut dyn Write) -> Result<(), String> {
+/// The subjects of a sweep: the global --mass, --height and --posture as lists.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepSubjects {
+    pub mass_kg: Vec<f64>,
+    pub height_m: Vec<f64>,
+    pub postures: Vec<Posture>,
+}
+
+pub fn sweep(args: &SweepArgs, subjects: &SweepSubjects, stdout: &mut dyn Write) -> Result<(), String> {
     let k = args.k.clone().unwrap_or_else(|| (7..=24).map(|i| 1000.0 * i as f64).collect());
-    let postures = args
-        .body_posture
-        .iter()
-        .map(|p| Posture::from_name(p).ok_or_else(|| format!("unknown posture {p}")))
-        .collect::<Result<Vec<_>, _>>()?;
-    let points = grid(&k, &args.c, &args.road_class, &args.speed, &args.body_mass, &args.body_height, &postures);
+    let classes: Vec<i32> = args.road_class.iter().map(|c| c.number()).collect();
+    let points = grid(&k, &args.c, &classes, &args.speed, &subjects.mass_kg, &subjects.height_m, &subjects.postures);
     let mut settings = Settings { step_s: args.step, duration_s: args.duration, ..Settings::default() };
     if let Some(t) = args.threads {
         settings.threads = t;
@@ -81,9 +79,9 @@ pub struct AssessArgs {
     /// signals in m/s².
     #[arg(long, value_name = "IN.csv")]
     pub input: PathBuf,
-    /// Weightings to apply to every signal column (Wk, Wd, Wf, Wc, We, Wj, Wb).
-    #[arg(long, value_delimiter = ',', default_value = "Wk,Wd,Wf,Wc,We,Wj,Wb")]
-    pub weighting: Vec<String>,
+    /// ISO 2631 frequency weightings to apply to every signal column, comma separated.
+    #[arg(long, value_enum, ignore_case = true, value_delimiter = ',', default_value = "Wk,Wd,Wf,Wc,We,Wj,Wb")]
+    pub weighting: Vec<Weighting>,
     /// Leave the first S seconds out of every evaluation (the time-domain filters start from
     /// rest; their start-up transient is not part of the signal).
     #[arg(long, default_value_t = 0.0, value_name = "S")]
@@ -92,12 +90,15 @@ pub struct AssessArgs {
     /// (after the settling time) into the JSON.
     #[arg(long)]
     pub series: bool,
-    /// Fore-aft, lateral and vertical seat acceleration columns for the vector sum
-    /// (Wd, Wd, Wk; kx = ky = 1.4, kz = 1) and the EU 2002/44/EC daily exposure.
+    /// Fore-aft seat acceleration column of the vector sum (Wd, kx = 1.4) and the EU
+    /// 2002/44/EC daily exposure.
     #[arg(long, value_name = "COLUMN")]
     pub x: Option<String>,
+    /// Lateral seat acceleration column of the vector sum (Wd, ky = 1.4).
     #[arg(long, value_name = "COLUMN")]
     pub y: Option<String>,
+    /// Vertical seat acceleration column of the vector sum (Wk, kz = 1); also the default
+    /// of --spine.
     #[arg(long, value_name = "COLUMN")]
     pub z: Option<String>,
     /// Daily exposure duration [h] (A(8), daily VDV, ISO 2631-5 daily dose).
@@ -113,9 +114,9 @@ pub struct AssessArgs {
     /// Static L5/S1 compression [N] (the force at rest, standing for 1 g).
     #[arg(long, value_name = "N")]
     pub l5s1_static: Option<f64>,
-    /// ISO 2631-5 population: male or female.
-    #[arg(long, default_value = "male")]
-    pub sex: String,
+    /// ISO 2631-5 population.
+    #[arg(long, value_enum, ignore_case = true, default_value = "male")]
+    pub sex: Sex,
     /// ISO 2631-5 Annex C: age at the start of the exposure [years].
     #[arg(long, default_value_t = 20.0)]
     pub start_age: f64,
@@ -172,9 +173,9 @@ fn summary_json(s: &crate::assessment::metrics::Summary) -> serde_json::Value {
 
 /// The evaluation of `table` as JSON (see [`AssessArgs`]).
 pub fn assessment_json(args: &AssessArgs, table: &SignalTable) -> Result<serde_json::Value, String> {
-    use crate::assessment::iso2631_5::{self, Population, Sex};
+    use crate::assessment::iso2631_5::{self, Population};
     use crate::assessment::metrics;
-    use crate::assessment::{weight, Weighting};
+    use crate::assessment::weight;
     let fs = table.sample_rate_hz;
     let samples = table.columns.first().map_or(0, |c| c.1.len());
     let skip = (args.settle * fs).round() as usize;
@@ -183,11 +184,7 @@ pub fn assessment_json(args: &AssessArgs, table: &SignalTable) -> Result<serde_j
     }
     let measured_s = (samples - skip) as f64 / fs;
     let exposure_s = args.exposure_hours * 3600.0;
-    let weightings = args
-        .weighting
-        .iter()
-        .map(|n| Weighting::from_name(n).ok_or_else(|| format!("unknown weighting {n} (Wk, Wd, Wf, Wc, We, Wj, Wb)")))
-        .collect::<Result<Vec<_>, _>>()?;
+    let weightings = args.weighting.clone();
     let column = |name: &str| {
         table.columns.iter().find(|(n, _)| n == name).map(|(_, v)| v.as_slice()).ok_or_else(|| format!("no column '{name}' in {}", args.input.display()))
     };
@@ -264,11 +261,7 @@ pub fn assessment_json(args: &AssessArgs, table: &SignalTable) -> Result<serde_j
         });
     }
 
-    let sex = match args.sex.to_ascii_lowercase().as_str() {
-        "male" => Sex::Male,
-        "female" => Sex::Female,
-        other => return Err(format!("unknown sex {other} (male, female)")),
-    };
+    let sex = args.sex;
     if let (Some(name), Some(static_force)) = (&args.l5s1, args.l5s1_static) {
         let force = &column(name)?[skip..];
         let dz = iso2631_5::dose_from_force(force, static_force);

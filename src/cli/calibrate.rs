@@ -11,11 +11,14 @@ pub struct CalibrateArgs {
     /// Dataset folder with dataset.json, or a single time-series/FRF CSV (subject from
     /// --mass, --height, --posture).
     pub data: PathBuf,
-    /// Output folder for summary.json, report.html, calibrated.json.
+    /// Output folder for summary.json, report.html, calibrated.json and calibrated.ssv (SSP
+    /// parameter values).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+    /// Lowest frequency of the fit [Hz].
     #[arg(long, default_value_t = 0.5, value_name = "HZ")]
     pub fmin: f64,
+    /// Highest frequency of the fit [Hz].
     #[arg(long, default_value_t = 20.0, value_name = "HZ")]
     pub fmax: f64,
     /// Reject frequency bins with coherence γ² below this.
@@ -26,7 +29,7 @@ pub struct CalibrateArgs {
     pub quiet: bool,
     /// Also write an SVG figure (modulus and phase of the first record's first channel:
     /// measured, default, base fit, selected model) to this file.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE.svg", value_parser = super::options::svg_path)]
     pub plot_svg: Option<PathBuf>,
 }
 
@@ -36,6 +39,7 @@ pub struct SynthArgs {
     /// Output dataset folder.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+    /// Seed of the random subject, levels and noise (same seed, same dataset).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Injected effect: none, notch or a library class (tissue_viscoelasticity, …).
@@ -51,7 +55,8 @@ pub struct SynthArgs {
     /// Sensor noise as a fraction of each channel's rms.
     #[arg(long, default_value_t = 0.03)]
     pub noise: f64,
-    #[arg(long, default_value_t = 64.0)]
+    /// Duration of each record [s].
+    #[arg(long, default_value_t = 64.0, value_name = "S")]
     pub duration: f64,
 }
 
@@ -86,6 +91,7 @@ pub fn run_calibrate(a: &CalibrateArgs, subject: &SeatedHumanParameters, out: &m
     let w = |name: &str, text: String| std::fs::write(a.out.join(name), text).map_err(|e| err(format!("{}: {e}", a.out.join(name).display())));
     w("summary.json", serde_json::to_string_pretty(&outcome.summary).unwrap())?;
     w("calibrated.json", serde_json::to_string_pretty(&outcome.calibrated).unwrap())?;
+    super::ssv::write_calibrated_ssv(&a.out, &outcome.calibrated)?;
     w("report.html", calibration::report::html(&outcome))?;
     if let Some(path) = &a.plot_svg {
         let svg = calibration::report::overview_svg(&outcome, 0).ok_or_else(|| err("no data to plot"))?;

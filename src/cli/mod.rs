@@ -5,10 +5,13 @@
 //! they can be exercised on hand-built models; [`run`] takes the model builder as an
 //! argument and the binary passes the real assembly.
 
+pub mod bake;
 pub mod calibrate;
 pub mod csv_input;
+pub mod options;
 pub mod plot;
 pub mod semi_supine;
+pub mod ssv;
 
 use crate::analysis::frf::{frequency_responses, log_grid, seated_body_frf_specs, FrequencyResponse};
 use crate::model::seated_human::{Mode, Posture, SeatedHuman, SeatedHumanParameters};
@@ -35,30 +38,32 @@ fn error(message: impl Into<String>) -> CliError {
     CliError(message.into())
 }
 
-fn parse_posture(name: &str) -> Result<Posture, String> {
-    Posture::from_name(name).ok_or_else(|| format!("unknown posture '{name}' (standard, bent-forward, relaxed)"))
-}
-
 /// Seated human under whole-body vibration: modes, frequency responses, time simulation
 /// and the linear model (SI units throughout).
+///
+/// The subject options --mass, --height, --posture and --feet-on-floor may be given before
+/// or after the command; `sweep` takes comma-separated lists of them. --parameters FILE
+/// sets the whole subject and cannot be combined with them. Commands that have no subject
+/// (synth, assess, semi-supine, bake, driver-sweep) refuse them rather than ignore them.
 #[derive(Debug, Parser)]
 #[command(name = "seated-human", version, about)]
 pub struct Cli {
-    /// Body height [m].
-    #[arg(long, global = true, default_value_t = 1.742, value_name = "M")]
-    pub height: f64,
-    /// Body mass [kg].
-    #[arg(long, global = true, default_value_t = 74.97, value_name = "KG")]
-    pub mass: f64,
-    /// Posture: standard, bent-forward or relaxed.
-    #[arg(long, global = true, default_value = "standard", value_parser = parse_posture)]
-    pub posture: Posture,
+    /// Body height [m] (default 1.742; `sweep`: comma-separated list, default 1.76).
+    #[arg(long, global = true, value_name = "M", value_delimiter = ',')]
+    pub height: Option<Vec<f64>>,
+    /// Body mass [kg] (default 74.97; `sweep`: comma-separated list, default 85).
+    #[arg(long, global = true, value_name = "KG", value_delimiter = ',')]
+    pub mass: Option<Vec<f64>>,
+    /// Posture (default standard; `sweep`: comma-separated list).
+    #[arg(long, global = true, value_enum, value_delimiter = ',')]
+    pub posture: Option<Vec<Posture>>,
     /// Feet on a still floor (driven by floor_ax/floor_az) instead of a footrest moving
-    /// with the seat.
+    /// with the seat (in `sweep` the feet are always on the cab floor).
     #[arg(long, global = true)]
     pub feet_on_floor: bool,
-    /// Model parameters from a JSON file (e.g. a calibration's calibrated.json); replaces
-    /// --height, --mass, --posture and --feet-on-floor.
+    /// Model parameters from a JSON file (e.g. a calibration's calibrated.json). It sets
+    /// the whole subject: combined with --mass, --height, --posture or --feet-on-floor it is
+    /// refused.
     #[arg(long, global = true, value_name = "FILE")]
     pub parameters: Option<PathBuf>,
     #[command(subcommand)]
@@ -77,10 +82,13 @@ pub enum Command {
     /// seat-to-L5/S1-compression transfer on a log frequency grid.
     #[command(allow_negative_numbers = true)]
     Frf {
+        /// Lowest frequency of the grid [Hz].
         #[arg(long, default_value_t = 0.1, value_name = "HZ")]
         fmin: f64,
+        /// Highest frequency of the grid [Hz].
         #[arg(long, default_value_t = 40.0, value_name = "HZ")]
         fmax: f64,
+        /// Number of logarithmically spaced frequencies from --fmin to --fmax.
         #[arg(long, default_value_t = 400)]
         points: usize,
         /// Write modulus and unwrapped phase per FRF as CSV.
@@ -89,8 +97,8 @@ pub enum Command {
         /// Write the FRFs (modulus, phase, real, imaginary, peak) as JSON.
         #[arg(long, value_name = "FILE")]
         json: Option<PathBuf>,
-        /// Write an SVG plot of the moduli.
-        #[arg(long, value_name = "FILE.svg")]
+        /// Write an SVG plot of the moduli (the name must end in .svg).
+        #[arg(long, value_name = "FILE.svg", value_parser = options::svg_path)]
         plot: Option<PathBuf>,
     },
     /// Time response to seat (and floor) accelerations from CSV; writes all outputs.
@@ -102,8 +110,8 @@ pub enum Command {
         /// CSV with time and all outputs at the input sample times.
         #[arg(long, value_name = "OUT.csv")]
         output: PathBuf,
-        /// Write an SVG plot of the input and the lumbar forces.
-        #[arg(long, value_name = "FILE.svg")]
+        /// Write an SVG plot of the input and the lumbar forces (the name must end in .svg).
+        #[arg(long, value_name = "FILE.svg", value_parser = options::svg_path)]
         plot: Option<PathBuf>,
     },
     /// The linear model as JSON: M, K, C, state space A, B, C, D, y0 with named signals.
@@ -122,18 +130,67 @@ pub enum Command {
     SemiSupine(semi_supine::SemiSupineArgs),
     /// ISO 2631-1 weighted values, vector sum, A(8) and ISO 2631-5 dose of signals in a CSV (JSON).
     Assess(crate::assessment::cli::AssessArgs),
+    /// A copy of the SeatedHuman FMU whose start values are a calibration's parameters.
+    Bake(bake::BakeArgs),
     /// Gągorowski seat-stiffness sweep of the 14-mass SuspendedDriver in SeatVehicle (tidy CSV).
     DriverSweep(crate::model::suspended_driver::sweep::DriverSweepArgs),
 }
 
+/// The subject options as given (`None`: not given).
+fn single<T: Copy + std::fmt::Debug>(option: &str, values: &Option<Vec<T>>, default: T) -> Result<T, CliError> {
+    match values.as_deref() {
+        None => Ok(default),
+        Some([value]) => Ok(*value),
+        Some(list) => Err(error(format!("--{option} takes one value here, not {} ({list:?}); lists are for `sweep`", list.len()))),
+    }
+}
+
 impl Cli {
-    pub fn parameters(&self) -> SeatedHumanParameters {
-        SeatedHumanParameters {
-            body_height_m: self.height,
-            body_mass_kg: self.mass,
-            posture: self.posture,
+    /// The subject options given on the command line, by name.
+    fn subject_options_given(&self) -> Vec<&'static str> {
+        let given = [
+            ("--mass", self.mass.is_some()),
+            ("--height", self.height.is_some()),
+            ("--posture", self.posture.is_some()),
+            ("--feet-on-floor", self.feet_on_floor),
+        ];
+        given.iter().filter(|(_, g)| *g).map(|(n, _)| *n).collect()
+    }
+
+    /// The subject of the single-model commands: --parameters FILE, or --mass, --height,
+    /// --posture and --feet-on-floor over the defaults (one value each).
+    pub fn parameters(&self) -> Result<SeatedHumanParameters, CliError> {
+        let given = self.subject_options_given();
+        if let Some(path) = &self.parameters {
+            if !given.is_empty() {
+                return Err(error(format!(
+                    "--parameters {} sets the whole subject; {} cannot be combined with it (edit the file instead)",
+                    path.display(),
+                    given.join(", ")
+                )));
+            }
+            return calibrate::load_parameters(path);
+        }
+        let d = SeatedHumanParameters::default();
+        Ok(SeatedHumanParameters {
+            body_height_m: single("height", &self.height, d.body_height_m)?,
+            body_mass_kg: single("mass", &self.mass, d.body_mass_kg)?,
+            posture: single("posture", &self.posture, d.posture)?,
             feet_on_seat: !self.feet_on_floor,
-            ..Default::default()
+            ..d
+        })
+    }
+
+    /// Refuses the subject options for a command that has no subject, instead of ignoring them.
+    fn refuse_subject(&self, command: &str) -> Result<(), CliError> {
+        let mut given = self.subject_options_given();
+        if self.parameters.is_some() {
+            given.push("--parameters");
+        }
+        if given.is_empty() {
+            Ok(())
+        } else {
+            Err(error(format!("`{command}` has no subject model: {} would be ignored", given.join(", "))))
         }
     }
 }
@@ -181,17 +238,46 @@ pub fn run(
     build: &dyn Fn(&SeatedHumanParameters) -> Result<LinearModel, CliError>,
     stdout: &mut dyn Write,
 ) -> Result<(), CliError> {
-    let parameters = match &cli.parameters {
-        Some(path) => calibrate::load_parameters(path)?,
-        None => cli.parameters(),
-    };
     match &cli.command {
+        Command::Synth(args) => cli.refuse_subject("synth").and_then(|_| calibrate::run_synth(args, stdout)),
+        Command::SemiSupine(args) => cli.refuse_subject("semi-supine").and_then(|_| semi_supine::run(args, stdout)),
+        Command::Assess(args) => {
+            cli.refuse_subject("assess")?;
+            crate::assessment::cli::assess(args, stdout).map_err(CliError)
+        }
+        Command::Bake(args) => {
+            cli.refuse_subject("bake")?;
+            bake::run(args, stdout)
+        }
+        Command::DriverSweep(args) => {
+            cli.refuse_subject("driver-sweep")?;
+            crate::model::suspended_driver::sweep::run_cli(args, stdout).map_err(CliError)
+        }
+        Command::Sweep(args) => {
+            if let Some(path) = &cli.parameters {
+                return Err(error(format!("`sweep` builds its subjects from --mass, --height and --posture lists; --parameters {} is not used by it", path.display())));
+            }
+            let subjects = crate::assessment::cli::SweepSubjects {
+                mass_kg: cli.mass.clone().unwrap_or_else(|| vec![85.0]),
+                height_m: cli.height.clone().unwrap_or_else(|| vec![1.76]),
+                postures: cli.posture.clone().unwrap_or_else(|| vec![Posture::Standard]),
+            };
+            crate::assessment::cli::sweep(args, &subjects, stdout).map_err(CliError)
+        }
+        command => run_on_subject(command, &cli.parameters()?, build, stdout),
+    }
+}
+
+/// The commands on one subject model.
+fn run_on_subject(
+    command: &Command,
+    parameters: &SeatedHumanParameters,
+    build: &dyn Fn(&SeatedHumanParameters) -> Result<LinearModel, CliError>,
+    stdout: &mut dyn Write,
+) -> Result<(), CliError> {
+    let parameters = parameters.clone();
+    match command {
         Command::Calibrate(args) => calibrate::run_calibrate(args, &parameters, stdout),
-        Command::Synth(args) => calibrate::run_synth(args, stdout),
-        Command::Sweep(args) => crate::assessment::cli::sweep(args, stdout).map_err(CliError),
-        Command::SemiSupine(args) => semi_supine::run(args, stdout),
-        Command::Assess(args) => crate::assessment::cli::assess(args, stdout).map_err(CliError),
-        Command::DriverSweep(args) => crate::model::suspended_driver::sweep::run_cli(args, stdout).map_err(CliError),
         Command::Modes { json } => {
             let model = build(&parameters)?;
             write_modes(&model, *json, stdout)
@@ -230,6 +316,9 @@ pub fn run(
                 Some(path) => write_file(path, &text),
                 None => writeln!(stdout, "{text}").map_err(io_error),
             }
+        }
+        Command::Synth(_) | Command::SemiSupine(_) | Command::Assess(_) | Command::DriverSweep(_) | Command::Sweep(_) | Command::Bake(_) => {
+            Err(error("this command does not run on one subject model"))
         }
     }
 }

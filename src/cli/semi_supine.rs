@@ -31,6 +31,7 @@ pub enum SemiSupineCommand {
     /// perturbations of the 41 parameters of equation (28), with second-order interactions
     /// (section 4): writes tornado.csv, tornado.json and tornado.svg into DIR.
     Tornado {
+        /// Output folder for tornado.csv, tornado.json and tornado.svg.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
         /// Perturbation factor δ (section 4: 0.1).

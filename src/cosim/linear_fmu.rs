@@ -8,7 +8,7 @@
 //! integrated by a predictor–corrector ([`FeedbackSimulator`]). Reading and writing
 //! variables allocates nothing.
 
-use super::{CoSimulation, InputDerivatives, ModelContext, ModelError, Values};
+use super::{CoSimulation, InputDerivatives, ModelContext, ModelError, Value, Values};
 use crate::numerics::discretisation::DiscretisationError;
 use crate::numerics::feedback::{Feedback, FeedbackSimulator};
 use crate::numerics::state_space::StateSpace;
@@ -29,6 +29,9 @@ pub struct LinearDefinition {
     pub calculated: Vec<(u32, f64)>,
     /// A nonlinear element closing the linear model (`None`: purely linear, exact steps).
     pub feedback: Option<Feedback>,
+    /// Parameters whose values came from elsewhere than the variables (a parameter file),
+    /// (value reference, value in force): written into the variables with the outputs.
+    pub parameters_in_force: Vec<(u32, Value)>,
 }
 
 /// Builds the linear model from the variable values (parameters and start inputs).
@@ -72,8 +75,8 @@ impl LinearFmu {
 }
 
 impl CoSimulation for LinearFmu {
-    fn retune(&mut self, values: &Values) -> Result<(), ModelError> {
-        let definition = (self.builder)(values, &ModelContext { resource_dir: None, retuning: true })?;
+    fn retune(&mut self, values: &Values, context: &ModelContext) -> Result<(), ModelError> {
+        let definition = (self.builder)(values, &ModelContext { retuning: true, ..*context })?;
         check(&definition)?;
         if definition.state_space.state_count() != self.definition.state_space.state_count() {
             return Err(ModelError::Failed("retuning changed the number of states".into()));
@@ -98,6 +101,10 @@ impl CoSimulation for LinearFmu {
         }
         for &(r, value) in &self.definition.calculated {
             values.set_real(r, value);
+        }
+        for (r, value) in &self.definition.parameters_in_force {
+            // Real, Integer or Boolean (no allocation); the definition holds only such values.
+            let _ = values.set(*r, value.clone());
         }
     }
 
@@ -177,7 +184,7 @@ mod tests {
         assert_eq!(adapter.state(), state);
 
         values.set_real(vr::PELVIS_SEAT_AXIAL_STIFFNESS, 2.0 * values.real(vr::PELVIS_SEAT_AXIAL_STIFFNESS));
-        adapter.retune(&values).unwrap();
+        adapter.retune(&values, &context).unwrap();
         assert_eq!(adapter.state(), state, "retuning keeps the state");
 
         values.set_real(vr::SEAT_AZ, f64::NAN);

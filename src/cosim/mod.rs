@@ -49,11 +49,14 @@ impl std::error::Error for ModelError {}
 /// 3. `do_step` per communication step; `retune` when a tunable parameter changes;
 /// 4. `state`/`set_state` for `fmi2GetFMUstate`/`fmi2SetFMUstate` and serialization.
 pub trait CoSimulation: Send {
-    /// Rebuild from changed tunable parameters, keeping the dynamic state.
-    fn retune(&mut self, values: &Values) -> Result<(), ModelError>;
+    /// Rebuild from changed tunable parameters, keeping the dynamic state (`context` as at
+    /// creation, with `retuning` set).
+    fn retune(&mut self, values: &Values, context: &ModelContext) -> Result<(), ModelError>;
 
     /// Write outputs and calculated parameters from the current state and the current input
-    /// values in `values` (inputs are read from there too: outputs with direct feedthrough).
+    /// values in `values` (inputs are read from there too: outputs with direct feedthrough),
+    /// and the values of parameters that the model took from elsewhere than the variables
+    /// (a parameter file), so that reading a parameter gives the value in force.
     fn write_outputs(&self, values: &mut Values);
 
     /// Advance from `current_time` by `step_size` seconds. Inputs are the values in
@@ -83,6 +86,9 @@ pub struct ModelContext<'a> {
     /// The model is rebuilt because a tunable parameter changed (`fmi2SetReal` after
     /// initialization), keeping its state: a factory may refuse changes it cannot take then.
     pub retuning: bool,
+    /// The instance's start values (of the description, or of a baked FMU's
+    /// `resources/start_values.json`); `None` outside an FMU instance.
+    pub start_values: Option<&'a Values>,
 }
 
 /// Creates a model instance from the parameter and input values.

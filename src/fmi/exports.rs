@@ -307,7 +307,10 @@ unsafe fn instantiate(
                 resource_dir.as_ref().map_or("none".to_string(), |d| d.display().to_string())
             ),
         );
-        let instance = Box::new(Instance::new(model, logger, resource_dir));
+        let instance = match Instance::from_resources(model, logger, resource_dir) {
+            Ok(instance) => Box::new(instance),
+            Err(message) => return refuse(description.log_categories, message),
+        };
         Box::into_raw(instance) as fmi2Component
     }));
     created.unwrap_or(std::ptr::null_mut())

@@ -52,6 +52,8 @@ pub struct Instance {
     pub resource_dir: Option<PathBuf>,
     pub state: InstanceState,
     pub(super) values: Values,
+    /// The start values: the description's, or those of `resources/start_values.json`.
+    pub(super) start_values: Values,
     pub(super) derivatives: InputDerivatives,
     pub(super) simulation: Option<Box<dyn CoSimulation>>,
     /// Parameters or inputs changed in initialization mode after the model was built on
@@ -68,7 +70,19 @@ pub struct Instance {
 }
 
 impl Instance {
+    /// A new instance at the start values of the description.
     pub fn new(model: &'static RegisteredModel, logger: Logger, resource_dir: Option<PathBuf>) -> Instance {
+        Instance::with_start_values(model, logger, resource_dir, Values::new(model.description))
+    }
+
+    /// A new instance at the start values of the description and of the FMU's
+    /// `resources/start_values.json`, if it has one (errors name the key and the file).
+    pub fn from_resources(model: &'static RegisteredModel, logger: Logger, resource_dir: Option<PathBuf>) -> Result<Instance, String> {
+        let start = super::start_values::start_values(model.description, resource_dir.as_deref())?;
+        Ok(Instance::with_start_values(model, logger, resource_dir, start))
+    }
+
+    fn with_start_values(model: &'static RegisteredModel, logger: Logger, resource_dir: Option<PathBuf>, start_values: Values) -> Instance {
         let start_time = model.description.default_experiment.start_time.unwrap_or(0.0);
         Instance {
             marker: INSTANCE_MARKER,
@@ -76,7 +90,8 @@ impl Instance {
             logger,
             resource_dir,
             state: InstanceState::Instantiated,
-            values: Values::new(model.description),
+            values: start_values.clone(),
+            start_values,
             derivatives: InputDerivatives::default(),
             simulation: None,
             simulation_stale: false,
@@ -100,7 +115,8 @@ impl Instance {
     /// `fmi2Reset`: back to the instantiated state with the start values.
     pub fn reset(&mut self) {
         let model = self.model;
-        let fresh = Instance::new(model, std::mem::replace(&mut self.logger, Logger::silent()), self.resource_dir.take());
+        let start_values = self.start_values.clone();
+        let fresh = Instance::with_start_values(model, std::mem::replace(&mut self.logger, Logger::silent()), self.resource_dir.take(), start_values);
         *self = fresh;
     }
 
@@ -142,14 +158,21 @@ impl Instance {
         Ok(fmi2Status::fmi2OK)
     }
 
-    /// Builds the model from the current values if there is none or it is stale.
+    fn context(&self, retuning: bool) -> ModelContext<'_> {
+        ModelContext { resource_dir: self.resource_dir.as_deref(), retuning, start_values: Some(&self.start_values) }
+    }
+
+    /// Builds the model from the current values if there is none or it is stale, and
+    /// writes the values in force (outputs, calculated parameters, and parameters a
+    /// parameter file set) into the variables.
     pub(super) fn ensure_simulation(&mut self) -> FmiResult<()> {
         if self.simulation.is_none() || self.simulation_stale {
-            let simulation = (self.model.factory)(&self.values, &ModelContext { resource_dir: self.resource_dir.as_deref(), retuning: false })
+            let simulation = (self.model.factory)(&self.values, &self.context(false))
                 .map_err(|e| error(format!("cannot build the model from these parameters: {e}")))?;
+            simulation.write_outputs(&mut self.values);
             self.simulation = Some(simulation);
             self.simulation_stale = false;
-            self.outputs_current = false;
+            self.outputs_current = true;
         }
         Ok(())
     }
@@ -187,7 +210,8 @@ impl Instance {
         for &vr in value_references {
             let spec = self.variable(vr)?;
             check_type(spec, value_type)?;
-            needs_outputs |= matches!(spec.causality, Causality::Output | Causality::CalculatedParameter);
+            needs_outputs |= matches!(spec.causality, Causality::Output | Causality::CalculatedParameter)
+                || (spec.causality == Causality::Parameter && self.simulation_stale);
         }
         if needs_outputs {
             self.refresh_outputs()?;
@@ -236,13 +260,16 @@ impl Instance {
         match self.state {
             InstanceState::InitializationMode => self.simulation_stale = self.simulation.is_some(),
             InstanceState::StepComplete if retune => {
+                let context = ModelContext { resource_dir: self.resource_dir.as_deref(), retuning: true, start_values: Some(&self.start_values) };
                 let simulation = self.simulation.as_mut().expect("a model exists after initialization");
-                if let Err(e) = simulation.retune(&self.values) {
+                if let Err(e) = simulation.retune(&self.values, &context) {
                     for (vr, old) in previous.into_iter().rev() {
                         self.values.set(vr, old).expect("restoring a value of the right type");
                     }
                     return Err(error(format!("the model refused the new parameter values (restored): {e}")));
                 }
+                simulation.write_outputs(&mut self.values);
+                self.outputs_current = true;
             }
             _ => {}
         }
@@ -377,7 +404,7 @@ impl Instance {
         }
         let simulation = match &snapshot.model_state {
             Some(state) => {
-                let mut simulation = (self.model.factory)(&snapshot.values, &ModelContext { resource_dir: self.resource_dir.as_deref(), retuning: false })
+                let mut simulation = (self.model.factory)(&snapshot.values, &self.context(false))
                     .map_err(|e| error(format!("cannot rebuild the model of the FMU state: {e}")))?;
                 simulation
                     .set_state(state)
@@ -385,7 +412,7 @@ impl Instance {
                 Some(simulation)
             }
             None if matches!(snapshot.state, InstanceState::StepComplete | InstanceState::StepFailed) => Some(
-                (self.model.factory)(&snapshot.values, &ModelContext { resource_dir: self.resource_dir.as_deref(), retuning: false })
+                (self.model.factory)(&snapshot.values, &self.context(false))
                     .map_err(|e| error(format!("cannot rebuild the model of the FMU state: {e}")))?,
             ),
             None => None,
@@ -421,7 +448,7 @@ fn check_type(spec: &VariableSpec, requested: ValueType) -> FmiResult<()> {
 }
 
 /// Finite, within the declared bounds, an item of its enumeration.
-fn check_value(spec: &VariableSpec, value: &Value) -> FmiResult<()> {
+pub(crate) fn check_value(spec: &VariableSpec, value: &Value) -> FmiResult<()> {
     let number = match value {
         Value::Real(x) => {
             if !x.is_finite() {

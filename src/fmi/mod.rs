@@ -8,7 +8,8 @@
 //! - [`instance`]: one instance in plain Rust (values, model, time, checks);
 //! - [`snapshot`]: FMU states and their serialized form;
 //! - [`logger`]: the importer's logger with the categories of `fmi2SetDebugLogging`;
-//! - [`resource_location`]: `fmuResourceLocation` URI → path.
+//! - [`resource_location`]: `fmuResourceLocation` URI → path;
+//! - [`start_values`]: start values carried in `resources/start_values.json` (baked FMUs).
 //!
 //! Instances share nothing: no mutable globals; the component pointer is a boxed
 //! [`instance::Instance`], so instances can live on different threads.
@@ -18,6 +19,7 @@ pub mod instance;
 pub mod logger;
 pub mod resource_location;
 pub mod snapshot;
+pub mod start_values;
 pub mod state_machine;
 pub mod types;
 

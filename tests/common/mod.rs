@@ -37,12 +37,12 @@ fn create(values: &Values, _context: &seated_human::cosim::ModelContext) -> Resu
         position: values.real(vr::X0),
         velocity: 0.0,
     };
-    model.retune(values)?;
+    model.retune(values, _context)?;
     Ok(Box::new(model))
 }
 
 impl CoSimulation for MassSpring {
-    fn retune(&mut self, values: &Values) -> Result<(), ModelError> {
+    fn retune(&mut self, values: &Values, _context: &seated_human::cosim::ModelContext) -> Result<(), ModelError> {
         let stiffness = values.real(vr::STIFFNESS);
         if stiffness == 0.0 {
             return Err(ModelError::InvalidValue { variable: "stiffness".into(), message: "must be positive".into() });

@@ -97,7 +97,7 @@ pub fn create(values: &Values, _context: &ModelContext) -> Result<Box<dyn CoSimu
 }
 
 impl CoSimulation for SagittalSpineFmu {
-    fn retune(&mut self, values: &Values) -> Result<(), ModelError> {
+    fn retune(&mut self, values: &Values, _context: &ModelContext) -> Result<(), ModelError> {
         // The XML declares no tunable parameter; rebuilding keeps the contract if one is added.
         self.model = SagittalSpine::new(parameters_from(values)?).map_err(ModelError::Failed)?;
         self.integrator.tolerances = tolerances_from(values)?;

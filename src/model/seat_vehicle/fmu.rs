@@ -73,7 +73,7 @@ impl SeatVehicleFmu {
 }
 
 impl CoSimulation for SeatVehicleFmu {
-    fn retune(&mut self, values: &Values) -> Result<(), ModelError> {
+    fn retune(&mut self, values: &Values, _context: &crate::cosim::ModelContext) -> Result<(), ModelError> {
         self.vehicle = SeatVehicle::new(parameters_from(values)?).map_err(ModelError::Failed)?;
         Ok(())
     }

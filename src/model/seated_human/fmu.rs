@@ -8,7 +8,7 @@
 use super::{Posture, SeatedHuman, SeatedHumanParameters, INPUTS, OUTPUTS, PELVIS_TISSUE_SUBSTEP_S};
 use crate::cosim::generated::seated_human::vr;
 use crate::cosim::linear_fmu::{self, LinearDefinition};
-use crate::cosim::{CoSimulation, ModelContext, ModelError, Values};
+use crate::cosim::{Causality, CoSimulation, ModelContext, ModelError, Value, Values, VariableSpec};
 
 /// Value references of the inputs and outputs, in the state-space order.
 const INPUT_VRS: [u32; 4] = [vr::SEAT_AX, vr::SEAT_AZ, vr::FLOOR_AX, vr::FLOOR_AZ];
@@ -22,27 +22,82 @@ const DAMPING_VRS: [u32; 8] = [
     vr::DAMPING_RATIO_MODE5, vr::DAMPING_RATIO_MODE6, vr::DAMPING_RATIO_MODE7, vr::DAMPING_RATIO_MODE8,
 ];
 
-/// The model parameters the variable values describe. A `parameter_file` replaces them all
-/// (relative names are resolved against the FMU's resources folder).
+/// The model parameters the variable values describe.
+///
+/// A `parameter_file` (a relative name is resolved against the FMU's resources folder) sets
+/// every parameter; the FMI layer then reads back the file's values ([`definition`] hands
+/// them over as parameters in force). A parameter the importer set to a value that is
+/// neither the file's nor its start value conflicts with the file: refused, naming both
+/// values. (Importers pass the start value when the user chose nothing: it does not count.)
 pub fn parameters_from(values: &Values, context: &ModelContext) -> Result<SeatedHumanParameters, ModelError> {
     let file = values.string(vr::PARAMETER_FILE);
-    if !file.is_empty() {
-        let path = std::path::Path::new(file);
-        let path = if path.is_absolute() {
-            path.to_path_buf()
-        } else {
-            match context.resource_dir {
-                Some(resources) => resources.join(path),
-                None => {
-                    return Err(ModelError::InvalidValue {
-                        variable: "parameter_file".into(),
-                        message: format!("'{file}' is relative, but the importer gave no resources folder"),
-                    })
-                }
-            }
-        };
-        return SeatedHumanParameters::from_file(&path);
+    if file.is_empty() {
+        return parameters_of_variables(values);
     }
+    let path = std::path::Path::new(file);
+    let path = if path.is_absolute() {
+        path.to_path_buf()
+    } else {
+        match context.resource_dir {
+            Some(resources) => resources.join(path),
+            None => {
+                return Err(ModelError::InvalidValue {
+                    variable: "parameter_file".into(),
+                    message: format!("'{file}' is relative, but the importer gave no resources folder"),
+                })
+            }
+        }
+    };
+    let parameters = SeatedHumanParameters::from_file(&path)?;
+    refuse_conflicts(values, context, file, &parameters)?;
+    Ok(parameters)
+}
+
+/// Refuses parameters the importer set to a value other than the file's and the start value.
+fn refuse_conflicts(values: &Values, context: &ModelContext, file: &str, parameters: &SeatedHumanParameters) -> Result<(), ModelError> {
+    let described = Values::new(&crate::cosim::generated::seated_human::DESCRIPTION);
+    let start = context.start_values.unwrap_or(&described);
+    for (spec, in_file) in parameter_values(parameters) {
+        let set = values.get(spec.value_reference);
+        if set != Some(&in_file) && set != start.get(spec.value_reference) {
+            let unit = spec.unit.map(|u| format!(" {u}")).unwrap_or_default();
+            let show = |v: Option<&Value>| match v {
+                Some(Value::Real(x)) => format!("{x}{unit}"),
+                Some(Value::Integer(i)) => i.to_string(),
+                Some(Value::Boolean(b)) => b.to_string(),
+                Some(Value::String(s)) => format!("'{s}'"),
+                None => "nothing".into(),
+            };
+            return Err(ModelError::InvalidValue {
+                variable: spec.name.into(),
+                message: format!(
+                    "the importer set {} = {}, but parameter_file '{file}' sets {} = {}: set it to the file's value or its start value {}, or leave parameter_file empty",
+                    spec.name,
+                    show(set),
+                    spec.name,
+                    show(Some(&in_file)),
+                    show(start.get(spec.value_reference))
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Every parameter of the FMU except `parameter_file`, with its value for `parameters`
+/// (names and order as in the model description): what a parameter file puts in force,
+/// what `seated-human bake` writes as start values and a calibration's `.ssv` lists.
+pub fn parameter_values(parameters: &SeatedHumanParameters) -> Vec<(&'static VariableSpec, Value)> {
+    let values = values_from(parameters);
+    values
+        .iter()
+        .filter(|(spec, _)| spec.causality == Causality::Parameter && spec.value_reference != vr::PARAMETER_FILE)
+        .map(|(spec, value)| (spec, value.clone()))
+        .collect()
+}
+
+/// The parameters of the variables alone (no parameter file).
+fn parameters_of_variables(values: &Values) -> Result<SeatedHumanParameters, ModelError> {
     let posture_index = values.integer(vr::POSTURE);
     let posture = Posture::from_index(posture_index).ok_or_else(|| ModelError::InvalidValue {
         variable: "posture".into(),
@@ -141,18 +196,18 @@ fn calculated_parameters(model: &SeatedHuman) -> Vec<(u32, f64)> {
 
 /// The linear model the variable values describe, for the shared linear-FMU adapter.
 pub fn definition(values: &Values, context: &ModelContext) -> Result<LinearDefinition, ModelError> {
-    if context.retuning && !values.string(vr::PARAMETER_FILE).is_empty() {
-        return Err(ModelError::InvalidValue {
-            variable: "parameter_file".into(),
-            message: "the parameters come from parameter_file; tunable parameters cannot be changed one by one".into(),
-        });
-    }
-    let model = SeatedHuman::new(&parameters_from(values, context)?)?;
+    let parameters = parameters_from(values, context)?;
+    let parameters_in_force = if values.string(vr::PARAMETER_FILE).is_empty() {
+        Vec::new()
+    } else {
+        parameter_values(&parameters).into_iter().map(|(spec, value)| (spec.value_reference, value)).collect()
+    };
+    let model = SeatedHuman::new(&parameters)?;
     debug_assert_eq!(INPUTS.len(), INPUT_VRS.len());
     debug_assert_eq!(OUTPUTS.len(), OUTPUT_VRS.len());
     let calculated = calculated_parameters(&model);
     let feedback = model.pelvis_tissue.feedback(PELVIS_TISSUE_SUBSTEP_S);
-    Ok(LinearDefinition { state_space: model.state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback })
+    Ok(LinearDefinition { state_space: model.state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback, parameters_in_force })
 }
 
 /// The registry's factory for SeatedHuman.

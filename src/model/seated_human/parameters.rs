@@ -6,12 +6,13 @@
 use crate::cosim::ModelError;
 
 /// The three postures of Pankoke et al., Table 1 / Figure 5 (numbering as the FMU enumeration).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "snake_case")]
 pub enum Posture {
     /// Erect torso, arms folded in front of the chest.
     Standard = 1,
     /// Bent forward, typical for crane operators.
+    #[value(alias = "bent_forward")]
     BentForward = 2,
     /// Relaxed, hands on a steering wheel, typical for truck drivers.
     Relaxed = 3,
@@ -44,7 +45,7 @@ impl Posture {
 /// Entries of Table 2 that are ∞ (rigid joints) or 0 are not parameters: rigid joints are
 /// constraints of the assembly (head–neck and neck–torso across the axis, elbow, hip, knee).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Stiffnesses {
     pub head_neck_axial_n_per_m: f64,
     pub head_neck_torsional_nm_per_rad: f64,
@@ -147,7 +148,7 @@ impl Stiffnesses {
 /// Modal damping ratios (fraction of critical), Table 3 of Pankoke et al., assigned to the undamped
 /// modes by mode character (see `assembly`), plus one ratio for all modes above mode 8.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct ModalDampingRatios {
     /// Modes 1–8 of Table 3: 1st spinal bending, 2nd spinal bending, 1st vertical,
     /// 3rd spinal bending, shoulder, viscera vertical, viscera horizontal, 2nd vertical.
@@ -167,7 +168,7 @@ impl Default for ModalDampingRatios {
 /// Static muscle force F₀ [N] and pelvis moment M₀ [N·m] of the 50th-percentile male per
 /// posture, Table 4 of Pankoke et al.; scaled by equations (3)–(4).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct StaticLoads {
     pub force_standard_n: f64,
     pub moment_standard_nm: f64,
@@ -203,7 +204,7 @@ impl StaticLoads {
 
 /// Everything the model is built from.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct SeatedHumanParameters {
     /// Body height [m]; the model is valid for 1.4–2.1 m.
     pub body_height_m: f64,
@@ -224,7 +225,7 @@ pub struct SeatedHumanParameters {
 /// 0 means "element absent": the assembly then is exactly the paper's. Identified by
 /// `seated-human calibrate` (docs/calibration.md).
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Extensions {
     /// Viscous dashpot [N·s/m] in parallel with each lumbar disc (L3/L4, L4/L5, L5/S1 and the
     /// torso/L3 disc), acting on the axial elongation rate: discrete, non-proportional
@@ -282,7 +283,12 @@ impl SeatedHumanParameters {
             .map_err(|e| failed(format!("{source}: line {}, column {}: {e}", e.line(), e.column())))?;
         let inner = value.get("parameters").cloned().unwrap_or(value);
         let parameters: SeatedHumanParameters = serde_json::from_value(inner).map_err(|e| failed(format!("{source}: {e}")))?;
-        parameters.validate().map_err(|e| failed(format!("{source}: {e}")))?;
+        parameters.validate().map_err(|e| match e {
+            ModelError::InvalidValue { variable, message } => {
+                failed(format!("{source}: key '{}' (FMU parameter {variable}): {message}", json_key(&variable)))
+            }
+            other => failed(format!("{source}: {other}")),
+        })?;
         Ok(parameters)
     }
 
@@ -293,6 +299,34 @@ impl SeatedHumanParameters {
             message: format!("{}: {e}", path.display()),
         })?;
         SeatedHumanParameters::from_json(&text, &path.display().to_string())
+    }
+}
+
+/// The key in a parameter JSON of the FMU parameter `variable` (as [`SeatedHumanParameters::validate`]
+/// names them), for messages about a file.
+fn json_key(variable: &str) -> String {
+    let stiffness = Stiffnesses::default();
+    if stiffness.entries().iter().any(|(name, _)| *name == variable) {
+        return format!("stiffness.{variable}");
+    }
+    if let Some(mode) = variable.strip_prefix("damping_ratio_mode") {
+        let index: usize = mode.parse().unwrap_or(1);
+        return format!("damping.table3[{}]", index.saturating_sub(1));
+    }
+    if let Some(rest) = variable.strip_prefix("static_") {
+        let unit = if rest.starts_with("force") { "n" } else { "nm" };
+        return format!("static_loads.{rest}_{unit}");
+    }
+    match variable {
+        "body_height" => "body_height_m".into(),
+        "body_mass" => "body_mass_kg".into(),
+        "damping_ratio_higher_modes" => "damping.higher_modes".into(),
+        "disc_damping" => "extensions.disc_damping_ns_per_m".into(),
+        "support_contact_stiffness" => "extensions.support_contact_n_per_m".into(),
+        "cushion_stiffness" => "extensions.cushion_stiffness_n_per_m".into(),
+        "cushion_damping" => "extensions.cushion_damping_ns_per_m".into(),
+        "pelvis_tissue_softening" => "extensions.pelvis_tissue_softening_per_m".into(),
+        other => other.into(),
     }
 }
 

@@ -179,9 +179,9 @@ pub struct DriverSweepArgs {
     /// Seat damping [N·s/m].
     #[arg(long, default_value_t = SEED_DAMPING_N_S_PER_M)]
     pub c: f64,
-    /// ISO 8608 road class, 1 (A) … 5 (E).
-    #[arg(long, default_value_t = 3)]
-    pub road_class: i32,
+    /// ISO 8608 road class (smooth, A … E, or 0 … 5).
+    #[arg(long, value_enum, default_value = "C")]
+    pub road_class: crate::cli::options::RoadClass,
     /// Speed [m/s].
     #[arg(long, default_value_t = 15.0)]
     pub speed: f64,
@@ -198,7 +198,7 @@ pub struct DriverSweepArgs {
     #[arg(long)]
     pub threads: Option<usize>,
     /// Write the tidy table here (default: stdout).
-    #[arg(long)]
+    #[arg(long, value_name = "FILE")]
     pub csv: Option<std::path::PathBuf>,
 }
 
@@ -208,7 +208,7 @@ pub fn run_cli(args: &DriverSweepArgs, stdout: &mut dyn std::io::Write) -> Resul
     if let Some(t) = args.threads {
         settings.threads = t;
     }
-    let vehicle = SeatVehicleParameters { road_class: args.road_class, speed_m_per_s: args.speed, ..Default::default() };
+    let vehicle = SeatVehicleParameters { road_class: args.road_class.number(), speed_m_per_s: args.speed, ..Default::default() };
     let rows = run(&k, args.c, &SuspendedDriverParameters::default(), &vehicle, &settings)?;
     let csv = to_csv(&rows);
     match &args.csv {
