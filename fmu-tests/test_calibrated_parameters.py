@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from conftest import run_cli
+from conftest import ROOT, run_cli
 
 CALIBRATED = {
     "format": "seated-human-calibration/1",
@@ -121,13 +121,19 @@ SSD = """<?xml version="1.0" encoding="UTF-8"?>
 
 
 def test_calibrate_writes_an_ssv_that_an_ssp_binds(cli, fmu_path, tmp_path):
+    # the small FRF dataset of the repository (frequency domain only: seconds in a release build)
+    out = tmp_path / "out"
+    run_cli(cli, "calibrate", str(ROOT / "docs" / "data" / "iso2631-5"), "--out", str(out), "--quiet")
+    check_ssv_binds(out, fmu_path, tmp_path)
+
+
+def check_ssv_binds(out, fmu_path, tmp_path):
+    """The calibrated.ssv in `out` bound in an SSP: read by fmpy.ssp, names as in the
+    modelDescription, values those of calibrated.json, and the SSP run equals the FMU run."""
     from fmpy import extract, read_model_description
     from fmpy.ssp.ssd import Parameter, ParameterSet, find_components, read_ssd
     from fmpy.ssp.simulation import add_path, do_step, free_fmu, get_value, instantiate_fmu
 
-    lab, out = tmp_path / "lab", tmp_path / "out"
-    run_cli(cli, "synth", "--out", str(lab), "--seed", "3", "--duration", "8", "--levels", "0.5,1")
-    run_cli(cli, "calibrate", str(lab), "--out", str(out), "--quiet")
     ssv = out / "calibrated.ssv"
     assert ssv.is_file()
     parameters = json.loads((out / "calibrated.json").read_text())["parameters"]

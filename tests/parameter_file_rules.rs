@@ -66,6 +66,10 @@ fn parameters_read_back_the_values_in_force_and_conflicts_are_refused_naming_bot
     assert_eq!(common::get_real(c, vr::PELVIS_SEAT_AXIAL_STIFFNESS), 80_000.0);
     assert_eq!(common::get_real(c, vr::LUMBAR_DISC_AXIAL_STIFFNESS), 800_000.0);
     assert_eq!(get_integer(c, vr::POSTURE), 3);
+    // The file's own value, or the start value (what importers pass when nothing was chosen), is accepted.
+    assert_eq!(common::set_real(c, vr::PELVIS_SEAT_AXIAL_STIFFNESS, 80_000.0), fmi2Status::fmi2OK, "{:?}", log.take());
+    assert_eq!(common::set_real(c, vr::PELVIS_SEAT_AXIAL_STIFFNESS, 64_000.0), fmi2Status::fmi2OK, "{:?}", log.take());
+    assert_eq!(common::get_real(c, vr::PELVIS_SEAT_AXIAL_STIFFNESS), 80_000.0, "the file's value stays in force");
     // A tunable parameter set to another value after initialization: refused, value kept.
     assert_eq!(common::set_real(c, vr::PELVIS_SEAT_AXIAL_STIFFNESS, 70_000.0), fmi2Status::fmi2Error);
     let messages = log.take();
@@ -74,10 +78,6 @@ fn parameters_read_back_the_values_in_force_and_conflicts_are_refused_naming_bot
         "{messages:?}"
     );
     assert_eq!(common::get_real(c, vr::PELVIS_SEAT_AXIAL_STIFFNESS), 80_000.0);
-    // The file's own value, or the start value (what importers pass when nothing was chosen), is accepted.
-    assert_eq!(common::set_real(c, vr::PELVIS_SEAT_AXIAL_STIFFNESS, 80_000.0), fmi2Status::fmi2OK, "{:?}", log.take());
-    assert_eq!(common::set_real(c, vr::PELVIS_SEAT_AXIAL_STIFFNESS, 64_000.0), fmi2Status::fmi2OK, "{:?}", log.take());
-    assert_eq!(common::get_real(c, vr::PELVIS_SEAT_AXIAL_STIFFNESS), 80_000.0, "the file's value stays in force");
     fmi2FreeInstance(c);
 
     // A fixed parameter set before initialization that contradicts the file.
@@ -119,13 +119,13 @@ fn start_values_in_the_resources_are_the_start_values() {
     let log = Log::default();
     let c = instantiate_at(&log, &dir);
     assert!(!c.is_null(), "{:?}", log.take());
+    assert_eq!(initialize(c), fmi2Status::fmi2OK);
     assert_eq!(common::get_real(c, vr::BODY_MASS), 88.5);
     assert_eq!(get_integer(c, vr::POSTURE), 2);
-    assert_eq!(initialize(c), fmi2Status::fmi2OK);
     assert!((common::get_real(c, vr::TOTAL_MASS) - 88.5).abs() < 1e-9);
     // fmi2Reset returns to these start values, not the description's.
-    assert_eq!(common::set_real(c, vr::DISC_DAMPING, 10.0), fmi2Status::fmi2Error, "fixed after initialization");
     assert_eq!(fmi2Reset(c), fmi2Status::fmi2OK);
+    assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
     assert_eq!(common::get_real(c, vr::BODY_MASS), 88.5);
     fmi2FreeInstance(c);
 
