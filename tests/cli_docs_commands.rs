@@ -14,7 +14,9 @@
 //!   (a calibration result of a 80 kg subject) and `SeatedHuman.fmu` (the model description
 //!   of the repository with the library this test run built) are provided when a line
 //!   names them and no earlier line made them;
-//! - the folders of relative output paths are created.
+//! - the folders of relative output paths are created; the value of an output option
+//!   (`--out`, `--output`, `--csv`, `--json`, `--plot`, `--plot-svg`) is always written in
+//!   the temporary folder, never into the repository.
 //! The test prints what it ran and what it skipped (`cargo test --test cli_docs_commands --
 //! --nocapture`).
 
@@ -200,18 +202,26 @@ fn placeholder(line: &str) -> Option<String> {
 }
 
 /// The arguments of a command line, run in `dir`.
+/// Options whose value is a file or folder the command writes: never resolved into the
+/// repository, their folders are created in the temporary folder.
+const OUTPUT_OPTIONS: [&str; 6] = ["--out", "--output", "--csv", "--json", "--plot", "--plot-svg"];
+
 fn arguments(dir: &Path, line: &str) -> Vec<String> {
     let mut args = words(line);
     args.remove(0);
-    for word in args.iter_mut() {
-        if word.starts_with('-') || word.is_empty() || Path::new(word.as_str()).is_absolute() {
+    for i in 0..args.len() {
+        let word = args[i].clone();
+        if word.starts_with('-') || word.is_empty() || Path::new(&word).is_absolute() {
             continue;
         }
-        provide(dir, word);
-        let in_repo = Path::new(REPO).join(&*word);
-        if !dir.join(&*word).exists() && in_repo.exists() {
-            *word = in_repo.display().to_string();
-        } else if let Some(parent) = Path::new(word.as_str()).parent().filter(|p| !p.as_os_str().is_empty()) {
+        let output = i > 0 && OUTPUT_OPTIONS.contains(&args[i - 1].as_str());
+        if !output {
+            provide(dir, &word);
+        }
+        let in_repo = Path::new(REPO).join(&word);
+        if !output && !dir.join(&word).exists() && in_repo.exists() {
+            args[i] = in_repo.display().to_string();
+        } else if let Some(parent) = Path::new(&word).parent().filter(|p| !p.as_os_str().is_empty()) {
             std::fs::create_dir_all(dir.join(parent)).unwrap();
         }
     }
