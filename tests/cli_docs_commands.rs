@@ -17,6 +17,8 @@
 //! - the folders of relative output paths are created; the value of an output option
 //!   (`--out`, `--output`, `--csv`, `--json`, `--plot`, `--plot-svg`) is always written in
 //!   the temporary folder, never into the repository.
+//! The CLI is `$SEATED_HUMAN_CLI` when set (a release build runs the calibrations of the
+//! documents in seconds), else the debug binary of this build.
 //! The test prints what it ran and what it skipped (`cargo test --test cli_docs_commands --
 //! --nocapture`).
 
@@ -25,6 +27,12 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 const REPO: &str = env!("CARGO_MANIFEST_DIR");
+
+/// The CLI under test: `$SEATED_HUMAN_CLI` (e.g. a release build, as the FMU tests take it),
+/// else the binary of this test build.
+fn cli() -> PathBuf {
+    std::env::var_os("SEATED_HUMAN_CLI").map(PathBuf::from).unwrap_or_else(|| PathBuf::from(env!("CARGO_BIN_EXE_seated-human")))
+}
 
 /// The documents: README.md and every .md under docs/, sorted.
 fn documents() -> Vec<PathBuf> {
@@ -162,7 +170,7 @@ fn write_calibrated_json(path: &Path) {
 
 /// The SeatedHuman FMU: the repository's model description and the library of this build.
 fn write_fmu(path: &Path) {
-    let bin_dir = Path::new(env!("CARGO_BIN_EXE_seated-human")).parent().unwrap().to_path_buf();
+    let bin_dir = cli().parent().unwrap().to_path_buf();
     let library = std::fs::read(bin_dir.join("libseated_human.so")).unwrap_or_default();
     let description = std::fs::read(Path::new(REPO).join("modelDescription/SeatedHuman.xml")).unwrap();
     let mut zip = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
@@ -244,7 +252,7 @@ fn every_documented_command_line_runs() {
                 continue;
             }
             let start = std::time::Instant::now();
-            let out = Command::new(env!("CARGO_BIN_EXE_seated-human")).args(arguments(&dir, &line)).current_dir(&dir).output().unwrap();
+            let out = Command::new(cli()).args(arguments(&dir, &line)).current_dir(&dir).output().unwrap();
             let seconds = start.elapsed().as_secs_f64();
             if out.status.success() {
                 ran.push(format!("{place}  ({seconds:.2} s)"));
