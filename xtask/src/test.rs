@@ -200,6 +200,10 @@ fn cargo_test(products: &Products, output: &Output) -> crate::Result<()> {
     if let Some(fmu) = products.fmu.get() {
         cargo_test.env("SEATED_HUMAN_FMU", fmu);
     }
+    // the release CLI runs the documents' command lines (tests/cli_docs_commands.rs) in seconds
+    if let Some(cli) = products.cli.get() {
+        cargo_test.env("SEATED_HUMAN_CLI", cli);
+    }
     output.run(&mut cargo_test)
 }
 
