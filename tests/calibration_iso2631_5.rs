@@ -43,7 +43,7 @@ fn loop_against_the_iso_transfer_function() {
     let s = &out.summary;
     let subject = model::subject_model(ds.subject.mass_kg, ds.subject.height_m, &ds.subject.posture, ds.subject.feet_on_seat).unwrap();
     let fine: Vec<f64> = (0..=390).map(|i| 0.5 + 0.05 * i as f64).collect();
-    let grid = [model::Measured { name: String::new(), excitation_rms: None, time_series: None, frequencies_hz: fine.clone(), channels: vec![] }];
+    let grid = [model::Measured { name: String::new(), excitation_rms: None, time_series: None, frequencies_hz: fine.clone(), channels: vec![], estimator_bias: vec![] }];
     let spine = |effect, values: &[f64]| -> Vec<nalgebra::Complex<f64>> { model::predict(&subject, effect, values, &grid).unwrap()[0].iter().map(|p| p.2).collect() };
     let start: Vec<f64> = model::base_params().iter().map(|p| p.start).collect();
     let iso: Vec<_> = fine.iter().map(|f| iso2631_5::response(*f)).collect();

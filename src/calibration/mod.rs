@@ -29,12 +29,30 @@ pub struct Options {
     /// Log-spaced analysis bands per decade.
     pub bands_per_decade: usize,
     pub max_iterations: usize,
+    /// Effects of the library tried on top of the base fit (all by default).
+    pub effects: Vec<Effect>,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { f_min_hz: 0.5, f_max_hz: 20.0, min_coherence: 0.8, bands_per_decade: 20, max_iterations: 40 }
+        Options { f_min_hz: 0.5, f_max_hz: 20.0, min_coherence: 0.8, bands_per_decade: 20, max_iterations: 40, effects: Effect::LIBRARY.to_vec() }
     }
+}
+
+/// Welch segment length [samples] of a time-series record of `samples`: a quarter of the
+/// record (7 averages with 50 % overlap; 16 s and 0.0625 Hz bins for a 64 s record, so
+/// that the 12 % wide bands hold a bin down to 0.5 Hz), at most 32 s (longer records
+/// average more), rounded down to a multiple of 64 so that the simulations' decimation
+/// keeps the bins.
+/// The Hann window's bandwidth 1.5/T would have to stay below a quarter of a mode's
+/// half-power bandwidth 2ζf to keep the leakage bias at its peak below 2 %, i.e.
+/// T ≥ 3/(ζf): 47 s for the 0.64 Hz, ζ = 0.10 bending mode and 63 s for the 0.95 Hz,
+/// ζ = 0.05 arm mode of the relaxed posture. No record of a few minutes meets that with
+/// averages to spare, so the model is compared as the estimator sees it
+/// ([`model::estimator_view`]) instead of assuming the estimate unbiased.
+pub fn segment_length(samples: usize, sample_rate_hz: f64) -> usize {
+    let longest = (32.0 * sample_rate_hz) as usize;
+    ((samples / 4).min(longest) / 64 * 64).max(64).min(samples)
 }
 
 /// Reduce a dataset to FRFs on log-spaced bands over the valid band.
@@ -55,11 +73,7 @@ pub fn prepare(ds: &data::Dataset, o: &Options) -> Result<(Vec<Measured>, Vec<St
                 let x = t.column("seat_az").unwrap();
                 let mean = x.iter().sum::<f64>() / x.len() as f64;
                 let rms = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / x.len() as f64).sqrt();
-                // Segment: ≥ 10 s (0.1 Hz resolution) when the record allows 8 averages.
-                let mut nperseg = ((10.0 * fs) as usize).next_power_of_two();
-                while nperseg > 64 && x.len() < 4 * nperseg {
-                    nperseg /= 2;
-                }
+                let nperseg = segment_length(x.len(), fs);
                 let f_top = o.f_max_hz.min(0.4 * fs);
                 let mut channels = Vec::new();
                 let mut band_bins = Vec::new();
@@ -132,6 +146,7 @@ pub fn prepare(ds: &data::Dataset, o: &Options) -> Result<(Vec<Measured>, Vec<St
                             variance: Some(keep.iter().map(|&i| v[i]).collect()),
                         })
                         .collect(),
+                    estimator_bias: Vec::new(),
                 });
             }
             data::RecordKind::Frf => {
@@ -150,7 +165,7 @@ pub fn prepare(ds: &data::Dataset, o: &Options) -> Result<(Vec<Measured>, Vec<St
                         variance: None,
                     });
                 }
-                out.push(Measured { name: r.name.clone(), excitation_rms: r.excitation_rms, time_series: None, frequencies_hz: keep.iter().map(|&i| f[i]).collect(), channels });
+                out.push(Measured { name: r.name.clone(), excitation_rms: r.excitation_rms, time_series: None, frequencies_hz: keep.iter().map(|&i| f[i]).collect(), channels, estimator_bias: Vec::new() });
             }
         }
     }
@@ -220,7 +235,40 @@ pub struct Candidate {
     pub predictions: Vec<Vec<Prediction>>,
 }
 
-fn fit(subject: &crate::model::seated_human::SeatedHumanParameters, effect: Effect, records: &[Measured], start_base: Option<&[f64]>, o: &Options) -> Option<Candidate> {
+/// Change of the estimator bias (normalised like the metric) below which a fit is not
+/// refined with the bias at its optimum.
+const BIAS_CHANGE_TOLERANCE: f64 = 2.0e-3;
+
+/// Fit the base model with `effect` to the records: the model is compared as each record's
+/// estimator sees it ([`model::with_estimator_bias`]), with the bias of the start values
+/// first, then (when the optimum moved it by more than [`BIAS_CHANGE_TOLERANCE`]) refined
+/// from the optimum with the bias there. `start` gives the base values (and optionally the
+/// effect's) to start from.
+fn fit(subject: &crate::model::seated_human::SeatedHumanParameters, effect: Effect, records: &[Measured], start: Option<&[f64]>, o: &Options) -> Option<Candidate> {
+    let started = std::time::Instant::now();
+    let mut values: Vec<f64> = model::base_params().iter().chain(effect.params().iter()).map(|s| s.start).collect();
+    for (v, s) in values.iter_mut().zip(start.unwrap_or(&[])) {
+        *v = *s;
+    }
+    let biased = model::with_estimator_bias(subject, effect, &values, records)?;
+    let first = fit_once(subject, effect, &biased, start, o, false)?;
+    let rebiased = model::with_estimator_bias(subject, effect, &first.values, records)?;
+    let norms = channel_norms(records);
+    let norm = |name: &str| norms.iter().find(|(n, _)| n == name).map_or(f64::INFINITY, |(_, v)| *v);
+    let (am, sth) = (norm("apparent_mass"), norm("sth"));
+    let change: f64 = biased
+        .iter()
+        .zip(&rebiased)
+        .flat_map(|(a, b)| a.estimator_bias.iter().zip(&b.estimator_bias).map(|(p, q)| ((p.0 - q.0) / am).norm_sqr() + ((p.1 - q.1) / sth).norm_sqr()))
+        .sum();
+    let mut best = if change.sqrt() > BIAS_CHANGE_TOLERANCE { fit_once(subject, effect, &rebiased, Some(&first.values), o, true)? } else { first };
+    best.runtime_s = started.elapsed().as_secs_f64();
+    Some(best)
+}
+
+/// One fit with the records' estimator bias fixed. `refine`: a single start at `start`
+/// (all values) with at most 10 iterations.
+fn fit_once(subject: &crate::model::seated_human::SeatedHumanParameters, effect: Effect, records: &[Measured], start_base: Option<&[f64]>, o: &Options, refine: bool) -> Option<Candidate> {
     let started = std::time::Instant::now();
     let mut specs: Vec<ParamSpec> = model::base_params();
     specs.extend(effect.params());
@@ -245,7 +293,12 @@ fn fit(subject: &crate::model::seated_human::SeatedHumanParameters, effect: Effe
     let mut max_iterations = o.max_iterations;
     // Parameters the LM moves (all, except for the time-domain effects: see below).
     let mut free: Vec<usize> = (0..specs.len()).collect();
-    if effect.is_time_domain() {
+    if refine {
+        max_iterations = max_iterations.min(10);
+        if effect.is_time_domain() {
+            free = vec![0, 2, n_base];
+        }
+    } else if effect.is_time_domain() {
         // Each evaluation simulates every record twice: pick one start from a grid of the
         // softening β, the pelvis–seat stiffness scale raised so that the secant stiffness at
         // the records' typical deflection ē stays that of the base fit (k₀/(1 + 0.8 β ē),
@@ -505,17 +558,19 @@ pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize
     let t0 = std::time::Instant::now();
     let subject = model::subject_model(ds.subject.mass_kg, ds.subject.height_m, &ds.subject.posture, ds.subject.feet_on_seat)?;
     let (records, notes) = prepare(ds, o)?;
-    let total = 2 + Effect::LIBRARY.len();
+    let total = 2 + o.effects.len();
     progress(0, total, "base fit");
     let norms = channel_norms(&records);
     let start: Vec<f64> = model::base_params().iter().map(|s| s.start).collect();
-    let default_prediction = model::predict(&subject, Effect::None, &start, &records).ok_or("the default model could not be evaluated")?;
+    let default_prediction = model::with_estimator_bias(&subject, Effect::None, &start, &records)
+        .and_then(|biased| model::predict(&subject, Effect::None, &start, &biased))
+        .ok_or("the default model could not be evaluated")?;
     let error_default = residual_vector(&records, &default_prediction, &norms).iter().map(|v| v * v).sum::<f64>().sqrt();
     let mut base = fit(&subject, Effect::None, &records, None, o).ok_or("base fit failed")?;
     let residual_before = analyse_residual(&records, &base.predictions);
     let noise = residual_before.noise_error;
     let mut candidates = Vec::new();
-    for (i, e) in Effect::LIBRARY.iter().enumerate() {
+    for (i, e) in o.effects.iter().enumerate() {
         progress(1 + i, total, e.name());
         if e.is_time_domain() && (residual_before.peak_frequency_level_exponent.is_none() || records.iter().all(|r| r.time_series.is_none())) {
             continue; // needs time-series records at clearly different levels

@@ -162,6 +162,11 @@ pub struct Measured {
     pub time_series: Option<TimeSeriesDrive>,
     pub frequencies_hz: Vec<f64>,
     pub channels: Vec<Channel>,
+    /// Per band (apparent mass, seat-to-head): what the Welch estimator of a time-series
+    /// record adds to the model's exact FRF at the band frequency (leakage at lightly damped
+    /// modes, averaging over the band's bins), for the parameters given to [`with_estimator_bias`];
+    /// empty for FRF records and until computed.
+    pub estimator_bias: Vec<(C64, C64)>,
 }
 
 /// What a time-domain prediction of a record needs: the measured seat acceleration and the
@@ -461,6 +466,80 @@ pub fn pelvis_deflection_rms_m(p: &SeatedHumanParameters, drive: &TimeSeriesDriv
     Some((e.iter().map(|v| v * v).sum::<f64>() / e.len().max(1) as f64).sqrt())
 }
 
+/// Upper end of the model FRF evaluated for the estimator's view: above the highest
+/// analysed bin by this share of it plus 1 Hz (what leaks into the bins through the Hann
+/// window's side lobes beyond that is below 1e-5).
+const ESTIMATOR_VIEW_MARGIN: (f64, f64) = (0.25, 1.0);
+
+/// The bands of a time-series record as the record's own estimator sees the model `p`:
+/// the model's steady-state response to the measured seat acceleration, Y = H·X per bin of
+/// the whole record (its periodic extension: no start transient), through the same Welch
+/// H1 (segments, window, overlap) and band averages as the measurement. Per band
+/// (apparent mass, seat-to-head).
+pub fn estimator_view(p: &SeatedHumanParameters, drive: &TimeSeriesDrive) -> Option<Vec<(C64, C64)>> {
+    use rustfft::FftPlanner;
+    let model = SeatedHuman::new(p).ok()?;
+    let ss = &model.state_space;
+    let outputs = [ss.output_index("seat_Fz").ok()?, ss.output_index("head_az").ok()?];
+    let sz = ss.input_index("seat_az").ok()?;
+    let (fs, n) = (drive.sample_rate_hz, drive.seat_az.len());
+    let top_bin = drive.band_bins.iter().flat_map(|(_, b)| b.iter().flatten()).copied().max()?;
+    let f_top = top_bin as f64 * fs / drive.nperseg as f64;
+    let f_limit = (f_top * (1.0 + ESTIMATOR_VIEW_MARGIN.0) + ESTIMATOR_VIEW_MARGIN.1).min(0.5 * fs);
+    let bins: Vec<usize> = (1..n.div_ceil(2)).take_while(|&k| k as f64 * fs / n as f64 <= f_limit).collect();
+    let freqs: Vec<f64> = bins.iter().map(|&k| k as f64 * fs / n as f64).collect();
+    let h = fast_frf(&model, &outputs, &[sz], &freqs)?;
+    let mut planner = FftPlanner::<f64>::new();
+    let mut x: Vec<C64> = drive.seat_az.iter().map(|v| C64::new(*v, 0.0)).collect();
+    planner.plan_fft_forward(n).process(&mut x);
+    let inverse = planner.plan_fft_inverse(n);
+    let mut view = vec![(C64::default(), C64::default()); drive.band_bins.first()?.1.len()];
+    for (name, band_bins) in &drive.band_bins {
+        let c = usize::from(name == "sth");
+        let mut y = vec![C64::default(); n];
+        for (j, &k) in bins.iter().enumerate() {
+            y[k] = h[j][(c, 0)] * x[k];
+            y[n - k] = y[k].conj();
+        }
+        inverse.process(&mut y);
+        let y: Vec<f64> = y.iter().map(|v| v.re / n as f64).collect();
+        let est = welch::h1(&drive.seat_az, &y, fs, drive.nperseg).ok()?;
+        for (b, band) in band_bins.iter().enumerate().filter(|(_, band)| !band.is_empty()) {
+            let mean = band.iter().map(|&k| est.h[k]).sum::<C64>() / band.len() as f64;
+            if c == 0 {
+                view[b].0 = mean;
+            } else {
+                view[b].1 = mean;
+            }
+        }
+    }
+    Some(view)
+}
+
+/// The records with their [`Measured::estimator_bias`] for the model of `subject`,
+/// `effect`, `values` (its linear part: the nonlinear tissue law's own change is worked
+/// through the estimator by [`tissue_law_change`]). Records run in parallel.
+pub fn with_estimator_bias(subject: &SeatedHumanParameters, effect: Effect, values: &[f64], records: &[Measured]) -> Option<Vec<Measured>> {
+    let mut core = core_parameters(subject, effect, values);
+    core.extensions.pelvis_tissue_softening_per_m = 0.0;
+    let core = &core;
+    let biases: Vec<Option<Vec<(C64, C64)>>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = records
+            .iter()
+            .map(|r| {
+                scope.spawn(move || {
+                    let Some(drive) = &r.time_series else { return Some(Vec::new()) };
+                    let view = estimator_view(core, drive)?;
+                    let exact = predict_core(core, &r.frequencies_hz)?;
+                    Some(view.iter().zip(exact).map(|(v, e)| (v.0 - e.0, v.1 - e.1)).collect())
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().ok().flatten()).collect()
+    });
+    records.iter().zip(biases).map(|(r, b)| Some(Measured { estimator_bias: b?, ..r.clone() })).collect()
+}
+
 /// Predictions per record and frequency point.
 pub fn predict(subject: &SeatedHumanParameters, effect: Effect, values: &[f64], records: &[Measured]) -> Option<Vec<Vec<Prediction>>> {
     let core = core_parameters(subject, effect, values);
@@ -475,7 +554,14 @@ pub fn predict(subject: &SeatedHumanParameters, effect: Effect, values: &[f64], 
                 v
             }
         };
-        out.push(pred.into_iter().zip(&r.frequencies_hz).map(|((am, sth, spine), f)| (measurement(effect, values, *f, am), sth, force_channel(effect, values, *f, spine))).collect::<Vec<_>>());
+        let bias = |i: usize| r.estimator_bias.get(i).copied().unwrap_or_default();
+        out.push(
+            pred.into_iter()
+                .zip(&r.frequencies_hz)
+                .enumerate()
+                .map(|(i, ((am, sth, spine), f))| (measurement(effect, values, *f, am + bias(i).0), sth + bias(i).1, force_channel(effect, values, *f, spine)))
+                .collect::<Vec<_>>(),
+        );
     }
     // Nonlinear effects: add the time-domain change per record (records given as FRFs carry
     // no drive; for them the small-amplitude model stands). Records run in parallel.

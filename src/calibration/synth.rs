@@ -130,7 +130,7 @@ pub fn write_dataset(cfg: &SynthConfig, dir: &Path) -> Result<Vec<String>, Strin
     if cfg.sweep {
         kinds.push((cfg.levels[0], true));
     }
-    let dummy: Vec<Measured> = kinds.iter().map(|(l, _)| Measured { name: String::new(), excitation_rms: Some(*l), time_series: None, frequencies_hz: active_f.clone(), channels: vec![] }).collect();
+    let dummy: Vec<Measured> = kinds.iter().map(|(l, _)| Measured { name: String::new(), excitation_rms: Some(*l), time_series: None, frequencies_hz: active_f.clone(), channels: vec![], estimator_bias: vec![] }).collect();
     let pred = model::predict(&subject, effect, &all, &dummy).ok_or("model evaluation failed")?;
     let static_seat = crate::model::seated_human::SeatedHuman::new(&model::core_parameters(&subject, effect, &all))
         .ok()

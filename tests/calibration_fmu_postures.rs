@@ -1,0 +1,184 @@
+//! The calibration's model is the FMU's: shaker records simulated through the SeatedHuman
+//! FMU's own C API (the exported fmi2 functions of this library) for every posture, three
+//! body sizes and both foot conditions, with sensor noise and no effect, are calibrated to
+//! `none` at noise level, and the default model's FRF as the estimator sees it equals the
+//! H1 of the FMU output within the estimator's stated random error.
+
+mod common;
+
+use common::Log;
+use rustfft::FftPlanner;
+use seated_human::calibration::{self, data, synth::Rng};
+use seated_human::cosim::generated::seated_human::{vr, GUID};
+use seated_human::fmi::types::*;
+use seated_human::fmi::*;
+
+type C64 = nalgebra::Complex<f64>;
+
+/// Band-limited (0.5–20 Hz) Gaussian random seat acceleration of rms `level` [m/s²].
+fn random_drive(n: usize, fs: f64, level: f64, seed: u64) -> Vec<f64> {
+    let mut rng = Rng::new(seed);
+    let mut x: Vec<C64> = (0..n).map(|_| C64::new(rng.normal(), 0.0)).collect();
+    let mut planner = FftPlanner::<f64>::new();
+    planner.plan_fft_forward(n).process(&mut x);
+    for k in 0..n {
+        let f = k.min(n - k) as f64 * fs / n as f64;
+        if !(0.5..=20.0).contains(&f) {
+            x[k] = C64::new(0.0, 0.0);
+        }
+    }
+    planner.plan_fft_inverse(n).process(&mut x);
+    let v: Vec<f64> = x.iter().map(|c| c.re).collect();
+    let rms = (v.iter().map(|a| a * a).sum::<f64>() / n as f64).sqrt();
+    v.iter().map(|a| a * level / rms).collect()
+}
+
+/// (seat_Fz, head_az) of the FMU driven by `seat_az` (floor still), the inputs linear
+/// between samples (input derivatives set, as `canInterpolateInputs` allows), the outputs
+/// read at each sample time after its input is set.
+fn fmu_record(posture: i32, feet_on_seat: bool, mass_kg: f64, height_m: f64, seat_az: &[f64], fs: f64) -> (Vec<f64>, Vec<f64>) {
+    let log = Log::default();
+    let c = common::instantiate_fmu(&log, GUID);
+    assert_eq!(fmi2SetInteger(c, &vr::POSTURE, 1, &posture), fmi2Status::fmi2OK);
+    let feet = if feet_on_seat { fmi2True } else { fmi2False };
+    assert_eq!(fmi2SetBoolean(c, &vr::FEET_ON_SEAT, 1, &feet), fmi2Status::fmi2OK);
+    for (r, v) in [(vr::BODY_MASS, mass_kg), (vr::BODY_HEIGHT, height_m)] {
+        assert_eq!(fmi2SetReal(c, &r, 1, &v), fmi2Status::fmi2OK, "{:?}", log.take());
+    }
+    assert_eq!(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
+    assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
+    assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK, "{:?}", log.take());
+    let h = 1.0 / fs;
+    let outputs = [vr::SEAT_FZ, vr::HEAD_AZ];
+    let mut y = [0.0; 2];
+    let (mut fz, mut head) = (Vec::with_capacity(seat_az.len()), Vec::with_capacity(seat_az.len()));
+    for k in 0..seat_az.len() {
+        assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ, 1, &seat_az[k]), fmi2Status::fmi2OK);
+        assert_eq!(fmi2GetReal(c, outputs.as_ptr(), 2, y.as_mut_ptr()), fmi2Status::fmi2OK);
+        fz.push(y[0]);
+        head.push(y[1]);
+        let slope = (seat_az.get(k + 1).copied().unwrap_or(seat_az[k]) - seat_az[k]) * fs;
+        assert_eq!(fmi2SetRealInputDerivatives(c, &vr::SEAT_AZ, 1, &1, &slope), fmi2Status::fmi2OK);
+        assert_eq!(fmi2DoStep(c, k as f64 * h, h, fmi2True), fmi2Status::fmi2OK, "{:?}", log.take());
+    }
+    fmi2FreeInstance(c);
+    (fz, head)
+}
+
+fn with_noise(v: &[f64], fraction: f64, rng: &mut Rng) -> Vec<f64> {
+    let mean = v.iter().sum::<f64>() / v.len() as f64;
+    let sigma = fraction * (v.iter().map(|a| (a - mean).powi(2)).sum::<f64>() / v.len() as f64).sqrt();
+    v.iter().map(|a| a + sigma * rng.normal()).collect()
+}
+
+struct Case {
+    posture: i32,
+    feet_on_seat: bool,
+    mass_kg: f64,
+    height_m: f64,
+}
+
+fn posture_name(index: i32) -> &'static str {
+    ["standard", "bent-forward", "relaxed"][index as usize - 1]
+}
+
+/// One record per case (linear body: one level is enough), 0.5 % sensor noise.
+fn dataset(case: &Case, duration_s: f64, fs: f64, seed: u64) -> (data::Dataset, Vec<f64>, Vec<f64>) {
+    let n = (duration_s * fs) as usize;
+    let x = random_drive(n, fs, 1.0, seed);
+    let (fz, head) = fmu_record(case.posture, case.feet_on_seat, case.mass_kg, case.height_m, &x, fs);
+    let mut rng = Rng::new(seed + 1000);
+    let columns = vec![(0..n).map(|i| i as f64 / fs).collect(), with_noise(&x, 0.005, &mut rng), with_noise(&fz, 0.005, &mut rng), with_noise(&head, 0.005, &mut rng)];
+    let table = data::Table {
+        source: "fmu.csv".into(),
+        names: ["time", "seat_az", "seat_Fz", "head_az"].iter().map(|s| s.to_string()).collect(),
+        columns,
+        row_lines: (2..n + 2).collect(),
+        header_line: 1,
+    };
+    let subject = data::Subject { mass_kg: case.mass_kg, height_m: case.height_m, posture: posture_name(case.posture).into(), feet_on_seat: case.feet_on_seat };
+    let record = data::Record { name: "fmu.csv".into(), kind: data::RecordKind::TimeSeries, excitation_rms: None, labels: serde_json::Value::Null, table };
+    (data::Dataset { source: "fmu".into(), subject, records: vec![record], notes: vec![] }, x, fz)
+}
+
+/// Largest mean of |Ĥ_model − Ĥ_FMU|²/(2 var) over a record's bands (var the estimator's
+/// stated random error of the band, per real and imaginary part): 1 expected for a
+/// random error alone; 3 leaves room for the start-up transient (the FMU starts at rest).
+const MAX_MEAN_SCALED_DEVIATION: f64 = 3.0;
+
+/// The default model (as the record's estimator sees it) against the FMU record's bands:
+/// (mean over bands of |Δ|²/(2 var), share of bands beyond 3σ).
+fn agreement(out: &calibration::Outcome) -> (f64, f64) {
+    let (mut sum, mut beyond, mut count) = (0.0, 0.0, 0.0);
+    for (rec, pred) in out.records.iter().zip(&out.default_prediction) {
+        for ch in &rec.channels {
+            let var = ch.variance.as_ref().unwrap();
+            for (i, h) in ch.h.iter().enumerate() {
+                let z = (calibration::pick(&pred[i], &ch.name) - h).norm_sqr() / (2.0 * var[i]);
+                sum += z;
+                count += 1.0;
+                if z > 9.0 {
+                    beyond += 1.0;
+                }
+            }
+        }
+    }
+    (sum / count, beyond / count)
+}
+
+fn run_case(case: &Case, duration_s: f64, fs: f64, seed: u64) -> Result<String, String> {
+    let (ds, _, _) = dataset(case, duration_s, fs, seed);
+    let o = calibration::Options { effects: vec![], ..Default::default() };
+    let out = calibration::calibrate(&ds, &o, &mut |_, _, _| {}).unwrap();
+    let s = &out.summary;
+    let (mean_z, beyond) = agreement(&out);
+    let line = format!(
+        "{} {} kg feet_on_seat {}: {} default {:.4} base {:.4} noise {:.4}; model vs H1: mean |Δ|²/2var {mean_z:.2}, beyond 3σ {:.0} %; bands {}",
+        posture_name(case.posture), case.mass_kg, case.feet_on_seat, s.effect_class, s.error_default, s.error_after, s.noise_error, 100.0 * beyond,
+        s.residual_before.bands.iter().map(|b| format!("{} {:.3}", b["band"].as_str().unwrap(), b["relative_rms_error"].as_f64().unwrap())).collect::<Vec<_>>().join(", ")
+    );
+    let ok = s.effect_class == "none" && s.error_after <= 1.5 * s.noise_error && mean_z <= MAX_MEAN_SCALED_DEVIATION;
+    if ok { Ok(line) } else { Err(line) }
+}
+
+/// 3 postures × 50/75/100 kg (1.58/1.75/1.88 m) × feet on the moving footrest or on a still
+/// floor; one 32 s record at 256 Hz each (the bias the estimator adds at the lightly damped
+/// low modes is largest for short records), two cases at a time.
+#[test]
+fn clean_fmu_records_of_every_posture_size_and_foot_condition_calibrate_to_none() {
+    let started = std::time::Instant::now();
+    let duration_s: f64 = std::env::var("CALIB_DURATION").ok().and_then(|v| v.parse().ok()).unwrap_or(32.0);
+    let fs: f64 = std::env::var("CALIB_FS").ok().and_then(|v| v.parse().ok()).unwrap_or(256.0);
+    let mut cases = Vec::new();
+    for posture in [1, 2, 3] {
+        for (mass_kg, height_m) in [(50.0, 1.58), (75.0, 1.75), (100.0, 1.88)] {
+            for feet_on_seat in [true, false] {
+                cases.push(Case { posture, feet_on_seat, mass_kg, height_m });
+            }
+        }
+    }
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let results: Vec<Result<String, String>> = std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..2)
+            .map(|_| {
+                scope.spawn(|| {
+                    let mut done = Vec::new();
+                    loop {
+                        let i = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                        let Some(case) = cases.get(i) else { return done };
+                        done.push((i, run_case(case, duration_s, fs, 100 + i as u64)));
+                    }
+                })
+            })
+            .collect();
+        let mut all: Vec<(usize, Result<String, String>)> = workers.into_iter().flat_map(|w| w.join().unwrap()).collect();
+        all.sort_by_key(|(i, _)| *i);
+        all.into_iter().map(|(_, r)| r).collect()
+    });
+    for r in &results {
+        eprintln!("{}", match r { Ok(l) => l, Err(l) => l });
+    }
+    eprintln!("{} cases in {:.1} s", cases.len(), started.elapsed().as_secs_f64());
+    let failures: Vec<&String> = results.iter().filter_map(|r| r.as_ref().err()).collect();
+    assert!(failures.is_empty(), "{failures:#?}");
+}
