@@ -33,9 +33,15 @@ fn random_drive(n: usize, fs: f64, level: f64, seed: u64) -> Vec<f64> {
     v.iter().map(|a| a * level / rms).collect()
 }
 
-/// (seat_Fz, head_az) of the FMU driven by `seat_az` (floor still), the inputs linear
-/// between samples (input derivatives set, as `canInterpolateInputs` allows), the outputs
-/// read at each sample time after its input is set.
+/// Communication steps of the FMU per record sample: the master feeds the band-limited
+/// drive at 4·f_s, linear between its samples (input derivatives set, as
+/// `canInterpolateInputs` allows), so the hold's sinc² error stays below 0.05 % at 20 Hz
+/// for f_s = 256 Hz (a rig's accelerometer records a band-limited signal, not a
+/// piecewise-linear one).
+const STEPS_PER_SAMPLE: usize = 4;
+
+/// (seat_Fz, head_az) of the FMU driven by `seat_az` sampled at `fs` (floor still), the
+/// outputs read at each sample time after its input is set.
 fn fmu_record(posture: i32, feet_on_seat: bool, mass_kg: f64, height_m: f64, seat_az: &[f64], fs: f64) -> (Vec<f64>, Vec<f64>) {
     let log = Log::default();
     let c = common::instantiate_fmu(&log, GUID);
@@ -85,8 +91,10 @@ fn posture_name(index: i32) -> &'static str {
 /// One record per case (linear body: one level is enough), 0.5 % sensor noise.
 fn dataset(case: &Case, duration_s: f64, fs: f64, seed: u64) -> (data::Dataset, Vec<f64>, Vec<f64>) {
     let n = (duration_s * fs) as usize;
-    let x = random_drive(n, fs, 1.0, seed);
-    let (fz, head) = fmu_record(case.posture, case.feet_on_seat, case.mass_kg, case.height_m, &x, fs);
+    let fine = random_drive(n * STEPS_PER_SAMPLE, fs * STEPS_PER_SAMPLE as f64, 1.0, seed);
+    let (fz, head) = fmu_record(case.posture, case.feet_on_seat, case.mass_kg, case.height_m, &fine, fs * STEPS_PER_SAMPLE as f64);
+    let keep = |v: &[f64]| -> Vec<f64> { v.iter().step_by(STEPS_PER_SAMPLE).copied().collect() };
+    let (x, fz, head) = (keep(&fine), keep(&fz), keep(&head));
     let mut rng = Rng::new(seed + 1000);
     let columns = vec![(0..n).map(|i| i as f64 / fs).collect(), with_noise(&x, 0.005, &mut rng), with_noise(&fz, 0.005, &mut rng), with_noise(&head, 0.005, &mut rng)];
     let table = data::Table {
@@ -102,9 +110,13 @@ fn dataset(case: &Case, duration_s: f64, fs: f64, seed: u64) -> (data::Dataset, 
 }
 
 /// Largest mean of |Ĥ_model − Ĥ_FMU|²/(2 var) over a record's bands (var the estimator's
-/// stated random error of the band, per real and imaginary part): 1 expected for a
-/// random error alone; 3 leaves room for the start-up transient (the FMU starts at rest).
-const MAX_MEAN_SCALED_DEVIATION: f64 = 3.0;
+/// stated random error of the band, per real and imaginary part): at most 1 when the
+/// model is the FMU's and the stated error holds (measured: 0.07–0.22; the statement is
+/// conservative, the coherence also carries the leakage the model's view reproduces).
+const MAX_MEAN_SCALED_DEVIATION: f64 = 1.0;
+
+/// Largest share of bands beyond 3σ of the stated random error (measured: none).
+const MAX_SHARE_BEYOND_3_SIGMA: f64 = 0.05;
 
 /// The default model (as the record's estimator sees it) against the FMU record's bands:
 /// (mean over bands of |Δ|²/(2 var), share of bands beyond 3σ).
@@ -137,13 +149,13 @@ fn run_case(case: &Case, duration_s: f64, fs: f64, seed: u64) -> Result<String, 
         posture_name(case.posture), case.mass_kg, case.feet_on_seat, s.effect_class, s.error_default, s.error_after, s.noise_error, 100.0 * beyond,
         s.residual_before.bands.iter().map(|b| format!("{} {:.3}", b["band"].as_str().unwrap(), b["relative_rms_error"].as_f64().unwrap())).collect::<Vec<_>>().join(", ")
     );
-    let ok = s.effect_class == "none" && s.error_after <= 1.5 * s.noise_error && mean_z <= MAX_MEAN_SCALED_DEVIATION;
+    let ok = s.effect_class == "none" && s.error_after <= 1.5 * s.noise_error && mean_z <= MAX_MEAN_SCALED_DEVIATION && beyond <= MAX_SHARE_BEYOND_3_SIGMA;
     if ok { Ok(line) } else { Err(line) }
 }
 
 /// 3 postures × 50/75/100 kg (1.58/1.75/1.88 m) × feet on the moving footrest or on a still
 /// floor; one 32 s record at 256 Hz each (the bias the estimator adds at the lightly damped
-/// low modes is largest for short records), two cases at a time.
+/// low modes is largest for short records), two cases at a time (18.7 s CPU in all).
 #[test]
 fn clean_fmu_records_of_every_posture_size_and_foot_condition_calibrate_to_none() {
     let started = std::time::Instant::now();
