@@ -83,7 +83,8 @@ pub fn daily_dose(dz: f64, measured_s: f64, daily_s: f64) -> f64 {
     dz * (daily_s / measured_s).powf(1.0 / 6.0)
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum Sex {
     Male,
     Female,

@@ -6,13 +6,14 @@
 use crate::cosim::ModelError;
 
 /// The three postures of Pankoke et al., Table 1 / Figure 5 (numbering as the FMU enumeration).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[serde(rename_all = "snake_case")]
 pub enum Posture {
     /// Erect torso, arms folded in front of the chest.
     Standard = 1,
     /// Bent forward, typical for crane operators.
-    #[value(alias = "bent_forward")]
+    #[cfg_attr(feature = "cli", value(alias = "bent_forward"))]
     BentForward = 2,
     /// Relaxed, hands on a steering wheel, typical for truck drivers.
     Relaxed = 3,
