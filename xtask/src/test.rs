@@ -73,6 +73,8 @@ fn stages(full: bool) -> Vec<Vec<Step>> {
     let mut stages = vec![
         vec![Step { name: "system packages", run: |_, _| ensure_system_packages() }],
         vec![Step { name: "package FMUs, build CLI", run: package_and_cli }, Step { name: "Python environment", run: python_env }],
+        // the fmpy and OMSimulator coupling tests compare with the Rust master's recorded ride
+        vec![Step { name: "Rust master ride (coupling_fmi_rs)", run: rust_master_ride }],
         vec![Step { name: "cargo test", run: cargo_test }, Step { name: "fmu-tests (pytest, C driver memcheck)", run: pytest }],
     ];
     if full {
@@ -200,6 +202,16 @@ fn package_and_cli(products: &Products, output: &Output) -> crate::Result<()> {
         let _ = products.cli.set(workspace::target_dir().join("release").join("seated-human"));
     }
     packaged.map_err(|e| format!("packaging: {e}")).and(built)
+}
+
+/// `cargo test --test coupling_fmi_rs`: the Rust master drives the packaged FMUs and writes
+/// the ride (and the monolithic reference) that fmu-tests/test_coupling.py and
+/// test_omsimulator.py compare with, before pytest starts beside the other Rust tests.
+fn rust_master_ride(products: &Products, output: &Output) -> crate::Result<()> {
+    let mut cargo_test = Command::new(workspace::cargo());
+    cargo_test.args(["test", "--test", "coupling_fmi_rs"]);
+    cargo_test.env("SEATED_HUMAN_FMU", Products::needed(&products.fmu, "the packaged FMU")?);
+    output.run(&mut cargo_test)
 }
 
 fn cargo_test(products: &Products, output: &Output) -> crate::Result<()> {
