@@ -3,14 +3,18 @@
 //! (profile `fmu`):
 //! - linux64: `cargo zigbuild --target x86_64-unknown-linux-gnu.2.17`, so the `.so` needs
 //!   glibc 2.17 at most and loads on every maintained Linux;
-//! - win64: `x86_64-pc-windows-gnu` linked by zig's MinGW, importing system DLLs only;
+//! - win64: `cargo build --target x86_64-pc-windows-gnu`, linked by Debian's MinGW-w64 gcc
+//!   (rustc's default linker for that target), importing system DLLs only. Not zig: its
+//!   linker ignores the export list rustc writes for a cdylib and exports every symbol;
+//!   gcc exports just the fmi2 functions;
 //! - darwin64: `x86_64-apple-darwin` and `aarch64-apple-darwin` linked by zig, merged into
 //!   one universal `.dylib` by `llvm-lipo`.
 //!
 //! cargo-zigbuild and zig come from PyPI (`xtask/cross-requirements.txt`, pinned) into a
 //! virtual environment in the target directory; the Rust targets come from `rustup target
-//! add`; `llvm-lipo` from Debian's `llvm`. All targets build in one cargo invocation so the
-//! two cores stay busy, and one library serves every FMU.
+//! add`; `llvm-lipo` from Debian's `llvm`, the MinGW linker from `gcc-mingw-w64-x86-64`. The
+//! zig targets build in one cargo invocation so the two cores stay busy, win64 in a second;
+//! one library serves every FMU.
 
 use crate::workspace;
 use std::path::{Path, PathBuf};
@@ -22,7 +26,7 @@ use std::time::Instant;
 pub const SYSTEM_PACKAGES: [(&str, &str); 3] = [
     ("llvm", "llvm-lipo of the darwin64 build, llvm-nm of its test"),
     ("wine64", "running the win64 binary in the platform tests"),
-    ("gcc-mingw-w64-x86-64", "the Windows build of the platform tests' importer"),
+    ("gcc-mingw-w64-x86-64", "the win64 linker, and the Windows build of the platform tests' importer"),
 ];
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -34,6 +38,8 @@ pub enum Platform {
 
 pub const ALL: [Platform; 3] = [Platform::Linux64, Platform::Win64, Platform::Darwin64];
 
+/// rustc's default linker of `x86_64-pc-windows-gnu`.
+const MINGW_LINKER: &str = "x86_64-w64-mingw32-gcc";
 /// The glibc the linux64 binary is linked against (RHEL/CentOS 7, the oldest in use).
 pub const GLIBC_FLOOR: &str = "2.17";
 /// The cargo profile of the FMU binaries (Cargo.toml: release, symbols stripped).
@@ -67,6 +73,12 @@ impl Platform {
             Platform::Win64 => &["x86_64-pc-windows-gnu"],
             Platform::Darwin64 => &["x86_64-apple-darwin", "aarch64-apple-darwin"],
         }
+    }
+
+    /// Whether the platform is linked by its GNU toolchain instead of zig: win64, whose
+    /// DLL must export the fmi2 functions only (zig exports every symbol).
+    fn linked_by_gcc(self) -> bool {
+        self == Platform::Win64
     }
 
     /// The library cargo writes for this platform's targets.
@@ -124,13 +136,25 @@ fn skip_hint(platforms: &[Platform], missing: Platform) -> String {
 pub fn build(platforms: &[Platform]) -> crate::Result<Vec<(Platform, Vec<u8>)>> {
     let zigbuild = prepare(platforms)?;
     let started = Instant::now();
-    let mut cargo = fmu_build_command(Some(&zigbuild));
-    for platform in platforms {
-        for target in platform.rust_targets() {
-            cargo.args(["--target", &zig_target(target)]);
+    let (with_gcc, with_zig): (Vec<Platform>, Vec<Platform>) = platforms.iter().partition(|p| p.linked_by_gcc());
+    if !with_zig.is_empty() {
+        let mut cargo = fmu_build_command(Some(&zigbuild));
+        for platform in &with_zig {
+            for target in platform.rust_targets() {
+                cargo.args(["--target", &zig_target(target)]);
+            }
         }
+        workspace::run(&mut cargo, &workspace::root())?;
     }
-    workspace::run(&mut cargo, &workspace::root())?;
+    if !with_gcc.is_empty() {
+        let mut cargo = fmu_build_command(None);
+        for platform in &with_gcc {
+            for target in platform.rust_targets() {
+                cargo.args(["--target", target]);
+            }
+        }
+        workspace::run(&mut cargo, &workspace::root())?;
+    }
     eprintln!(
         "xtask: built {} in {:.0} s",
         platforms.iter().map(|p| p.folder()).collect::<Vec<_>>().join(", "),
@@ -257,6 +281,12 @@ fn prepare(platforms: &[Platform]) -> crate::Result<Zigbuild> {
                     skip_hint(platforms, platform)
                 ));
             }
+        }
+        if platform.linked_by_gcc() && !workspace::on_path(MINGW_LINKER) {
+            problems.push(format!(
+                "win64: {MINGW_LINKER} (links the DLL with the export list of the fmi2 functions) is not installed; fix: apt-get install gcc-mingw-w64-x86-64 (Debian), {}",
+                skip_hint(platforms, platform)
+            ));
         }
         if platform == Platform::Darwin64 && llvm_tool("llvm-lipo").is_none() {
             problems.push(format!(
