@@ -1,6 +1,6 @@
 """Every packaged FMU's binary under valgrind memcheck, driven by a C importer
 (c/fmi2_driver.c) instead of the Python interpreter: instantiate with the resource URI,
-set/get of every variable kind, initialization, 1000 steps with input derivatives, FMU
+set/get of every variable kind, initialization, 200 steps with input derivatives, FMU
 state get/set/serialize/deserialize with a bit-identical replay, tunable parameters,
 refused calls, terminate, reset, a second life cycle, two instances, free. Any invalid
 access, use of uninitialised memory, invalid free or definite leak fails; so does any
@@ -18,6 +18,7 @@ import pytest
 import fmi2_driver
 from conftest import ROOT, find_fmu
 
+MEMCHECK_STEPS = 200
 MODEL_IDENTIFIERS = sorted(p.stem for p in (ROOT / "modelDescription").glob("*.xml"))
 
 
@@ -45,7 +46,9 @@ def test_binary_has_no_memory_error_and_no_definite_leak(identifier, driver, tmp
     from fmpy import read_model_description
 
     fmu, binary, resources = unpacked(identifier, tmp_path / "fmu")
-    spec = fmi2_driver.write_spec(read_model_description(str(fmu)), resources, tmp_path / "spec.txt")
+    # 200 steps take every path of the step loop (snapshot in the middle, tunable changes,
+    # replay); under memcheck each step costs ~100x its native time, so no more.
+    spec = fmi2_driver.write_spec(read_model_description(str(fmu)), resources, tmp_path / "spec.txt", steps=MEMCHECK_STEPS)
     result, errors = fmi2_driver.run(driver, binary, spec, tmp_path / "memcheck.xml")
     print(result.stdout + result.stderr[-3000:])
     assert result.returncode == 0, f"{identifier}: driver exit {result.returncode}:\n{result.stderr[-6000:]}"

@@ -17,8 +17,8 @@
 //! - the folders of relative output paths are created; the value of an output option
 //!   (`--out`, `--output`, `--csv`, `--json`, `--plot`, `--plot-svg`) is always written in
 //!   the temporary folder, never into the repository.
-//! The CLI is `$SEATED_HUMAN_CLI` when set (a release build runs the calibrations of the
-//! documents in seconds), else the debug binary of this build.
+//! The CLI is `$SEATED_HUMAN_CLI` when set (`cargo xtask test` sets the test build's own),
+//! else the binary of this build.
 //! The test prints what it ran and what it skipped (`cargo test --test cli_docs_commands --
 //! --nocapture`).
 
@@ -28,8 +28,8 @@ use std::process::Command;
 
 const REPO: &str = env!("CARGO_MANIFEST_DIR");
 
-/// The CLI under test: `$SEATED_HUMAN_CLI` (e.g. a release build, as the FMU tests take it),
-/// else the binary of this test build.
+/// The CLI under test: `$SEATED_HUMAN_CLI` (e.g. a release build), else the binary of
+/// this test build.
 fn cli() -> PathBuf {
     std::env::var_os("SEATED_HUMAN_CLI").map(PathBuf::from).unwrap_or_else(|| PathBuf::from(env!("CARGO_BIN_EXE_seated-human")))
 }

@@ -225,7 +225,8 @@ pub struct Candidate {
     pub bic: f64,
     pub delta_bic_vs_base: f64,
     pub parameters: serde_json::Map<String, serde_json::Value>,
-    /// Wall time of this candidate's fit [s].
+    /// Wall time of this candidate's fit [s] (the candidates are fitted side by side, so on
+    /// fewer cores than candidates this includes waiting for a core).
     pub runtime_s: f64,
     #[serde(skip)]
     pub effect: Effect,
@@ -569,22 +570,25 @@ pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize
     let mut base = fit(&subject, Effect::None, &records, None, o).ok_or("base fit failed")?;
     let residual_before = analyse_residual(&records, &base.predictions);
     let noise = residual_before.noise_error;
-    let mut candidates = Vec::new();
-    for (i, e) in o.effects.iter().enumerate() {
-        progress(1 + i, total, e.name());
-        if e.is_time_domain() && (residual_before.peak_frequency_level_exponent.is_none() || records.iter().all(|r| r.time_series.is_none())) {
-            continue; // needs time-series records at clearly different levels
-        }
-        // Measurement-chain effects act on force channels: the fixture mass on the apparent
-        // mass only, delay and low-pass also on the spine transfer.
-        let has = |name: &str| records.iter().any(|r| r.channels.iter().any(|c| c.name == name));
+    // Measurement-chain effects act on force channels: the fixture mass on the apparent
+    // mass only, delay and low-pass also on the spine transfer.
+    let has = |name: &str| records.iter().any(|r| r.channels.iter().any(|c| c.name == name));
+    let applies = |e: &Effect| {
+        let level_records = residual_before.peak_frequency_level_exponent.is_some() && records.iter().any(|r| r.time_series.is_some());
         let force_measured = has("apparent_mass") || (*e != Effect::MeasurementMass && has("spine_transfer"));
-        if e.is_measurement() && !force_measured {
-            continue;
-        }
-        if let Some(c) = fit(&subject, *e, &records, Some(&base.values[..4]), o) {
-            candidates.push(c);
-        }
+        // time-domain effects need time-series records at clearly different levels
+        (!e.is_time_domain() || level_records) && (!e.is_measurement() || force_measured)
+    };
+    let eligible: Vec<Effect> = o.effects.iter().copied().filter(applies).collect();
+    // The candidates are independent nested fits on the base: they run side by side.
+    let fits: Vec<Option<Candidate>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = eligible.iter().map(|e| scope.spawn(|| fit(&subject, *e, &records, Some(&base.values[..4]), o))).collect();
+        handles.into_iter().map(|h| h.join().ok().flatten()).collect()
+    });
+    let mut candidates = Vec::new();
+    for (i, (e, c)) in eligible.iter().zip(fits).enumerate() {
+        progress(1 + i, total, e.name());
+        candidates.extend(c);
     }
     progress(total - 1, total, "selection");
     base.delta_bic_vs_base = 0.0;

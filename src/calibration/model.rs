@@ -268,13 +268,14 @@ fn solve(mut a: Vec<C64>, n: usize, mut b: Vec<C64>, k: usize) -> Option<Vec<C64
             if f.norm_sqr() == 0.0 {
                 continue;
             }
-            for c in col..n {
-                let v = a[col * n + c];
-                a[row * n + c] -= f * v;
+            // row -= f · pivot row, over slices (no index arithmetic in the inner loop)
+            let (above, below) = a.split_at_mut(row * n);
+            for (target, v) in below[col..n].iter_mut().zip(&above[col * n + col..col * n + n]) {
+                *target -= f * v;
             }
-            for c in 0..k {
-                let v = b[col * k + c];
-                b[row * k + c] -= f * v;
+            let (above, below) = b.split_at_mut(row * k);
+            for (target, v) in below[..k].iter_mut().zip(&above[col * k..col * k + k]) {
+                *target -= f * v;
             }
         }
     }

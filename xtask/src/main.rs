@@ -9,6 +9,7 @@ mod package;
 mod platforms;
 mod ssp;
 mod test;
+mod test_binaries;
 mod workspace;
 
 use clap::{Parser, Subcommand};

@@ -1,19 +1,21 @@
 //! `cargo xtask test [--full]`: every test of the project, as one list of stages ([`stages`]).
-//! The stages run one after another; the steps of one stage run at the same time, because
-//! each leaves one of the two cores of a CI machine mostly idle (a release build while
-//! pip downloads; the cargo test binaries, most of which run one test at a time, while the
-//! fmpy tests run). The steps:
+//! The stages run one after another; the steps of one stage run at the same time, so that
+//! both cores of a CI machine stay busy. The steps:
 //! 1. on Debian as root, install `libclang-dev` (bindgen of the `fmi` importer crate, a
 //!    dev-dependency, needs it) and `valgrind` when missing;
-//! 2. package the FMUs (`cargo xtask fmu`) and build the `seated-human` CLI in release,
-//!    while the virtual environment `fmu-tests/.venv` is created and filled from
+//! 2. at the same time: build every cargo test binary and the `seated-human` CLI (test
+//!    profile, `cargo test --workspace --no-run`); package the FMUs (`cargo xtask fmu`);
+//!    create and fill the virtual environment `fmu-tests/.venv` from
 //!    `fmu-tests/requirements.txt` (then `requirements-ignore-requires-python.txt` with
 //!    `--no-deps --ignore-requires-python`: phonometry declares Python ≥ 3.13 but its
 //!    vibration modules run on 3.11) when missing or when the requirements changed;
-//! 3. `cargo test --workspace --no-fail-fast` (the Rust importer tests drive the packaged
-//!    FMU), while the fmpy tests in `fmu-tests/` run; among them the memcheck pass: a C
-//!    importer runs every packaged FMU binary under valgrind (`fmu-tests/test_valgrind.py`);
-//! 4. with `--full` only: the whole fmu-tests suite once more with the interpreter under
+//! 3. the Rust master's coupled ride (`tests/coupling_fmi_rs.rs`), which the fmpy and
+//!    OMSimulator coupling tests compare with;
+//! 4. the cargo test binaries, two at a time, longest first (`crate::test_binaries`; the
+//!    Rust importer tests drive the packaged FMU), and the doc tests, while the fmpy tests
+//!    in `fmu-tests/` run; among them the memcheck pass: a C importer runs every packaged FMU
+//!    binary under valgrind (`fmu-tests/test_valgrind.py`);
+//! 5. with `--full` only: the whole fmu-tests suite once more with the interpreter under
 //!    valgrind memcheck (`scripts/memcheck.py`, about 20 minutes on 2 cores).
 //!
 //! Every step runs even when an earlier one failed (so one run shows all failures; a step
@@ -34,8 +36,10 @@ use std::time::{Duration, Instant};
 struct Products {
     /// The packaged SeatedHuman FMU (the others lie beside it).
     fmu: OnceLock<PathBuf>,
-    /// The release build of the `seated-human` CLI.
+    /// The `seated-human` CLI of the test build.
     cli: OnceLock<PathBuf>,
+    /// The cargo test binaries.
+    tests: OnceLock<Vec<crate::test_binaries::TestBinary>>,
     /// The fmu-tests venv's interpreter.
     python: OnceLock<PathBuf>,
 }
@@ -47,12 +51,21 @@ impl Products {
 }
 
 /// Where a step's commands write: the terminal, or a log shown when its stage is over.
-enum Output {
+pub enum Output {
     Terminal,
     Log(PathBuf),
 }
 
 impl Output {
+    /// Sends the command's stderr to the log (or leaves it on the terminal).
+    pub fn redirect_stderr(&self, command: &mut Command) -> crate::Result<()> {
+        if let Output::Log(path) = self {
+            let log = File::options().create(true).append(true).open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+            command.stdin(Stdio::null()).stderr(log);
+        }
+        Ok(())
+    }
+
     fn run(&self, command: &mut Command) -> crate::Result<()> {
         if let Output::Log(path) = self {
             let log = File::options().create(true).append(true).open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
@@ -72,10 +85,14 @@ struct Step {
 fn stages(full: bool) -> Vec<Vec<Step>> {
     let mut stages = vec![
         vec![Step { name: "system packages", run: |_, _| ensure_system_packages() }],
-        vec![Step { name: "package FMUs, build CLI", run: package_and_cli }, Step { name: "Python environment", run: python_env }],
+        vec![
+            Step { name: "build test binaries and CLI", run: build_tests },
+            Step { name: "package FMUs", run: package },
+            Step { name: "Python environment", run: python_env },
+        ],
         // the fmpy and OMSimulator coupling tests compare with the Rust master's recorded ride
         vec![Step { name: "Rust master ride (coupling_fmi_rs)", run: rust_master_ride }],
-        vec![Step { name: "cargo test", run: cargo_test }, Step { name: "fmu-tests (pytest, C driver memcheck)", run: pytest }],
+        vec![Step { name: "cargo test binaries", run: cargo_test }, Step { name: "fmu-tests (pytest, C driver memcheck)", run: pytest }],
     ];
     if full {
         stages.push(vec![Step { name: "fmu-tests under valgrind (scripts/memcheck.py)", run: memcheck_whole_suite }]);
@@ -188,44 +205,75 @@ fn tested_platform_names() -> String {
     TESTED_PLATFORMS.iter().map(|p| p.folder()).collect::<Vec<_>>().join(",")
 }
 
-fn package_and_cli(products: &Products, output: &Output) -> crate::Result<()> {
-    let packaged = crate::package::build_fmus_with(crate::package::Binaries::Platforms(TESTED_PLATFORMS)).map(|fmus| {
-        if let Some(fmu) = fmus.into_iter().find(|f| f.info.model_identifier == "SeatedHuman") {
-            let _ = products.fmu.set(fmu.path);
-        }
-    });
-    // the command-line tool, whose `export --json` is the reference of the FRF test
-    let mut cli_build = Command::new(workspace::cargo());
-    cli_build.args(["build", "--release", "-p", "seated-human", "--bin", "seated-human"]);
-    let built = output.run(&mut cli_build);
-    if built.is_ok() {
-        let _ = products.cli.set(workspace::target_dir().join("release").join("seated-human"));
+fn package(products: &Products, _: &Output) -> crate::Result<()> {
+    let fmus = crate::package::build_fmus_with(crate::package::Binaries::Platforms(TESTED_PLATFORMS))?;
+    if let Some(fmu) = fmus.into_iter().find(|f| f.info.model_identifier == "SeatedHuman") {
+        let _ = products.fmu.set(fmu.path);
     }
-    packaged.map_err(|e| format!("packaging: {e}")).and(built)
+    Ok(())
 }
 
-/// `cargo test --test coupling_fmi_rs`: the Rust master drives the packaged FMUs and writes
-/// the ride (and the monolithic reference) that fmu-tests/test_coupling.py and
-/// test_omsimulator.py compare with, before pytest starts beside the other Rust tests.
-fn rust_master_ride(products: &Products, output: &Output) -> crate::Result<()> {
-    let mut cargo_test = Command::new(workspace::cargo());
-    cargo_test.args(["test", "--test", "coupling_fmi_rs"]);
-    cargo_test.env("SEATED_HUMAN_FMU", Products::needed(&products.fmu, "the packaged FMU")?);
-    output.run(&mut cargo_test)
+/// Every cargo test binary, and the CLI they and the fmpy tests run.
+fn build_tests(products: &Products, output: &Output) -> crate::Result<()> {
+    let (binaries, cli) = crate::test_binaries::build(output)?;
+    eprintln!("xtask: {} test binaries built", binaries.len());
+    let _ = products.tests.set(binaries);
+    let _ = products.cli.set(cli.ok_or("the test build made no seated-human executable")?);
+    Ok(())
 }
 
-fn cargo_test(products: &Products, output: &Output) -> crate::Result<()> {
-    let mut cargo_test = Command::new(workspace::cargo());
-    cargo_test.args(["test", "--workspace", "--no-fail-fast"]);
+/// The test binary that records the Rust master's ride.
+const RUST_MASTER_RIDE: &str = "coupling_fmi_rs";
+
+fn test_environment(products: &Products) -> Vec<(&'static str, PathBuf)> {
     // without a packaged FMU the tests that need it fail, saying so; the others still run
+    let mut env = Vec::new();
     if let Some(fmu) = products.fmu.get() {
-        cargo_test.env("SEATED_HUMAN_FMU", fmu);
+        env.push(("SEATED_HUMAN_FMU", fmu.clone()));
     }
-    // the release CLI runs the documents' command lines (tests/cli_docs_commands.rs) in seconds
     if let Some(cli) = products.cli.get() {
-        cargo_test.env("SEATED_HUMAN_CLI", cli);
+        env.push(("SEATED_HUMAN_CLI", cli.clone()));
     }
-    output.run(&mut cargo_test)
+    env
+}
+
+fn outcomes_result(outcomes: &[crate::test_binaries::Outcome]) -> crate::Result<()> {
+    let failed: Vec<&str> = outcomes.iter().filter(|o| !o.passed).map(|o| o.label.as_str()).collect();
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("failed: {}", failed.join(", ")))
+    }
+}
+
+/// `tests/coupling_fmi_rs.rs`: the Rust master drives the packaged FMUs and writes the ride
+/// (and the monolithic reference) that fmu-tests/test_coupling.py and test_omsimulator.py
+/// compare with, before pytest starts beside the other Rust tests.
+fn rust_master_ride(products: &Products, _: &Output) -> crate::Result<()> {
+    Products::needed(&products.fmu, "the packaged FMU")?;
+    let binaries = products.tests.get().ok_or("not run: the test binaries are missing (an earlier step failed)")?;
+    let ride: Vec<_> = binaries.iter().filter(|b| b.name == RUST_MASTER_RIDE).cloned().collect();
+    if ride.is_empty() {
+        return Err(format!("no test binary {RUST_MASTER_RIDE}"));
+    }
+    outcomes_result(&crate::test_binaries::run_all(&ride, &[], 1, &test_environment(products)))
+}
+
+/// The other test binaries, two at a time, then the doc tests.
+fn cargo_test(products: &Products, output: &Output) -> crate::Result<()> {
+    let binaries = products.tests.get().ok_or("not run: the test binaries are missing (an earlier step failed)")?;
+    let workers = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(2).min(2);
+    let outcomes = crate::test_binaries::run_all(binaries, &[RUST_MASTER_RIDE], workers, &test_environment(products));
+    let mut slowest: Vec<&crate::test_binaries::Outcome> = outcomes.iter().collect();
+    slowest.sort_by(|a, b| b.elapsed.cmp(&a.elapsed));
+    eprintln!("xtask: slowest test binaries:");
+    for o in slowest.iter().take(8) {
+        eprintln!("xtask:   {:>7.1} s  {}", o.elapsed.as_secs_f64(), o.label);
+    }
+    let mut doc = Command::new(workspace::cargo());
+    doc.args(["test", "--workspace", "--doc"]);
+    let doc_result = output.run(&mut doc).map_err(|e| format!("doc tests: {e}"));
+    outcomes_result(&outcomes).and(doc_result)
 }
 
 /// A command of the fmu-tests venv's python, told where the FMU and the CLI are.
