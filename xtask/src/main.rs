@@ -46,8 +46,10 @@ enum Command {
     /// libclang-dev and valgrind on Debian as root, and the Python virtual environment in
     /// fmu-tests/.venv on first use). Prints the wall time of every step.
     Test {
-        /// Also run the whole fmu-tests suite with the Python interpreter under valgrind
-        /// memcheck (scripts/memcheck.py; about 20 more minutes on 2 cores).
+        /// Also package and check win64 and darwin64 (installs llvm, wine64 and
+        /// gcc-mingw-w64-x86-64 on Debian as root), and run the whole fmu-tests suite with the
+        /// Python interpreter under valgrind memcheck (scripts/memcheck.py; about 20 more
+        /// minutes on 2 cores).
         #[arg(long)]
         full: bool,
     },

@@ -38,11 +38,6 @@ pub enum Binaries<'a> {
     Host,
 }
 
-/// Build the binaries of every platform and package all FMUs into `<target>/fmu`.
-pub fn build_fmus() -> crate::Result<Vec<Fmu>> {
-    build_fmus_with(Binaries::Platforms(&platforms::ALL))
-}
-
 /// Build the binaries and package all FMUs into `<target>/fmu` (`<target>/fmu-host` for the
 /// host build); returns them.
 pub fn build_fmus_with(which: Binaries) -> crate::Result<Vec<Fmu>> {
@@ -87,7 +82,16 @@ pub fn build_fmus_with(which: Binaries) -> crate::Result<Vec<Fmu>> {
         eprintln!("xtask: wrote {} ({:.0} KiB)", fmu_path.display(), size as f64 / 1024.0);
         fmus.push(Fmu { path: fmu_path, info });
     }
-    crate::ssp::write(&fmus)?;
+    // The SSP's static loads come from running SeatedHuman on this machine.
+    let host = platforms::Platform::host();
+    if binaries.iter().any(|(p, _)| *p == host) {
+        crate::ssp::write(&fmus)?;
+    } else {
+        eprintln!(
+            "xtask: SeatedHumanInVehicle.ssp not written: its static loads come from running SeatedHuman here, and {} is not among the platforms built",
+            host.folder()
+        );
+    }
     Ok(fmus)
 }
 

@@ -15,7 +15,10 @@
 //!    Rust importer tests drive the packaged FMU), and the doc tests, while the fmpy tests
 //!    in `fmu-tests/` run; among them the memcheck pass: a C importer runs every packaged FMU
 //!    binary under valgrind (`fmu-tests/test_valgrind.py`);
-//! 5. with `--full` only: the whole fmu-tests suite once more with the interpreter under
+//! 5. with `--full` only: every platform (linux64, win64, darwin64) is packaged in step 2
+//!    (after installing `llvm`, `wine64` and `gcc-mingw-w64-x86-64`), so that
+//!    `fmu-tests/test_platforms.py` checks all three; and the whole fmu-tests suite runs once
+//!    more with the interpreter under
 //!    valgrind memcheck (`scripts/memcheck.py`, about 20 minutes on 2 cores).
 //!
 //! Every step runs even when an earlier one failed (so one run shows all failures; a step
@@ -34,6 +37,8 @@ use std::time::{Duration, Instant};
 /// What earlier steps made for later ones.
 #[derive(Default)]
 struct Products {
+    /// `--full`: every platform, and the whole-suite memcheck.
+    full: bool,
     /// The packaged SeatedHuman FMU (the others lie beside it).
     fmu: OnceLock<PathBuf>,
     /// The `seated-human` CLI of the test build.
@@ -103,7 +108,7 @@ fn stages(full: bool) -> Vec<Vec<Step>> {
 pub fn run(full: bool) -> crate::Result<()> {
     let logs = workspace::target_dir().join("xtask-test");
     std::fs::create_dir_all(&logs).map_err(|e| format!("cannot create {}: {e}", logs.display()))?;
-    let products = Products::default();
+    let products = Products { full, ..Products::default() };
     let started = Instant::now();
     let mut times: Vec<(&str, Duration, Option<String>)> = Vec::new();
     let mut stage_cpu: Vec<String> = Vec::new();
@@ -196,17 +201,27 @@ fn show_log(step: &str, path: &Path) {
     let _ = out.flush();
 }
 
-/// The platforms the test command packages and checks. win64 is left out until its
-/// zig-linked DLL exports only the fmi2 functions (it exports every symbol today, see
-/// docs/platforms.md), darwin64 with it; `cargo xtask fmu` still builds all three.
-const TESTED_PLATFORMS: &[crate::platforms::Platform] = &[crate::platforms::Platform::Linux64];
-
-fn tested_platform_names() -> String {
-    TESTED_PLATFORMS.iter().map(|p| p.folder()).collect::<Vec<_>>().join(",")
+/// The platforms the test command packages and checks: linux64; with `--full` all three.
+/// The cross builds and their tools (three more release builds, Wine, MinGW, LLVM) cost
+/// about as much as the rest of the run, which must stay within 25 minutes on 2 cores.
+fn tested_platforms(full: bool) -> &'static [crate::platforms::Platform] {
+    if full {
+        &crate::platforms::ALL
+    } else {
+        &[crate::platforms::Platform::Linux64]
+    }
 }
 
-fn package(products: &Products, _: &Output) -> crate::Result<()> {
-    let fmus = crate::package::build_fmus_with(crate::package::Binaries::Platforms(TESTED_PLATFORMS))?;
+fn tested_platform_names(full: bool) -> String {
+    tested_platforms(full).iter().map(|p| p.folder()).collect::<Vec<_>>().join(",")
+}
+
+fn package(products: &Products, output: &Output) -> crate::Result<()> {
+    if products.full {
+        // the cross linkers, llvm-lipo and Wine of the platform tests
+        ensure_debian_packages(&crate::platforms::SYSTEM_PACKAGES, output)?;
+    }
+    let fmus = crate::package::build_fmus_with(crate::package::Binaries::Platforms(tested_platforms(products.full)))?;
     if let Some(fmu) = fmus.into_iter().find(|f| f.info.model_identifier == "SeatedHuman") {
         let _ = products.fmu.set(fmu.path);
     }
@@ -282,7 +297,7 @@ fn python_command(products: &Products) -> crate::Result<Command> {
     command.env("CARGO_TARGET_DIR", workspace::target_dir());
     command.env("SEATED_HUMAN_FMU", Products::needed(&products.fmu, "the packaged FMU")?);
     command.env("SEATED_HUMAN_CLI", Products::needed(&products.cli, "the seated-human CLI")?);
-    command.env("SEATED_HUMAN_PLATFORMS", tested_platform_names());
+    command.env("SEATED_HUMAN_PLATFORMS", tested_platform_names(products.full));
     Ok(command)
 }
 
@@ -333,11 +348,17 @@ fn python_env(products: &Products, output: &Output) -> crate::Result<()> {
 
 /// Debian packages the tests need: `libclang-dev` for the bindings of the `fmi` importer
 /// crate (a dev-dependency, tests/importer_fmi_crate.rs; bindgen needs libclang) and
-/// `valgrind` for the memcheck tests of the FMU binaries. Installed when missing and this
-/// runs as root with apt-get; otherwise says what is missing (the tests needing them fail).
+/// `valgrind` for the memcheck tests of the FMU binaries.
 fn ensure_system_packages() -> crate::Result<()> {
-    let missing: Vec<&str> = [("libclang-dev", "bindgen of the fmi importer crate"), ("valgrind", "the memcheck tests of the FMU binaries")]
-        .into_iter()
+    let packages = [("libclang-dev", "bindgen of the fmi importer crate"), ("valgrind", "the memcheck tests of the FMU binaries")];
+    ensure_debian_packages(&packages, &Output::Terminal)
+}
+
+/// Installs the (package, what needs it) that are missing, when this runs as root with
+/// apt-get; otherwise says what is missing (the steps needing them fail, saying why).
+fn ensure_debian_packages(packages: &[(&str, &str)], output: &Output) -> crate::Result<()> {
+    let missing: Vec<&str> = packages
+        .iter()
         .filter(|(package, _)| {
             !Command::new("dpkg-query")
                 .args(["-W", "-f=${Status}", package])
@@ -345,7 +366,7 @@ fn ensure_system_packages() -> crate::Result<()> {
                 .map(|o| String::from_utf8_lossy(&o.stdout).contains("install ok installed"))
                 .unwrap_or(false)
         })
-        .map(|(package, why)| {
+        .map(|&(package, why)| {
             eprintln!("xtask: {package} is not installed ({why})");
             package
         })
@@ -365,7 +386,7 @@ fn ensure_system_packages() -> crate::Result<()> {
     for args in [&["update", "-qq"][..], &install[..]] {
         let mut apt_get = Command::new("apt-get");
         apt_get.args(args).env("DEBIAN_FRONTEND", "noninteractive");
-        workspace::run(&mut apt_get, &workspace::root())?;
+        output.run(&mut apt_get)?;
     }
     Ok(())
 }
