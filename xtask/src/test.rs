@@ -194,6 +194,10 @@ fn log_name(step: &str) -> String {
 }
 
 fn show_log(step: &str, path: &Path) {
+    // a step that ran no command through its log (e.g. packaging, which prints as it goes)
+    if !path.exists() {
+        return;
+    }
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| format!("(no output: {e})\n"));
     use std::io::Write;
     let mut out = std::io::stdout().lock();
