@@ -573,10 +573,10 @@ pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize
     // Measurement-chain effects act on force channels: the fixture mass on the apparent
     // mass only, delay and low-pass also on the spine transfer.
     let has = |name: &str| records.iter().any(|r| r.channels.iter().any(|c| c.name == name));
+    // time-domain effects need time-series records at clearly different levels
+    let level_records = residual_before.peak_frequency_level_exponent.is_some() && records.iter().any(|r| r.time_series.is_some());
     let applies = |e: &Effect| {
-        let level_records = residual_before.peak_frequency_level_exponent.is_some() && records.iter().any(|r| r.time_series.is_some());
         let force_measured = has("apparent_mass") || (*e != Effect::MeasurementMass && has("spine_transfer"));
-        // time-domain effects need time-series records at clearly different levels
         (!e.is_time_domain() || level_records) && (!e.is_measurement() || force_measured)
     };
     let eligible: Vec<Effect> = o.effects.iter().copied().filter(applies).collect();

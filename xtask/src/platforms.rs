@@ -137,21 +137,14 @@ pub fn build(platforms: &[Platform]) -> crate::Result<Vec<(Platform, Vec<u8>)>> 
     let zigbuild = prepare(platforms)?;
     let started = Instant::now();
     let (with_gcc, with_zig): (Vec<Platform>, Vec<Platform>) = platforms.iter().partition(|p| p.linked_by_gcc());
-    if !with_zig.is_empty() {
-        let mut cargo = fmu_build_command(Some(&zigbuild));
-        for platform in &with_zig {
-            for target in platform.rust_targets() {
-                cargo.args(["--target", &zig_target(target)]);
-            }
+    // one cargo invocation per linker: zig's (targets with the glibc floor) and plain cargo's
+    for (group, tools) in [(&with_zig, Some(&zigbuild)), (&with_gcc, None)] {
+        if group.is_empty() {
+            continue;
         }
-        workspace::run(&mut cargo, &workspace::root())?;
-    }
-    if !with_gcc.is_empty() {
-        let mut cargo = fmu_build_command(None);
-        for platform in &with_gcc {
-            for target in platform.rust_targets() {
-                cargo.args(["--target", target]);
-            }
+        let mut cargo = fmu_build_command(tools);
+        for target in group.iter().flat_map(|p| p.rust_targets()) {
+            cargo.args(["--target", &if tools.is_some() { zig_target(target) } else { target.to_string() }]);
         }
         workspace::run(&mut cargo, &workspace::root())?;
     }

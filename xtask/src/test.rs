@@ -50,7 +50,7 @@ struct Products {
 }
 
 impl Products {
-    fn needed<'a>(item: &'a OnceLock<PathBuf>, what: &str) -> crate::Result<&'a PathBuf> {
+    fn needed<'a, T>(item: &'a OnceLock<T>, what: &str) -> crate::Result<&'a T> {
         item.get().ok_or_else(|| format!("not run: {what} is missing (an earlier step failed)"))
     }
 }
@@ -61,19 +61,22 @@ pub enum Output {
     Log(PathBuf),
 }
 
+fn open_log(path: &Path) -> crate::Result<File> {
+    File::options().create(true).append(true).open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))
+}
+
 impl Output {
     /// Sends the command's stderr to the log (or leaves it on the terminal).
     pub fn redirect_stderr(&self, command: &mut Command) -> crate::Result<()> {
         if let Output::Log(path) = self {
-            let log = File::options().create(true).append(true).open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
-            command.stdin(Stdio::null()).stderr(log);
+            command.stdin(Stdio::null()).stderr(open_log(path)?);
         }
         Ok(())
     }
 
     fn run(&self, command: &mut Command) -> crate::Result<()> {
         if let Output::Log(path) = self {
-            let log = File::options().create(true).append(true).open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+            let log = open_log(path)?;
             let copy = log.try_clone().map_err(|e| format!("cannot open {}: {e}", path.display()))?;
             command.stdin(Stdio::null()).stdout(log).stderr(copy);
         }
@@ -270,7 +273,7 @@ fn outcomes_result(outcomes: &[crate::test_binaries::Outcome]) -> crate::Result<
 /// compare with, before pytest starts beside the other Rust tests.
 fn rust_master_ride(products: &Products, _: &Output) -> crate::Result<()> {
     Products::needed(&products.fmu, "the packaged FMU")?;
-    let binaries = products.tests.get().ok_or("not run: the test binaries are missing (an earlier step failed)")?;
+    let binaries = Products::needed(&products.tests, "the list of test binaries")?;
     let ride: Vec<_> = binaries.iter().filter(|b| b.name == RUST_MASTER_RIDE).cloned().collect();
     if ride.is_empty() {
         return Err(format!("no test binary {RUST_MASTER_RIDE}"));
@@ -280,7 +283,7 @@ fn rust_master_ride(products: &Products, _: &Output) -> crate::Result<()> {
 
 /// The other test binaries, two at a time, then the doc tests.
 fn cargo_test(products: &Products, output: &Output) -> crate::Result<()> {
-    let binaries = products.tests.get().ok_or("not run: the test binaries are missing (an earlier step failed)")?;
+    let binaries = Products::needed(&products.tests, "the list of test binaries")?;
     let workers = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(2).min(2);
     let outcomes = crate::test_binaries::run_all(binaries, &[RUST_MASTER_RIDE], workers, &test_environment(products));
     let mut slowest: Vec<&crate::test_binaries::Outcome> = outcomes.iter().collect();

@@ -17,7 +17,7 @@ use std::time::{Duration, Instant};
 /// One test executable and where cargo would run it.
 #[derive(Clone)]
 pub struct TestBinary {
-    /// `tests/<name>.rs`, `lib` (unit tests) or `bin <name>`, for the report.
+    /// `tests/<name>.rs`, `<crate>: unit tests` or `bin <name>: unit tests`, for the report.
     pub label: String,
     pub name: String,
     pub executable: PathBuf,
@@ -69,11 +69,10 @@ fn test_artifact(line: &str) -> Option<TestBinary> {
     let name = message.pointer("/target/name")?.as_str()?.to_string();
     let kind = message.pointer("/target/kind/0")?.as_str()?;
     let package_dir = PathBuf::from(message.get("manifest_path")?.as_str()?).parent()?.to_path_buf();
-    let package = package_dir.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let label = match kind {
         "test" => format!("tests/{name}.rs"),
-        "lib" => format!("{package}: unit tests"),
-        other => format!("{package}: {other} {name}"),
+        "lib" => format!("{name}: unit tests"),
+        other => format!("{other} {name}: unit tests"),
     };
     Some(TestBinary { label, name, executable, package_dir })
 }
@@ -140,7 +139,8 @@ mod tests {
         assert_eq!((b.label.as_str(), b.name.as_str()), ("tests/calibration_loop.rs", "calibration_loop"));
         assert_eq!(b.executable, PathBuf::from("/w/target/debug/deps/calibration_loop-1"));
         assert_eq!(b.package_dir, PathBuf::from("/w"));
-        assert_eq!(test_artifact(&artifact("lib", "seated_human", true)).unwrap().label, "w: unit tests");
+        assert_eq!(test_artifact(&artifact("lib", "seated_human", true)).unwrap().label, "seated_human: unit tests");
+        assert_eq!(test_artifact(&artifact("bin", "xtask", true)).unwrap().label, "bin xtask: unit tests");
     }
 
     #[test]
