@@ -140,7 +140,7 @@ fn time_domain_prediction_is_independent_of_the_sampling_rate() {
     let nperseg = 8192;
     let bands: Vec<Vec<usize>> = (1..20).map(|b| (8 * b..8 * b + 8).collect()).collect();
     let bins = vec![("apparent_mass".to_string(), bands.clone()), ("sth".to_string(), bands)];
-    let full = TimeSeriesDrive { sample_rate_hz: fs, seat_az: drive.clone(), nperseg, band_bins: bins.clone() };
+    let full = TimeSeriesDrive { record_period_s: 1.0 / fs, timing: seated_human::calibration::model::DriveTiming::Continuous, sample_rate_hz: fs, seat_az: drive.clone(), nperseg, band_bins: bins.clone() };
     let decimated = TimeSeriesDrive::new(&drive, fs, nperseg, bins, 20.0);
     assert_eq!(decimated.sample_rate_hz, 128.0);
     assert_eq!(decimated.nperseg, 1024);

@@ -528,6 +528,8 @@ pub struct Summary {
     pub error_after: f64,
     pub noise_error: f64,
     pub effect_class: String,
+    /// How the records' drive reached the body between samples ([`model::DriveTiming`]).
+    pub drive_timing: model::DriveTiming,
     pub effect_parameters: serde_json::Map<String, serde_json::Value>,
     pub confidence: f64,
     pub confidence_basis: String,
@@ -554,6 +556,86 @@ pub struct Outcome {
 
 pub const METRIC: &str = "sqrt(mean over channels c of sum|H_model - H_meas|^2 / sum|H_meas|^2), sums over all records and valid frequency bands; channels: apparent_mass = seat_Fz/seat_az [kg], sth = head_az/seat_az when measured";
 
+/// At noise level: within twice the noise power plus a model-form tolerance of 1.5 % NRMS
+/// (band averaging and window bias of the estimator stay below it).
+fn at_noise_level(error: f64, noise: f64) -> bool {
+    error * error <= 2.0 * noise * noise + 0.015f64.powi(2)
+}
+
+/// The acceptance rule of an addition to a fit (an effect, or a held drive timing): BIC
+/// lower by at least 10 and at most 25 % of the residual power above noise left.
+fn explains_residual(before: &Candidate, after: &Candidate, noise: f64) -> bool {
+    let excess_before = before.error * before.error - noise * noise;
+    let excess_after = after.error * after.error - noise * noise;
+    after.bic - before.bic < -10.0 && excess_after <= 0.25 * excess_before
+}
+
+/// The acceptance rule of a held drive timing: BIC lower by at least 10 and at most 25 % of
+/// the residual power above noise left (none left when the continuous fit is already
+/// within noise).
+fn timing_explains(continuous: &Candidate, held: &Candidate, noise: f64) -> bool {
+    let excess_before = continuous.error * continuous.error - noise * noise;
+    let excess_after = held.error * held.error - noise * noise;
+    held.bic - continuous.bic < -10.0 && excess_after <= 0.25 * excess_before.max(0.0)
+}
+
+/// The records with every time-series drive given `timing`.
+fn with_timing(records: &[Measured], timing: model::DriveTiming) -> Vec<Measured> {
+    let mut out = records.to_vec();
+    for d in out.iter_mut().filter_map(|r| r.time_series.as_mut()) {
+        d.timing = timing;
+    }
+    out
+}
+
+/// The drive timing of the time-series records ([`model::DriveTiming`]): continuous, unless
+/// a held timing (no parameter of its own, the period is the record's) refitted meets
+/// [`timing_explains`] against the continuous base fit. The held
+/// timing costed best at the continuous fit's values is the one refitted. Returns the
+/// records, the base fit and the timing, with a note when a held timing was chosen.
+fn choose_timing(subject: &crate::model::seated_human::SeatedHumanParameters, records: Vec<Measured>, base: Candidate, noise: f64, o: &Options) -> (Vec<Measured>, Candidate, model::DriveTiming, Option<String>) {
+    let continuous = model::DriveTiming::Continuous;
+    if !records.iter().any(|r| r.time_series.is_some()) {
+        return (records, base, continuous, None);
+    }
+    let norms = channel_norms(&records);
+    let cost_at = |values: &[f64], timed: &[Measured]| -> Option<f64> {
+        let biased = model::with_estimator_bias(subject, Effect::None, values, timed)?;
+        let pred = model::predict(subject, Effect::None, values, &biased)?;
+        Some(residual_vector(&biased, &pred, &norms).iter().map(|v| v * v).sum::<f64>())
+    };
+    // The continuous fit may have bent the parameters towards the timing's phase: each held
+    // timing is costed at the default values and at the continuous fit's.
+    let default_values: Vec<f64> = model::base_params().iter().map(|s| s.start).collect();
+    let mut best: Option<(f64, model::DriveTiming, Vec<Measured>, Vec<f64>)> = None;
+    for timing in model::DriveTiming::HELD {
+        let timed = with_timing(&records, timing);
+        for values in [&default_values, &base.values] {
+            if let Some(cost) = cost_at(values, &timed) {
+                if best.as_ref().map_or(true, |b| cost < b.0) {
+                    best = Some((cost, timing, timed.clone(), values.clone()));
+                }
+            }
+        }
+    }
+    let Some((cost, timing, timed, start)) = best else { return (records, base, continuous, None) };
+    if cost >= base.error * base.error {
+        return (records, base, continuous, None);
+    }
+    let f = fit(subject, Effect::None, &timed, Some(&start), o);
+    match f {
+        Some(held) if timing_explains(&base, &held, noise) => {
+            let period_ms = timed.iter().find_map(|r| r.time_series.as_ref()).map_or(0.0, |d| 1e3 * d.record_period_s);
+            let note = format!(
+                "drive timing {}: the records behave as a drive held over each sample ({period_ms:.3} ms, a co-simulation master without input derivatives) and are compared so; base fit error {:.4} → {:.4}, ΔBIC {:+.1}",
+                timing.name(), base.error, held.error, held.bic - base.bic
+            );
+            (timed, held, timing, Some(note))
+        }
+        _ => (records, base, continuous, None),
+    }
+}
+
 /// The whole loop. `progress(step, total, message)` is called as it goes.
 pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Outcome, String> {
     let t0 = std::time::Instant::now();
@@ -561,15 +643,18 @@ pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize
     let (records, notes) = prepare(ds, o)?;
     let total = 2 + o.effects.len();
     progress(0, total, "base fit");
+    let mut notes = notes;
     let norms = channel_norms(&records);
+    let continuous_base = fit(&subject, Effect::None, &records, None, o).ok_or("base fit failed")?;
+    let noise = analyse_residual(&records, &continuous_base.predictions).noise_error;
+    let (records, mut base, drive_timing, timing_note) = choose_timing(&subject, records, continuous_base, noise, o);
+    notes.extend(timing_note);
+    let residual_before = analyse_residual(&records, &base.predictions);
     let start: Vec<f64> = model::base_params().iter().map(|s| s.start).collect();
     let default_prediction = model::with_estimator_bias(&subject, Effect::None, &start, &records)
         .and_then(|biased| model::predict(&subject, Effect::None, &start, &biased))
         .ok_or("the default model could not be evaluated")?;
     let error_default = residual_vector(&records, &default_prediction, &norms).iter().map(|v| v * v).sum::<f64>().sqrt();
-    let mut base = fit(&subject, Effect::None, &records, None, o).ok_or("base fit failed")?;
-    let residual_before = analyse_residual(&records, &base.predictions);
-    let noise = residual_before.noise_error;
     // Measurement-chain effects act on force channels: the fixture mass on the apparent
     // mass only, delay and low-pass also on the spine transfer.
     let has = |name: &str| records.iter().any(|r| r.channels.iter().any(|c| c.name == name));
@@ -601,16 +686,10 @@ pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize
     let weight = |b: f64| (-(b - min_bic) / 2.0).exp();
     let wsum = weight(base.bic) + candidates.iter().map(|c| weight(c.bic)).sum::<f64>();
     let e_b = base.error;
-    // At noise level: within twice the noise power plus a model-form tolerance of 1.5 % NRMS
-    // (band averaging and window bias of the estimator stay below it).
-    let at_noise = e_b * e_b <= 2.0 * noise * noise + 0.015f64.powi(2);
+    let at_noise = at_noise_level(e_b, noise);
     let (class, selected, confidence, decision) = if at_noise {
         ("none".to_string(), base.clone(), weight(base.bic) / wsum, format!("base fit error {e_b:.4} is at the noise level ({noise:.4}): nothing added"))
-    } else if let Some(best) = candidates.first().filter(|c| {
-        let excess_before = e_b * e_b - noise * noise;
-        let excess_after = c.error * c.error - noise * noise;
-        c.delta_bic_vs_base < -10.0 && excess_after <= 0.25 * excess_before
-    }) {
+    } else if let Some(best) = candidates.first().filter(|c| explains_residual(&base, c, noise)) {
         let second = candidates.get(1).map(|c| format!("; runner-up {} (ΔBIC {:+.1})", c.name, c.bic - best.bic)).unwrap_or_default();
         (best.name.clone(), best.clone(), weight(best.bic) / wsum, format!("{} lowers BIC by {:.1} and removes {:.0} % of the residual power above noise{second}", best.name, -best.delta_bic_vs_base, 100.0 * (1.0 - (best.error.powi(2) - noise.powi(2)) / (e_b * e_b - noise * noise))))
     } else {
@@ -649,6 +728,7 @@ pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize
         error_after: selected.error,
         noise_error: noise,
         effect_class: class,
+        drive_timing,
         effect_parameters,
         confidence,
         confidence_basis: "BIC posterior weight exp(-BIC/2) normalised over the base model and all fitted candidates".into(),

@@ -169,10 +169,60 @@ pub struct Measured {
     pub estimator_bias: Vec<(C64, C64)>,
 }
 
+/// How the body received the drive of a time-series record between the record's samples.
+/// A rig's accelerometer samples a continuous, band-limited motion. A record made by an FMU
+/// master that sets the input at each communication point without input derivatives
+/// (fmpy's default) drove the body with each sample held over the following sample period
+/// (zero-order hold); the response read at the end of that period is then half a period
+/// late relative to the drive samples, and so is the whole measured FRF:
+/// H_held(f) = H(f)·sinc(fT)·e^(−jπfT) (images of the hold at f ± k/T fold back below
+/// 1e-3 of H at 20 Hz for T ≤ 4 ms). Recording the FMU's own input variable at the step
+/// end instead (the held value, one period late) makes the response half a period early.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DriveTiming {
+    /// Samples of a continuous drive (the default for every record).
+    Continuous,
+    /// Each sample held over the next sample period; the response paired with the sample
+    /// at the end of the period: the response lags the drive samples by T/2.
+    HeldResponseLags,
+    /// Each sample held over the next sample period; the response paired with the held
+    /// sample, stamped at the end of the period: the response leads the drive samples by T/2.
+    HeldResponseLeads,
+}
+
+impl DriveTiming {
+    /// The two held timings tried against the continuous one.
+    pub const HELD: [DriveTiming; 2] = [DriveTiming::HeldResponseLags, DriveTiming::HeldResponseLeads];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            DriveTiming::Continuous => "continuous",
+            DriveTiming::HeldResponseLags => "held_response_lags",
+            DriveTiming::HeldResponseLeads => "held_response_leads",
+        }
+    }
+
+    /// Factor on every response/drive ratio at `frequency_hz` for the sample period `period_s`.
+    pub fn factor(self, period_s: f64, frequency_hz: f64) -> C64 {
+        let x = PI * frequency_hz * period_s;
+        let sinc = if x == 0.0 { 1.0 } else { x.sin() / x };
+        match self {
+            DriveTiming::Continuous => C64::new(1.0, 0.0),
+            DriveTiming::HeldResponseLags => C64::from_polar(sinc, -x),
+            DriveTiming::HeldResponseLeads => C64::from_polar(sinc, x),
+        }
+    }
+}
+
 /// What a time-domain prediction of a record needs: the measured seat acceleration and the
 /// estimator settings and band bins of its measured FRFs.
 #[derive(Debug, Clone)]
 pub struct TimeSeriesDrive {
+    /// Sample period of the record as measured [s] (before any decimation).
+    pub record_period_s: f64,
+    /// How the drive reached the body between the record's samples.
+    pub timing: DriveTiming,
     pub sample_rate_hz: f64,
     pub seat_az: Vec<f64>,
     /// Welch segment length of the measured H1.
@@ -188,12 +238,13 @@ impl TimeSeriesDrive {
     /// FFT low-pass at 0.4·f_s/D: the H1 bins stay the same frequencies (segment nperseg/D),
     /// and a 1 kHz record costs what a 128 Hz one does.
     pub fn new(seat_az: &[f64], sample_rate_hz: f64, nperseg: usize, band_bins: Vec<(String, Vec<Vec<usize>>)>, f_top_hz: f64) -> TimeSeriesDrive {
+        let (record_period_s, timing) = (1.0 / sample_rate_hz, DriveTiming::Continuous);
         let mut factor = 1usize;
         while nperseg % (2 * factor) == 0 && nperseg / (2 * factor) >= 64 && sample_rate_hz / (2 * factor) as f64 >= (5.0 * f_top_hz).max(128.0) {
             factor *= 2;
         }
         if factor == 1 {
-            return TimeSeriesDrive { sample_rate_hz, seat_az: seat_az.to_vec(), nperseg, band_bins };
+            return TimeSeriesDrive { record_period_s, timing, sample_rate_hz, seat_az: seat_az.to_vec(), nperseg, band_bins };
         }
         use rustfft::FftPlanner;
         let n = seat_az.len();
@@ -208,7 +259,12 @@ impl TimeSeriesDrive {
         }
         planner.plan_fft_inverse(n).process(&mut x);
         let seat_az = x.iter().step_by(factor).map(|v| v.re / n as f64).collect();
-        TimeSeriesDrive { sample_rate_hz: sample_rate_hz / factor as f64, seat_az, nperseg: nperseg / factor, band_bins }
+        TimeSeriesDrive { record_period_s, timing, sample_rate_hz: sample_rate_hz / factor as f64, seat_az, nperseg: nperseg / factor, band_bins }
+    }
+
+    /// [`DriveTiming::factor`] of this record at `frequency_hz`.
+    pub fn timing_factor(&self, frequency_hz: f64) -> C64 {
+        self.timing.factor(self.record_period_s, frequency_hz)
     }
 }
 
@@ -467,6 +523,66 @@ pub fn pelvis_deflection_rms_m(p: &SeatedHumanParameters, drive: &TimeSeriesDriv
     Some((e.iter().map(|v| v * v).sum::<f64>() / e.len().max(1) as f64).sqrt())
 }
 
+/// Images of the hold summed on each side by [`held_frf`]: the k-th image's term falls
+/// at least as 1/k² (sinc times an FRF falling at least as 1/f). Against the FMU's own held
+/// records at 256 Hz (tests/calibration_fmu_postures.rs) the mean scaled deviation of the
+/// model from the H1 is 0.40 with 2 images, 0.17 with 8 (the estimator's error is 1).
+const HOLD_IMAGES: i32 = 4;
+
+/// Every how many frequencies the hold's images are evaluated (see [`held_frf`]).
+const IMAGE_GRID: usize = 16;
+
+/// The sampled FRF of `outputs` to input `input` at `frequencies_hz` for the record's drive
+/// timing: the continuous FRF for a continuous drive; for a held drive the exact FRF of the
+/// sampled system, Σₖ H(f + k/T)·sinc((f + k/T)T)·e^(−jπ(f + k/T)T) (the hold's images
+/// folded back by the sampling, k = −[`HOLD_IMAGES`]..[`HOLD_IMAGES`]), times e^(j2πfT)
+/// when the response is paired with the held sample.
+fn held_frf(model: &SeatedHuman, outputs: &[usize], input: usize, frequencies_hz: &[f64], drive: &TimeSeriesDrive) -> Option<Vec<Vec<C64>>> {
+    let column = |h: Vec<DMatrix<C64>>| -> Vec<Vec<C64>> { h.iter().map(|m| m.column(0).iter().copied().collect()).collect() };
+    if drive.timing == DriveTiming::Continuous {
+        return Some(column(fast_frf(model, outputs, &[input], frequencies_hz)?));
+    }
+    let period = drive.record_period_s;
+    let lag = DriveTiming::HeldResponseLags;
+    let weighted = |freqs: &[f64], image: i32| -> Option<Vec<Vec<C64>>> {
+        let shifted: Vec<f64> = freqs.iter().map(|f| f + image as f64 / period).collect();
+        let h = column(fast_frf(model, outputs, &[input], &shifted)?);
+        Some(h.into_iter().zip(&shifted).map(|(h, &f)| h.iter().map(|v| v * lag.factor(period, f)).collect()).collect())
+    };
+    let mut sum = weighted(frequencies_hz, 0)?;
+    // The images lie at |f| ≥ 1/T − f, far above the modes: smooth in f, evaluated on every
+    // IMAGE_GRID-th frequency and interpolated linearly between.
+    let coarse: Vec<usize> = (0..frequencies_hz.len()).step_by(IMAGE_GRID).chain(std::iter::once(frequencies_hz.len().saturating_sub(1))).collect();
+    let coarse_f: Vec<f64> = coarse.iter().map(|&i| frequencies_hz[i]).collect();
+    for image in (-HOLD_IMAGES..=HOLD_IMAGES).filter(|&k| k != 0) {
+        let h = weighted(&coarse_f, image)?;
+        for w in 0..coarse.len().saturating_sub(1) {
+            let (a, b) = (coarse[w], coarse[w + 1]);
+            for i in a..=b.min(frequencies_hz.len() - 1) {
+                if i == b && w + 2 < coarse.len() {
+                    continue;
+                }
+                let t = if b > a { (frequencies_hz[i] - frequencies_hz[a]) / (frequencies_hz[b] - frequencies_hz[a]) } else { 0.0 };
+                for (o, total) in sum[i].iter_mut().enumerate() {
+                    *total += h[w][o] * (1.0 - t) + h[w + 1][o] * t;
+                }
+            }
+        }
+        if coarse.len() == 1 {
+            for (o, total) in sum[0].iter_mut().enumerate() {
+                *total += h[0][o];
+            }
+        }
+    }
+    if drive.timing == DriveTiming::HeldResponseLeads {
+        for (total, f) in sum.iter_mut().zip(frequencies_hz) {
+            let advance = C64::from_polar(1.0, 2.0 * PI * f * period);
+            total.iter_mut().for_each(|t| *t *= advance);
+        }
+    }
+    Some(sum)
+}
+
 /// Upper end of the model FRF evaluated for the estimator's view: above the highest
 /// analysed bin by this share of it plus 1 Hz (what leaks into the bins through the Hann
 /// window's side lobes beyond that is below 1e-5).
@@ -489,7 +605,7 @@ pub fn estimator_view(p: &SeatedHumanParameters, drive: &TimeSeriesDrive) -> Opt
     let f_limit = (f_top * (1.0 + ESTIMATOR_VIEW_MARGIN.0) + ESTIMATOR_VIEW_MARGIN.1).min(0.5 * fs);
     let bins: Vec<usize> = (1..n.div_ceil(2)).take_while(|&k| k as f64 * fs / n as f64 <= f_limit).collect();
     let freqs: Vec<f64> = bins.iter().map(|&k| k as f64 * fs / n as f64).collect();
-    let h = fast_frf(&model, &outputs, &[sz], &freqs)?;
+    let h = held_frf(&model, &outputs, sz, &freqs, drive)?;
     let mut planner = FftPlanner::<f64>::new();
     let mut x: Vec<C64> = drive.seat_az.iter().map(|v| C64::new(*v, 0.0)).collect();
     planner.plan_fft_forward(n).process(&mut x);
@@ -499,7 +615,7 @@ pub fn estimator_view(p: &SeatedHumanParameters, drive: &TimeSeriesDrive) -> Opt
         let c = usize::from(name == "sth");
         let mut y = vec![C64::default(); n];
         for (j, &k) in bins.iter().enumerate() {
-            y[k] = h[j][(c, 0)] * x[k];
+            y[k] = h[j][c] * x[k];
             y[n - k] = y[k].conj();
         }
         inverse.process(&mut y);
@@ -532,7 +648,8 @@ pub fn with_estimator_bias(subject: &SeatedHumanParameters, effect: Effect, valu
                     let Some(drive) = &r.time_series else { return Some(Vec::new()) };
                     let view = estimator_view(core, drive)?;
                     let exact = predict_core(core, &r.frequencies_hz)?;
-                    Some(view.iter().zip(exact).map(|(v, e)| (v.0 - e.0, v.1 - e.1)).collect())
+                    let timed = exact.iter().zip(&r.frequencies_hz).map(|(e, &f)| (e.0 * drive.timing_factor(f), e.1 * drive.timing_factor(f)));
+                    Some(view.iter().zip(timed).map(|(v, e)| (v.0 - e.0, v.1 - e.1)).collect())
                 })
             })
             .collect();
@@ -556,11 +673,15 @@ pub fn predict(subject: &SeatedHumanParameters, effect: Effect, values: &[f64], 
             }
         };
         let bias = |i: usize| r.estimator_bias.get(i).copied().unwrap_or_default();
+        let timing = |f: f64| r.time_series.as_ref().map_or(C64::new(1.0, 0.0), |d| d.timing_factor(f));
         out.push(
             pred.into_iter()
                 .zip(&r.frequencies_hz)
                 .enumerate()
-                .map(|(i, ((am, sth, spine), f))| (measurement(effect, values, *f, am + bias(i).0), sth + bias(i).1, force_channel(effect, values, *f, spine)))
+                .map(|(i, ((am, sth, spine), &f))| {
+                    let k = timing(f);
+                    (measurement(effect, values, f, am * k + bias(i).0), sth * k + bias(i).1, force_channel(effect, values, f, spine * k))
+                })
                 .collect::<Vec<_>>(),
         );
     }
@@ -574,11 +695,12 @@ pub fn predict(subject: &SeatedHumanParameters, effect: Effect, values: &[f64], 
                 Some(h) => h.join().ok().flatten(),
             }).collect()
         });
-        for (pred, change) in out.iter_mut().zip(changes) {
+        for ((pred, change), r) in out.iter_mut().zip(changes).zip(records) {
             let change = change?;
-            for (p, (d_am, d_sth)) in pred.iter_mut().zip(change) {
-                p.0 += d_am;
-                p.1 += d_sth;
+            for ((p, (d_am, d_sth)), &f) in pred.iter_mut().zip(change).zip(&r.frequencies_hz) {
+                let k = r.time_series.as_ref().map_or(C64::new(1.0, 0.0), |d| d.timing_factor(f));
+                p.0 += d_am * k;
+                p.1 += d_sth * k;
             }
         }
     }

@@ -60,10 +60,10 @@ fn esc(s: &str) -> String {
 pub fn html(o: &Outcome) -> String {
     let s = &o.summary;
     let mut body = format!(
-        "<h1>SeatedHuman calibration</h1><p>Subject: {} kg, {} m, {} posture. Records: {}.</p>\
+        "<h1>SeatedHuman calibration</h1><p>Subject: {} kg, {} m, {} posture. Records: {}. Drive timing: {}.</p>\
          <table border=1 cellpadding=4><tr><th>error (default model)</th><th>error_before (base fit)</th><th>error_after</th><th>noise level</th><th>effect_class</th><th>confidence</th></tr>\
          <tr><td>{:.4}</td><td>{:.4}</td><td>{:.4}</td><td>{:.4}</td><td><b>{}</b></td><td>{:.3}</td></tr></table><p>{}</p><p><small>Metric: {}</small></p>",
-        s.subject.mass_kg, s.subject.height_m, esc(&s.subject.posture), esc(&s.records.join(", ")),
+        s.subject.mass_kg, s.subject.height_m, esc(&s.subject.posture), esc(&s.records.join(", ")), s.drive_timing.name(),
         s.error_default, s.error_before, s.error_after, s.noise_error, esc(&s.effect_class), s.confidence, esc(&s.decision), esc(&s.metric)
     );
     body += "<h2>Candidates</h2><table border=1 cellpadding=4><tr><th>effect</th><th>error</th><th>BIC</th><th>ΔBIC vs base</th><th>parameters</th></tr>";

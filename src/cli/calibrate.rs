@@ -100,8 +100,8 @@ pub fn run_calibrate(a: &CalibrateArgs, subject: &SeatedHumanParameters, out: &m
     let s = &outcome.summary;
     writeln!(
         out,
-        "effect_class {} (confidence {:.3}); error default {:.4}, before {:.4}, after {:.4}, noise {:.4}; {:.1} s\n{}",
-        s.effect_class, s.confidence, s.error_default, s.error_before, s.error_after, s.noise_error, s.runtime_s, s.decision
+        "effect_class {} (confidence {:.3}); drive timing {}; error default {:.4}, before {:.4}, after {:.4}, noise {:.4}; {:.1} s\n{}",
+        s.effect_class, s.confidence, s.drive_timing.name(), s.error_default, s.error_before, s.error_after, s.noise_error, s.runtime_s, s.decision
     )
     .map_err(|e| err(e.to_string()))
 }
