@@ -175,9 +175,9 @@ pub struct Measured {
 /// (fmpy's default) drove the body with each sample held over the following sample period
 /// (zero-order hold); the response read at the end of that period is then half a period
 /// late relative to the drive samples, and so is the whole measured FRF:
-/// H_held(f) = H(f)·sinc(fT)·e^(−jπfT) (images of the hold at f ± k/T fold back below
-/// 1e-3 of H at 20 Hz for T ≤ 4 ms). Recording the FMU's own input variable at the step
-/// end instead (the held value, one period late) makes the response half a period early.
+/// H_held(f) = H(f)·sinc(fT)·e^(−jπfT), plus the hold's images folded back by the
+/// sampling (see `held_frf`). Recording the FMU's own input variable at the step end
+/// instead (the held value, one period late) makes the response half a period early.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum DriveTiming {
