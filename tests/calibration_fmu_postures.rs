@@ -40,11 +40,10 @@ fn random_drive(n: usize, fs: f64, level: f64, seed: u64) -> Vec<f64> {
 /// piecewise-linear one).
 const STEPS_PER_SAMPLE: usize = 4;
 
-/// (seat_Fz, head_az) of the FMU driven by `seat_az` sampled at `fs` (floor still), the
-/// outputs read at each sample time after its input is set.
-fn fmu_record(posture: i32, feet_on_seat: bool, mass_kg: f64, height_m: f64, seat_az: &[f64], fs: f64) -> (Vec<f64>, Vec<f64>) {
-    let log = Log::default();
-    let c = common::instantiate_fmu(&log, GUID);
+/// A SeatedHuman instance of the subject, initialised (the feet on the moving footrest
+/// when `feet_on_seat`, else on a still floor).
+fn initialised_subject(log: &Log, posture: i32, feet_on_seat: bool, mass_kg: f64, height_m: f64) -> fmi2Component {
+    let c = common::instantiate_fmu(log, GUID);
     assert_eq!(fmi2SetInteger(c, &vr::POSTURE, 1, &posture), fmi2Status::fmi2OK);
     let feet = if feet_on_seat { fmi2True } else { fmi2False };
     assert_eq!(fmi2SetBoolean(c, &vr::FEET_ON_SEAT, 1, &feet), fmi2Status::fmi2OK);
@@ -54,6 +53,14 @@ fn fmu_record(posture: i32, feet_on_seat: bool, mass_kg: f64, height_m: f64, sea
     assert_eq!(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
     assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
     assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK, "{:?}", log.take());
+    c
+}
+
+/// (seat_Fz, head_az) of the FMU driven by `seat_az` sampled at `fs` (floor still), the
+/// outputs read at each sample time after its input is set.
+fn fmu_record(posture: i32, feet_on_seat: bool, mass_kg: f64, height_m: f64, seat_az: &[f64], fs: f64) -> (Vec<f64>, Vec<f64>) {
+    let log = Log::default();
+    let c = initialised_subject(&log, posture, feet_on_seat, mass_kg, height_m);
     let h = 1.0 / fs;
     let outputs = [vr::SEAT_FZ, vr::HEAD_AZ];
     let mut y = [0.0; 2];
@@ -76,16 +83,7 @@ fn fmu_record(posture: i32, feet_on_seat: bool, mass_kg: f64, height_m: f64, sea
 /// (seat_Fz, head_az) read at the end of that step.
 fn fmu_record_held(posture: i32, feet_on_seat: bool, mass_kg: f64, height_m: f64, seat_az: &[f64], fs: f64) -> (Vec<f64>, Vec<f64>) {
     let log = Log::default();
-    let c = common::instantiate_fmu(&log, GUID);
-    assert_eq!(fmi2SetInteger(c, &vr::POSTURE, 1, &posture), fmi2Status::fmi2OK);
-    let feet = if feet_on_seat { fmi2True } else { fmi2False };
-    assert_eq!(fmi2SetBoolean(c, &vr::FEET_ON_SEAT, 1, &feet), fmi2Status::fmi2OK);
-    for (r, v) in [(vr::BODY_MASS, mass_kg), (vr::BODY_HEIGHT, height_m)] {
-        assert_eq!(fmi2SetReal(c, &r, 1, &v), fmi2Status::fmi2OK, "{:?}", log.take());
-    }
-    assert_eq!(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
-    assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
-    assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK, "{:?}", log.take());
+    let c = initialised_subject(&log, posture, feet_on_seat, mass_kg, height_m);
     let h = 1.0 / fs;
     let outputs = [vr::SEAT_FZ, vr::HEAD_AZ];
     let mut y = [0.0; 2];
