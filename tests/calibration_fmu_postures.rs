@@ -56,44 +56,34 @@ fn initialised_subject(log: &Log, posture: i32, feet_on_seat: bool, mass_kg: f64
     c
 }
 
-/// (seat_Fz, head_az) of the FMU driven by `seat_az` sampled at `fs` (floor still), the
-/// outputs read at each sample time after its input is set.
-fn fmu_record(posture: i32, feet_on_seat: bool, mass_kg: f64, height_m: f64, seat_az: &[f64], fs: f64) -> (Vec<f64>, Vec<f64>) {
+/// (seat_Fz, head_az) of the FMU driven by `seat_az` sampled at `fs` (floor still). With
+/// `held` false the input is linear between samples (input derivatives set) and the
+/// outputs are read at each sample time after its input is set; with `held` true it is held
+/// over each step, as a master without input derivatives drives it (fmpy's default), and
+/// the outputs are read at the end of the step.
+fn fmu_record(posture: i32, feet_on_seat: bool, mass_kg: f64, height_m: f64, seat_az: &[f64], fs: f64, held: bool) -> (Vec<f64>, Vec<f64>) {
     let log = Log::default();
     let c = initialised_subject(&log, posture, feet_on_seat, mass_kg, height_m);
     let h = 1.0 / fs;
     let outputs = [vr::SEAT_FZ, vr::HEAD_AZ];
     let mut y = [0.0; 2];
     let (mut fz, mut head) = (Vec::with_capacity(seat_az.len()), Vec::with_capacity(seat_az.len()));
+    let mut read = |fz: &mut Vec<f64>, head: &mut Vec<f64>| {
+        assert_eq!(fmi2GetReal(c, outputs.as_ptr(), 2, y.as_mut_ptr()), fmi2Status::fmi2OK);
+        fz.push(y[0]);
+        head.push(y[1]);
+    };
     for k in 0..seat_az.len() {
         assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ, 1, &seat_az[k]), fmi2Status::fmi2OK);
-        assert_eq!(fmi2GetReal(c, outputs.as_ptr(), 2, y.as_mut_ptr()), fmi2Status::fmi2OK);
-        fz.push(y[0]);
-        head.push(y[1]);
-        let slope = (seat_az.get(k + 1).copied().unwrap_or(seat_az[k]) - seat_az[k]) * fs;
-        assert_eq!(fmi2SetRealInputDerivatives(c, &vr::SEAT_AZ, 1, &1, &slope), fmi2Status::fmi2OK);
+        if !held {
+            read(&mut fz, &mut head);
+            let slope = (seat_az.get(k + 1).copied().unwrap_or(seat_az[k]) - seat_az[k]) * fs;
+            assert_eq!(fmi2SetRealInputDerivatives(c, &vr::SEAT_AZ, 1, &1, &slope), fmi2Status::fmi2OK);
+        }
         assert_eq!(fmi2DoStep(c, k as f64 * h, h, fmi2True), fmi2Status::fmi2OK, "{:?}", log.take());
-    }
-    fmi2FreeInstance(c);
-    (fz, head)
-}
-
-/// The FMU driven as a master without input derivatives drives it (fmpy's default): each
-/// sample of `seat_az` set at its time and held over one step of 1/`fs`, the outputs
-/// (seat_Fz, head_az) read at the end of that step.
-fn fmu_record_held(posture: i32, feet_on_seat: bool, mass_kg: f64, height_m: f64, seat_az: &[f64], fs: f64) -> (Vec<f64>, Vec<f64>) {
-    let log = Log::default();
-    let c = initialised_subject(&log, posture, feet_on_seat, mass_kg, height_m);
-    let h = 1.0 / fs;
-    let outputs = [vr::SEAT_FZ, vr::HEAD_AZ];
-    let mut y = [0.0; 2];
-    let (mut fz, mut head) = (Vec::with_capacity(seat_az.len()), Vec::with_capacity(seat_az.len()));
-    for (k, a) in seat_az.iter().enumerate() {
-        assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ, 1, a), fmi2Status::fmi2OK);
-        assert_eq!(fmi2DoStep(c, k as f64 * h, h, fmi2True), fmi2Status::fmi2OK, "{:?}", log.take());
-        assert_eq!(fmi2GetReal(c, outputs.as_ptr(), 2, y.as_mut_ptr()), fmi2Status::fmi2OK);
-        fz.push(y[0]);
-        head.push(y[1]);
+        if held {
+            read(&mut fz, &mut head);
+        }
     }
     fmi2FreeInstance(c);
     (fz, head)
@@ -146,13 +136,13 @@ fn dataset(case: &Case, duration_s: f64, fs: f64, seed: u64) -> (data::Dataset, 
     let (x, fz, head) = match case.protocol {
         Protocol::Interpolated => {
             let fine = random_drive(n * STEPS_PER_SAMPLE, fs * STEPS_PER_SAMPLE as f64, 1.0, seed);
-            let (fz, head) = fmu_record(case.posture, case.feet_on_seat, case.mass_kg, case.height_m, &fine, fs * STEPS_PER_SAMPLE as f64);
+            let (fz, head) = fmu_record(case.posture, case.feet_on_seat, case.mass_kg, case.height_m, &fine, fs * STEPS_PER_SAMPLE as f64, false);
             let keep = |v: &[f64]| -> Vec<f64> { v.iter().step_by(STEPS_PER_SAMPLE).copied().collect() };
             (keep(&fine), keep(&fz), keep(&head))
         }
         Protocol::HeldPairedWithNext | Protocol::HeldPairedWithHeld => {
             let drive = random_drive(n + 1, fs, 1.0, seed);
-            let (fz, head) = fmu_record_held(case.posture, case.feet_on_seat, case.mass_kg, case.height_m, &drive[..n], fs);
+            let (fz, head) = fmu_record(case.posture, case.feet_on_seat, case.mass_kg, case.height_m, &drive[..n], fs, true);
             let x = if case.protocol == Protocol::HeldPairedWithNext { drive[1..].to_vec() } else { drive[..n].to_vec() };
             (x, fz, head)
         }
@@ -282,7 +272,7 @@ fn held_table_dataset(mass_kg: f64, height_m: f64, posture: i32, seed: u64) -> d
         .enumerate()
         .map(|(i, &level)| {
             let drive = random_drive(n + 1, fs, level, seed + 10 * i as u64);
-            let (fz, head) = fmu_record_held(posture, true, mass_kg, height_m, &drive[..n], fs);
+            let (fz, head) = fmu_record(posture, true, mass_kg, height_m, &drive[..n], fs, true);
             let columns = vec![(1..=n).map(|k| k as f64 / fs).collect(), with_noise(&drive[1..], 0.005, &mut rng), with_noise(&fz, 0.005, &mut rng), with_noise(&head, 0.005, &mut rng)];
             let name = format!("level_{level}.csv");
             let table = data::Table { source: name.clone(), names: ["time", "seat_az", "seat_Fz", "head_az"].iter().map(|s| s.to_string()).collect(), columns, row_lines: (2..n + 2).collect(), header_line: 1 };

@@ -563,20 +563,12 @@ fn at_noise_level(error: f64, noise: f64) -> bool {
 }
 
 /// The acceptance rule of an addition to a fit (an effect, or a held drive timing): BIC
-/// lower by at least 10 and at most 25 % of the residual power above noise left.
+/// lower by at least 10 and at most 25 % of the residual power above noise left (none left
+/// when `before` is already within noise; an effect is only tried above noise level).
 fn explains_residual(before: &Candidate, after: &Candidate, noise: f64) -> bool {
     let excess_before = before.error * before.error - noise * noise;
     let excess_after = after.error * after.error - noise * noise;
-    after.bic - before.bic < -10.0 && excess_after <= 0.25 * excess_before
-}
-
-/// The acceptance rule of a held drive timing: BIC lower by at least 10 and at most 25 % of
-/// the residual power above noise left (none left when the continuous fit is already
-/// within noise).
-fn timing_explains(continuous: &Candidate, held: &Candidate, noise: f64) -> bool {
-    let excess_before = continuous.error * continuous.error - noise * noise;
-    let excess_after = held.error * held.error - noise * noise;
-    held.bic - continuous.bic < -10.0 && excess_after <= 0.25 * excess_before.max(0.0)
+    after.bic - before.bic < -10.0 && excess_after <= 0.25 * excess_before.max(0.0)
 }
 
 /// The records with every time-series drive given `timing`.
@@ -590,7 +582,7 @@ fn with_timing(records: &[Measured], timing: model::DriveTiming) -> Vec<Measured
 
 /// The drive timing of the time-series records ([`model::DriveTiming`]): continuous, unless
 /// a held timing (no parameter of its own, the period is the record's) refitted meets
-/// [`timing_explains`] against the continuous base fit. The held
+/// [`explains_residual`] against the continuous base fit. The held
 /// timing costed best at the continuous fit's values is the one refitted. Returns the
 /// records, the base fit and the timing, with a note when a held timing was chosen.
 fn choose_timing(subject: &crate::model::seated_human::SeatedHumanParameters, records: Vec<Measured>, base: Candidate, noise: f64, o: &Options) -> (Vec<Measured>, Candidate, model::DriveTiming, Option<String>) {
@@ -622,9 +614,8 @@ fn choose_timing(subject: &crate::model::seated_human::SeatedHumanParameters, re
     if cost >= base.error * base.error {
         return (records, base, continuous, None);
     }
-    let f = fit(subject, Effect::None, &timed, Some(&start), o);
-    match f {
-        Some(held) if timing_explains(&base, &held, noise) => {
+    match fit(subject, Effect::None, &timed, Some(&start), o) {
+        Some(held) if explains_residual(&base, &held, noise) => {
             let period_ms = timed.iter().find_map(|r| r.time_series.as_ref()).map_or(0.0, |d| 1e3 * d.record_period_s);
             let note = format!(
                 "drive timing {}: the records behave as a drive held over each sample ({period_ms:.3} ms, a co-simulation master without input derivatives) and are compared so; base fit error {:.4} → {:.4}, ΔBIC {:+.1}",
@@ -640,10 +631,9 @@ fn choose_timing(subject: &crate::model::seated_human::SeatedHumanParameters, re
 pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Outcome, String> {
     let t0 = std::time::Instant::now();
     let subject = model::subject_model(ds.subject.mass_kg, ds.subject.height_m, &ds.subject.posture, ds.subject.feet_on_seat)?;
-    let (records, notes) = prepare(ds, o)?;
+    let (records, mut notes) = prepare(ds, o)?;
     let total = 2 + o.effects.len();
     progress(0, total, "base fit");
-    let mut notes = notes;
     let norms = channel_norms(&records);
     let continuous_base = fit(&subject, Effect::None, &records, None, o).ok_or("base fit failed")?;
     let noise = analyse_residual(&records, &continuous_base.predictions).noise_error;

@@ -169,6 +169,14 @@ pub struct Measured {
     pub estimator_bias: Vec<(C64, C64)>,
 }
 
+impl Measured {
+    /// [`TimeSeriesDrive::timing_factor`] of a time-series record at `frequency_hz`; 1 for
+    /// records given as FRFs.
+    pub fn timing_factor(&self, frequency_hz: f64) -> C64 {
+        self.time_series.as_ref().map_or(C64::new(1.0, 0.0), |d| d.timing_factor(frequency_hz))
+    }
+}
+
 /// How the body received the drive of a time-series record between the record's samples.
 /// A rig's accelerometer samples a continuous, band-limited motion. A record made by an FMU
 /// master that sets the input at each communication point without input derivatives
@@ -549,28 +557,24 @@ fn held_frf(model: &SeatedHuman, outputs: &[usize], input: usize, frequencies_hz
         let h = column(fast_frf(model, outputs, &[input], &shifted)?);
         Some(h.into_iter().zip(&shifted).map(|(h, &f)| h.iter().map(|v| v * lag.factor(period, f)).collect()).collect())
     };
+    if frequencies_hz.is_empty() {
+        return Some(Vec::new());
+    }
     let mut sum = weighted(frequencies_hz, 0)?;
     // The images lie at |f| ≥ 1/T − f, far above the modes: smooth in f, evaluated on every
-    // IMAGE_GRID-th frequency and interpolated linearly between.
-    let coarse: Vec<usize> = (0..frequencies_hz.len()).step_by(IMAGE_GRID).chain(std::iter::once(frequencies_hz.len().saturating_sub(1))).collect();
+    // IMAGE_GRID-th frequency and the last, and interpolated linearly between.
+    let last = frequencies_hz.len() - 1;
+    let coarse: Vec<usize> = (0..last).step_by(IMAGE_GRID).chain([last]).collect();
     let coarse_f: Vec<f64> = coarse.iter().map(|&i| frequencies_hz[i]).collect();
     for image in (-HOLD_IMAGES..=HOLD_IMAGES).filter(|&k| k != 0) {
         let h = weighted(&coarse_f, image)?;
-        for w in 0..coarse.len().saturating_sub(1) {
-            let (a, b) = (coarse[w], coarse[w + 1]);
-            for i in a..=b.min(frequencies_hz.len() - 1) {
-                if i == b && w + 2 < coarse.len() {
-                    continue;
-                }
-                let t = if b > a { (frequencies_hz[i] - frequencies_hz[a]) / (frequencies_hz[b] - frequencies_hz[a]) } else { 0.0 };
-                for (o, total) in sum[i].iter_mut().enumerate() {
-                    *total += h[w][o] * (1.0 - t) + h[w + 1][o] * t;
-                }
-            }
-        }
-        if coarse.len() == 1 {
-            for (o, total) in sum[0].iter_mut().enumerate() {
-                *total += h[0][o];
+        for (i, total) in sum.iter_mut().enumerate() {
+            let w = (i / IMAGE_GRID).min(coarse.len().saturating_sub(2));
+            let (a, b) = (coarse[w], coarse[(w + 1).min(coarse.len() - 1)]);
+            let t = if b > a { (frequencies_hz[i] - frequencies_hz[a]) / (frequencies_hz[b] - frequencies_hz[a]) } else { 0.0 };
+            let next = &h[(w + 1).min(coarse.len() - 1)];
+            for (o, v) in total.iter_mut().enumerate() {
+                *v += h[w][o] * (1.0 - t) + next[o] * t;
             }
         }
     }
@@ -648,7 +652,10 @@ pub fn with_estimator_bias(subject: &SeatedHumanParameters, effect: Effect, valu
                     let Some(drive) = &r.time_series else { return Some(Vec::new()) };
                     let view = estimator_view(core, drive)?;
                     let exact = predict_core(core, &r.frequencies_hz)?;
-                    let timed = exact.iter().zip(&r.frequencies_hz).map(|(e, &f)| (e.0 * drive.timing_factor(f), e.1 * drive.timing_factor(f)));
+                    let timed = exact.iter().zip(&r.frequencies_hz).map(|(e, &f)| {
+                        let k = drive.timing_factor(f);
+                        (e.0 * k, e.1 * k)
+                    });
                     Some(view.iter().zip(timed).map(|(v, e)| (v.0 - e.0, v.1 - e.1)).collect())
                 })
             })
@@ -673,13 +680,12 @@ pub fn predict(subject: &SeatedHumanParameters, effect: Effect, values: &[f64], 
             }
         };
         let bias = |i: usize| r.estimator_bias.get(i).copied().unwrap_or_default();
-        let timing = |f: f64| r.time_series.as_ref().map_or(C64::new(1.0, 0.0), |d| d.timing_factor(f));
         out.push(
             pred.into_iter()
                 .zip(&r.frequencies_hz)
                 .enumerate()
                 .map(|(i, ((am, sth, spine), &f))| {
-                    let k = timing(f);
+                    let k = r.timing_factor(f);
                     (measurement(effect, values, f, am * k + bias(i).0), sth * k + bias(i).1, force_channel(effect, values, f, spine * k))
                 })
                 .collect::<Vec<_>>(),
@@ -698,7 +704,7 @@ pub fn predict(subject: &SeatedHumanParameters, effect: Effect, values: &[f64], 
         for ((pred, change), r) in out.iter_mut().zip(changes).zip(records) {
             let change = change?;
             for ((p, (d_am, d_sth)), &f) in pred.iter_mut().zip(change).zip(&r.frequencies_hz) {
-                let k = r.time_series.as_ref().map_or(C64::new(1.0, 0.0), |d| d.timing_factor(f));
+                let k = r.timing_factor(f);
                 p.0 += d_am * k;
                 p.1 += d_sth * k;
             }
