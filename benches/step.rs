@@ -7,7 +7,12 @@
 //! - `simulator/step_and_outputs`: the same step on the Rust simulator, without the FMI layer;
 //! - `floor/matvec`: the dense products one step needs, as bare nalgebra gemv of the same
 //!   sizes: Φ (56×56)·x + Γ₀ (56×4)·u + C (14×56)·x + D (14×4)·u = 4200 multiply-adds;
-//! - `frf/200_frequencies`: the four seated-body frequency responses at 200 frequencies.
+//! - `frf/200_frequencies`: the four seated-body frequency responses at 200 frequencies;
+//! - `calibration_frf/{second_order,hessenberg_sweep}/{N}`: the calibration's FRF of three
+//!   outputs to the seat input at N frequencies (N = 8, 16, 64: a record's bands; 1600: a
+//!   64 s record's bins up to 25 Hz) by the per-frequency second-order solve and by one
+//!   Hessenberg reduction ([`FrequencySweep`]); `floor/lu_per_frequency`, the state space's
+//!   own LU per frequency, is what both improve on.
 //!
 //! `cargo xtask bench` runs this and prints ns per step, real-time factor and the ratios.
 
@@ -18,7 +23,9 @@ use seated_human::cosim::generated::seated_human::{vr, GUID};
 use seated_human::fmi::types::*;
 use seated_human::fmi::*;
 use seated_human::model::seated_human::{SeatedHuman, SeatedHumanParameters};
+use seated_human::calibration::model::second_order_frf;
 use seated_human::numerics::discretisation::{discretise, Simulator};
+use seated_human::numerics::frequency_sweep::FrequencySweep;
 use std::ffi::CString;
 use std::hint::black_box;
 
@@ -110,6 +117,24 @@ fn bench(c: &mut Criterion) {
     let specs = seated_body_frf_specs(true);
     let grid = log_grid(0.1, 50.0, 200).unwrap();
     c.bench_function("frf/200_frequencies", |b| b.iter(|| black_box(frequency_responses(&ss, &specs, &grid).unwrap())));
+
+    let outputs = ["seat_Fz", "head_az", "L5S1_Fc"].map(|n| ss.output_index(n).unwrap());
+    let seat = [ss.input_index("seat_az").unwrap()];
+    for n in [8usize, 16, 64, 1600] {
+        let freqs: Vec<f64> = (1..=n).map(|k| k as f64 * 25.0 / n as f64).collect();
+        c.bench_function(&format!("calibration_frf/second_order/{n}"), |b| {
+            b.iter(|| black_box(second_order_frf(&model, &outputs, &seat, &freqs).unwrap()))
+        });
+        c.bench_function(&format!("calibration_frf/hessenberg_sweep/{n}"), |b| {
+            b.iter(|| {
+                let sweep = FrequencySweep::new(&ss, &outputs, &seat).unwrap();
+                black_box(freqs.iter().map(|&f| sweep.response(f).unwrap()).collect::<Vec<_>>())
+            })
+        });
+        c.bench_function(&format!("floor/lu_per_frequency/{n}"), |b| {
+            b.iter(|| black_box(freqs.iter().map(|&f| ss.frequency_response(f).unwrap()).collect::<Vec<_>>()))
+        });
+    }
 }
 
 criterion_group! {

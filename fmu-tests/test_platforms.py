@@ -54,15 +54,15 @@ SYSTEM_DLLS = {
 }
 GLIBC_FLOOR = (2, 17)
 # The platforms the archives under test carry: $SEATED_HUMAN_PLATFORMS (comma-separated; set by
-# `cargo xtask test`, which packages linux64 only for now), else all three of `cargo xtask fmu`.
+# `cargo xtask test`, which packages all three), else all three of `cargo xtask fmu`; an
+# archive packaged with `cargo xtask fmu --platforms ...` is checked with the variable set to that list.
 PACKAGED = os.environ.get("SEATED_HUMAN_PLATFORMS", "linux64,win64,darwin64").split(",")
 
 
 def needs(platform):
     if platform not in PACKAGED:
-        pytest.skip(f"{platform} is not packaged in this run (SEATED_HUMAN_PLATFORMS={','.join(PACKAGED)}): "
-                    "`cargo xtask test` packages linux64 only until the win64 DLL exports only the fmi2 "
-                    "functions; run `cargo xtask fmu` and this file without that variable for all three")
+        pytest.skip(f"{platform} is not packaged in this run (SEATED_HUMAN_PLATFORMS={','.join(PACKAGED)}); "
+                    "`cargo xtask fmu` without --platforms packages all three")
 
 
 def tool(*names, package):

@@ -7,30 +7,15 @@
 mod common;
 
 use common::Log;
-use rustfft::FftPlanner;
-use seated_human::calibration::{self, data, synth::Rng};
+use seated_human::calibration::synth::{self, Rng};
+use seated_human::calibration::{self, data};
 use seated_human::cosim::generated::seated_human::{vr, GUID};
 use seated_human::fmi::types::*;
 use seated_human::fmi::*;
 
-type C64 = nalgebra::Complex<f64>;
-
 /// Band-limited (0.5–20 Hz) Gaussian random seat acceleration of rms `level` [m/s²].
 fn random_drive(n: usize, fs: f64, level: f64, seed: u64) -> Vec<f64> {
-    let mut rng = Rng::new(seed);
-    let mut x: Vec<C64> = (0..n).map(|_| C64::new(rng.normal(), 0.0)).collect();
-    let mut planner = FftPlanner::<f64>::new();
-    planner.plan_fft_forward(n).process(&mut x);
-    for k in 0..n {
-        let f = k.min(n - k) as f64 * fs / n as f64;
-        if !(0.5..=20.0).contains(&f) {
-            x[k] = C64::new(0.0, 0.0);
-        }
-    }
-    planner.plan_fft_inverse(n).process(&mut x);
-    let v: Vec<f64> = x.iter().map(|c| c.re).collect();
-    let rms = (v.iter().map(|a| a * a).sum::<f64>() / n as f64).sqrt();
-    v.iter().map(|a| a * level / rms).collect()
+    synth::band_limited_noise(n, fs, (0.5, 20.0), level, &mut Rng::new(seed))
 }
 
 /// Communication steps of the FMU per record sample: the master feeds the band-limited

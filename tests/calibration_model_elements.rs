@@ -186,3 +186,42 @@ fn cushion_time_response_matches_its_frf() {
         }
     }
 }
+
+/// With many frequencies the calibration's FRF comes from one Hessenberg reduction of the
+/// state matrix; it equals the state space's own LU solve per frequency for every
+/// posture, both foot supports and every optional element (cushion, disc dampers, support
+/// contact) within 1e-9 of each output's largest response, from 0.05 Hz to beyond the hold's
+/// highest image (4·500 Hz).
+#[test]
+fn fast_frf_from_the_hessenberg_sweep_equals_the_state_space_frf() {
+    use seated_human::calibration::model::{fast_frf, SWEEP_FROM_FREQUENCIES};
+    use seated_human::model::seated_human::Posture;
+    // 0.05 Hz to 2.5 kHz, log-spaced, enough points for the sweep path
+    let count = SWEEP_FROM_FREQUENCIES.max(100);
+    let freqs: Vec<f64> = (0..count).map(|k| 0.05 * 5.0e4f64.powf(k as f64 / (count - 1) as f64)).collect();
+    let outs: Vec<usize> = (0..OUTPUTS.len()).collect();
+    for posture in [Posture::Standard, Posture::BentForward, Posture::Relaxed] {
+        for feet_on_seat in [true, false] {
+            let mut p = with_cushion(1.5e5, 700.0);
+            p.posture = posture;
+            p.feet_on_seat = feet_on_seat;
+            p.extensions.disc_damping_ns_per_m = 300.0;
+            p.extensions.support_contact_n_per_m = 4.0e4;
+            for p in [SeatedHumanParameters { posture, feet_on_seat, ..Default::default() }, p] {
+                let m = SeatedHuman::new(&p).unwrap();
+                let inputs: Vec<usize> = (0..m.state_space.input_count()).collect();
+                let fast = fast_frf(&m, &outs, &inputs, &freqs).unwrap();
+                let full: Vec<_> = freqs.iter().map(|&f| m.state_space.frequency_response(f).unwrap()).collect();
+                for o in outs.iter().copied() {
+                    let scale = full.iter().flat_map(|h| h.row(o).iter().map(|v| v.norm()).collect::<Vec<_>>()).fold(1e-12, f64::max);
+                    for ((f, h), reference) in freqs.iter().zip(&fast).zip(&full) {
+                        for i in inputs.iter().copied() {
+                            let (a, b) = (h[(o, i)], reference[(o, i)]);
+                            assert!((a - b).norm() <= 1e-9 * scale, "{posture:?}, feet on seat {feet_on_seat}, {f} Hz, {} / input {i}: {a} vs {b}", OUTPUTS[o]);
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

@@ -4,7 +4,8 @@
 //! the vibration magnitude rises (hardening raises it), measured with the H1 estimator on
 //! time responses.
 
-use seated_human::calibration::{synth::Rng, welch};
+use seated_human::calibration::synth::{self, Rng};
+use seated_human::calibration::welch;
 use seated_human::model::seated_human::{SeatedHuman, SeatedHumanParameters, OUTPUTS, PELVIS_TISSUE_SUBSTEP_S};
 
 const FS: f64 = 128.0;
@@ -21,22 +22,7 @@ fn drive(seed: u64, seconds: f64, rms: f64) -> Vec<f64> {
 }
 
 fn drive_sampled(fs: f64, seed: u64, seconds: f64, rms: f64) -> Vec<f64> {
-    use rustfft::{num_complex::Complex, FftPlanner};
-    let n = (seconds * fs) as usize;
-    let mut rng = Rng::new(seed);
-    let mut x: Vec<Complex<f64>> = (0..n).map(|_| Complex::new(rng.normal(), 0.0)).collect();
-    let mut planner = FftPlanner::<f64>::new();
-    planner.plan_fft_forward(n).process(&mut x);
-    for k in 0..n {
-        let f = k.min(n - k) as f64 * fs / n as f64;
-        if !(0.5..=20.0).contains(&f) {
-            x[k] = Complex::new(0.0, 0.0);
-        }
-    }
-    planner.plan_fft_inverse(n).process(&mut x);
-    let v: Vec<f64> = x.iter().map(|c| c.re).collect();
-    let s = (v.iter().map(|a| a * a).sum::<f64>() / n as f64).sqrt();
-    v.iter().map(|a| a * rms / s).collect()
+    synth::band_limited_noise((seconds * fs) as usize, fs, (0.5, 20.0), rms, &mut Rng::new(seed))
 }
 
 fn rms(v: &[f64]) -> f64 {

@@ -5,6 +5,7 @@
 
 use super::welch;
 use crate::model::seated_human::{Posture, SeatedHuman, SeatedHumanParameters, OUTPUTS};
+use crate::numerics::frequency_sweep::FrequencySweep;
 use nalgebra::{Complex, DMatrix};
 use std::f64::consts::PI;
 
@@ -355,13 +356,30 @@ fn solve(mut a: Vec<C64>, n: usize, mut b: Vec<C64>, k: usize) -> Option<Vec<C64
     Some(b)
 }
 
+/// FRF of the listed outputs to the listed inputs at `frequencies_hz`, equal to
+/// `StateSpace::frequency_response` at a fraction of its cost: from
+/// [`SWEEP_FROM_FREQUENCIES`] frequencies on by one Hessenberg reduction of the state
+/// matrix ([`FrequencySweep`]), below that by [`second_order_frf`].
+pub fn fast_frf(model: &SeatedHuman, outputs: &[usize], inputs: &[usize], frequencies_hz: &[f64]) -> Option<Vec<DMatrix<C64>>> {
+    if frequencies_hz.len() < SWEEP_FROM_FREQUENCIES {
+        return second_order_frf(model, outputs, inputs, frequencies_hz);
+    }
+    let sweep = FrequencySweep::new(&model.state_space, outputs, inputs).ok()?;
+    frequencies_hz.iter().map(|&f| sweep.response(f).ok()).collect()
+}
+
+/// From how many frequencies on [`fast_frf`] reduces the state matrix once instead of
+/// solving the second-order system per frequency (the two cost the same near this count on
+/// the 28-DOF model: `calibration_frf/…` in `benches/step.rs`).
+pub const SWEEP_FROM_FREQUENCIES: usize = 48;
+
 /// FRF of the listed outputs to the listed inputs, using the second-order structure of the
 /// state space (x = [y; ẏ; e], e the extra states: floor displacement/velocity, cushion
 /// deflection): the few extra states are eliminated exactly per frequency,
 /// e = (jωI − A_ee)⁻¹ ((A_ey + jω A_eẏ) y + B_e u), and what remains is
 /// (−ω² I − A₂₁ − jω A₂₂ − A₂ₑ Z_y) y = (B₂ + A₂ₑ Z_u) u. Equal to
-/// `StateSpace::frequency_response`, at a fraction of the cost.
-pub fn fast_frf(model: &SeatedHuman, outputs: &[usize], inputs: &[usize], frequencies_hz: &[f64]) -> Option<Vec<DMatrix<C64>>> {
+/// `StateSpace::frequency_response`, at a fraction of the cost for a few frequencies.
+pub fn second_order_frf(model: &SeatedHuman, outputs: &[usize], inputs: &[usize], frequencies_hz: &[f64]) -> Option<Vec<DMatrix<C64>>> {
     let ss = &model.state_space;
     let n = model.mass.nrows();
     let nx = ss.a.nrows();
@@ -550,24 +568,25 @@ fn held_frf(model: &SeatedHuman, outputs: &[usize], input: usize, frequencies_hz
     if drive.timing == DriveTiming::Continuous {
         return Some(column(fast_frf(model, outputs, &[input], frequencies_hz)?));
     }
-    let period = drive.record_period_s;
-    let lag = DriveTiming::HeldResponseLags;
-    let weighted = |freqs: &[f64], image: i32| -> Option<Vec<Vec<C64>>> {
-        let shifted: Vec<f64> = freqs.iter().map(|f| f + image as f64 / period).collect();
-        let h = column(fast_frf(model, outputs, &[input], &shifted)?);
-        Some(h.into_iter().zip(&shifted).map(|(h, &f)| h.iter().map(|v| v * lag.factor(period, f)).collect()).collect())
-    };
     if frequencies_hz.is_empty() {
         return Some(Vec::new());
     }
-    let mut sum = weighted(frequencies_hz, 0)?;
+    let period = drive.record_period_s;
     // The images lie at |f| ≥ 1/T − f, far above the modes: smooth in f, evaluated on every
-    // IMAGE_GRID-th frequency and the last, and interpolated linearly between.
+    // IMAGE_GRID-th frequency and the last, and interpolated linearly between. All
+    // frequencies, the images' after the record's own, go through one FRF evaluation.
     let last = frequencies_hz.len() - 1;
     let coarse: Vec<usize> = (0..last).step_by(IMAGE_GRID).chain([last]).collect();
-    let coarse_f: Vec<f64> = coarse.iter().map(|&i| frequencies_hz[i]).collect();
-    for image in (-HOLD_IMAGES..=HOLD_IMAGES).filter(|&k| k != 0) {
-        let h = weighted(&coarse_f, image)?;
+    let images: Vec<i32> = (-HOLD_IMAGES..=HOLD_IMAGES).filter(|&k| k != 0).collect();
+    let shifted = |freqs: Vec<f64>, image: i32| freqs.into_iter().map(move |f| f + image as f64 / period);
+    let all: Vec<f64> = shifted(frequencies_hz.to_vec(), 0)
+        .chain(images.iter().flat_map(|&k| shifted(coarse.iter().map(|&i| frequencies_hz[i]).collect(), k)))
+        .collect();
+    let lag = DriveTiming::HeldResponseLags;
+    let weighted: Vec<Vec<C64>> =
+        column(fast_frf(model, outputs, &[input], &all)?).into_iter().zip(&all).map(|(h, &f)| h.iter().map(|v| v * lag.factor(period, f)).collect()).collect();
+    let (mut sum, image_values) = (weighted[..frequencies_hz.len()].to_vec(), &weighted[frequencies_hz.len()..]);
+    for h in image_values.chunks(coarse.len()) {
         for (i, total) in sum.iter_mut().enumerate() {
             let w = (i / IMAGE_GRID).min(coarse.len().saturating_sub(2));
             let (a, b) = (coarse[w], coarse[(w + 1).min(coarse.len() - 1)]);

@@ -202,6 +202,24 @@ pub fn write_dataset(cfg: &SynthConfig, dir: &Path) -> Result<Vec<String>, Strin
     Ok(files)
 }
 
+/// Gaussian random acceleration band-limited to `band_hz` (white noise from `rng`, the FFT
+/// bins outside the band zeroed), `n` samples at `sample_rate_hz`, scaled to r.m.s. `rms_value`.
+pub fn band_limited_noise(n: usize, sample_rate_hz: f64, band_hz: (f64, f64), rms_value: f64, rng: &mut Rng) -> Vec<f64> {
+    let mut x: Vec<C64> = (0..n).map(|_| C64::new(rng.normal(), 0.0)).collect();
+    let mut planner = FftPlanner::<f64>::new();
+    planner.plan_fft_forward(n).process(&mut x);
+    for k in 0..n {
+        let f = k.min(n - k) as f64 * sample_rate_hz / n as f64;
+        if !(band_hz.0..=band_hz.1).contains(&f) {
+            x[k] = C64::new(0.0, 0.0);
+        }
+    }
+    planner.plan_fft_inverse(n).process(&mut x);
+    let v: Vec<f64> = x.iter().map(|c| c.re).collect();
+    let scale = rms_value / rms(&v);
+    v.iter().map(|a| a * scale).collect()
+}
+
 /// Oversampling of the time-domain virtual lab: the drive is interpolated (FFT, band
 /// limited) to 8·f_s so that the first-order hold of the integration is exact within 0.2 %
 /// up to 20 Hz; the outputs are anti-alias filtered and decimated back to f_s.

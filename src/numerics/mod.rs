@@ -4,6 +4,7 @@
 
 pub mod discretisation;
 pub mod feedback;
+pub mod frequency_sweep;
 pub mod modal;
 pub mod state_space;
 pub mod dormand_prince;

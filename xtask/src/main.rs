@@ -41,15 +41,14 @@ enum Command {
         #[arg(long)]
         fmu: Option<std::path::PathBuf>,
     },
-    /// Run all tests: packaging, cargo tests, and the fmpy tests in fmu-tests/ with every
-    /// packaged FMU binary under valgrind memcheck through a C importer (installs
-    /// libclang-dev and valgrind on Debian as root, and the Python virtual environment in
-    /// fmu-tests/.venv on first use). Prints the wall time of every step.
+    /// Run all tests: packaging for linux64, win64 and darwin64, cargo tests, and the fmpy
+    /// tests in fmu-tests/ with every packaged FMU binary under valgrind memcheck through a
+    /// C importer and the win64 binaries under Wine (installs libclang-dev, valgrind, llvm,
+    /// wine64 and gcc-mingw-w64-x86-64 on Debian as root, the Rust cross targets, and the
+    /// Python virtual environments on first use). Prints the wall time of every step.
     Test {
-        /// Also package and check win64 and darwin64 (installs llvm, wine64 and
-        /// gcc-mingw-w64-x86-64 on Debian as root), and run the whole fmu-tests suite with the
-        /// Python interpreter under valgrind memcheck (scripts/memcheck.py; about 20 more
-        /// minutes on 2 cores).
+        /// Also run the whole fmu-tests suite with the Python interpreter under valgrind
+        /// memcheck (scripts/memcheck.py; about 20 more minutes on 2 cores).
         #[arg(long)]
         full: bool,
     },

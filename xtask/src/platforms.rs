@@ -134,26 +134,39 @@ fn skip_hint(platforms: &[Platform], missing: Platform) -> String {
 
 /// The library of each platform, built for the FMUs.
 pub fn build(platforms: &[Platform]) -> crate::Result<Vec<(Platform, Vec<u8>)>> {
-    let zigbuild = prepare(platforms)?;
+    let zigbuild = prepare(platforms, true)?;
     let started = Instant::now();
     let (with_gcc, with_zig): (Vec<Platform>, Vec<Platform>) = platforms.iter().partition(|p| p.linked_by_gcc());
     // one cargo invocation per linker: zig's (targets with the glibc floor) and plain cargo's
-    for (group, tools) in [(&with_zig, Some(&zigbuild)), (&with_gcc, None)] {
-        if group.is_empty() {
-            continue;
-        }
-        let mut cargo = fmu_build_command(tools);
-        for target in group.iter().flat_map(|p| p.rust_targets()) {
-            cargo.args(["--target", &if tools.is_some() { zig_target(target) } else { target.to_string() }]);
-        }
-        workspace::run(&mut cargo, &workspace::root())?;
-    }
+    build_group(&with_zig, Some(&zigbuild))?;
+    build_group(&with_gcc, None)?;
     eprintln!(
         "xtask: built {} in {:.0} s",
         platforms.iter().map(|p| p.folder()).collect::<Vec<_>>().join(", "),
         started.elapsed().as_secs_f64()
     );
     platforms.iter().map(|&p| Ok((p, collect(p)?))).collect()
+}
+
+/// The libraries of the zig-linked platforms among `platforms` (linux64, darwin64's two
+/// slices), without the Debian tools that win64's link and darwin64's merge need: the test
+/// command builds them while it installs those; [`build`] then finds them up to date.
+pub fn build_zig_linked(platforms: &[Platform]) -> crate::Result<()> {
+    let with_zig: Vec<Platform> = platforms.iter().copied().filter(|p| !p.linked_by_gcc()).collect();
+    let zigbuild = prepare(&with_zig, false)?;
+    build_group(&with_zig, Some(&zigbuild))
+}
+
+/// One cargo invocation for the targets of `group`: zig's linker, or the targets' own.
+fn build_group(group: &[Platform], zigbuild: Option<&Zigbuild>) -> crate::Result<()> {
+    if group.is_empty() {
+        return Ok(());
+    }
+    let mut cargo = fmu_build_command(zigbuild);
+    for target in group.iter().flat_map(|p| p.rust_targets()) {
+        cargo.args(["--target", &if zigbuild.is_some() { zig_target(target) } else { target.to_string() }]);
+    }
+    workspace::run(&mut cargo, &workspace::root())
 }
 
 /// The library for the host only, with plain cargo (no cross tools): `cargo xtask demo`.
@@ -255,7 +268,8 @@ struct Zigbuild {
 
 /// Everything the platforms need, installed where xtask may (Rust targets, the PyPI venv);
 /// what is still missing is one error naming each platform, why, and the fixing command.
-fn prepare(platforms: &[Platform]) -> crate::Result<Zigbuild> {
+/// `debian_tools`: also require the MinGW linker and llvm-lipo of the platforms that use them.
+fn prepare(platforms: &[Platform], debian_tools: bool) -> crate::Result<Zigbuild> {
     let mut problems = Vec::new();
     let zigbuild = zigbuild_env().map_err(|e| problems.push(format!("cargo-zigbuild: {e}"))).ok();
     let installed = installed_rust_targets();
@@ -275,13 +289,13 @@ fn prepare(platforms: &[Platform]) -> crate::Result<Zigbuild> {
                 ));
             }
         }
-        if platform.linked_by_gcc() && !workspace::on_path(MINGW_LINKER) {
+        if debian_tools && platform.linked_by_gcc() && !workspace::on_path(MINGW_LINKER) {
             problems.push(format!(
                 "win64: {MINGW_LINKER} (links the DLL with the export list of the fmi2 functions) is not installed; fix: apt-get install gcc-mingw-w64-x86-64 (Debian), {}",
                 skip_hint(platforms, platform)
             ));
         }
-        if platform == Platform::Darwin64 && llvm_tool("llvm-lipo").is_none() {
+        if debian_tools && platform == Platform::Darwin64 && llvm_tool("llvm-lipo").is_none() {
             problems.push(format!(
                 "darwin64: llvm-lipo (merges the x86_64 and arm64 slices) is not installed; fix: apt-get install llvm (Debian), {}",
                 skip_hint(platforms, platform)

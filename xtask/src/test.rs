@@ -4,7 +4,9 @@
 //! 1. on Debian as root, install `libclang-dev` (bindgen of the `fmi` importer crate, a
 //!    dev-dependency, needs it) and `valgrind` when missing;
 //! 2. at the same time: build every cargo test binary and the `seated-human` CLI (test
-//!    profile, `cargo test --workspace --no-run`); package the FMUs (`cargo xtask fmu`);
+//!    profile, `cargo test --workspace --no-run`); package the FMUs for every platform
+//!    (`cargo xtask fmu`: linux64, win64, darwin64, after installing `llvm`, `wine64` and
+//!    `gcc-mingw-w64-x86-64`), so that `fmu-tests/test_platforms.py` checks all three;
 //!    create and fill the virtual environment `fmu-tests/.venv` from
 //!    `fmu-tests/requirements.txt` (then `requirements-ignore-requires-python.txt` with
 //!    `--no-deps --ignore-requires-python`: phonometry declares Python ≥ 3.13 but its
@@ -15,11 +17,8 @@
 //!    Rust importer tests drive the packaged FMU), and the doc tests, while the fmpy tests
 //!    in `fmu-tests/` run; among them the memcheck pass: a C importer runs every packaged FMU
 //!    binary under valgrind (`fmu-tests/test_valgrind.py`);
-//! 5. with `--full` only: every platform (linux64, win64, darwin64) is packaged in step 2
-//!    (after installing `llvm`, `wine64` and `gcc-mingw-w64-x86-64`), so that
-//!    `fmu-tests/test_platforms.py` checks all three; and the whole fmu-tests suite runs once
-//!    more with the interpreter under
-//!    valgrind memcheck (`scripts/memcheck.py`, about 20 minutes on 2 cores).
+//! 5. with `--full` only: the whole fmu-tests suite runs once more with the interpreter
+//!    under valgrind memcheck (`scripts/memcheck.py`, about 20 minutes on 2 cores).
 //!
 //! Every step runs even when an earlier one failed (so one run shows all failures; a step
 //! whose input is missing fails saying so); the exit code is non-zero if any failed. The
@@ -37,8 +36,6 @@ use std::time::{Duration, Instant};
 /// What earlier steps made for later ones.
 #[derive(Default)]
 struct Products {
-    /// `--full`: every platform, and the whole-suite memcheck.
-    full: bool,
     /// The packaged SeatedHuman FMU (the others lie beside it).
     fmu: OnceLock<PathBuf>,
     /// The `seated-human` CLI of the test build.
@@ -111,7 +108,7 @@ fn stages(full: bool) -> Vec<Vec<Step>> {
 pub fn run(full: bool) -> crate::Result<()> {
     let logs = workspace::target_dir().join("xtask-test");
     std::fs::create_dir_all(&logs).map_err(|e| format!("cannot create {}: {e}", logs.display()))?;
-    let products = Products { full, ..Products::default() };
+    let products = Products::default();
     let started = Instant::now();
     let mut times: Vec<(&str, Duration, Option<String>)> = Vec::new();
     let mut stage_cpu: Vec<String> = Vec::new();
@@ -208,27 +205,25 @@ fn show_log(step: &str, path: &Path) {
     let _ = out.flush();
 }
 
-/// The platforms the test command packages and checks: linux64; with `--full` all three.
-/// The cross builds and their tools (three more release builds, Wine, MinGW, LLVM) cost
-/// about as much as the rest of the run, which must stay within 25 minutes on 2 cores.
-fn tested_platforms(full: bool) -> &'static [crate::platforms::Platform] {
-    if full {
-        &crate::platforms::ALL
-    } else {
-        &[crate::platforms::Platform::Linux64]
-    }
-}
-
-fn tested_platform_names(full: bool) -> String {
-    tested_platforms(full).iter().map(|p| p.folder()).collect::<Vec<_>>().join(",")
+/// The platforms the test command packages and checks: all three (linux64, win64 under
+/// Wine, darwin64 by its symbols).
+fn tested_platform_names() -> String {
+    crate::platforms::ALL.iter().map(|p| p.folder()).collect::<Vec<_>>().join(",")
 }
 
 fn package(products: &Products, output: &Output) -> crate::Result<()> {
-    if products.full {
-        // the cross linkers, llvm-lipo and Wine of the platform tests
-        ensure_debian_packages(&crate::platforms::SYSTEM_PACKAGES, output)?;
-    }
-    let fmus = crate::package::build_fmus_with(crate::package::Binaries::Platforms(tested_platforms(products.full)))?;
+    use crate::platforms::{self, ALL};
+    // The cross linkers, llvm-lipo and Wine of the platform tests install while the zig-linked
+    // platforms compile (they need none of them): on a bare machine the download and the
+    // compile overlap instead of adding up.
+    let (installed, zig_linked) = std::thread::scope(|scope| {
+        let install = scope.spawn(|| ensure_debian_packages(&platforms::SYSTEM_PACKAGES, output));
+        let zig_linked = platforms::build_zig_linked(&ALL);
+        (install.join().unwrap_or_else(|_| Err("the package installation panicked".into())), zig_linked)
+    });
+    installed?;
+    zig_linked?;
+    let fmus = crate::package::build_fmus_with(crate::package::Binaries::Platforms(&ALL))?;
     if let Some(fmu) = fmus.into_iter().find(|f| f.info.model_identifier == "SeatedHuman") {
         let _ = products.fmu.set(fmu.path);
     }
@@ -292,7 +287,7 @@ fn cargo_test(products: &Products, output: &Output) -> crate::Result<()> {
     for o in slowest.iter().take(8) {
         eprintln!("xtask:   {:>7.1} s  {}", o.elapsed.as_secs_f64(), o.label);
     }
-    let mut doc = Command::new(workspace::cargo());
+    let mut doc = workspace::cargo_without_incremental_state();
     doc.args(["test", "--workspace", "--doc"]);
     let doc_result = output.run(&mut doc).map_err(|e| format!("doc tests: {e}"));
     outcomes_result(&outcomes).and(doc_result)
@@ -304,7 +299,7 @@ fn python_command(products: &Products) -> crate::Result<Command> {
     command.env("CARGO_TARGET_DIR", workspace::target_dir());
     command.env("SEATED_HUMAN_FMU", Products::needed(&products.fmu, "the packaged FMU")?);
     command.env("SEATED_HUMAN_CLI", Products::needed(&products.cli, "the seated-human CLI")?);
-    command.env("SEATED_HUMAN_PLATFORMS", tested_platform_names(products.full));
+    command.env("SEATED_HUMAN_PLATFORMS", tested_platform_names());
     Ok(command)
 }
 

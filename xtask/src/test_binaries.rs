@@ -27,7 +27,15 @@ pub struct TestBinary {
 
 /// Binaries that take minutes, longest first (measured in `cargo xtask test` on 2 cores); they
 /// start first so that the short ones fill the other core while they run.
-const LONGEST_FIRST: &[&str] = &["calibration_loop", "calibration_iso2631_5", "long_run_physics", "long_run_memory", "calibration_fmu_postures"];
+const LONGEST_FIRST: &[&str] = &[
+    "calibration_loop",
+    "cli_docs_commands",
+    "suspended_driver_sweep",
+    "calibration_iso2631_5",
+    "long_run_physics",
+    "calibration_fmu_postures",
+    "long_run_memory",
+];
 
 /// The CLI, which the integration tests run and the build makes with them.
 const CLI: &str = "seated-human";
@@ -36,7 +44,7 @@ const CLI: &str = "seated-human";
 /// integration tests run; returns the test binaries and the CLI executable. cargo's
 /// diagnostics go to `log`.
 pub fn build(log: &crate::test::Output) -> crate::Result<(Vec<TestBinary>, Option<PathBuf>)> {
-    let mut cargo = Command::new(workspace::cargo());
+    let mut cargo = workspace::cargo_without_incremental_state();
     cargo.args(["test", "--workspace", "--no-run", "--message-format=json-render-diagnostics"]);
     cargo.current_dir(workspace::root()).stdout(Stdio::piped());
     log.redirect_stderr(&mut cargo)?;

@@ -17,6 +17,18 @@ pub fn cargo() -> String {
     std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string())
 }
 
+/// cargo for a build that is made once and not edited: without the incremental compilation
+/// state (`CARGO_INCREMENTAL=0`, unless set by the caller). From a fresh clone that state
+/// costs a quarter of the compile time of the optimised library (measured: 204 s → 154 s of
+/// CPU); a later incremental `cargo test` reuses the artifacts all the same.
+pub fn cargo_without_incremental_state() -> Command {
+    let mut command = Command::new(cargo());
+    if std::env::var_os("CARGO_INCREMENTAL").is_none() {
+        command.env("CARGO_INCREMENTAL", "0");
+    }
+    command
+}
+
 /// Cargo's target directory as cargo itself resolves it (honours `CARGO_TARGET_DIR`
 /// and `build.target-dir`), falling back to `<root>/target`.
 pub fn target_dir() -> PathBuf {
