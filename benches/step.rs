@@ -127,8 +127,7 @@ fn bench(c: &mut Criterion) {
         });
         c.bench_function(&format!("calibration_frf/hessenberg_sweep/{n}"), |b| {
             b.iter(|| {
-                let sweep = FrequencySweep::new(&ss, &outputs, &seat).unwrap();
-                black_box(freqs.iter().map(|&f| sweep.response(f).unwrap()).collect::<Vec<_>>())
+                black_box(FrequencySweep::new(&ss, &outputs, &seat).unwrap().responses(&freqs).unwrap())
             })
         });
         c.bench_function(&format!("floor/lu_per_frequency/{n}"), |b| {

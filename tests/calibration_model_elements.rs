@@ -213,7 +213,7 @@ fn fast_frf_from_the_hessenberg_sweep_equals_the_state_space_frf() {
                 let fast = fast_frf(&m, &outs, &inputs, &freqs).unwrap();
                 let full: Vec<_> = freqs.iter().map(|&f| m.state_space.frequency_response(f).unwrap()).collect();
                 for o in outs.iter().copied() {
-                    let scale = full.iter().flat_map(|h| h.row(o).iter().map(|v| v.norm()).collect::<Vec<_>>()).fold(1e-12, f64::max);
+                    let scale = full.iter().flat_map(|h| inputs.iter().map(move |&i| h[(o, i)].norm())).fold(1e-12, f64::max);
                     for ((f, h), reference) in freqs.iter().zip(&fast).zip(&full) {
                         for i in inputs.iter().copied() {
                             let (a, b) = (h[(o, i)], reference[(o, i)]);

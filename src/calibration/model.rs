@@ -364,8 +364,7 @@ pub fn fast_frf(model: &SeatedHuman, outputs: &[usize], inputs: &[usize], freque
     if frequencies_hz.len() < SWEEP_FROM_FREQUENCIES {
         return second_order_frf(model, outputs, inputs, frequencies_hz);
     }
-    let sweep = FrequencySweep::new(&model.state_space, outputs, inputs).ok()?;
-    frequencies_hz.iter().map(|&f| sweep.response(f).ok()).collect()
+    FrequencySweep::new(&model.state_space, outputs, inputs).ok()?.responses(frequencies_hz).ok()
 }
 
 /// From how many frequencies on [`fast_frf`] reduces the state matrix once instead of
@@ -577,11 +576,9 @@ fn held_frf(model: &SeatedHuman, outputs: &[usize], input: usize, frequencies_hz
     // frequencies, the images' after the record's own, go through one FRF evaluation.
     let last = frequencies_hz.len() - 1;
     let coarse: Vec<usize> = (0..last).step_by(IMAGE_GRID).chain([last]).collect();
-    let images: Vec<i32> = (-HOLD_IMAGES..=HOLD_IMAGES).filter(|&k| k != 0).collect();
-    let shifted = |freqs: Vec<f64>, image: i32| freqs.into_iter().map(move |f| f + image as f64 / period);
-    let all: Vec<f64> = shifted(frequencies_hz.to_vec(), 0)
-        .chain(images.iter().flat_map(|&k| shifted(coarse.iter().map(|&i| frequencies_hz[i]).collect(), k)))
-        .collect();
+    let images = (-HOLD_IMAGES..=HOLD_IMAGES).filter(|&k| k != 0);
+    let image_frequencies = images.flat_map(|k| coarse.iter().map(move |&i| frequencies_hz[i] + k as f64 / period));
+    let all: Vec<f64> = frequencies_hz.iter().copied().chain(image_frequencies).collect();
     let lag = DriveTiming::HeldResponseLags;
     let weighted: Vec<Vec<C64>> =
         column(fast_frf(model, outputs, &[input], &all)?).into_iter().zip(&all).map(|(h, &f)| h.iter().map(|v| v * lag.factor(period, f)).collect()).collect();

@@ -61,17 +61,26 @@ impl FrequencySweep {
 
     /// H(jω) at `frequency_hz` (chosen outputs × chosen inputs).
     pub fn response(&self, frequency_hz: f64) -> Result<DMatrix<Complex<f64>>, StateSpaceError> {
+        self.response_with(frequency_hz, &mut vec![Complex::new(0.0, 0.0); self.n * self.n])
+    }
+
+    /// H(jω) at each of `frequencies_hz`, with one work space for all of them.
+    pub fn responses(&self, frequencies_hz: &[f64]) -> Result<Vec<DMatrix<Complex<f64>>>, StateSpaceError> {
+        let mut system = vec![Complex::new(0.0, 0.0); self.n * self.n];
+        frequencies_hz.iter().map(|&f| self.response_with(f, &mut system)).collect()
+    }
+
+    /// H(jω) at `frequency_hz`, `system` the n×n work space of [`FrequencySweep::solve`].
+    fn response_with(&self, frequency_hz: f64, system: &mut [Complex<f64>]) -> Result<DMatrix<Complex<f64>>, StateSpaceError> {
         let jw = Complex::new(0.0, 2.0 * std::f64::consts::PI * frequency_hz);
         let singular = StateSpaceError::SingularAtFrequency { frequency_hz };
         let (outputs, inputs) = self.feedthrough.shape();
         let mut h = self.feedthrough.map(|v| Complex::new(v, 0.0));
-        let n = self.n;
-        let mut system = vec![Complex::new(0.0, 0.0); n * n];
-        let mut z: Vec<Complex<f64>> = Vec::with_capacity(n);
+        let mut z: Vec<Complex<f64>> = Vec::with_capacity(self.n);
         for input in 0..inputs {
             z.clear();
             z.extend(self.input_map.column(input).iter().map(|&v| Complex::new(v, 0.0)));
-            self.solve(jw, &mut system, &mut z).ok_or(singular.clone())?;
+            self.solve(jw, system, &mut z).ok_or(singular.clone())?;
             for output in 0..outputs {
                 let row = self.output_map_t.column(output);
                 h[(output, input)] += row.iter().zip(&z).map(|(&c, &x)| x * c).sum::<Complex<f64>>();
