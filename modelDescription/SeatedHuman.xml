@@ -5,7 +5,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SeatedHuman"
-  guid="{c3adc338-3939-5b3a-9ef1-ead6a16a690f}"
+  guid="{68d30ddd-8181-53a8-b560-66b20c6aefad}"
   description="Seated human body under whole-body vibration: 2-D sagittal multibody model with lumbar spine L3-L5 and viscera; lumbar disc forces, seat and feet forces, head and trunk accelerations"
   generationTool="hand-written"
   version="0.1.0"
@@ -390,7 +390,11 @@
         description="Damper of the seat cushion, parallel to cushion_stiffness (must be positive when the cushion is present)">
       <Real unit="N.s/m" start="0" min="0" max="1e7"/>
     </ScalarVariable>
-    <!-- 83 --><ScalarVariable name="pelvis_tissue_softening" valueReference="65" causality="parameter" variability="fixed" initial="exact"
+    <!-- 83 --><ScalarVariable name="cushion_mass" valueReference="66" causality="parameter" variability="fixed" initial="exact"
+        description="Moving mass of the seat cushion top (plate/foam layer between cushion_stiffness/cushion_damping and the pelvis-seat tissue; 0 = massless top); needs cushion_stiffness &gt; 0. It is above the force plate: seat_Fz includes its inertia and, statically, its weight; the body's static forces are unchanged">
+      <Real unit="kg" start="0" min="0" max="5"/>
+    </ScalarVariable>
+    <!-- 84 --><ScalarVariable name="pelvis_tissue_softening" valueReference="65" causality="parameter" variability="fixed" initial="exact"
         description="Amplitude-dependent pelvis-seat tissue: axial force k*e*s(e) in the dynamic deflection e, s = 1/(1+b|e|) for b &gt; 0 (softening with vibration magnitude), 1+|b||e| for b &lt; 0 (hardening); 0 = linear, as in Pankoke et al.">
       <Real unit="1/m" start="0" min="-1e4" max="1e4"/>
     </ScalarVariable>

@@ -126,9 +126,10 @@ fn cushion_frf_is_the_series_connection() {
 /// state-space FRF with the cushion and feet on a separate floor.
 #[test]
 fn fast_frf_handles_the_coupled_cushion_state() {
-    let mut p = with_cushion(2.0e5, 900.0);
-    for feet_on_seat in [true, false] {
+    for (feet_on_seat, top_mass_kg) in [(true, 0.0), (false, 0.0), (true, 3.0), (false, 3.0)] {
+        let mut p = with_cushion(2.0e5, 900.0);
         p.feet_on_seat = feet_on_seat;
+        p.extensions.cushion_mass_kg = top_mass_kg;
         let m = SeatedHuman::new(&p).unwrap();
         let ss = &m.state_space;
         let outs: Vec<usize> = (0..OUTPUTS.len()).collect();
@@ -150,8 +151,14 @@ fn fast_frf_handles_the_coupled_cushion_state() {
 /// of the model with the cushion: steady sine at 2, 4.5 and 9 Hz.
 #[test]
 fn cushion_time_response_matches_its_frf() {
+    assert_time_response_matches_frf(&with_cushion(1.2e5, 600.0));
+}
+
+/// Steady sine at 2, 4.5 and 9 Hz on the seat, simulated by exact discretisation (as in the
+/// FMU): the first harmonic of the dynamic outputs equals the FRF within 1 %.
+fn assert_time_response_matches_frf(p: &SeatedHumanParameters) {
     use seated_human::numerics::discretisation::Simulator;
-    let m = SeatedHuman::new(&with_cushion(1.2e5, 600.0)).unwrap();
+    let m = SeatedHuman::new(p).unwrap();
     for f in [2.0, 4.5, 9.0] {
         let w = 2.0 * std::f64::consts::PI * f;
         let mut sim = Simulator::new(m.state_space.clone()).unwrap();
@@ -182,6 +189,7 @@ fn cushion_time_response_matches_its_frf() {
             // y = Re(H e^{jωt}) = Re H sin… for a sine input: y = |H| sin(ωt + φ) = H.re sin + H.im cos.
             let measured = Complex::new(2.0 * s_sin[o] / count, 2.0 * s_cos[o] / count);
             let expected = frf[(o, 1)];
+            eprintln!("{f} Hz {name}: time vs FRF {:.2e}", (measured - expected).norm() / expected.norm());
             assert!((measured - expected).norm() <= 0.01 * expected.norm(), "{f} Hz {name}: time {measured}, FRF {expected}");
         }
     }
@@ -207,7 +215,9 @@ fn fast_frf_from_the_hessenberg_sweep_equals_the_state_space_frf() {
             p.feet_on_seat = feet_on_seat;
             p.extensions.disc_damping_ns_per_m = 300.0;
             p.extensions.support_contact_n_per_m = 4.0e4;
-            for p in [SeatedHumanParameters { posture, feet_on_seat, ..Default::default() }, p] {
+            let mut with_top_mass = p.clone();
+            with_top_mass.extensions.cushion_mass_kg = 3.0;
+            for p in [SeatedHumanParameters { posture, feet_on_seat, ..Default::default() }, p, with_top_mass] {
                 let m = SeatedHuman::new(&p).unwrap();
                 let inputs: Vec<usize> = (0..m.state_space.input_count()).collect();
                 let fast = fast_frf(&m, &outs, &inputs, &freqs).unwrap();
@@ -224,4 +234,139 @@ fn fast_frf_from_the_hessenberg_sweep_equals_the_state_space_frf() {
             }
         }
     }
+}
+
+fn with_cushion_mass(kc: f64, cc: f64, mc: f64) -> SeatedHumanParameters {
+    let mut p = with_cushion(kc, cc);
+    p.extensions.cushion_mass_kg = mc;
+    p
+}
+
+/// Without modal damping, the cushion with a top mass m_c is exactly a rigid-seat body on a
+/// top plate m_c carried by the spring ∥ damper from the shaker (the feet on the footrest,
+/// moving with the shaker). Shaker a_0 = 1, top a_t, body force on the rigid pan
+/// F(a_t, a_0) = H₁ a_t + H₃ a_0; cushion force on the top (k_c + jωc_c)(a_t − a_0)/ω² =
+/// k_w (a_t − a_0); top: m_c a_t = k_w (a_t − a_0) − F, so
+/// a_t = −(k_w + H₃)/(H₁ − k_w + m_c); the body outputs are H₁ a_t + H₃, the plate force
+/// k_w (a_t − 1) = F + m_c a_t.
+#[test]
+fn cushion_mass_frf_is_the_series_connection_with_the_top_mass() {
+    let (kc, cc, mc) = (1.2e5, 600.0, 3.0);
+    let mut undamped = SeatedHumanParameters::default();
+    undamped.damping.table3 = [0.0; 8];
+    undamped.damping.higher_modes = 0.0;
+    let mut element = undamped.clone();
+    element.extensions = with_cushion_mass(kc, cc, mc).extensions;
+    let mut split = undamped.clone();
+    split.feet_on_seat = false;
+    let element = SeatedHuman::new(&element).unwrap();
+    let split = SeatedHuman::new(&split).unwrap();
+    let fz = output("seat_Fz");
+    let mut worst = 0.0f64;
+    for f in [0.8, 1.7, 3.3, 5.1, 6.9, 9.3, 13.1, 17.7, 31.0, 55.0] {
+        let w = 2.0 * std::f64::consts::PI * f;
+        let kw = Complex::new(kc, w * cc) / (w * w);
+        let h = split.state_space.frequency_response(f).unwrap();
+        let e = element.state_space.frequency_response(f).unwrap();
+        let top = -(kw + h[(fz, 3)]) / (h[(fz, 1)] - kw + mc);
+        let plate = kw * (top - 1.0);
+        for name in ["seat_Fz", "feet_Fz", "head_az", "L5S1_Fc", "pelvis_az"] {
+            let o = output(name);
+            let expected = if name == "seat_Fz" { plate } else { h[(o, 1)] * top + h[(o, 3)] };
+            let got = e[(o, 1)];
+            let deviation = (got - expected).norm() / expected.norm().max(1e-3);
+            worst = worst.max(deviation);
+            assert!(deviation <= 1e-7, "{f} Hz {name}: element {got}, closed form {expected}");
+        }
+        // The plate force is the force on the body plus the top's inertia.
+        let body = h[(fz, 1)] * top + h[(fz, 3)];
+        assert!((plate - (body + mc * top)).norm() <= 1e-9 * plate.norm());
+    }
+    eprintln!("cushion mass: largest relative deviation from the closed form {worst:.2e}");
+}
+
+/// The time response with the cushion top mass (exact discretisation, as in the FMU)
+/// matches its FRF within 1 % at 2, 4.5 and 9 Hz.
+#[test]
+fn cushion_mass_time_response_matches_its_frf() {
+    assert_time_response_matches_frf(&with_cushion_mass(1.2e5, 600.0, 3.0));
+}
+
+/// The top mass leaves the body's statics unchanged (disc forces, feet force); the plate
+/// under the cushion carries the top's weight in addition.
+#[test]
+fn cushion_mass_leaves_the_body_statics_unchanged() {
+    let massless = SeatedHuman::new(&with_cushion(1.2e5, 600.0)).unwrap();
+    let mc = 3.0;
+    let with_mass = SeatedHuman::new(&with_cushion_mass(1.2e5, 600.0, mc)).unwrap();
+    for name in OUTPUTS {
+        let (a, b) = (massless.static_output(name).unwrap(), with_mass.static_output(name).unwrap());
+        if name == "seat_Fz" {
+            assert!((b - (a + mc * GRAVITY_M_PER_S2)).abs() <= 1e-12 * a.abs(), "{name}: {b} vs {a} + m_c g");
+        } else {
+            assert_eq!(a, b, "{name}");
+        }
+    }
+    assert_eq!(massless.total_mass_kg, with_mass.total_mass_kg);
+}
+
+/// Top mass 0 is the massless cushion, bit for bit; a small mass converges to it; a mass
+/// adds one state. Bad values are refused naming `cushion_mass`.
+#[test]
+fn cushion_mass_zero_is_the_massless_cushion() {
+    let massless = SeatedHuman::new(&with_cushion(1.2e5, 600.0)).unwrap().state_space;
+    let zero = SeatedHuman::new(&with_cushion_mass(1.2e5, 600.0, 0.0)).unwrap().state_space;
+    assert_eq!(massless.a, zero.a);
+    assert_eq!(massless.b, zero.b);
+    assert_eq!(massless.c, zero.c);
+    assert_eq!(massless.d, zero.d);
+    assert_eq!(massless.output_offset, zero.output_offset);
+    let heavy = SeatedHuman::new(&with_cushion_mass(1.2e5, 600.0, 3.0)).unwrap().state_space;
+    assert_eq!(heavy.a.nrows(), massless.a.nrows() + 1);
+    assert_eq!(heavy.states.last().unwrap().name, "cushion_vz");
+    // A tiny top (1 g: its own mode at c_c/m_c = 6·10⁵ rad/s) is the massless cushion within 1e-4.
+    let light = SeatedHuman::new(&with_cushion_mass(1.2e5, 600.0, 1e-3)).unwrap().state_space;
+    for f in [1.0, 4.5, 12.0] {
+        let (a, b) = (light.frequency_response(f).unwrap(), massless.frequency_response(f).unwrap());
+        for name in ["seat_Fz", "feet_Fz", "L5S1_Fc"] {
+            let o = output(name);
+            assert!((a[(o, 1)] - b[(o, 1)]).norm() <= 1e-4 * b[(o, 1)].norm(), "{f} Hz {name}: {} vs {}", a[(o, 1)], b[(o, 1)]);
+        }
+    }
+    for (kc, mc) in [(1.2e5, f64::NAN), (1.2e5, -1.0), (1.2e5, 5.5), (1.2e5, f64::INFINITY), (0.0, 3.0)] {
+        let mut p = with_cushion_mass(kc, 600.0, mc);
+        if kc == 0.0 {
+            p.extensions.cushion_damping_ns_per_m = 0.0;
+        }
+        let error = SeatedHuman::new(&p).err().unwrap_or_else(|| panic!("k_c {kc}, m_c {mc} accepted"));
+        assert!(error.to_string().contains("cushion_mass"), "{error}");
+    }
+}
+
+/// Physical limits. A cushion much stiffer than the tissue is a rigid seat whose top plate
+/// rides on the pan: every output is the rigid-seat one and the plate force adds m_c·a_seat.
+/// At low frequency the plate and feet forces sum to (body + top mass)·a_seat.
+#[test]
+fn cushion_mass_limits() {
+    let mc = 3.0;
+    let rigid = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap();
+    let stiff = SeatedHuman::new(&with_cushion_mass(1.0e9, 1.0e4, mc)).unwrap();
+    let mut worst = 0.0f64;
+    for f in [1.0, 2.0, 4.5, 9.0, 15.0] {
+        let (r, s) = (rigid.state_space.frequency_response(f).unwrap(), stiff.state_space.frequency_response(f).unwrap());
+        for name in ["seat_Fz", "feet_Fz", "head_az", "L5S1_Fc", "pelvis_az"] {
+            let o = output(name);
+            let expected = if name == "seat_Fz" { r[(o, 1)] + mc } else { r[(o, 1)] };
+            let deviation = (s[(o, 1)] - expected).norm() / expected.norm();
+            worst = worst.max(deviation);
+            assert!(deviation <= 2e-3, "{f} Hz {name}: stiff cushion {}, rigid seat + top {expected}", s[(o, 1)]);
+        }
+    }
+    eprintln!("stiff cushion with top mass vs rigid seat + m_c: largest relative deviation {worst:.2e}");
+    let soft = SeatedHuman::new(&with_cushion_mass(1.2e5, 600.0, mc)).unwrap();
+    let total = frf(&soft, 0.02, "seat_Fz") + frf(&soft, 0.02, "feet_Fz");
+    let expected = soft.total_mass_kg + mc;
+    assert!((total.re - expected).abs() < 2e-3 * expected && total.im.abs() < 0.02 * expected, "{total} vs {expected}");
+    let sum = soft.static_output("seat_Fz").unwrap() + soft.static_output("feet_Fz").unwrap();
+    assert!((sum - expected * GRAVITY_M_PER_S2).abs() < 1e-6 * sum, "{sum} vs {}", expected * GRAVITY_M_PER_S2);
 }

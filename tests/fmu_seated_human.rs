@@ -275,6 +275,67 @@ fn the_seat_cushion_parameters_reach_the_model() {
     fmi2FreeInstance(c);
 }
 
+/// `cushion_mass` reaches the model: the FMU steps like the model with the cushion's top
+/// mass, the mass changes the seat force, its static part includes the top's weight; a
+/// negative mass, or a mass without the cushion, is refused naming `cushion_mass`.
+#[test]
+fn the_seat_cushion_mass_reaches_the_model() {
+    use seated_human::numerics::discretisation::Simulator;
+    let log = Log::default();
+    let (kc, cc, mc) = (1.2e5, 600.0, 3.0);
+    let c = common::initialized_fmu(&log, GUID, &[(vr::CUSHION_STIFFNESS, kc), (vr::CUSHION_DAMPING, cc), (vr::CUSHION_MASS, mc)]);
+    let mut p = SeatedHumanParameters::default();
+    p.extensions.cushion_stiffness_n_per_m = kc;
+    p.extensions.cushion_damping_ns_per_m = cc;
+    let massless = SeatedHuman::new(&p).unwrap();
+    p.extensions.cushion_mass_kg = mc;
+    let with_mass = SeatedHuman::new(&p).unwrap();
+    let fz = OUTPUTS.iter().position(|n| *n == "seat_Fz").unwrap();
+    let start = outputs(c);
+    assert_eq!(start[fz], with_mass.static_output("seat_Fz").unwrap());
+    assert!((start[fz] - massless.static_output("seat_Fz").unwrap() - mc * GRAVITY_M_PER_S2).abs() < 1e-9 * start[fz]);
+    let mut with = Simulator::new(with_mass.state_space.clone()).unwrap();
+    let mut without = Simulator::new(massless.state_space.clone()).unwrap();
+    let h = 1e-3;
+    let mut u = [0.0; 4];
+    let (mut max_difference, mut max_massless) = (0.0f64, 0.0f64);
+    for i in 0..3000 {
+        let t = i as f64 * h;
+        u[1] = (2.0 * std::f64::consts::PI * 9.0 * t).sin();
+        assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ, 1, &u[1]), fmi2Status::fmi2OK);
+        assert_eq!(fmi2DoStep(c, t, h, fmi2True), fmi2Status::fmi2OK);
+        with.step_zero_order_hold(&u, h).unwrap();
+        without.step_zero_order_hold(&u, h).unwrap();
+        let (y_with, y_without) = (with.output(&u).unwrap()[fz], without.output(&u).unwrap()[fz]);
+        max_difference = max_difference.max((y_with - mc * GRAVITY_M_PER_S2 - y_without).abs());
+        max_massless = max_massless.max((y_without - massless.static_output("seat_Fz").unwrap()).abs());
+    }
+    let fmu = outputs(c);
+    let expected = with.output(&u).unwrap();
+    for o in 0..OUTPUTS.len() {
+        assert!((fmu[o] - expected[o]).abs() <= 1e-9 * expected[o].abs().max(1.0), "{}: {} vs {}", OUTPUTS[o], fmu[o], expected[o]);
+    }
+    eprintln!("seat_Fz at 9 Hz: top mass changes it by {max_difference:.2} N of {max_massless:.2} N dynamic");
+    assert!(max_difference > 0.03 * max_massless, "{max_difference} vs {max_massless}");
+    fmi2FreeInstance(c);
+
+    let c = instantiate(&log);
+    let negative = -1.0;
+    assert_ne!(fmi2SetReal(c, &vr::CUSHION_MASS, 1, &negative), fmi2Status::fmi2OK);
+    let messages = log.take();
+    assert!(messages.iter().any(|m| m.text.contains("cushion_mass")), "{messages:?}");
+    fmi2FreeInstance(c);
+    // A mass without the cushion it rides on: refused when the model is built.
+    let c = instantiate(&log);
+    assert_eq!(fmi2SetReal(c, &vr::CUSHION_MASS, 1, &mc), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
+    assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
+    assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2Error);
+    let messages = log.take();
+    assert!(messages.iter().any(|m| m.status == fmi2Status::fmi2Error && m.text.contains("cushion_mass")), "{messages:?}");
+    fmi2FreeInstance(c);
+}
+
 /// `pelvis_tissue_softening` reaches the model: the FMU through the C API steps like the
 /// pure-Rust model with the tissue law (same sub-steps), differs from the linear model at
 /// 2 m/s², keeps its static outputs, and an absurd value is refused by name.

@@ -161,6 +161,7 @@ fn real_parameters(p: &mut SeatedHumanParameters) -> Vec<(u32, &mut f64)> {
         (vr::SUPPORT_CONTACT_STIFFNESS, &mut e.support_contact_n_per_m),
         (vr::CUSHION_STIFFNESS, &mut e.cushion_stiffness_n_per_m),
         (vr::CUSHION_DAMPING, &mut e.cushion_damping_ns_per_m),
+        (vr::CUSHION_MASS, &mut e.cushion_mass_kg),
         (vr::PELVIS_TISSUE_SOFTENING, &mut e.pelvis_tissue_softening_per_m),
         (vr::STATIC_FORCE_STANDARD, &mut l.force_standard_n),
         (vr::STATIC_MOMENT_STANDARD, &mut l.moment_standard_nm),

@@ -157,10 +157,12 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     // ---- State space ----
     let feet_free = !parameters.feet_on_seat;
     // Optional seat cushion: one more state, the dynamic deflection w of the cushion top
-    // relative to the seat pan (z up), after the floor states.
+    // relative to the seat pan (z up), after the floor states; with a top mass also its
+    // rate ẇ (second order).
     let cushion = parameters.extensions.cushion_stiffness_n_per_m > 0.0;
+    let top_mass = cushion && parameters.extensions.cushion_mass_kg > 0.0;
     let iw = 2 * n + if feet_free { 4 } else { 0 };
-    let nx = iw + usize::from(cushion);
+    let nx = iw + usize::from(cushion) + usize::from(top_mass);
     let nu = INPUTS.len();
     let ny = OUTPUTS.len();
     // Effective support accelerations (seat x, z, floor x, z) from the inputs.
@@ -312,13 +314,8 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
         y0[row] = -(seat.axial_n_per_m * st[(0, 0)] * na + seat.perpendicular_n_per_m * st[(1, 0)] * np);
     }
     if cushion {
-        // Massless cushion top: k_c w + c_c ẇ + F_pan = 0 (F_pan: the dynamic pan force on
-        // the body, which the top passes on), so ẇ = −(k_c w + F_pan)/c_c.
-        let (kc, cc) = (parameters.extensions.cushion_stiffness_n_per_m, parameters.extensions.cushion_damping_ns_per_m);
-        for col in 0..nx {
-            a[(iw, col)] = -c[(row_sz, col)] / cc;
-        }
-        a[(iw, iw)] -= kc / cc;
+        let pan_force = c.row(row_sz).transpose();
+        cushion_top_dynamics(&mut a, &mut b, &pan_force, iw, &parameters.extensions, &input_map);
     }
 
     // Total inertial force Σ m a (x, z) of the moving bodies, plus the foot with its support.
@@ -356,6 +353,16 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
         let weight = if dir == 1 { total_mass * GRAVITY_M_PER_S2 } else { 0.0 };
         y0[row] = weight - y0[seat_row];
     }
+    if top_mass {
+        // With a top mass, the plate under the cushion measures the cushion spring ∥ damper
+        // force −k_c w − c_c ẇ = F_pan + m_c (ẅ + a_seat,z), statically F_pan + m_c g (the
+        // feet rows above keep the force on the body, F_pan).
+        let e = &parameters.extensions;
+        c.row_mut(row_sz).fill(0.0);
+        c[(row_sz, iw)] = -e.cushion_stiffness_n_per_m;
+        c[(row_sz, iw + 1)] = -e.cushion_damping_ns_per_m;
+        y0[row_sz] += e.cushion_mass_kg * GRAVITY_M_PER_S2;
+    }
 
     // Absolute accelerations of head (x, z), pelvis (z), torso (z) centres of gravity.
     let acc = |body: usize, dir: usize| reduced.coordinate_offsets[body] + dir;
@@ -390,12 +397,19 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
         let mut output_column = DVector::zeros(ny);
         output_column[row_sx] = -n_ax.x;
         output_column[row_sz] = -n_ax.y;
-        if cushion {
+        // φ enters the top's equation through F_pan (−φ·n_z): ẇ's row when massless, ẅ's
+        // with a top mass, whose plate force then does not feel φ directly.
+        if top_mass {
+            state_column[iw + 1] = n_ax.y / parameters.extensions.cushion_mass_kg;
+        } else if cushion {
             state_column[iw] = n_ax.y / parameters.extensions.cushion_damping_ns_per_m;
         }
         let total_phi = &sum_rows * &accel_phi;
         output_column[row_fx] = total_phi[0] - output_column[row_sx];
         output_column[row_fz] = total_phi[1] - output_column[row_sz];
+        if top_mass {
+            output_column[row_sz] = 0.0;
+        }
         for (row, body, dir) in [(10, layout.head, 0), (11, layout.head, 1), (12, layout.pelvis, 1), (13, layout.torso, 1)] {
             output_column[row] = accel_phi[acc(body, dir)];
         }
@@ -435,6 +449,9 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     if cushion {
         states.push(Signal { name: "cushion_dz".into(), unit: "m".into(), description: "dynamic deflection of the seat cushion top relative to the seat pan (z up)".into() });
     }
+    if top_mass {
+        states.push(Signal { name: "cushion_vz".into(), unit: "m/s".into(), description: "rate of the seat cushion top's deflection relative to the seat pan (z up)".into() });
+    }
     let state_space = StateSpace {
         a,
         b,
@@ -470,6 +487,32 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
         pelvis_tissue,
         diagnostics,
     })
+}
+
+/// The cushion top's rows of A and B (state w at `iw`, with a top mass ẇ at `iw + 1`), from
+/// the dynamic pan force on the body F_pan = `pan_force`·x, which the top passes on.
+/// Massless: k_c w + c_c ẇ + F_pan = 0, so ẇ = −(k_c w + F_pan)/c_c. With mass m_c (the top
+/// moves absolutely with ẅ + a_seat,z): m_c (ẅ + a_seat,z) = −k_c w − c_c ẇ − F_pan.
+fn cushion_top_dynamics(a: &mut DMatrix<f64>, b: &mut DMatrix<f64>, pan_force: &DVector<f64>, iw: usize, e: &super::Extensions, input_map: &DMatrix<f64>) {
+    let (kc, cc, mc) = (e.cushion_stiffness_n_per_m, e.cushion_damping_ns_per_m, e.cushion_mass_kg);
+    if mc > 0.0 {
+        let iv = iw + 1;
+        a[(iw, iv)] = 1.0;
+        for col in 0..a.ncols() {
+            a[(iv, col)] = -pan_force[col] / mc;
+        }
+        a[(iv, iw)] -= kc / mc;
+        a[(iv, iv)] -= cc / mc;
+        // The seat pan's z acceleration (effective support input 1).
+        for col in 0..b.ncols() {
+            b[(iv, col)] = -input_map[(1, col)];
+        }
+    } else {
+        for col in 0..a.ncols() {
+            a[(iw, col)] = -pan_force[col] / cc;
+        }
+        a[(iw, iw)] -= kc / cc;
+    }
 }
 
 /// Names of the reduced coordinates: the full coordinate each basis vector moves most.

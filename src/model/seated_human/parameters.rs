@@ -236,14 +236,26 @@ pub struct Extensions {
     /// of gravity to the seat frame (which moves with the seat pan). Its force is not part
     /// of `seat_Fx`/`seat_Fz` (the seat-pan force); it closes through `feet_*`.
     pub support_contact_n_per_m: f64,
-    /// Seat cushion under the pelvis: a massless spring [N/m] ∥ damper
+    /// Seat cushion under the pelvis: a spring [N/m] ∥ damper
     /// [`Extensions::cushion_damping_ns_per_m`] in series between the seat pan and the
-    /// pelvis–seat tissue, vertical (its top's deflection is one more state). 0 = absent
+    /// pelvis–seat tissue, vertical (its top's deflection is one more state; the top is
+    /// massless unless [`Extensions::cushion_mass_kg`] > 0). 0 = absent
     /// (rigid seat, as in Pankoke et al.). The seat height is taken as set so that the loaded
     /// cushion top is where the rigid seat was: the static forces do not change.
     pub cushion_stiffness_n_per_m: f64,
     /// Damper of the seat cushion [N·s/m]; must be positive when the cushion is present.
     pub cushion_damping_ns_per_m: f64,
+    /// Moving mass of the cushion top [kg] (top plate/foam layer between the cushion spring
+    /// ∥ damper and the pelvis tissue), 0–[`MAX_CUSHION_MASS_KG`]; needs the cushion
+    /// (`cushion_stiffness_n_per_m` > 0). 0 = massless top (one state `cushion_dz`); > 0:
+    /// the top is a second-order DOF (states `cushion_dz`, `cushion_vz`),
+    /// m_c (ẅ + a_seat,z) = −k_c w − c_c ẇ − F_pan. The mass is above the force plate, so
+    /// `seat_Fz` is the cushion spring ∥ damper force: the force on the body plus
+    /// m_c·(absolute top acceleration), and its static part includes the top's weight m_c·g
+    /// (the plate carries it; the 0 Hz apparent mass then equals seat_Fz/g). Vertical only:
+    /// horizontally the top moves with the seat frame, whose inertia is not in `seat_Fx`.
+    /// The body's statics (disc forces, `feet_*`) are unchanged.
+    pub cushion_mass_kg: f64,
     /// Amplitude-dependent pelvis–seat tissue β [1/m]: the axial force of the pelvis–seat
     /// spring is k_a·e·σ(e) in its dynamic axial deflection e (from the static
     /// equilibrium), with the secant factor σ = 1/(1 + β|e|) for β > 0 (the tissue softens
@@ -253,6 +265,9 @@ pub struct Extensions {
     /// law ([`crate::numerics::feedback`]).
     pub pelvis_tissue_softening_per_m: f64,
 }
+
+/// Largest moving mass of the seat cushion's top [kg] (a top plate and foam layer).
+pub const MAX_CUSHION_MASS_KG: f64 = 5.0;
 
 /// Largest |β| of the pelvis tissue law [1/m]: at 1 mm deflection the secant stiffness is
 /// then 1/11 (softening) or 11 times (hardening) the linear value.
@@ -326,6 +341,7 @@ fn json_key(variable: &str) -> String {
         "support_contact_stiffness" => "extensions.support_contact_n_per_m".into(),
         "cushion_stiffness" => "extensions.cushion_stiffness_n_per_m".into(),
         "cushion_damping" => "extensions.cushion_damping_ns_per_m".into(),
+        "cushion_mass" => "extensions.cushion_mass_kg".into(),
         "pelvis_tissue_softening" => "extensions.pelvis_tissue_softening_per_m".into(),
         other => other.into(),
     }
@@ -382,6 +398,13 @@ impl SeatedHumanParameters {
         }
         if self.extensions.cushion_stiffness_n_per_m > 0.0 && !(self.extensions.cushion_damping_ns_per_m > 0.0) {
             return Err(invalid("cushion_damping", "a seat cushion (cushion_stiffness > 0) needs a positive damping".into()));
+        }
+        let m_c = self.extensions.cushion_mass_kg;
+        if !(m_c.is_finite() && (0.0..=MAX_CUSHION_MASS_KG).contains(&m_c)) {
+            return Err(invalid("cushion_mass", format!("{m_c} kg must be finite and within 0–{MAX_CUSHION_MASS_KG} kg")));
+        }
+        if m_c > 0.0 && !(self.extensions.cushion_stiffness_n_per_m > 0.0) {
+            return Err(invalid("cushion_mass", "a cushion top mass needs the cushion it rides on (cushion_stiffness > 0)".into()));
         }
         let l = &self.static_loads;
         for (name, v) in [
