@@ -45,7 +45,7 @@ fn assert_caught(xml: &str, expected: &str) {
 #[test]
 fn the_shipped_descriptions_pass() {
     let seated = check_model_description(SEATED_HUMAN, "SeatedHuman").unwrap();
-    assert_eq!(seated.variables.len(), 83);
+    assert_eq!(seated.variables.len(), 84);
     assert_eq!(seated.outputs.len(), 14);
     let pelvis_az = seated.outputs.iter().find(|(vr, _)| *vr == 312).unwrap();
     assert_eq!(pelvis_az.1.as_deref(), Some(&[200, 201, 202, 203][..]));
