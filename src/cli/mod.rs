@@ -9,6 +9,7 @@ pub mod bake;
 pub mod calibrate;
 pub mod csv_input;
 pub mod options;
+pub mod pictures;
 pub mod plot;
 pub mod semi_supine;
 pub mod ssv;
@@ -77,6 +78,11 @@ pub enum Command {
         /// Print JSON: {"modes": [{"index", "frequency_hz", "damping_ratio", "description"}, …]}.
         #[arg(long)]
         json: bool,
+        /// Write into this directory the drawing of the subject's assembly (assembly.svg),
+        /// its lumbar spine enlarged (lumbar.svg) and the shapes of its first eight modes
+        /// (mode1.svg … mode8.svg).
+        #[arg(long, value_name = "DIR")]
+        plot: Option<PathBuf>,
     },
     /// Apparent mass, driving-point impedance, seat-to-head transmissibility (z, x) and
     /// seat-to-L5/S1-compression transfer on a log frequency grid.
@@ -278,8 +284,11 @@ fn run_on_subject(
     let parameters = parameters.clone();
     match command {
         Command::Calibrate(args) => calibrate::run_calibrate(args, &parameters, stdout),
-        Command::Modes { json } => {
+        Command::Modes { json, plot } => {
             let model = build(&parameters)?;
+            if let Some(dir) = plot {
+                write_mode_plots(dir, &parameters)?;
+            }
             write_modes(&model, *json, stdout)
         }
         Command::Frf { fmin, fmax, points, csv, json, plot } => {
@@ -321,6 +330,20 @@ fn run_on_subject(
             Err(error("this command does not run on one subject model"))
         }
     }
+}
+
+/// `modes --plot DIR`: the drawing of the subject and its mode shapes, from the assembly
+/// the model is built from.
+fn write_mode_plots(dir: &Path, parameters: &SeatedHumanParameters) -> Result<(), CliError> {
+    let drawing = pictures::Figure { name: "assembly".into(), caption: String::new(), svg: pictures::seated_human_drawing(parameters).map_err(CliError)? };
+    let lumbar = pictures::Figure { name: "lumbar".into(), caption: String::new(), svg: pictures::seated_human_lumbar_detail(parameters).map_err(CliError)? };
+    let mut figures = vec![drawing, lumbar];
+    for (i, mut f) in pictures::seated_human_mode_figures(parameters).map_err(CliError)?.into_iter().enumerate() {
+        f.name = format!("mode{}", i + 1);
+        figures.push(f);
+    }
+    pictures::write_figures(dir, &figures).map_err(CliError)?;
+    Ok(())
 }
 
 fn io_error(e: std::io::Error) -> CliError {

@@ -5,10 +5,12 @@
 
 use crate::markdown::{escape, inline, to_html};
 use crate::model_description::{ModelInfo, Variable};
+use seated_human::cli::pictures::Figure;
 
 const STYLE: &str = "body{font-family:sans-serif;max-width:70em;margin:2em auto;padding:0 1em;line-height:1.4}\
 table{border-collapse:collapse;margin:1em 0}th,td{border:1px solid #bbb;padding:.2em .5em;text-align:left;vertical-align:top}\
-th{background:#eee}code{background:#f4f4f4;padding:0 .2em}pre{background:#f4f4f4;padding:.5em;overflow:auto}";
+th{background:#eee}code{background:#f4f4f4;padding:0 .2em}pre{background:#f4f4f4;padding:.5em;overflow:auto}\
+figure{margin:1em 0}figure svg{max-width:100%;height:auto;display:block}figcaption{font-size:.9em;color:#444}";
 
 const SIGN_CONVENTIONS: &[&str] = &[
     "Sagittal plane: `x` points forward (anterior), `z` points up.",
@@ -103,9 +105,36 @@ pub fn documentation_file(model_identifier: &str) -> std::path::PathBuf {
     std::path::Path::new("docs").join("models").join(format!("{name}.md"))
 }
 
+/// The README's drawing, relative to the repository root.
+pub const README_DRAWING: &str = "docs/images/seated_human.svg";
+
+/// `cargo xtask docs`: (re)write the README's drawing from the model's assembly.
+pub fn write_readme_drawing() -> crate::Result<()> {
+    let path = crate::workspace::root().join(README_DRAWING);
+    let svg = seated_human::cli::pictures::readme_drawing()?;
+    if std::fs::read_to_string(&path).ok().as_deref() == Some(svg.as_str()) {
+        eprintln!("xtask: {} is current", path.display());
+        return Ok(());
+    }
+    std::fs::write(&path, svg).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    eprintln!("xtask: wrote {}", path.display());
+    Ok(())
+}
+
+/// The drawings and mode shapes, inline (the page needs no other file).
+fn figures_section(figures: &[Figure]) -> String {
+    let mut h = String::from("<h2>Drawings and mode shapes</h2>\n<p>Drawn from the assembly the FMU runs (<code>seated-human modes --plot DIR</code> writes SeatedHuman's for any subject). Names are the model's own.</p>\n");
+    for f in figures {
+        let svg = f.svg.trim_start_matches(|c| c != '<');
+        h.push_str(&format!("<figure class=\"model-figure\" data-figure=\"{}\">\n{svg}<figcaption>{}</figcaption>\n</figure>\n", escape(&f.name), escape(&f.caption)));
+    }
+    h
+}
+
 /// The HTML page. `model_md` is the content of the model's documentation file, if present;
-/// `platforms` the binaries in the archive (`linux64`, `win64`, `darwin64`).
-pub fn index_html(info: &ModelInfo, model_md: Option<&str>, platforms: &[&str]) -> String {
+/// `platforms` the binaries in the archive (`linux64`, `win64`, `darwin64`); `figures` the
+/// model's drawings and mode shapes.
+pub fn index_html(info: &ModelInfo, model_md: Option<&str>, platforms: &[&str], figures: &[Figure]) -> String {
     let seated_human = info.model_identifier == "SeatedHuman";
     let mut h = String::new();
     let title = format!("{} — FMI 2.0 Co-Simulation FMU", info.model_name);
@@ -156,6 +185,9 @@ pub fn index_html(info: &ModelInfo, model_md: Option<&str>, platforms: &[&str]) 
         h.push_str(&format!("<tr><th>{}</th><td>{}</td></tr>\n", escape(k), escape(&v)));
     }
     h.push_str("</table>\n");
+    if !figures.is_empty() {
+        h.push_str(&figures_section(figures));
+    }
 
     if seated_human {
         h.push_str("<h2>Sign conventions</h2>\n<ul>\n");
@@ -216,7 +248,7 @@ mod tests {
     fn lists_every_variable_and_includes_model_md() {
         let path = crate::package::model_descriptions().unwrap().into_iter().find(|p| p.ends_with("SeatedHuman.xml")).unwrap();
         let info = ModelInfo::from_path(&path).unwrap();
-        let html = index_html(&info, Some("# Geometry\n\n| a | b |\n|---|---|\n| 1 | 2 |\n"), &["linux64"]);
+        let html = index_html(&info, Some("# Geometry\n\n| a | b |\n|---|---|\n| 1 | 2 |\n"), &["linux64"], &[]);
         for v in &info.variables {
             assert!(html.contains(&format!("<code>{}</code>", v.name)), "{} missing", v.name);
         }
@@ -234,7 +266,7 @@ mod tests {
             let info = ModelInfo::from_path(&path).unwrap();
             let file = crate::workspace::root().join(documentation_file(&info.model_identifier));
             assert!(file.is_file(), "{}: no documentation file {}", info.model_identifier, file.display());
-            let html = index_html(&info, Some("text"), &["linux64"]);
+            let html = index_html(&info, Some("text"), &["linux64"], &[]);
             assert_eq!(html.contains("Disc compression forces"), info.model_identifier == "SeatedHuman", "{}", info.model_identifier);
         }
     }

@@ -1,4 +1,4 @@
-//! Project tasks: `cargo xtask fmu | demo | test` (alias in `.cargo/config.toml`).
+//! Project tasks: `cargo xtask fmu | demo | test | docs` (alias in `.cargo/config.toml`).
 
 mod coupled_demo;
 mod demo;
@@ -46,6 +46,9 @@ enum Command {
     /// C importer and the win64 binaries under Wine (installs libclang-dev, valgrind, llvm,
     /// wine64 and gcc-mingw-w64-x86-64 on Debian as root, the Rust cross targets, and the
     /// Python virtual environments on first use). Prints the wall time of every step.
+    /// Write the README's drawing of SeatedHuman (docs/images/seated_human.svg) from the
+    /// model's assembly; `tests/pictures.rs` checks that the committed one is current.
+    Docs,
     Test {
         /// Also run the whole fmu-tests suite with the Python interpreter under valgrind
         /// memcheck (scripts/memcheck.py; about 20 more minutes on 2 cores).
@@ -60,6 +63,7 @@ fn main() -> ExitCode {
         Command::Fmu { platforms } => fmu(platforms.as_deref()),
         Command::Demo { fmu } => demo::run(fmu),
         Command::Test { full } => test::run(full),
+        Command::Docs => docs::write_readme_drawing(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -67,10 +67,15 @@ pub fn build_fmus_with(which: Binaries) -> crate::Result<Vec<Fmu>> {
         if model_md.is_none() {
             eprintln!("xtask: {id}: no {} (documentation/index.html lists the variables only)", crate::docs::documentation_file(&id).display());
         }
-        let html = crate::docs::index_html(&info, model_md.as_deref(), &folders);
+        // Drawings, mode shapes and icon from the assembly the binary runs.
+        let figures = seated_human::cli::pictures::figures(&id).map_err(|e| format!("{id}: drawings: {e}"))?;
+        let icon = seated_human::cli::pictures::icon_png(&id)?;
+        let html = crate::docs::index_html(&info, model_md.as_deref(), &folders, &figures);
         let fmu_path = out_dir.join(format!("{id}.fmu"));
         let mut files: Vec<(String, &[u8])> = vec![
             ("modelDescription.xml".to_string(), &xml),
+            // FMI 2.0 section 2.3: the optional image of the model, shown by importers.
+            ("model.png".to_string(), &icon),
             ("documentation/index.html".to_string(), html.as_bytes()),
             ("documentation/licenses/LICENSE.txt".to_string(), &license),
         ];

@@ -23,10 +23,12 @@ use std::time::Instant;
 
 /// Debian packages of the cross builds and their tests (fmu-tests/test_platforms.py), for
 /// the test command to install when missing: (package, what needs it).
-pub const SYSTEM_PACKAGES: [(&str, &str); 3] = [
+pub const SYSTEM_PACKAGES: [(&str, &str); 4] = [
     ("llvm", "llvm-lipo of the darwin64 build, llvm-nm of its test"),
     ("wine64", "running the win64 binary in the platform tests"),
     ("gcc-mingw-w64-x86-64", "the win64 linker, and the Windows build of the platform tests' importer"),
+    // not a platform tool, but installed here for the same reason: its download overlaps the compile
+    ("chromium", "headless rendering of the drawings and documentation pages (fmu-tests/test_pictures_browser.py)"),
 ];
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -5,8 +5,8 @@
 //!    dev-dependency, needs it) and `valgrind` when missing;
 //! 2. at the same time: build every cargo test binary and the `seated-human` CLI (test
 //!    profile, `cargo test --workspace --no-run`); package the FMUs for every platform
-//!    (`cargo xtask fmu`: linux64, win64, darwin64, after installing `llvm`, `wine64` and
-//!    `gcc-mingw-w64-x86-64`), so that `fmu-tests/test_platforms.py` checks all three;
+//!    (`cargo xtask fmu`: linux64, win64, darwin64, after installing `llvm`, `wine64`,
+//!    `gcc-mingw-w64-x86-64` and `chromium` for the rendering test), so that `fmu-tests/test_platforms.py` checks all three;
 //!    create and fill the virtual environment `fmu-tests/.venv` from
 //!    `fmu-tests/requirements.txt` (then `requirements-ignore-requires-python.txt` with
 //!    `--no-deps --ignore-requires-python`: phonometry declares Python ≥ 3.13 but its
