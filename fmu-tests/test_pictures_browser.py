@@ -43,13 +43,17 @@ MEASURE = """
       const b = el.getBBox();
       if (!inside(b, vb)) outside.push((el.getAttribute("class") || "") + " " + (el.dataset.name || el.textContent));
     });
-    const texts = [...svg.querySelectorAll("text")].map((t) => [t.getBBox(), t.textContent, t.getBoundingClientRect()]);
+    const texts = [...svg.querySelectorAll("text")].map((t) => [t.getBBox(), t.textContent, t.getBoundingClientRect(), t]);
+    // every text against every other and against the scale bar and the axes it is not part of
+    const keys = [...svg.querySelectorAll("g.scale-bar, g.axes")].map((g) => [g.getBBox(), g.getAttribute("class"), g]);
+    const overlap = (a, b) => a.x < b.x + b.width - slack && b.x < a.x + a.width - slack && a.y < b.y + b.height - slack && b.y < a.y + a.height - slack;
     const overlaps = [];
     for (let i = 0; i < texts.length; i++) {
       for (let j = i + 1; j < texts.length; j++) {
-        const [a, b] = [texts[i][0], texts[j][0]];
-        if (a.x < b.x + b.width - slack && b.x < a.x + a.width - slack && a.y < b.y + b.height - slack && b.y < a.y + a.height - slack)
-          overlaps.push(texts[i][1] + " / " + texts[j][1]);
+        if (overlap(texts[i][0], texts[j][0])) overlaps.push(texts[i][1] + " / " + texts[j][1]);
+      }
+      for (const [box, name, g] of keys) {
+        if (!g.contains(texts[i][3]) && overlap(texts[i][0], box)) overlaps.push(texts[i][1] + " / " + name);
       }
     }
     const offPage = texts.filter(([, , r]) => r.left < 0 || r.right > width).map(([, t]) => t);

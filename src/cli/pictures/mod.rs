@@ -161,7 +161,8 @@ pub fn figures(model_identifier: &str) -> Result<Vec<Figure>, String> {
         "StandingHuman" | "SuspendedDriver" => {
             let drawn = if model_identifier == "StandingHuman" { models::standing() } else { models::suspended_driver() };
             let scene = drawn.scene();
-            let s = fit_scale(&scene, target);
+            // the chains are tall and narrow: more pixels per metre keep their lanes apart
+            let s = fit_scale(&scene, 600.0);
             let damping = drawn.assembly.reduce()?.damping;
             let modes = models::lumped_modes(&drawn, &damping, 30.0, 8)?;
             let title = vec![format!("{model_identifier}: lumped masses (heights of the model; masses at one height drawn side by side), springs and dampers")];
@@ -202,7 +203,8 @@ pub const ICON_PX: u32 = 256;
 /// The icon as SVG: the drawing without text, square.
 pub fn icon_svg(model_identifier: &str) -> Result<String, String> {
     let scene = icon_scene(model_identifier)?;
-    let s = fit_scale(&scene, 200.0);
+    // drawn as large as a documentation drawing, then shrunk: the symbols stay in proportion
+    let s = fit_scale(&scene, 450.0);
     Ok(svg::render(&Drawing { title: Vec::new(), scene: &scene, ghost: None, px_per_m: s, labels: false, icon: true }))
 }
 

@@ -368,7 +368,8 @@ fn scale_bar_m(px_per_m: f64) -> f64 {
 /// Scale bar and the x (forward), z (up) axes under the drawing.
 fn draw_scale_and_axes(c: &mut Canvas) {
     let length_m = scale_bar_m(c.s);
-    let y = c.bounds.max.y + 18.0;
+    // below the drawing and its labels, with room for the z arrow
+    let y = c.bounds.max.y + 40.0;
     let x0 = c.bounds.min.x + 4.0;
     let bar = length_m * c.s;
     let _ = writeln!(
