@@ -5,7 +5,8 @@ edge. Each archive carries its icon `model.png` (FMI 2.0 section 2.3), a 256 px 
 
 Chromium is $CHROMIUM, else `chromium` on the PATH. `cargo xtask test` installs it (Debian
 package `chromium`); there a missing Chromium fails, in a bare pytest run it skips, as
-OMSimulator's tests do. Screenshots are kept in <target>/pictures-check/ for a look.
+OMSimulator's tests do. Screenshots of SeatedHuman's page and of the README's drawing are
+kept in <target>/pictures-check/ for a look.
 """
 
 import json
@@ -136,8 +137,9 @@ def test_documentation_pages_render_every_drawing_inside_its_box(tmp_path):
         result = measure(exe, page, tmp_path)
         assert result["figures"] == len(result["drawings"]), f"{identifier}: a figure without its drawing"
         check(result, identifier)
-        run_chromium(exe, tmp_path / "profile", "--window-size=1280,4000",
-                     f"--screenshot={screenshot_dir() / (identifier + '.png')}", page.as_uri())
+        if identifier == "SeatedHuman":  # one screenshot to look at; the others are measured only
+            run_chromium(exe, tmp_path / "profile", "--window-size=1280,4000",
+                         f"--screenshot={screenshot_dir() / (identifier + '.png')}", page.as_uri())
     print(f"{len(MODEL_IDENTIFIERS)} pages rendered and measured in {time.monotonic() - started:.1f} s")
 
 

@@ -256,6 +256,18 @@ mod tests {
         assert!(html.contains("compression"));
     }
 
+    /// The drawings are in the page itself: no file beside it is needed to show them.
+    #[test]
+    fn figures_are_inline() {
+        let path = crate::package::model_descriptions().unwrap().into_iter().find(|p| p.ends_with("StandingHuman.xml")).unwrap();
+        let info = ModelInfo::from_path(&path).unwrap();
+        let figures = seated_human::cli::pictures::figures(&info.model_identifier).unwrap();
+        let html = index_html(&info, None, &["linux64"], &figures);
+        assert_eq!(html.matches("<figure class=\"model-figure\"").count(), figures.len());
+        assert_eq!(html.matches("<svg xmlns=").count(), figures.len());
+        assert!(!html.contains("<img") && !html.contains(".svg\""), "the page refers to a file");
+    }
+
     /// Each model's page comes from its own file; SeatedHuman's conventions stay on its page.
     #[test]
     fn every_model_has_its_own_documentation_file() {

@@ -91,11 +91,14 @@ fn mode_figures(model: &str, drawn: &DrawnAssembly, modes: &[ModeShape], px_per_
     let mut figures = Vec::new();
     for mode in modes {
         let (undeformed, deformed) = models::mode_scenes(drawn, mode, MODE_AMPLITUDE_SHARE * extent_m)?;
-        let title = vec![
+        let mut title = vec![
             format!("{model} mode {}: {:.3} Hz, damping ratio {:.3}", mode.index, mode.frequency_hz, mode.damping_ratio),
             mode.character.clone(),
             "grey: static configuration; colour: mode shape (arbitrary amplitude)".to_string(),
         ];
+        if model != "SeatedHuman" {
+            title.push("damping ratio of the undamped mode from the discrete dampers (diagonal of ΦᵀCΦ; above 1: overdamped)".to_string());
+        }
         let svg = svg::render(&Drawing { title: title.clone(), scene: &deformed, ghost: Some(&undeformed), px_per_m, labels: false, icon: false });
         figures.push(Figure { name: format!("{}_mode{}", snake(model), mode.index), caption: title[..2].join(" — "), svg });
     }
