@@ -141,23 +141,38 @@ def main():
     print(f"  speed ratio scipy / FMU native: {scipy_s / fmu_native_s:.0f}×; scipy / FMU via ctypes: {scipy_s / ctypes_s:.1f}×")
 
 
+CALIBRATION_CASES = [
+    # (description, synth options): 3 records of 64 s (2 random levels and a sweep) with
+    # several effects at once, at the lowest and highest sampling rate of the issue.
+    ("cushion 1.2e5 N/m, 600 N·s/m, 3 kg + force gain 1.05, 128 Hz",
+     ["--effect", "seat_contact_compliance", "--effect-values", "1.2e5,600,3",
+      "--effect", "measurement_gain", "--effect-values", "1.05", "--channel", "force", "--sample-rate", "128"]),
+    ("accelerometer low-pass 15 Hz + fixture mass 6 kg, 500 Hz",
+     ["--effect", "sensor_filter", "--effect-values", "15", "--channel", "acceleration",
+      "--effect", "measurement_mass", "--effect-values", "6", "--sample-rate", "500"]),
+]
+
+
 def calibration_timing(cli, runs):
-    """Wall-clock time of one `seated-human calibrate` run on a synthetic dataset."""
-    with tempfile.TemporaryDirectory() as d:
-        data = Path(d) / "data"
-        subprocess.run([str(cli), "synth", "--effect", "measurement_mass", "--effect-values", "6",
-                        "--seed", "3", "--out", str(data)], check=True, capture_output=True)
-        times = []
-        for i in range(runs):
-            out = Path(d) / f"out{i}"
-            started = time.perf_counter()
-            subprocess.run([str(cli), "calibrate", str(data), "--out", str(out)], check=True, capture_output=True)
-            times.append(time.perf_counter() - started)
-        summary = json.loads((out / "summary.json").read_text())
-    print(f"calibration loop (synth: 4 levels × 64 s at 128 Hz, fixture mass injected; calibrate: Welch FRFs, "
-          f"base fit, all candidate effects, report):")
-    print(f"  fit time {min(times):.2f} s (best of {runs}; all: {', '.join(f'{t:.2f}' for t in times)}); "
-          f"diagnosed {summary['effect_class']}, error {summary['error_before']:.4f} → {summary['error_after']:.4f}")
+    """Wall-clock time of `seated-human calibrate` (the whole run: Welch FRFs, base fit, every
+    stage of candidates of the library on both channels, report) on 3-record datasets."""
+    for description, options in CALIBRATION_CASES:
+        with tempfile.TemporaryDirectory() as d:
+            data = Path(d) / "data"
+            subprocess.run([str(cli), "synth", *options, "--levels", "0.5,2", "--duration", "64",
+                            "--seed", "3", "--out", str(data)], check=True, capture_output=True)
+            times = []
+            for i in range(runs):
+                out = Path(d) / f"out{i}"
+                started = time.perf_counter()
+                subprocess.run([str(cli), "calibrate", str(data), "--out", str(out), "--quiet"], check=True, capture_output=True)
+                times.append(time.perf_counter() - started)
+            summary = json.loads((out / "summary.json").read_text())
+        effects = " + ".join(f"{e['class']}@{e['channel']}" if e["channel"] else e["class"] for e in summary["effects"])
+        print(f"calibration, {description} (3 records × 64 s):")
+        print(f"  wall {min(times):.2f} s (best of {runs}; all: {', '.join(f'{t:.2f}' for t in times)}; target ≤ 15 s on 2 cores); "
+              f"decision {summary['decision']}: {effects or summary['effect_class']}, "
+              f"error {summary['error_before']:.4f} → {summary['error_after']:.4f}, {len(summary['candidates'])} candidates")
 
 
 if __name__ == "__main__":

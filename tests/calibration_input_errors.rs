@@ -135,6 +135,12 @@ fn dataset_json_errors() {
     dataset_error("bad-posture", r#"{"subject": {"mass_kg": 75, "height_m": 1.75, "posture": "lying"}, "records": [{"file": "a.csv", "kind": "time_series"}]}"#, true, &["posture 'lying'"]);
     dataset_error("bad-json", "{\"subject\": {\"mass_kg\": 75,, \"height_m\": 1.75}}", false, &["line 1, column"]);
     dataset_error("no-records", r#"{"subject": {"mass_kg": 75, "height_m": 1.75}, "records": []}"#, false, &["'records' is empty"]);
+    dataset_error(
+        "other-subject",
+        r#"{"subject": {"mass_kg": 75, "height_m": 1.75}, "records": [{"file": "a.csv", "kind": "time_series", "subject": {"mass_kg": 62, "height_m": 1.75}}]}"#,
+        true,
+        &["records[0] ('a.csv') is of another subject", "62 kg"],
+    );
     dataset_error("bad-level", r#"{"subject": {"mass_kg": 75, "height_m": 1.75}, "records": [{"file": "a.csv", "kind": "time_series", "excitation_rms": -1}]}"#, true, &["records[0].excitation_rms"]);
 }
 
@@ -166,5 +172,38 @@ fn cli_exits_with_code_2_and_names_the_place() {
     let (code, err) = cli(&["calibrate", Path::new("/nonexistent/data.csv").to_str().unwrap(), "--out", out.to_str().unwrap(), "--quiet"]);
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("/nonexistent/data.csv"), "{err}");
+    let _ = std::fs::remove_dir_all(d);
+}
+
+/// Unknown effects and channels are refused with the list of choices; option values that
+/// do not fit an effect are refused naming it; a failed run writes nothing into its folder.
+#[test]
+fn synth_and_calibrate_options_name_the_choices() {
+    let d = dir("options");
+    let out = d.join("lab");
+    let (code, err) = cli(&["synth", "--out", out.to_str().unwrap(), "--effect", "cushion"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("invalid value 'cushion'") && err.contains("seat_contact_compliance") && err.contains("measurement_gain"), "{err}");
+    let (code, err) = cli(&["synth", "--out", out.to_str().unwrap(), "--effect", "measurement_delay", "--effect-values", "0.004", "--channel", "head"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("invalid value 'head'") && err.contains("force") && err.contains("acceleration"), "{err}");
+    let (code, err) = cli(&["calibrate", d.to_str().unwrap(), "--out", out.to_str().unwrap(), "--effects", "delay"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("invalid value 'delay'") && err.contains("measurement_delay"), "{err}");
+    let (code, err) = cli(&["synth", "--out", out.to_str().unwrap(), "--effect", "measurement_mass", "--effect-values", "6", "--channel", "acceleration"]);
+    assert_ne!(code, Some(0), "{err}");
+    assert!(err.contains("measurement_mass cannot sit in the acceleration channel"), "{err}");
+    let (code, err) = cli(&["synth", "--out", out.to_str().unwrap(), "--effect", "measurement_gain", "--effect-values", "2.0"]);
+    assert_ne!(code, Some(0), "{err}");
+    assert!(err.contains("measurement_gain takes 1 value(s): force_gain [1] in 0.8–1.25"), "{err}");
+    let (code, err) = cli(&["synth", "--out", out.to_str().unwrap(), "--effect", "measurement_gain", "--effect", "measurement_mass", "--effect-values", "1.05"]);
+    assert_ne!(code, Some(0), "{err}");
+    assert!(err.contains("2 --effect given with 1 --effect-values"), "{err}");
+    assert!(!out.exists(), "a refused run left {}", out.display());
+    // A run that fails after it started writes nothing either.
+    std::fs::write(d.join("dataset.json"), r#"{"subject": {"mass_kg": 75, "height_m": 1.75}, "records": [{"file": "gone.csv", "kind": "frf"}]}"#).unwrap();
+    let (code, _) = cli(&["calibrate", d.to_str().unwrap(), "--out", out.to_str().unwrap(), "--quiet"]);
+    assert_eq!(code, Some(2));
+    assert!(!out.exists() && std::fs::read_dir(&d).unwrap().flatten().all(|e| !e.file_name().to_string_lossy().contains("partial")));
     let _ = std::fs::remove_dir_all(d);
 }

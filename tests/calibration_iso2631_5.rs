@@ -44,12 +44,12 @@ fn loop_against_the_iso_transfer_function() {
     let subject = model::subject_model(ds.subject.mass_kg, ds.subject.height_m, &ds.subject.posture, ds.subject.feet_on_seat).unwrap();
     let fine: Vec<f64> = (0..=390).map(|i| 0.5 + 0.05 * i as f64).collect();
     let grid = [model::Measured { name: String::new(), excitation_rms: None, time_series: None, frequencies_hz: fine.clone(), channels: vec![], estimator_bias: vec![] }];
-    let spine = |effect, values: &[f64]| -> Vec<nalgebra::Complex<f64>> { model::predict(&subject, effect, values, &grid).unwrap()[0].iter().map(|p| p.2).collect() };
+    let spine = |effects: &[model::Applied], values: &[f64]| -> Vec<nalgebra::Complex<f64>> { model::predict(&subject, effects, values, &grid).unwrap()[0].iter().map(|p| p.spine_transfer).collect() };
     let start: Vec<f64> = model::base_params().iter().map(|p| p.start).collect();
     let iso: Vec<_> = fine.iter().map(|f| iso2631_5::response(*f)).collect();
-    let default = spine(model::Effect::None, &start);
-    let base = spine(model::Effect::None, &out.base.values);
-    let selected = spine(out.selected.effect, &out.selected.values);
+    let default = spine(&[], &start);
+    let base = spine(&[], &out.base.values);
+    let selected = spine(&out.selected.effects, &out.selected.values);
     let at = |h: &[nalgebra::Complex<f64>], f: f64| h[((f - 0.5) / 0.05).round() as usize];
     for (name, h) in [("ISO", &iso), ("default", &default), ("base fit", &base), ("selected", &selected)] {
         let (f_all, m_all) = peak(&fine, h, 0.5, 20.0);

@@ -2,44 +2,28 @@
 //! `seated_human::calibration::synth`): each library effect is diagnosed and at least halves
 //! the error; clean data gives `none`; an effect outside the library gives `unexplained`.
 
-use seated_human::calibration::{self, data, model::Effect, synth};
+mod calibration_support;
 
-fn run(name: &str, seed: u64, injected: synth::Injected) -> calibration::Summary {
-    let dir = std::env::temp_dir().join(format!("seated-human-calib-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let mut cfg = synth::SynthConfig::random(seed, injected);
-    cfg.duration_s = 32.0;
-    cfg.levels = vec![0.3, 0.8, 2.0];
-    synth::write_dataset(&cfg, &dir).unwrap();
-    let ds = data::load(&dir, None).unwrap();
-    let t = std::time::Instant::now();
-    let out = calibration::calibrate(&ds, &calibration::Options::default(), &mut |_, _, _| {}).unwrap();
-    let s = out.summary;
-    eprintln!(
-        "{name}: class {} before {:.4} after {:.4} noise {:.4} ({:.1} s; candidates {}) — {}",
-        s.effect_class, s.error_before, s.error_after, s.noise_error, t.elapsed().as_secs_f64(), s.candidates.iter().map(|c| format!("{} {:.1} s", c.name, c.runtime_s)).collect::<Vec<_>>().join(", "), s.decision
-    );
-    let _ = std::fs::remove_dir_all(&dir);
-    s
-}
+use calibration_support::run;
+use seated_human::calibration::{model::Effect, synth};
 
 fn check_effect(effect: Effect, values: Vec<f64>, seed: u64) {
     let s = run(effect.name(), seed, synth::Injected::Library(effect, values));
-    assert_eq!(s.effect_class, effect.name(), "{}", s.decision);
+    assert_eq!(s.effect_class, effect.name(), "{}", s.reason);
     assert!(s.error_after <= 0.5 * s.error_before, "before {} after {}", s.error_before, s.error_after);
 }
 
 #[test]
 fn no_effect_gives_none() {
     let s = run("none", 11, synth::Injected::None);
-    assert_eq!(s.effect_class, "none", "{}", s.decision);
+    assert_eq!(s.effect_class, "none", "{}", s.reason);
     assert!(s.effect_parameters.is_empty());
 }
 
 #[test]
 fn notch_outside_library_is_unexplained() {
     let s = run("notch", 12, synth::Injected::Notch { frequency_hz: 9.0, zeta_zero: 0.02, zeta_pole: 0.15 });
-    assert_eq!(s.effect_class, "unexplained", "{}", s.decision);
+    assert_eq!(s.effect_class, "unexplained", "{}", s.reason);
 }
 
 #[test]
@@ -59,7 +43,7 @@ fn sensor_filter() {
 
 #[test]
 fn seat_contact_compliance() {
-    check_effect(Effect::SeatContactCompliance, vec![1.2e5, 600.0], 16);
+    check_effect(Effect::SeatContactCompliance, vec![1.2e5, 600.0, 0.0], 16);
 }
 
 #[test]
@@ -75,4 +59,18 @@ fn amplitude_nonlinearity() {
 #[test]
 fn tissue_viscoelasticity() {
     check_effect(Effect::TissueViscoelasticity, vec![6000.0], 19);
+}
+
+/// The smallest disc damping the loop resolves at 3 % noise (docs/calibration.md,
+/// "Discrete damping"): 1200 N·s/m with these records (at 900 N·s/m the base fit is within
+/// the random error and nothing is tried). Its excess over the modal damping shows as the
+/// base fit's residual above 8 Hz; the damper is found, its interval excludes the null and
+/// the final model is within the noise.
+#[test]
+fn tissue_viscoelasticity_at_the_smallest_resolvable_strength() {
+    let s = run("tissue-viscoelasticity-small", 19, synth::Injected::Library(Effect::TissueViscoelasticity, vec![1200.0]));
+    assert_eq!(s.effect_class, Effect::TissueViscoelasticity.name(), "{}", s.reason);
+    let damping = &s.effects[0].intervals[0];
+    assert!(!damping.null_in_interval && (damping.value - 1200.0).abs() <= 0.15 * 1200.0, "{damping:?}");
+    assert!(s.error_after <= 1.2 * s.noise_error, "after {} noise {}", s.error_after, s.noise_error);
 }

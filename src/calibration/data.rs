@@ -39,6 +39,10 @@ pub struct RecordEntry {
     pub excitation_rms: Option<f64>,
     #[serde(default)]
     pub labels: serde_json::Value,
+    /// The record's own subject, where a rig writes it per record: it must be the
+    /// dataset's (one calibration fits one person).
+    #[serde(default)]
+    pub subject: Option<Subject>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -271,6 +275,12 @@ pub fn load(path: &Path, subject_for_csv: Option<Subject>) -> Result<Dataset, St
         let mut records = Vec::new();
         let mut notes = Vec::new();
         for (i, r) in file.records.iter().enumerate() {
+            if let Some(own) = r.subject.as_ref().filter(|own| *own != s) {
+                return Err(format!(
+                    "{}: records[{i}] ('{}') is of another subject ({} kg, {} m, {}) than the dataset ({} kg, {} m, {}): calibrate one subject at a time",
+                    json_path.display(), r.file, own.mass_kg, own.height_m, own.posture, s.mass_kg, s.height_m, s.posture
+                ));
+            }
             if let Some(level) = r.excitation_rms {
                 if !(level > 0.0) || !level.is_finite() {
                     return Err(format!("{}: records[{i}].excitation_rms {level} must be positive", json_path.display()));

@@ -29,23 +29,23 @@ pub fn minimise(residual: &mut dyn FnMut(&[f64]) -> Option<Vec<f64>>, u0: &[f64]
     }
     'outer: for _ in 0..max_iterations {
         iterations += 1;
-        // Jacobian by forward differences (backwards at the upper bound).
-        let m = r.len();
-        let mut j = DMatrix::zeros(m, n);
+        let j = jacobian(residual, &u, &r)?;
+        evaluations += n;
+        let rv = DVector::from_column_slice(&r);
+        let mut jtj = j.transpose() * &j;
+        let mut g = j.transpose() * &rv;
+        // A coordinate on a bound that the descent −g pushes outwards is held for this step
+        // (active set): left in, its clamped share of the step would spoil the others'.
         for k in 0..n {
-            let h = 1e-4;
-            let mut up = u.clone();
-            let sign = if up[k] + h > 1.0 { -1.0 } else { 1.0 };
-            up[k] += sign * h;
-            let rk = residual(&up)?;
-            evaluations += 1;
-            for i in 0..m {
-                j[(i, k)] = (rk[i] - r[i]) / (sign * h);
+            if (u[k] <= 0.0 && g[k] > 0.0) || (u[k] >= 1.0 && g[k] < 0.0) {
+                g[k] = 0.0;
+                for i in 0..n {
+                    jtj[(k, i)] = 0.0;
+                    jtj[(i, k)] = 0.0;
+                }
+                jtj[(k, k)] = 1.0;
             }
         }
-        let rv = DVector::from_column_slice(&r);
-        let jtj = j.transpose() * &j;
-        let g = j.transpose() * &rv;
         if g.amax() < 1e-12 {
             break;
         }
@@ -89,6 +89,24 @@ pub fn minimise(residual: &mut dyn FnMut(&[f64]) -> Option<Vec<f64>>, u0: &[f64]
         break;
     }
     Some(LmResult { u, cost, evaluations, iterations })
+}
+
+/// Jacobian of `residual` at `u` (where it is `r`) by forward differences in unit
+/// coordinates, step 1e-4 (backwards at the upper bound).
+pub fn jacobian(residual: &mut dyn FnMut(&[f64]) -> Option<Vec<f64>>, u: &[f64], r: &[f64]) -> Option<DMatrix<f64>> {
+    let (m, n) = (r.len(), u.len());
+    let mut j = DMatrix::zeros(m, n);
+    for k in 0..n {
+        let h = 1e-4;
+        let mut up = u.to_vec();
+        let sign = if up[k] + h > 1.0 { -1.0 } else { 1.0 };
+        up[k] += sign * h;
+        let rk = residual(&up)?;
+        for i in 0..m {
+            j[(i, k)] = (rk[i] - r[i]) / (sign * h);
+        }
+    }
+    Some(j)
 }
 
 #[cfg(test)]

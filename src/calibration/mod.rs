@@ -7,13 +7,15 @@
 //! normalised RMS of the complex FRF error. The fits minimise exactly e².
 
 pub mod data;
+pub mod fit;
 pub mod lm;
 pub mod model;
 pub mod report;
 pub mod synth;
 pub mod welch;
 
-use model::{Channel, Effect, Measured, ParamSpec, Prediction};
+pub use fit::{Candidate, Interval};
+use model::{Applied, Channel, Measured, Prediction, Ratio};
 use nalgebra::Complex;
 use serde::Serialize;
 
@@ -29,13 +31,14 @@ pub struct Options {
     /// Log-spaced analysis bands per decade.
     pub bands_per_decade: usize,
     pub max_iterations: usize,
-    /// Effects of the library tried on top of the base fit (all by default).
-    pub effects: Vec<Effect>,
+    /// Effects of the library tried on top of the base fit, each on every channel it can
+    /// sit in (all by default).
+    pub effects: Vec<Applied>,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { f_min_hz: 0.5, f_max_hz: 20.0, min_coherence: 0.8, bands_per_decade: 20, max_iterations: 40, effects: Effect::LIBRARY.to_vec() }
+        Options { f_min_hz: 0.5, f_max_hz: 20.0, min_coherence: 0.8, bands_per_decade: 20, max_iterations: 40, effects: Applied::library() }
     }
 }
 
@@ -173,7 +176,7 @@ pub fn prepare(ds: &data::Dataset, o: &Options) -> Result<(Vec<Measured>, Vec<St
 }
 
 /// Normalisation per channel: √(n_channels · Σ|H|²).
-fn channel_norms(records: &[Measured]) -> Vec<(String, f64)> {
+pub(crate) fn channel_norms(records: &[Measured]) -> Vec<(String, f64)> {
     let mut names: Vec<String> = Vec::new();
     for r in records {
         for c in &r.channels {
@@ -194,15 +197,11 @@ fn channel_norms(records: &[Measured]) -> Vec<(String, f64)> {
 
 /// The predicted value of a channel.
 pub fn pick(pred: &Prediction, channel: &str) -> C64 {
-    match channel {
-        "sth" => pred.1,
-        "spine_transfer" => pred.2,
-        _ => pred.0,
-    }
+    pred.get(Ratio::from_name(channel).unwrap_or(Ratio::ApparentMass))
 }
 
 /// Residual vector (real, imaginary parts) of the normalised complex errors.
-fn residual_vector(records: &[Measured], pred: &[Vec<Prediction>], norms: &[(String, f64)]) -> Vec<f64> {
+pub(crate) fn residual_vector(records: &[Measured], pred: &[Vec<Prediction>], norms: &[(String, f64)]) -> Vec<f64> {
     let mut r = Vec::new();
     for (rec, p) in records.iter().zip(pred) {
         for c in &rec.channels {
@@ -215,172 +214,6 @@ fn residual_vector(records: &[Measured], pred: &[Vec<Prediction>], norms: &[(Str
         }
     }
     r
-}
-
-/// One fitted candidate.
-#[derive(Debug, Clone, Serialize)]
-pub struct Candidate {
-    pub name: String,
-    pub error: f64,
-    pub bic: f64,
-    pub delta_bic_vs_base: f64,
-    pub parameters: serde_json::Map<String, serde_json::Value>,
-    /// Wall time of this candidate's fit [s] (the candidates are fitted side by side, so on
-    /// fewer cores than candidates this includes waiting for a core).
-    pub runtime_s: f64,
-    #[serde(skip)]
-    pub effect: Effect,
-    #[serde(skip)]
-    pub values: Vec<f64>,
-    #[serde(skip)]
-    pub predictions: Vec<Vec<Prediction>>,
-}
-
-/// Change of the estimator bias (normalised like the metric) below which a fit is not
-/// refined with the bias at its optimum.
-const BIAS_CHANGE_TOLERANCE: f64 = 2.0e-3;
-
-/// Fit the base model with `effect` to the records: the model is compared as each record's
-/// estimator sees it ([`model::with_estimator_bias`]), with the bias of the start values
-/// first, then (when the optimum moved it by more than [`BIAS_CHANGE_TOLERANCE`]) refined
-/// from the optimum with the bias there. `start` gives the base values (and optionally the
-/// effect's) to start from.
-fn fit(subject: &crate::model::seated_human::SeatedHumanParameters, effect: Effect, records: &[Measured], start: Option<&[f64]>, o: &Options) -> Option<Candidate> {
-    let started = std::time::Instant::now();
-    let mut values: Vec<f64> = model::base_params().iter().chain(effect.params().iter()).map(|s| s.start).collect();
-    for (v, s) in values.iter_mut().zip(start.unwrap_or(&[])) {
-        *v = *s;
-    }
-    let biased = model::with_estimator_bias(subject, effect, &values, records)?;
-    let first = fit_once(subject, effect, &biased, start, o, false)?;
-    let rebiased = model::with_estimator_bias(subject, effect, &first.values, records)?;
-    let norms = channel_norms(records);
-    let norm = |name: &str| norms.iter().find(|(n, _)| n == name).map_or(f64::INFINITY, |(_, v)| *v);
-    let (am, sth) = (norm("apparent_mass"), norm("sth"));
-    let change: f64 = biased
-        .iter()
-        .zip(&rebiased)
-        .flat_map(|(a, b)| a.estimator_bias.iter().zip(&b.estimator_bias).map(|(p, q)| ((p.0 - q.0) / am).norm_sqr() + ((p.1 - q.1) / sth).norm_sqr()))
-        .sum();
-    let mut best = if change.sqrt() > BIAS_CHANGE_TOLERANCE { fit_once(subject, effect, &rebiased, Some(&first.values), o, true)? } else { first };
-    best.runtime_s = started.elapsed().as_secs_f64();
-    Some(best)
-}
-
-/// One fit with the records' estimator bias fixed. `refine`: a single start at `start`
-/// (all values) with at most 10 iterations.
-fn fit_once(subject: &crate::model::seated_human::SeatedHumanParameters, effect: Effect, records: &[Measured], start_base: Option<&[f64]>, o: &Options, refine: bool) -> Option<Candidate> {
-    let started = std::time::Instant::now();
-    let mut specs: Vec<ParamSpec> = model::base_params();
-    specs.extend(effect.params());
-    let norms = channel_norms(records);
-    let to_values = |u: &[f64]| -> Vec<f64> { specs.iter().zip(u).map(|(s, u)| s.from_unit(*u)).collect() };
-    let mut u0: Vec<f64> = specs.iter().map(|s| s.to_unit(s.start)).collect();
-    if let Some(b) = start_base {
-        for (i, v) in b.iter().enumerate() {
-            u0[i] = specs[i].to_unit(*v);
-        }
-    }
-    let mut res = |u: &[f64]| -> Option<Vec<f64>> {
-        let v = to_values(u);
-        let pred = model::predict(subject, effect, &v, records)?;
-        Some(residual_vector(records, &pred, &norms))
-    };
-    // Effect parameters: try starts across their range (a 3-point grid per parameter, in
-    // unit coordinates), keep the best.
-    let n_base = model::base_params().len();
-    let mut starts = vec![u0.clone()];
-    let n_effect = specs.len() - n_base;
-    let mut max_iterations = o.max_iterations;
-    // Parameters the LM moves (all, except for the time-domain effects: see below).
-    let mut free: Vec<usize> = (0..specs.len()).collect();
-    if refine {
-        max_iterations = max_iterations.min(10);
-        if effect.is_time_domain() {
-            free = vec![0, 2, n_base];
-        }
-    } else if effect.is_time_domain() {
-        // Each evaluation simulates every record twice: pick one start from a grid of the
-        // softening β, the pelvis–seat stiffness scale raised so that the secant stiffness at
-        // the records' typical deflection ē stays that of the base fit (k₀/(1 + 0.8 β ē),
-        // 0.8 = E|e|/σ of a Gaussian), and refine from there with fewer iterations, moving
-        // what the law trades against: β, the pelvis–seat stiffness scale and the damping of
-        // the first vertical mode (an equivalent-linear fit across levels broadens it); the
-        // disc stiffness and the second mode's damping stay at the base fit.
-        let subject_fit = model::core_parameters(subject, Effect::None, &to_values(&u0));
-        let deflections: Vec<f64> = records.iter().filter_map(|r| r.time_series.as_ref()).filter_map(|d| model::pelvis_deflection_rms_m(&subject_fit, d)).collect();
-        if deflections.is_empty() {
-            return None;
-        }
-        let typical = (deflections.iter().map(|e| e.max(1e-9).ln()).sum::<f64>() / deflections.len() as f64).exp();
-        let cost = |u: &[f64], res: &mut dyn FnMut(&[f64]) -> Option<Vec<f64>>| res(u).map(|r| r.iter().map(|v| v * v).sum::<f64>());
-        let mut best = (cost(&u0, &mut res).unwrap_or(f64::INFINITY), u0.clone());
-        for beta in [-150.0, 30.0, 100.0, 300.0, 1000.0] {
-            let mut u = u0.clone();
-            let secant = 1.0 + 0.8 * f64::abs(beta) * typical;
-            let scale = to_values(&u0)[0] * if beta > 0.0 { secant } else { 1.0 / secant };
-            u[0] = specs[0].to_unit(scale);
-            u[n_base] = specs[n_base].to_unit(beta);
-            if let Some(c) = cost(&u, &mut res) {
-                if c < best.0 {
-                    best = (c, u);
-                }
-            }
-        }
-        starts = vec![best.1];
-        max_iterations = max_iterations.min(10);
-        free = vec![0, 2, n_base];
-    } else if n_effect > 0 {
-        let fracs = [0.2, 0.5, 0.8];
-        for index in 0..fracs.len().pow(n_effect as u32) {
-            let mut u = u0.clone();
-            let mut rest = index;
-            for k in n_base..specs.len() {
-                u[k] = fracs[rest % fracs.len()];
-                rest /= fracs.len();
-            }
-            starts.push(u);
-        }
-    }
-    // LM over the free coordinates; the others stay at the start (the base fit's values).
-    let expand = |start: &[f64], free_values: &[f64]| -> Vec<f64> {
-        let mut u = start.to_vec();
-        for (&i, &v) in free.iter().zip(free_values) {
-            u[i] = v;
-        }
-        u
-    };
-    let mut best: Option<(f64, Vec<f64>)> = None;
-    for s in starts {
-        let v0: Vec<f64> = free.iter().map(|&i| s[i]).collect();
-        if let Some(r) = lm::minimise(&mut |v: &[f64]| res(&expand(&s, v)), &v0, max_iterations) {
-            if best.as_ref().map_or(true, |b| r.cost < b.0) {
-                best = Some((r.cost, expand(&s, &r.u)));
-            }
-        }
-    }
-    let best = best?;
-    let values = to_values(&best.1);
-    let predictions = model::predict(subject, effect, &values, records)?;
-    let rv = residual_vector(records, &predictions, &norms);
-    let rss: f64 = rv.iter().map(|v| v * v).sum();
-    let n = rv.len() as f64;
-    let k = specs.len() as f64;
-    let mut parameters = serde_json::Map::new();
-    for (s, v) in specs.iter().zip(&values) {
-        parameters.insert(s.name.to_string(), serde_json::json!(v));
-    }
-    Some(Candidate {
-        name: effect.name().into(),
-        error: rss.sqrt(),
-        bic: n * (rss / n).max(1e-300).ln() + k * n.ln(),
-        delta_bic_vs_base: 0.0,
-        parameters,
-        runtime_s: started.elapsed().as_secs_f64(),
-        effect,
-        values,
-        predictions,
-    })
 }
 
 /// Residual structure of a fit: where and how large.
@@ -519,6 +352,36 @@ pub fn analyse_residual(records: &[Measured], pred: &[Vec<Prediction>]) -> Resid
     }
 }
 
+/// One accepted effect of the final model (`summary.json` → `effects`).
+#[derive(Debug, Clone, Serialize)]
+pub struct EffectRecord {
+    pub class: String,
+    /// The sensor of the measurement chain it sits in; `null` for effects of the body.
+    pub channel: Option<model::SensorChannel>,
+    pub parameters: serde_json::Map<String, serde_json::Value>,
+    pub intervals: Vec<Interval>,
+    /// BIC of the model with this effect minus that of the model before it.
+    pub delta_bic: f64,
+    /// Error of the model with the effects up to this one (refitted at that stage).
+    pub error_after: f64,
+}
+
+/// A runner-up of a different kind within ΔBIC 10 of an accepted effect.
+#[derive(Debug, Clone, Serialize)]
+pub struct Alternative {
+    pub stage: usize,
+    pub chosen: String,
+    pub alternative: String,
+    pub chosen_parameters: serde_json::Map<String, serde_json::Value>,
+    pub alternative_parameters: serde_json::Map<String, serde_json::Value>,
+    /// BIC of the alternative minus that of the chosen effect (0–10).
+    pub delta_bic: f64,
+    pub error_chosen: f64,
+    pub error_alternative: f64,
+    /// Which measurement would tell the two apart.
+    pub tell_apart: String,
+}
+
 /// Everything a calibration run produces.
 #[derive(Debug, Clone, Serialize)]
 pub struct Summary {
@@ -527,14 +390,29 @@ pub struct Summary {
     pub error_before: f64,
     pub error_after: f64,
     pub noise_error: f64,
+    /// The first (dominant) accepted effect, or `none` / `unexplained`.
     pub effect_class: String,
     /// How the records' drive reached the body between samples ([`model::DriveTiming`]).
     pub drive_timing: model::DriveTiming,
+    /// The first accepted effect's parameters.
     pub effect_parameters: serde_json::Map<String, serde_json::Value>,
+    /// The accepted effects in the order they were accepted.
+    pub effects: Vec<EffectRecord>,
     pub confidence: f64,
     pub confidence_basis: String,
+    /// `none` (base at noise level), `accepted`, `ambiguous` (a runner-up of another kind
+    /// within ΔBIC 10: see `alternatives`) or `unexplained`.
     pub decision: String,
+    /// The decision in one sentence.
+    pub reason: String,
+    pub alternatives: Vec<Alternative>,
     pub base_parameters: serde_json::Map<String, serde_json::Value>,
+    /// 95 % intervals of every parameter of the final model (base first).
+    pub intervals: Vec<Interval>,
+    pub interval_method: String,
+    /// Lag-1 correlation of the final residual along the bands (see [`fit::band_correlation`]).
+    pub band_correlation: f64,
+    /// Every fitted candidate of every stage.
     pub candidates: Vec<Candidate>,
     pub residual_before: ResidualAnalysis,
     pub residual_after: ResidualAnalysis,
@@ -556,19 +434,43 @@ pub struct Outcome {
 
 pub const METRIC: &str = "sqrt(mean over channels c of sum|H_model - H_meas|^2 / sum|H_meas|^2), sums over all records and valid frequency bands; channels: apparent_mass = seat_Fz/seat_az [kg], sth = head_az/seat_az when measured";
 
+pub const INTERVAL_METHOD: &str = "95 % intervals u ± 1.96σ in the fit's unit coordinates (log scale where the parameter is fitted on one), mapped to the parameter; covariance s²(JᵀJ)⁻¹ from the forward-difference Jacobian J at the optimum, s² = RSS/(N − k) times (1 + ρ)/(1 − ρ) for the lag-1 correlation ρ of the residual between neighbouring bands (band_correlation)";
+
 /// At noise level: within twice the noise power plus a model-form tolerance of 1.5 % NRMS
 /// (band averaging and window bias of the estimator stay below it).
 fn at_noise_level(error: f64, noise: f64) -> bool {
-    error * error <= 2.0 * noise * noise + 0.015f64.powi(2)
+    error * error <= 2.0 * noise * noise + MODEL_FORM_TOLERANCE.powi(2)
+}
+
+/// Model-form tolerance of [`at_noise_level`] (NRMS).
+pub const MODEL_FORM_TOLERANCE: f64 = 0.015;
+
+/// Within the random error alone (twice the noise power plus 0.5 % NRMS): below this no
+/// candidate is fitted. Between this and [`at_noise_level`] the candidates are fitted and
+/// one is taken only if it meets the acceptance rule, else the decision is `none`: a small
+/// discrete damper raises the base error into this range and must not be hidden there.
+fn within_random_error(error: f64, noise: f64) -> bool {
+    error * error <= 2.0 * noise * noise + 0.005f64.powi(2)
+}
+
+/// Share of the residual power above noise that one accepted step must remove.
+pub const STEP_SHARE_REMOVED: f64 = 0.5;
+
+/// Share of the base fit's residual power above noise the final model may leave.
+pub const FINAL_SHARE_LEFT: f64 = 0.25;
+
+/// Most effects accepted on top of each other.
+pub const MAX_EFFECTS: usize = 3;
+
+fn excess(error: f64, noise: f64) -> f64 {
+    error * error - noise * noise
 }
 
 /// The acceptance rule of an addition to a fit (an effect, or a held drive timing): BIC
-/// lower by at least 10 and at most 25 % of the residual power above noise left (none left
-/// when `before` is already within noise; an effect is only tried above noise level).
-fn explains_residual(before: &Candidate, after: &Candidate, noise: f64) -> bool {
-    let excess_before = before.error * before.error - noise * noise;
-    let excess_after = after.error * after.error - noise * noise;
-    after.bic - before.bic < -10.0 && excess_after <= 0.25 * excess_before.max(0.0)
+/// lower by at least 10 and at most `share_left` of the residual power above noise left
+/// (none left when `before` is already within noise).
+fn explains_residual(before: &Candidate, after: &Candidate, noise: f64, share_left: f64) -> bool {
+    after.bic - before.bic < -10.0 && excess(after.error, noise) <= share_left * excess(before.error, noise).max(0.0)
 }
 
 /// The records with every time-series drive given `timing`.
@@ -582,7 +484,8 @@ fn with_timing(records: &[Measured], timing: model::DriveTiming) -> Vec<Measured
 
 /// The drive timing of the time-series records ([`model::DriveTiming`]): continuous, unless
 /// a held timing (no parameter of its own, the period is the record's) refitted meets
-/// [`explains_residual`] against the continuous base fit. The held
+/// [`explains_residual`] (25 % left) against the continuous base fit and brings it to the
+/// noise level. The held
 /// timing costed best at the continuous fit's values is the one refitted. Returns the
 /// records, the base fit and the timing, with a note when a held timing was chosen.
 fn choose_timing(subject: &crate::model::seated_human::SeatedHumanParameters, records: Vec<Measured>, base: Candidate, noise: f64, o: &Options) -> (Vec<Measured>, Candidate, model::DriveTiming, Option<String>) {
@@ -592,8 +495,8 @@ fn choose_timing(subject: &crate::model::seated_human::SeatedHumanParameters, re
     }
     let norms = channel_norms(&records);
     let cost_at = |values: &[f64], timed: &[Measured]| -> Option<f64> {
-        let biased = model::with_estimator_bias(subject, Effect::None, values, timed)?;
-        let pred = model::predict(subject, Effect::None, values, &biased)?;
+        let biased = model::with_estimator_bias(subject, &[], values, timed)?;
+        let pred = model::predict(subject, &[], values, &biased)?;
         Some(residual_vector(&biased, &pred, &norms).iter().map(|v| v * v).sum::<f64>())
     };
     // The continuous fit may have bent the parameters towards the timing's phase: each held
@@ -614,8 +517,11 @@ fn choose_timing(subject: &crate::model::seated_human::SeatedHumanParameters, re
     if cost >= base.error * base.error {
         return (records, base, continuous, None);
     }
-    match fit(subject, Effect::None, &timed, Some(&start), o) {
-        Some(held) if explains_residual(&base, &held, noise) => {
+    match fit::fit(subject, &[], &timed, &fit::Start { values: start, held: vec![] }, o) {
+        // A held timing has no parameter, so it must explain the residual whole: one that
+        // only lowers it would take the place of an effect (a lead of T/2 is part of an
+        // accelerometer delay, and the delay was then reported short by T/2).
+        Some(held) if explains_residual(&base, &held, noise, FINAL_SHARE_LEFT) && at_noise_level(held.error, noise) => {
             let period_ms = timed.iter().find_map(|r| r.time_series.as_ref()).map_or(0.0, |d| 1e3 * d.record_period_s);
             let note = format!(
                 "drive timing {}: the records behave as a drive held over each sample ({period_ms:.3} ms, a co-simulation master without input derivatives) and are compared so; base fit error {:.4} → {:.4}, ΔBIC {:+.1}",
@@ -627,103 +533,267 @@ fn choose_timing(subject: &crate::model::seated_human::SeatedHumanParameters, re
     }
 }
 
+/// The library effects that can show in these records: nonlinear ones need time-series
+/// records at clearly different levels; a chain effect needs a measured ratio it changes
+/// (a gain cancels in the normalised spine transfer, a fixture mass only loads the plate).
+fn eligible(records: &[Measured], residual: &ResidualAnalysis, o: &Options) -> Vec<Applied> {
+    let has = |name: &str| records.iter().any(|r| r.channels.iter().any(|c| c.name == name));
+    let level_records = residual.peak_frequency_level_exponent.is_some() && records.iter().any(|r| r.time_series.is_some());
+    let (am, sth, spine) = (has("apparent_mass"), has("sth"), has("spine_transfer"));
+    let applies = |a: &Applied| match (a.effect, a.channel) {
+        (e, _) if e.is_time_domain() => level_records,
+        (model::Effect::MeasurementMass, _) => am,
+        (model::Effect::MeasurementGain, Some(model::SensorChannel::Force)) => am,
+        (model::Effect::MeasurementGain, _) => am || sth,
+        (_, Some(model::SensorChannel::Force)) => am || spine,
+        (_, Some(model::SensorChannel::Acceleration)) => am || sth || spine,
+        _ => true,
+    };
+    o.effects.iter().copied().filter(applies).collect()
+}
+
+/// One stage of the search: every remaining effect fitted on top of `current` (all its
+/// parameters refitted from `current`'s values), side by side.
+fn fit_stage(subject: &crate::model::seated_human::SeatedHumanParameters, records: &[Measured], current: &Candidate, remaining: &[Applied], o: &Options) -> Vec<Candidate> {
+    let start = fit::Start { values: current.values.clone(), held: vec![] };
+    let fits: Vec<Option<Candidate>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = remaining
+            .iter()
+            .map(|a| {
+                let effects: Vec<Applied> = current.effects.iter().copied().chain([*a]).collect();
+                let start = &start;
+                scope.spawn(move || fit::fit(subject, &effects, records, start, o))
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().ok().flatten()).collect()
+    });
+    let mut out: Vec<Candidate> = fits.into_iter().flatten().collect();
+    for c in &mut out {
+        c.delta_bic_vs_previous = c.bic - current.bic;
+    }
+    out.sort_by(|a, b| a.bic.total_cmp(&b.bic));
+    out
+}
+
+/// Which measurement tells effect `a` from effect `b` (see docs/calibration.md, "Ambiguity").
+pub fn tell_apart(a: Applied, b: Applied) -> String {
+    use model::Effect::*;
+    let pair = |x, y| (a.effect == x && b.effect == y) || (a.effect == y && b.effect == x);
+    if a.effect == b.effect {
+        return "a second accelerometer ratio: the seat-to-head transmissibility (head_az) is divided by an effect of the seat accelerometer and untouched by one of the load cell".into();
+    }
+    if pair(MeasurementDelay, SensorFilter) {
+        return "content above the analysed band, or a step or impulse on the rig: a low-pass falls in modulus above its cut-off, a delay keeps the modulus and only turns the phase".into();
+    }
+    if pair(MeasurementGain, MeasurementMass) {
+        return "a known rigid mass on the plate: a gain scales its apparent mass by a constant factor, a fixture mass adds a constant".into();
+    }
+    if a.effect.is_measurement() != b.effect.is_measurement() {
+        return "a calibration record with a known rigid mass on the plate (its apparent mass is that mass at every frequency): it shows the measurement chain without the body".into();
+    }
+    "records at other excitation levels, postures or with the backrest/feet changed: the body's elements move the resonances differently".into()
+}
+
+/// The first runner-up of another kind within ΔBIC 10 of `chosen` among `candidates`.
+fn alternative(stage: usize, chosen: &Candidate, candidates: &[Candidate]) -> Option<Alternative> {
+    let other = candidates.iter().filter(|c| c.rejected.is_none() && c.added() != chosen.added()).find(|c| c.bic - chosen.bic < 10.0)?;
+    let (a, b) = (chosen.added()?, other.added()?);
+    let own = |c: &Candidate, x: Applied| -> serde_json::Map<String, serde_json::Value> { x.params().iter().map(|s| (s.name.to_string(), c.parameters[s.name].clone())).collect() };
+    Some(Alternative {
+        stage,
+        chosen: a.label(),
+        alternative: b.label(),
+        chosen_parameters: own(chosen, a),
+        alternative_parameters: own(other, b),
+        delta_bic: other.bic - chosen.bic,
+        error_chosen: chosen.error,
+        error_alternative: other.error,
+        tell_apart: tell_apart(a, b),
+    })
+}
+
+/// What the search found: the accepted models in order (each with the effects so far),
+/// the alternatives met on the way and every candidate fitted.
+struct Search {
+    accepted: Vec<Candidate>,
+    alternatives: Vec<Alternative>,
+    candidates: Vec<Candidate>,
+}
+
+/// Effects in order: at each stage every remaining effect (of a class not yet accepted) is
+/// fitted on top of the model so far; the best is accepted when it lowers BIC by at least
+/// 10 and removes at least [`STEP_SHARE_REMOVED`] of the residual power above noise left;
+/// at most [`MAX_EFFECTS`], and none once the model is within the random error
+/// ([`within_random_error`]: a model within the model-form tolerance may still miss an
+/// effect that a further stage finds).
+fn search(subject: &crate::model::seated_human::SeatedHumanParameters, records: &[Measured], base: &Candidate, eligible: &[Applied], noise: f64, o: &Options, progress: &mut dyn FnMut(usize, usize, &str)) -> Search {
+    let mut found = Search { accepted: Vec::new(), alternatives: Vec::new(), candidates: Vec::new() };
+    let mut current = base.clone();
+    for stage in 1..=MAX_EFFECTS {
+        if stage > 1 && within_random_error(current.error, noise) {
+            break;
+        }
+        let remaining: Vec<Applied> = eligible.iter().copied().filter(|a| !current.effects.iter().any(|c| c.effect == a.effect)).collect();
+        if remaining.is_empty() {
+            break;
+        }
+        progress(stage, MAX_EFFECTS + 1, &format!("stage {stage}: {} candidates", remaining.len()));
+        let candidates = fit_stage(subject, records, &current, &remaining, o);
+        let best = candidates.iter().find(|c| c.rejected.is_none()).cloned();
+        let accepted = best.filter(|b| explains_residual(&current, b, noise, 1.0 - STEP_SHARE_REMOVED));
+        if let Some(b) = &accepted {
+            found.alternatives.extend(alternative(stage, b, &candidates));
+        }
+        found.candidates.extend(candidates);
+        match accepted {
+            Some(b) => {
+                current = b.clone();
+                found.accepted.push(b);
+            }
+            None => break,
+        }
+    }
+    found
+}
+
+/// The accepted effects of `selected` as records, each with the BIC change and error of the
+/// stage that accepted it.
+fn effect_records(selected: &Candidate, stages: &[Candidate]) -> Vec<EffectRecord> {
+    let intervals = &selected.intervals;
+    let mut offset = model::BASE_PARAMETERS;
+    selected
+        .effects
+        .iter()
+        .zip(stages)
+        .map(|(a, stage)| {
+            let specs = a.params();
+            let own = &intervals[offset..offset + specs.len()];
+            offset += specs.len();
+            EffectRecord {
+                class: a.effect.name().into(),
+                channel: a.channel,
+                parameters: specs.iter().map(|s| (s.name.to_string(), selected.parameters[s.name].clone())).collect(),
+                intervals: own.to_vec(),
+                delta_bic: stage.delta_bic_vs_previous,
+                error_after: stage.error,
+            }
+        })
+        .collect()
+}
+
+/// `calibrated.json`: the model core's parameters with every accepted body effect, and the
+/// measurement chain's effects (not part of the FMU) with their channels.
+fn calibrated_json(subject: &crate::model::seated_human::SeatedHumanParameters, class: &str, selected: &Candidate, effects: &[EffectRecord]) -> serde_json::Value {
+    let core = model::core_parameters(subject, &selected.effects, &selected.values);
+    let chain: Vec<serde_json::Value> = effects
+        .iter()
+        .filter(|e| model::Effect::from_name(&e.class).is_some_and(|c| c.is_measurement()))
+        .map(|e| serde_json::json!({"effect": e.class, "channel": e.channel, "parameters": e.parameters}))
+        .collect();
+    let cushion = effects.iter().find(|e| e.class == model::Effect::SeatContactCompliance.name()).map(|e| serde_json::json!(e.parameters));
+    serde_json::json!({
+        "format": "seated-human-calibration/1",
+        "effect_class": class,
+        "effects": effects.iter().map(|e| serde_json::json!({"class": e.class, "channel": e.channel, "parameters": e.parameters})).collect::<Vec<_>>(),
+        "parameters": core,
+        "measurement_model": if chain.is_empty() { serde_json::Value::Null } else { serde_json::json!(chain) },
+        "seat_cushion": cushion.unwrap_or(serde_json::Value::Null),
+    })
+}
+
+/// The decision: (class, decision keyword, the final model, one sentence).
+fn decide(base: &Candidate, found: &Search, noise: f64, residual_before: &ResidualAnalysis) -> (String, &'static str, Candidate, String) {
+    let e_b = base.error;
+    if at_noise_level(e_b, noise) && found.accepted.is_empty() {
+        let tried = if found.candidates.is_empty() { String::new() } else { format!(" No candidate meets the acceptance rule (best: {}, ΔBIC {:+.1}).", found.candidates[0].name, found.candidates[0].delta_bic_vs_previous) };
+        return ("none".into(), "none", base.clone(), format!("The base fit's error {e_b:.4} is at the noise level ({noise:.4}): nothing is added.{tried}"));
+    }
+    let last = found.accepted.last().filter(|c| at_noise_level(c.error, noise) || excess(c.error, noise) <= FINAL_SHARE_LEFT * excess(e_b, noise));
+    let Some(last) = last else {
+        let why = match (found.accepted.last(), found.candidates.first()) {
+            (Some(c), _) => format!("the best set, {}, reaches {:.4}, which leaves more than {:.0} % of the residual power above noise", c.name, c.error, 100.0 * FINAL_SHARE_LEFT),
+            (None, Some(c)) => format!("the best candidate, {}, reaches {:.4} (ΔBIC {:+.1}){}", c.name, c.error, c.delta_bic_vs_previous, c.rejected.as_ref().map(|r| format!("; {r}")).unwrap_or_default()),
+            (None, None) => "no candidate could be fitted".into(),
+        };
+        return ("unexplained".into(), "unexplained", base.clone(), format!("No effect of the library explains the residual: {why}. Residual: {}.", residual_before.largest_misfit));
+    };
+    let removed = 100.0 * (1.0 - excess(last.error, noise) / excess(e_b, noise));
+    let class = last.effects[0].effect.name().to_string();
+    let mut reason = format!("{} lower{} BIC by {:.1} and remove{} {removed:.0} % of the residual power above noise (error {e_b:.4} → {:.4}, noise {noise:.4}).", last.name, if last.effects.len() == 1 { "s" } else { "" }, -(last.bic - base.bic), if last.effects.len() == 1 { "s" } else { "" }, last.error);
+    if found.alternatives.is_empty() {
+        return (class, "accepted", last.clone(), reason);
+    }
+    for a in &found.alternatives {
+        reason += &format!(" Ambiguous: {} fits within ΔBIC {:.1} of {}; {} would tell them apart.", a.alternative, a.delta_bic, a.chosen, a.tell_apart);
+    }
+    (class, "ambiguous", last.clone(), reason)
+}
+
 /// The whole loop. `progress(step, total, message)` is called as it goes.
 pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Outcome, String> {
     let t0 = std::time::Instant::now();
     let subject = model::subject_model(ds.subject.mass_kg, ds.subject.height_m, &ds.subject.posture, ds.subject.feet_on_seat)?;
     let (records, mut notes) = prepare(ds, o)?;
-    let total = 2 + o.effects.len();
+    let total = MAX_EFFECTS + 1;
     progress(0, total, "base fit");
     let norms = channel_norms(&records);
-    let continuous_base = fit(&subject, Effect::None, &records, None, o).ok_or("base fit failed")?;
+    let continuous_base = fit::fit(&subject, &[], &records, &fit::Start::default(), o).ok_or("base fit failed")?;
     let noise = analyse_residual(&records, &continuous_base.predictions).noise_error;
     let (records, mut base, drive_timing, timing_note) = choose_timing(&subject, records, continuous_base, noise, o);
     notes.extend(timing_note);
     let residual_before = analyse_residual(&records, &base.predictions);
     let start: Vec<f64> = model::base_params().iter().map(|s| s.start).collect();
-    let default_prediction = model::with_estimator_bias(&subject, Effect::None, &start, &records)
-        .and_then(|biased| model::predict(&subject, Effect::None, &start, &biased))
+    let default_prediction = model::with_estimator_bias(&subject, &[], &start, &records)
+        .and_then(|biased| model::predict(&subject, &[], &start, &biased))
         .ok_or("the default model could not be evaluated")?;
     let error_default = residual_vector(&records, &default_prediction, &norms).iter().map(|v| v * v).sum::<f64>().sqrt();
-    // Measurement-chain effects act on force channels: the fixture mass on the apparent
-    // mass only, delay and low-pass also on the spine transfer.
-    let has = |name: &str| records.iter().any(|r| r.channels.iter().any(|c| c.name == name));
-    // time-domain effects need time-series records at clearly different levels
-    let level_records = residual_before.peak_frequency_level_exponent.is_some() && records.iter().any(|r| r.time_series.is_some());
-    let applies = |e: &Effect| {
-        let force_measured = has("apparent_mass") || (*e != Effect::MeasurementMass && has("spine_transfer"));
-        (!e.is_time_domain() || level_records) && (!e.is_measurement() || force_measured)
+    let found = if within_random_error(base.error, noise) {
+        Search { accepted: Vec::new(), alternatives: Vec::new(), candidates: Vec::new() }
+    } else {
+        search(&subject, &records, &base, &eligible(&records, &residual_before, o), noise, o, progress)
     };
-    let eligible: Vec<Effect> = o.effects.iter().copied().filter(applies).collect();
-    // The candidates are independent nested fits on the base: they run side by side.
-    let fits: Vec<Option<Candidate>> = std::thread::scope(|scope| {
-        let handles: Vec<_> = eligible.iter().map(|e| scope.spawn(|| fit(&subject, *e, &records, Some(&base.values[..4]), o))).collect();
-        handles.into_iter().map(|h| h.join().ok().flatten()).collect()
-    });
-    let mut candidates = Vec::new();
-    for (i, (e, c)) in eligible.iter().zip(fits).enumerate() {
-        progress(1 + i, total, e.name());
-        candidates.extend(c);
-    }
-    progress(total - 1, total, "selection");
+    progress(total, total, "selection");
     base.delta_bic_vs_base = 0.0;
+    let mut candidates = found.candidates.clone();
     for c in &mut candidates {
         c.delta_bic_vs_base = c.bic - base.bic;
     }
-    candidates.sort_by(|a, b| a.bic.total_cmp(&b.bic));
-    // Posterior weights from BIC over {base} ∪ candidates.
+    let (class, decision, selected, reason) = decide(&base, &found, noise, &residual_before);
+    // Posterior weights from BIC over {base} ∪ every candidate fitted.
     let min_bic = candidates.iter().map(|c| c.bic).fold(base.bic, f64::min);
     let weight = |b: f64| (-(b - min_bic) / 2.0).exp();
     let wsum = weight(base.bic) + candidates.iter().map(|c| weight(c.bic)).sum::<f64>();
-    let e_b = base.error;
-    let at_noise = at_noise_level(e_b, noise);
-    let (class, selected, confidence, decision) = if at_noise {
-        ("none".to_string(), base.clone(), weight(base.bic) / wsum, format!("base fit error {e_b:.4} is at the noise level ({noise:.4}): nothing added"))
-    } else if let Some(best) = candidates.first().filter(|c| explains_residual(&base, c, noise)) {
-        let second = candidates.get(1).map(|c| format!("; runner-up {} (ΔBIC {:+.1})", c.name, c.bic - best.bic)).unwrap_or_default();
-        (best.name.clone(), best.clone(), weight(best.bic) / wsum, format!("{} lowers BIC by {:.1} and removes {:.0} % of the residual power above noise{second}", best.name, -best.delta_bic_vs_base, 100.0 * (1.0 - (best.error.powi(2) - noise.powi(2)) / (e_b * e_b - noise * noise))))
-    } else {
-        let why = candidates.first().map(|c| format!("best candidate {} reaches {:.4} (ΔBIC {:+.1}), which leaves more than 25 % of the residual power above noise", c.name, c.error, c.delta_bic_vs_base)).unwrap_or_else(|| "no candidate could be fitted".into());
-        ("unexplained".to_string(), base.clone(), 0.0, format!("no effect of the library explains the residual: {why}. Residual: {}", residual_before.largest_misfit))
-    };
+    let confidence = if decision == "unexplained" { 0.0 } else { weight(selected.bic) / wsum };
     let residual_after = analyse_residual(&records, &selected.predictions);
-    let mut effect_parameters = serde_json::Map::new();
-    if class != "none" && class != "unexplained" {
-        for s in selected.effect.params() {
-            effect_parameters.insert(s.name.into(), selected.parameters[s.name].clone());
-        }
-    }
-    let mut base_parameters = serde_json::Map::new();
-    for s in model::base_params() {
-        base_parameters.insert(s.name.into(), selected.parameters[s.name].clone());
-    }
-    let core = model::core_parameters(&subject, selected.effect, &selected.values);
-    let calibrated = serde_json::json!({
-        "format": "seated-human-calibration/1",
-        "effect_class": class,
-        "parameters": core,
-        "measurement_model": if selected.effect.is_measurement() { serde_json::json!({"effect": class, "parameters": effect_parameters}) } else { serde_json::Value::Null },
-        "seat_cushion": if selected.effect == Effect::SeatContactCompliance { serde_json::json!(effect_parameters) } else { serde_json::Value::Null },
-    });
+    let effects = if decision == "none" || decision == "unexplained" { Vec::new() } else { effect_records(&selected, &found.accepted) };
+    let base_parameters = model::base_params().iter().map(|s| (s.name.to_string(), selected.parameters[s.name].clone())).collect();
+    let calibrated = calibrated_json(&subject, &class, &selected, &effects);
     let residual = serde_json::json!({
         "where": residual_before.largest_misfit,
         "how_large": base.error,
         "bands_before": residual_before.bands,
         "bands_after": residual_after.bands,
     });
+    let band_correlation = fit::band_correlation(&residual_vector(&records, &selected.predictions, &norms));
     let summary = Summary {
         metric: METRIC.into(),
         error_default,
         error_before: base.error,
         error_after: selected.error,
         noise_error: noise,
+        effect_parameters: effects.first().map(|e| e.parameters.clone()).unwrap_or_default(),
         effect_class: class,
         drive_timing,
-        effect_parameters,
+        effects,
         confidence,
-        confidence_basis: "BIC posterior weight exp(-BIC/2) normalised over the base model and all fitted candidates".into(),
-        decision,
+        confidence_basis: "BIC posterior weight exp(-BIC/2) normalised over the base model and every fitted candidate".into(),
+        decision: decision.into(),
+        reason,
+        alternatives: if decision == "ambiguous" { found.alternatives.clone() } else { Vec::new() },
         base_parameters,
+        intervals: selected.intervals.clone(),
+        interval_method: INTERVAL_METHOD.into(),
+        band_correlation,
         candidates,
         residual_before,
         residual_after,

@@ -20,9 +20,24 @@ pub struct ParamSpec {
     pub upper: f64,
     pub log: bool,
     pub start: f64,
+    /// The value at which the element is absent (0 kg, 0 s, gain 1, a rigid cushion at the
+    /// upper stiffness bound, …): a fitted value whose 95 % interval contains it is not
+    /// accepted ([`crate::calibration::intervals`]). `None` for parameters without one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub null: Option<f64>,
+    /// Whether the fit of a new effect starts from a grid over this parameter's range.
+    #[serde(skip)]
+    pub grid: bool,
 }
 
 impl ParamSpec {
+    fn new(name: &'static str, unit: &'static str, lower: f64, upper: f64, log: bool, start: f64) -> ParamSpec {
+        ParamSpec { name, unit, lower, upper, log, start, null: None, grid: true }
+    }
+    fn null(mut self, value: f64) -> ParamSpec {
+        self.null = Some(value);
+        self
+    }
     pub fn to_unit(&self, v: f64) -> f64 {
         if self.log {
             (v.ln() - self.lower.ln()) / (self.upper.ln() - self.lower.ln())
@@ -43,15 +58,45 @@ impl ParamSpec {
 /// Base parameters free in every fit (body mass, height and posture stay the subject's).
 pub fn base_params() -> Vec<ParamSpec> {
     vec![
-        ParamSpec { name: "pelvis_seat_stiffness_scale", unit: "1", lower: 0.3, upper: 3.0, log: true, start: 1.0 },
-        ParamSpec { name: "lumbar_disc_stiffness_scale", unit: "1", lower: 0.3, upper: 3.0, log: true, start: 1.0 },
-        ParamSpec { name: "damping_ratio_vertical_1", unit: "1", lower: 0.03, upper: 0.9, log: true, start: 0.26 },
-        ParamSpec { name: "damping_ratio_vertical_2", unit: "1", lower: 0.03, upper: 0.9, log: true, start: 0.15 },
+        ParamSpec::new("pelvis_seat_stiffness_scale", "1", 0.3, 3.0, true, 1.0),
+        ParamSpec::new("lumbar_disc_stiffness_scale", "1", 0.3, 3.0, true, 1.0),
+        ParamSpec::new("damping_ratio_vertical_1", "1", 0.03, 0.9, true, 0.26),
+        ParamSpec::new("damping_ratio_vertical_2", "1", 0.03, 0.9, true, 0.15),
     ]
 }
 
+/// Number of base parameters (the first entries of every parameter vector).
+pub const BASE_PARAMETERS: usize = 4;
+
+/// Which sensor of the measurement chain an effect of the chain sits in. Every measured
+/// ratio is a response per seat acceleration, so an effect on the force channel multiplies
+/// the ratios with a force in the numerator (apparent mass, spine transfer), and the same
+/// effect on the acceleration channel divides every ratio (the H1 estimate is Y/(B·A)).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
+#[cfg_attr(feature = "cli", value(rename_all = "snake_case"))]
+#[serde(rename_all = "snake_case")]
+pub enum SensorChannel {
+    /// The load cells (seat_Fz, feet_Fz).
+    Force,
+    /// The seat accelerometer (seat_az).
+    Acceleration,
+}
+
+impl SensorChannel {
+    pub const ALL: [SensorChannel; 2] = [SensorChannel::Force, SensorChannel::Acceleration];
+    pub fn name(self) -> &'static str {
+        match self {
+            SensorChannel::Force => "force",
+            SensorChannel::Acceleration => "acceleration",
+        }
+    }
+}
+
 /// The effect library (see docs/calibration.md for the physics of each element).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
+#[cfg_attr(feature = "cli", value(rename_all = "snake_case"))]
 #[serde(rename_all = "snake_case")]
 pub enum Effect {
     /// Base model only.
@@ -63,21 +108,58 @@ pub enum Effect {
     /// `extensions.pelvis_tissue_softening_per_m`). Nonlinear: worked in the time domain
     /// ([`tissue_law_change`]).
     AmplitudeNonlinearity,
-    /// A cushion (spring k_c ∥ damper c_c) in series between seat pan and pelvis tissue
-    /// (model core: `extensions.cushion_*`).
+    /// A cushion (spring k_c ∥ damper c_c, top plate of mass m_c) in series between seat
+    /// pan and pelvis tissue (model core: `extensions.cushion_*`).
     SeatContactCompliance,
     /// Backrest or hand contact: a spring from torso to the seat frame.
     SupportContact,
     /// Uncancelled fixture mass m above the force plate: F_meas = F + m·a.
     MeasurementMass,
-    /// Delay τ of the force channel relative to the acceleration: F_meas = F·e^(−jωτ).
+    /// Delay τ ≥ 0 of one channel of the measurement chain: factor e^(−jωτ) on its signal.
     MeasurementDelay,
-    /// 2nd-order Butterworth low-pass (cut-off f_c) in the force channel only.
+    /// 2nd-order Butterworth low-pass (cut-off f_c) in one channel of the measurement chain.
     SensorFilter,
+    /// Sensitivity error of one channel: its signal times g (0.8–1.25).
+    MeasurementGain,
+}
+
+/// One effect of a model: the effect, and for an effect of the measurement chain the
+/// channel it sits in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub struct Applied {
+    pub effect: Effect,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub channel: Option<SensorChannel>,
+}
+
+impl Applied {
+    /// `effect` on `channel`; the channel is ignored for effects of the body.
+    pub fn new(effect: Effect, channel: Option<SensorChannel>) -> Applied {
+        let channel = if effect.channels().is_empty() { None } else { channel.or(Some(SensorChannel::Force)) };
+        Applied { effect, channel }
+    }
+    /// A body effect (no channel) or a chain effect on the force channel.
+    pub fn body_or_force(effect: Effect) -> Applied {
+        Applied::new(effect, Some(SensorChannel::Force))
+    }
+    /// Every effect of the library on every channel it can sit in.
+    pub fn library() -> Vec<Applied> {
+        Effect::LIBRARY.iter().flat_map(|&e| e.on_each_channel()).collect()
+    }
+    /// `class` or `class@channel`.
+    pub fn label(&self) -> String {
+        match self.channel {
+            Some(c) => format!("{}@{}", self.effect.name(), c.name()),
+            None => self.effect.name().to_string(),
+        }
+    }
+    pub fn params(&self) -> Vec<ParamSpec> {
+        self.effect.params_on(self.channel.unwrap_or(SensorChannel::Force))
+    }
 }
 
 impl Effect {
-    pub const LIBRARY: [Effect; 7] = [
+    pub const LIBRARY: [Effect; 8] = [
         Effect::TissueViscoelasticity,
         Effect::AmplitudeNonlinearity,
         Effect::SeatContactCompliance,
@@ -85,6 +167,7 @@ impl Effect {
         Effect::MeasurementMass,
         Effect::MeasurementDelay,
         Effect::SensorFilter,
+        Effect::MeasurementGain,
     ];
 
     pub fn name(self) -> &'static str {
@@ -97,6 +180,7 @@ impl Effect {
             Effect::MeasurementMass => "measurement_mass",
             Effect::MeasurementDelay => "measurement_delay",
             Effect::SensorFilter => "sensor_filter",
+            Effect::MeasurementGain => "measurement_gain",
         }
     }
 
@@ -111,30 +195,111 @@ impl Effect {
 
     /// True for effects of the measurement chain (corrected in the data, not the model).
     pub fn is_measurement(self) -> bool {
-        matches!(self, Effect::MeasurementMass | Effect::MeasurementDelay | Effect::SensorFilter)
+        matches!(self, Effect::MeasurementMass | Effect::MeasurementDelay | Effect::SensorFilter | Effect::MeasurementGain)
     }
 
-    pub fn params(self) -> Vec<ParamSpec> {
-        let p = |name, unit, lower, upper, log, start| ParamSpec { name, unit, lower, upper, log, start };
+    /// The channels the effect can sit in: none for effects of the body; a fixture mass
+    /// only loads the force plate.
+    pub fn channels(self) -> &'static [SensorChannel] {
+        match self {
+            Effect::MeasurementDelay | Effect::SensorFilter | Effect::MeasurementGain => &SensorChannel::ALL,
+            Effect::MeasurementMass => &[SensorChannel::Force],
+            _ => &[],
+        }
+    }
+
+    /// The effect once per channel it can sit in (once, without channel, for the body's).
+    pub fn on_each_channel(self) -> Vec<Applied> {
+        match self.channels() {
+            [] => vec![Applied { effect: self, channel: None }],
+            channels => channels.iter().map(|&c| Applied { effect: self, channel: Some(c) }).collect(),
+        }
+    }
+
+    /// The effect's parameters; the names of chain effects name the channel.
+    pub fn params_on(self, channel: SensorChannel) -> Vec<ParamSpec> {
+        let p = ParamSpec::new;
+        let force = channel == SensorChannel::Force;
         match self {
             Effect::None => vec![],
-            Effect::TissueViscoelasticity => vec![p("disc_damping_ns_per_m", "N·s/m", 10.0, 1.0e5, true, 1000.0)],
-            Effect::AmplitudeNonlinearity => vec![p("pelvis_tissue_softening_per_m", "1/m", -500.0, 3000.0, false, 0.0)],
+            Effect::TissueViscoelasticity => vec![p("disc_damping_ns_per_m", "N·s/m", 10.0, 1.0e5, true, 1000.0).null(10.0)],
+            Effect::AmplitudeNonlinearity => vec![p("pelvis_tissue_softening_per_m", "1/m", -500.0, 3000.0, false, 0.0).null(0.0)],
             Effect::SeatContactCompliance => vec![
-                p("cushion_stiffness_n_per_m", "N/m", 2.0e4, 5.0e6, true, 3.0e5),
+                p("cushion_stiffness_n_per_m", "N/m", 2.0e4, 5.0e6, true, 3.0e5).null(5.0e6),
                 p("cushion_damping_ns_per_m", "N·s/m", 10.0, 2.0e4, true, 500.0),
+                ParamSpec { grid: false, ..p("cushion_mass_kg", "kg", 0.0, crate::model::seated_human::parameters::MAX_CUSHION_MASS_KG, false, 0.5).null(0.0) },
             ],
-            Effect::SupportContact => vec![p("support_contact_n_per_m", "N/m", 100.0, 2.0e5, true, 5000.0)],
-            Effect::MeasurementMass => vec![p("fixture_mass_kg", "kg", -10.0, 30.0, false, 0.0)],
-            Effect::MeasurementDelay => vec![p("force_delay_s", "s", -0.03, 0.03, false, 0.0)],
-            Effect::SensorFilter => vec![p("force_lowpass_hz", "Hz", 2.0, 500.0, true, 100.0)],
+            Effect::SupportContact => vec![p("support_contact_n_per_m", "N/m", 100.0, 2.0e5, true, 5000.0).null(100.0)],
+            Effect::MeasurementMass => vec![p("fixture_mass_kg", "kg", -10.0, 30.0, false, 0.0).null(0.0)],
+            Effect::MeasurementDelay => vec![p(if force { "force_delay_s" } else { "acceleration_delay_s" }, "s", 0.0, 0.03, false, 0.002).null(0.0)],
+            Effect::SensorFilter => vec![p(if force { "force_lowpass_hz" } else { "acceleration_lowpass_hz" }, "Hz", 2.0, 500.0, true, 100.0).null(500.0)],
+            Effect::MeasurementGain => vec![p(if force { "force_gain" } else { "acceleration_gain" }, "1", 0.8, 1.25, true, 1.0).null(1.0)],
         }
     }
 }
 
-/// Predicted (apparent mass [kg], seat-to-head transmissibility [1], normalised spine
-/// transfer [1]) at one frequency.
-pub type Prediction = (C64, C64, C64);
+/// All parameters of a model with `effects`: the base's, then each effect's in order.
+pub fn all_params(effects: &[Applied]) -> Vec<ParamSpec> {
+    base_params().into_iter().chain(effects.iter().flat_map(|a| a.params())).collect()
+}
+
+/// Each effect with its slice of the parameter vector `values` (base first).
+pub fn effect_values<'a>(effects: &'a [Applied], values: &'a [f64]) -> Vec<(Applied, &'a [f64])> {
+    let mut offset = BASE_PARAMETERS;
+    effects
+        .iter()
+        .map(|a| {
+            let n = a.params().len();
+            let slice = &values[offset.min(values.len())..(offset + n).min(values.len())];
+            offset += n;
+            (*a, slice)
+        })
+        .collect()
+}
+
+/// The model's prediction of the measured ratios at one frequency.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Prediction {
+    /// seat_Fz/seat_az [kg].
+    pub apparent_mass: C64,
+    /// Seat-to-head transmissibility head_az/seat_az [1].
+    pub sth: C64,
+    /// Normalised spine transfer [1] (see [`QUASI_STATIC_HZ`]).
+    pub spine_transfer: C64,
+}
+
+/// The measured channels a calibration compares.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Ratio {
+    ApparentMass,
+    Sth,
+    SpineTransfer,
+}
+
+impl Ratio {
+    pub const ALL: [Ratio; 3] = [Ratio::ApparentMass, Ratio::Sth, Ratio::SpineTransfer];
+    pub fn name(self) -> &'static str {
+        match self {
+            Ratio::ApparentMass => "apparent_mass",
+            Ratio::Sth => "sth",
+            Ratio::SpineTransfer => "spine_transfer",
+        }
+    }
+    pub fn from_name(name: &str) -> Option<Ratio> {
+        Ratio::ALL.into_iter().find(|r| r.name() == name)
+    }
+}
+
+impl Prediction {
+    pub fn get(&self, ratio: Ratio) -> C64 {
+        match ratio {
+            Ratio::ApparentMass => self.apparent_mass,
+            Ratio::Sth => self.sth,
+            Ratio::SpineTransfer => self.spine_transfer,
+        }
+    }
+}
 
 /// Frequency [Hz] at which the spine transfer is normalised: channel `spine_transfer` is
 /// H(f) = G(f)/G(f₀) with G = L5S1_Fc/seat_az [N/(m/s²)] of the model (compression of the
@@ -295,21 +460,104 @@ pub fn subject_parameters(base: &SeatedHumanParameters, values: &[f64]) -> Seate
     p
 }
 
-/// The subject's model parameters with the body/support effect applied as the model
-/// core's element (measurement effects are outside the model core).
-pub fn core_parameters(subject: &SeatedHumanParameters, effect: Effect, values: &[f64]) -> SeatedHumanParameters {
+/// The subject's model parameters with the body/support effects applied as the model
+/// core's elements (measurement effects are outside the model core).
+pub fn core_parameters(subject: &SeatedHumanParameters, effects: &[Applied], values: &[f64]) -> SeatedHumanParameters {
     let mut p = subject_parameters(subject, values);
-    match effect {
-        Effect::TissueViscoelasticity => p.extensions.disc_damping_ns_per_m = values[4],
-        Effect::AmplitudeNonlinearity => p.extensions.pelvis_tissue_softening_per_m = values[4],
-        Effect::SupportContact => p.extensions.support_contact_n_per_m = values[4],
-        Effect::SeatContactCompliance => {
-            p.extensions.cushion_stiffness_n_per_m = values[4];
-            p.extensions.cushion_damping_ns_per_m = values[5];
+    for (applied, v) in effect_values(effects, values) {
+        match applied.effect {
+            Effect::TissueViscoelasticity => p.extensions.disc_damping_ns_per_m = v[0],
+            Effect::AmplitudeNonlinearity => p.extensions.pelvis_tissue_softening_per_m = v[0],
+            Effect::SupportContact => p.extensions.support_contact_n_per_m = v[0],
+            Effect::SeatContactCompliance => {
+                p.extensions.cushion_stiffness_n_per_m = v[0];
+                p.extensions.cushion_damping_ns_per_m = v[1];
+                p.extensions.cushion_mass_kg = v[2];
+            }
+            _ => {}
         }
-        _ => {}
     }
     p
+}
+
+/// The measurement chain of a model: what its effects do to the measured signals.
+#[derive(Debug, Clone, Default)]
+pub struct MeasurementChain {
+    /// Uncancelled fixture mass on the force plate [kg].
+    pub fixture_mass_kg: f64,
+    /// (effect, parameter) on the force channel, resp. the seat accelerometer, in order.
+    pub force: Vec<(Effect, f64)>,
+    pub acceleration: Vec<(Effect, f64)>,
+}
+
+impl MeasurementChain {
+    pub fn new(effects: &[Applied], values: &[f64]) -> MeasurementChain {
+        let mut chain = MeasurementChain::default();
+        for (applied, v) in effect_values(effects, values) {
+            match (applied.effect, applied.channel) {
+                (Effect::MeasurementMass, _) => chain.fixture_mass_kg += v[0],
+                (e, Some(SensorChannel::Acceleration)) if e.is_measurement() => chain.acceleration.push((e, v[0])),
+                (e, _) if e.is_measurement() => chain.force.push((e, v[0])),
+                _ => {}
+            }
+        }
+        chain
+    }
+
+    /// Transfer factor of one channel's sensor at `frequency_hz`: e^(−jωτ) for a delay,
+    /// the 2nd-order Butterworth B(jω) for a low-pass, g for a gain.
+    fn factor(elements: &[(Effect, f64)], frequency_hz: f64) -> C64 {
+        let w = 2.0 * PI * frequency_hz;
+        elements.iter().fold(C64::new(1.0, 0.0), |acc, &(effect, v)| {
+            acc * match effect {
+                Effect::MeasurementDelay => C64::from_polar(1.0, -w * v),
+                Effect::SensorFilter => {
+                    let (wc, s) = (2.0 * PI * v, C64::new(0.0, w));
+                    C64::new(wc * wc, 0.0) / (s * s + s * (2f64.sqrt() * wc) + wc * wc)
+                }
+                Effect::MeasurementGain => C64::new(v, 0.0),
+                _ => C64::new(1.0, 0.0),
+            }
+        })
+    }
+
+    /// Transfer factor of the load cell's chain at `frequency_hz`.
+    pub fn force_factor(&self, frequency_hz: f64) -> C64 {
+        Self::factor(&self.force, frequency_hz)
+    }
+
+    /// Transfer factor of the seat accelerometer's chain at `frequency_hz`.
+    pub fn acceleration_factor(&self, frequency_hz: f64) -> C64 {
+        Self::factor(&self.acceleration, frequency_hz)
+    }
+
+    /// Static factor of the load cell (its gains): the preload it reports is the true one
+    /// times this.
+    pub fn force_gain(&self) -> f64 {
+        self.force.iter().filter(|(e, _)| *e == Effect::MeasurementGain).map(|(_, g)| g).product()
+    }
+
+    /// Factor on a ratio of a force to the seat acceleration: force sensor over accelerometer.
+    pub fn force_ratio(&self, frequency_hz: f64) -> C64 {
+        Self::factor(&self.force, frequency_hz) / Self::factor(&self.acceleration, frequency_hz)
+    }
+
+    /// Factor on a ratio of another accelerometer (head) to the seat's.
+    pub fn acceleration_ratio(&self, frequency_hz: f64) -> C64 {
+        C64::new(1.0, 0.0) / Self::factor(&self.acceleration, frequency_hz)
+    }
+
+    /// The measured prediction from the body's: the fixture mass adds to the apparent mass
+    /// before the force sensor; the spine transfer is normalised by its own quasi-static
+    /// value, so a gain cancels in it.
+    pub fn apply(&self, frequency_hz: f64, body: Prediction) -> Prediction {
+        let force = self.force_ratio(frequency_hz);
+        Prediction {
+            apparent_mass: (body.apparent_mass + self.fixture_mass_kg) * force,
+            sth: body.sth * self.acceleration_ratio(frequency_hz),
+            spine_transfer: body.spine_transfer * force / self.force_ratio(QUASI_STATIC_HZ),
+        }
+    }
 }
 
 /// Solve A X = B for complex square A (Gaussian elimination with partial pivoting).
@@ -477,30 +725,7 @@ fn predict_core(p: &SeatedHumanParameters, freqs: &[f64]) -> Option<Vec<Predicti
     if g0.norm() == 0.0 {
         return None;
     }
-    Some(h[1..].iter().map(|h| (h[(0, 0)], h[(1, 0)], h[(2, 0)] / g0)).collect())
-}
-
-/// Apply a measurement-chain effect to the apparent mass.
-pub fn measurement(effect: Effect, values: &[f64], f: f64, am: C64) -> C64 {
-    match effect {
-        Effect::MeasurementMass => am + values[4],
-        _ => force_channel(effect, values, f, am),
-    }
-}
-
-/// Delay and sensor low-pass of a force channel (apparent mass or spine transfer): the
-/// measured force is F·e^(−jωτ), resp. F·B(jω) with a 2nd-order Butterworth B.
-pub fn force_channel(effect: Effect, values: &[f64], f: f64, h: C64) -> C64 {
-    let w = 2.0 * PI * f;
-    match effect {
-        Effect::MeasurementDelay => h * C64::from_polar(1.0, -w * values[4]),
-        Effect::SensorFilter => {
-            let wc = 2.0 * PI * values[4];
-            let s = C64::new(0.0, w);
-            h * (wc * wc) / (s * s + s * (2f64.sqrt() * wc) + wc * wc)
-        }
-        _ => h,
-    }
+    Some(h[1..].iter().map(|h| Prediction { apparent_mass: h[(0, 0)], sth: h[(1, 0)], spine_transfer: h[(2, 0)] / g0 }).collect())
 }
 
 /// Time-domain change of a record's FRFs by the pelvis tissue law: the model with and
@@ -656,8 +881,8 @@ pub fn estimator_view(p: &SeatedHumanParameters, drive: &TimeSeriesDrive) -> Opt
 /// The records with their [`Measured::estimator_bias`] for the model of `subject`,
 /// `effect`, `values` (its linear part: the nonlinear tissue law's own change is worked
 /// through the estimator by [`tissue_law_change`]). Records run in parallel.
-pub fn with_estimator_bias(subject: &SeatedHumanParameters, effect: Effect, values: &[f64], records: &[Measured]) -> Option<Vec<Measured>> {
-    let mut core = core_parameters(subject, effect, values);
+pub fn with_estimator_bias(subject: &SeatedHumanParameters, effects: &[Applied], values: &[f64], records: &[Measured]) -> Option<Vec<Measured>> {
+    let mut core = core_parameters(subject, effects, values);
     core.extensions.pelvis_tissue_softening_per_m = 0.0;
     let core = &core;
     let biases: Vec<Option<Vec<(C64, C64)>>> = std::thread::scope(|scope| {
@@ -670,7 +895,7 @@ pub fn with_estimator_bias(subject: &SeatedHumanParameters, effect: Effect, valu
                     let exact = predict_core(core, &r.frequencies_hz)?;
                     let timed = exact.iter().zip(&r.frequencies_hz).map(|(e, &f)| {
                         let k = drive.timing_factor(f);
-                        (e.0 * k, e.1 * k)
+                        (e.apparent_mass * k, e.sth * k)
                     });
                     Some(view.iter().zip(timed).map(|(v, e)| (v.0 - e.0, v.1 - e.1)).collect())
                 })
@@ -681,9 +906,12 @@ pub fn with_estimator_bias(subject: &SeatedHumanParameters, effect: Effect, valu
     records.iter().zip(biases).map(|(r, b)| Some(Measured { estimator_bias: b?, ..r.clone() })).collect()
 }
 
-/// Predictions per record and frequency point.
-pub fn predict(subject: &SeatedHumanParameters, effect: Effect, values: &[f64], records: &[Measured]) -> Option<Vec<Vec<Prediction>>> {
-    let core = core_parameters(subject, effect, values);
+/// Predictions per record and frequency point of the model with `effects` and parameter
+/// vector `values` (base first, see [`all_params`]): the body's FRFs as each record's
+/// estimator sees them (drive timing, estimator bias, the tissue law's time-domain change),
+/// then the measurement chain ([`MeasurementChain::apply`]).
+pub fn predict(subject: &SeatedHumanParameters, effects: &[Applied], values: &[f64], records: &[Measured]) -> Option<Vec<Vec<Prediction>>> {
+    let core = core_parameters(subject, effects, values);
     let mut cache: Vec<(Vec<f64>, Vec<Prediction>)> = Vec::new();
     let mut out = Vec::with_capacity(records.len());
     for r in records {
@@ -700,33 +928,70 @@ pub fn predict(subject: &SeatedHumanParameters, effect: Effect, values: &[f64], 
             pred.into_iter()
                 .zip(&r.frequencies_hz)
                 .enumerate()
-                .map(|(i, ((am, sth, spine), &f))| {
+                .map(|(i, (p, &f))| {
                     let k = r.timing_factor(f);
-                    (measurement(effect, values, f, am * k + bias(i).0), sth * k + bias(i).1, force_channel(effect, values, f, spine * k))
+                    Prediction { apparent_mass: p.apparent_mass * k + bias(i).0, sth: p.sth * k + bias(i).1, spine_transfer: p.spine_transfer * k }
                 })
                 .collect::<Vec<_>>(),
         );
     }
-    // Nonlinear effects: add the time-domain change per record (records given as FRFs carry
-    // no drive; for them the small-amplitude model stands). Records run in parallel.
-    if effect.is_time_domain() && core.extensions.pelvis_tissue_softening_per_m != 0.0 {
-        let changes: Vec<Option<Vec<(C64, C64)>>> = std::thread::scope(|scope| {
-            let handles: Vec<_> = records.iter().map(|r| r.time_series.as_ref().map(|d| scope.spawn(|| tissue_law_change(&core, d)))).collect();
-            handles.into_iter().map(|h| match h {
-                None => Some(Vec::new()),
-                Some(h) => h.join().ok().flatten(),
-            }).collect()
-        });
-        for ((pred, change), r) in out.iter_mut().zip(changes).zip(records) {
-            let change = change?;
-            for ((p, (d_am, d_sth)), &f) in pred.iter_mut().zip(change).zip(&r.frequencies_hz) {
-                let k = r.timing_factor(f);
-                p.0 += d_am * k;
-                p.1 += d_sth * k;
-            }
+    if core.extensions.pelvis_tissue_softening_per_m != 0.0 {
+        add_tissue_law_change(&core, records, &mut out)?;
+    }
+    let chain = MeasurementChain::new(effects, values);
+    for (pred, r) in out.iter_mut().zip(records) {
+        for (p, &f) in pred.iter_mut().zip(&r.frequencies_hz) {
+            *p = chain.apply(f, *p);
         }
     }
     Some(out)
+}
+
+thread_local! {
+    /// The last tissue-law change computed on this thread: (core parameters, record
+    /// names and drive fingerprints, change per record). A fit's Jacobian columns of the measurement
+    /// chain's parameters leave the body unchanged and reuse it instead of simulating again.
+    static TISSUE_LAW_CACHE: std::cell::RefCell<Option<(SeatedHumanParameters, Vec<(String, u64)>, Vec<Vec<(C64, C64)>>)>> = const { std::cell::RefCell::new(None) };
+}
+
+/// A hash of a record's drive samples and estimator settings (the cache key of its tissue-law change).
+fn drive_fingerprint(drive: &TimeSeriesDrive) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    drive.seat_az.iter().for_each(|v| v.to_bits().hash(&mut h));
+    (drive.nperseg, drive.sample_rate_hz.to_bits(), &drive.band_bins).hash(&mut h);
+    h.finish()
+}
+
+/// Add the time-domain change of the nonlinear tissue law per record ([`tissue_law_change`];
+/// records given as FRFs carry no drive: for them the small-amplitude model stands).
+/// Records run in parallel.
+fn add_tissue_law_change(core: &SeatedHumanParameters, records: &[Measured], out: &mut [Vec<Prediction>]) -> Option<()> {
+    let key: Vec<(String, u64)> = records.iter().map(|r| (r.name.clone(), r.time_series.as_ref().map_or(0, drive_fingerprint))).collect();
+    let cached = TISSUE_LAW_CACHE.with(|c| c.borrow().as_ref().filter(|(p, k, _)| p == core && *k == key).map(|(_, _, v)| v.clone()));
+    let changes = match cached {
+        Some(v) => v,
+        None => {
+            let computed: Vec<Option<Vec<(C64, C64)>>> = std::thread::scope(|scope| {
+                let handles: Vec<_> = records.iter().map(|r| r.time_series.as_ref().map(|d| scope.spawn(|| tissue_law_change(core, d)))).collect();
+                handles.into_iter().map(|h| match h {
+                    None => Some(Vec::new()),
+                    Some(h) => h.join().ok().flatten(),
+                }).collect()
+            });
+            let v: Vec<Vec<(C64, C64)>> = computed.into_iter().collect::<Option<_>>()?;
+            TISSUE_LAW_CACHE.with(|c| *c.borrow_mut() = Some((core.clone(), key, v.clone())));
+            v
+        }
+    };
+    for ((pred, change), r) in out.iter_mut().zip(changes).zip(records) {
+        for ((p, (d_am, d_sth)), &f) in pred.iter_mut().zip(change).zip(&r.frequencies_hz) {
+            let k = r.timing_factor(f);
+            p.apparent_mass += d_am * k;
+            p.sth += d_sth * k;
+        }
+    }
+    Some(())
 }
 
 /// Subject parameters from the dataset's subject.

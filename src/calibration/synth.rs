@@ -10,7 +10,7 @@
 //! interpolated to 8·f_s, two periods integrated with the tissue law, the second kept, then
 //! the same anti-alias filter and decimation to f_s.
 
-use super::model::{self, Effect, Measured};
+use super::model::{self, Applied, Effect, Measured, MeasurementChain};
 use nalgebra::Complex;
 use rustfft::FftPlanner;
 use std::f64::consts::PI;
@@ -49,8 +49,11 @@ impl Rng {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Injected {
     None,
-    /// A library effect with its parameter values (as in `Effect::params`).
+    /// A library effect with its parameter values (as in `Applied::params`), a chain
+    /// effect on the force channel.
     Library(Effect, Vec<f64>),
+    /// Several library effects at once, each on its channel, with their parameter values.
+    Several(Vec<(Applied, Vec<f64>)>),
     /// An unmodelled resonance/anti-resonance pair in the force path (a notch at f Hz,
     /// depth ratio ζ_zero/ζ_pole).
     Notch { frequency_hz: f64, zeta_zero: f64, zeta_pole: f64 },
@@ -100,6 +103,17 @@ impl SynthConfig {
     }
 }
 
+impl Injected {
+    /// The injected library effects with their values.
+    pub fn effects(&self) -> Vec<(Applied, Vec<f64>)> {
+        match self {
+            Injected::Library(e, v) => vec![(Applied::body_or_force(*e), v.clone())],
+            Injected::Several(list) => list.clone(),
+            _ => Vec::new(),
+        }
+    }
+}
+
 fn butterworth4_lowpass(f: f64, fc: f64) -> C64 {
     // Two biquads with Q = 0.5412 and 1.3066.
     let s = C64::new(0.0, f / fc);
@@ -119,23 +133,29 @@ pub fn write_dataset(cfg: &SynthConfig, dir: &Path) -> Result<Vec<String>, Strin
     let freqs: Vec<f64> = (0..bins).map(|k| k as f64 * df).collect();
     let active: Vec<usize> = (1..bins).filter(|&k| freqs[k] >= 0.3 && freqs[k] <= 25.0).collect();
     let active_f: Vec<f64> = active.iter().map(|&k| freqs[k]).collect();
-    let (effect, mut values) = match &cfg.injected {
-        Injected::Library(e, v) => (*e, v.clone()),
-        _ => (Effect::None, vec![]),
-    };
-    let mut all = cfg.base_values.clone();
-    all.append(&mut values);
+    let injected = cfg.injected.effects();
+    let effects: Vec<Applied> = injected.iter().map(|(a, _)| *a).collect();
+    let all: Vec<f64> = cfg.base_values.iter().copied().chain(injected.iter().flat_map(|(_, v)| v.iter().copied())).collect();
+    if all.len() != model::all_params(&effects).len() {
+        return Err(format!("the injected effects take {} values, {} given", model::all_params(&effects).len() - cfg.base_values.len(), all.len() - cfg.base_values.len()));
+    }
+    // The body (with the body effects) first; the measurement chain acts on the signals.
+    let body: Vec<Applied> = effects.iter().copied().filter(|a| !a.effect.is_measurement()).collect();
+    let body_values: Vec<f64> = cfg.base_values.iter().copied().chain(injected.iter().filter(|(a, _)| !a.effect.is_measurement()).flat_map(|(_, v)| v.iter().copied())).collect();
+    let chain = MeasurementChain::new(&effects, &all);
+    let time_domain = body.iter().any(|a| a.effect.is_time_domain());
     // Record list: random at each level, a sweep at the first level.
     let mut kinds: Vec<(f64, bool)> = cfg.levels.iter().map(|l| (*l, false)).collect();
     if cfg.sweep {
         kinds.push((cfg.levels[0], true));
     }
     let dummy: Vec<Measured> = kinds.iter().map(|(l, _)| Measured { name: String::new(), excitation_rms: Some(*l), time_series: None, frequencies_hz: active_f.clone(), channels: vec![], estimator_bias: vec![] }).collect();
-    let pred = model::predict(&subject, effect, &all, &dummy).ok_or("model evaluation failed")?;
-    let static_seat = crate::model::seated_human::SeatedHuman::new(&model::core_parameters(&subject, effect, &all))
+    let pred = model::predict(&subject, &body, &body_values, &dummy).ok_or("model evaluation failed")?;
+    let static_body = crate::model::seated_human::SeatedHuman::new(&model::core_parameters(&subject, &body, &body_values))
         .ok()
         .and_then(|m| m.static_output("seat_Fz"))
         .unwrap_or(0.0);
+    let static_seat = (static_body + chain.fixture_mass_kg * crate::model::multibody::GRAVITY_M_PER_S2) * chain.force_gain();
     let mut rng = Rng::new(cfg.seed.wrapping_mul(7919).wrapping_add(17));
     let mut planner = FftPlanner::<f64>::new();
     let fwd = planner.plan_fft_forward(n);
@@ -162,21 +182,22 @@ pub fn write_dataset(cfg: &SynthConfig, dir: &Path) -> Result<Vec<String>, Strin
                 x[k] = C64::new(0.0, 0.0);
             }
         }
-        if effect.is_time_domain() {
-            let series = time_domain_record(&subject, effect, &all, &x, &active, *level, fs)?;
+        if time_domain {
+            let mut series = time_domain_record(&subject, &body, &body_values, &x, &active, *level, fs)?;
+            apply_chain(&mut series, fs, &chain, None);
             write_record(cfg, dir, r, *level, *sweep, series, static_seat, &mut rng, &mut entries, &mut files)?;
             continue;
         }
         let mut outputs = vec![vec![C64::new(0.0, 0.0); n]; 3];
         for (j, &k) in active.iter().enumerate() {
             let f = freqs[k];
-            let mut am = p[j].0;
+            let mut am = p[j].apparent_mass;
             if let Injected::Notch { frequency_hz, zeta_zero, zeta_pole } = cfg.injected {
                 let s = C64::new(0.0, f / frequency_hz);
                 am *= (s * s + s * 2.0 * zeta_zero + 1.0) / (s * s + s * 2.0 * zeta_pole + 1.0);
             }
             let aa = butterworth4_lowpass(f, 0.4 * fs);
-            for (c, h) in [(0, C64::new(1.0, 0.0)), (1, am), (2, p[j].1)] {
+            for (c, h) in [(0, C64::new(1.0, 0.0)), (1, am), (2, p[j].sth)] {
                 outputs[c][k] = x[k] * h * aa;
                 outputs[c][n - k] = outputs[c][k].conj();
             }
@@ -186,12 +207,7 @@ pub fn write_dataset(cfg: &SynthConfig, dir: &Path) -> Result<Vec<String>, Strin
             inv.process(&mut o);
             series.push(o.iter().map(|v| v.re / n as f64).collect::<Vec<f64>>());
         }
-        let scale = level / rms(&series[0]).max(1e-300);
-        for s in &mut series {
-            for v in s.iter_mut() {
-                *v *= scale;
-            }
-        }
+        apply_chain(&mut series, fs, &chain, Some(*level));
         write_record(cfg, dir, r, *level, *sweep, series, static_seat, &mut rng, &mut entries, &mut files)?;
     }
     let ds = serde_json::json!({
@@ -233,7 +249,7 @@ fn rms(v: &[f64]) -> f64 {
 /// domain, driven by the periodic seat acceleration of spectrum `x` (scaled so that the
 /// anti-alias-filtered seat channel has rms `level`) over two periods, the second kept
 /// (steady state); returns (seat_az, seat_Fz dynamic, head_az) at f_s, without noise.
-fn time_domain_record(subject: &crate::model::seated_human::SeatedHumanParameters, effect: Effect, values: &[f64], x: &[C64], active: &[usize], level: f64, fs: f64) -> Result<Vec<Vec<f64>>, String> {
+fn time_domain_record(subject: &crate::model::seated_human::SeatedHumanParameters, effects: &[Applied], values: &[f64], x: &[C64], active: &[usize], level: f64, fs: f64) -> Result<Vec<Vec<f64>>, String> {
     use crate::model::seated_human::{SeatedHuman, OUTPUTS, PELVIS_TISSUE_SUBSTEP_S};
     let n = x.len();
     let fine = n * OVERSAMPLING;
@@ -262,7 +278,7 @@ fn time_domain_record(subject: &crate::model::seated_human::SeatedHumanParameter
     inv_fine.process(&mut drive);
     let one: Vec<f64> = drive.iter().map(|v| v.re / n as f64).collect();
     let two: Vec<f64> = one.iter().chain(one.iter()).copied().collect();
-    let model = SeatedHuman::new(&model::core_parameters(subject, effect, values)).map_err(|e| e.to_string())?;
+    let model = SeatedHuman::new(&model::core_parameters(subject, effects, values)).map_err(|e| e.to_string())?;
     let outputs = [OUTPUTS.iter().position(|n| *n == "seat_Fz").unwrap(), OUTPUTS.iter().position(|n| *n == "head_az").unwrap()];
     let response = model.vertical_seat_response(&two, fs * OVERSAMPLING as f64, &outputs, PELVIS_TISSUE_SUBSTEP_S)?;
     let mut series = vec![seat.iter().map(|v| v * scale).collect::<Vec<f64>>()];
@@ -279,6 +295,39 @@ fn time_domain_record(subject: &crate::model::seated_human::SeatedHumanParameter
         series.push(coarse.iter().map(|v| v.re / n as f64).collect());
     }
     Ok(series)
+}
+
+/// The measurement chain on a record's true signals (seat_az, dynamic seat_Fz, head_az):
+/// the fixture mass loads the plate with m·a, the load cell's chain acts on the force, the
+/// seat accelerometer's on seat_az (the head accelerometer is another sensor); then all is
+/// scaled so that the **measured** seat_az has r.m.s. `level` when given (linear records:
+/// a nonlinear body's response does not scale, its drive was set to the level before).
+fn apply_chain(series: &mut [Vec<f64>], fs: f64, chain: &MeasurementChain, level: Option<f64>) {
+    let n = series[0].len();
+    let mut planner = FftPlanner::<f64>::new();
+    let (fwd, inv) = (planner.plan_fft_forward(n), planner.plan_fft_inverse(n));
+    let spectrum = |v: &[f64]| -> Vec<C64> {
+        let mut x: Vec<C64> = v.iter().map(|a| C64::new(*a, 0.0)).collect();
+        fwd.process(&mut x);
+        x
+    };
+    let (a, f) = (spectrum(&series[0]), spectrum(&series[1]));
+    let (mut a_meas, mut f_meas) = (vec![C64::default(); n], vec![C64::default(); n]);
+    for k in 1..n.div_ceil(2) {
+        let freq = k as f64 * fs / n as f64;
+        a_meas[k] = a[k] * chain.acceleration_factor(freq);
+        f_meas[k] = (f[k] + a[k] * chain.fixture_mass_kg) * chain.force_factor(freq);
+        a_meas[n - k] = a_meas[k].conj();
+        f_meas[n - k] = f_meas[k].conj();
+    }
+    for (target, mut x) in [(0, a_meas), (1, f_meas)] {
+        inv.process(&mut x);
+        series[target] = x.iter().map(|v| v.re / n as f64).collect();
+    }
+    if let Some(level) = level {
+        let scale = level / rms(&series[0]).max(1e-300);
+        series.iter_mut().flat_map(|s| s.iter_mut()).for_each(|v| *v *= scale);
+    }
 }
 
 /// Add sensor noise to a record's channels and write its CSV and its dataset entry.

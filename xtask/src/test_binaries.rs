@@ -28,6 +28,7 @@ pub struct TestBinary {
 /// Binaries that take minutes, longest first (measured in `cargo xtask test` on 2 cores); they
 /// start first so that the short ones fill the other core while they run.
 const LONGEST_FIRST: &[&str] = &[
+    "calibration_compound",
     "calibration_loop",
     "cli_docs_commands",
     "suspended_driver_sweep",
