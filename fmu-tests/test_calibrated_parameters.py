@@ -121,9 +121,12 @@ SSD = """<?xml version="1.0" encoding="UTF-8"?>
 
 
 def test_calibrate_writes_an_ssv_that_an_ssp_binds(cli, fmu_path, tmp_path):
-    # the small FRF dataset of the repository (frequency domain only: seconds in a release build)
+    # the small FRF dataset of the repository (frequency domain only), with one body effect
+    # of the library tried: what is checked here is the SSV of a calibration result with an
+    # extension in it, not the search over the whole library (tests/calibration_iso2631_5.rs)
     out = tmp_path / "out"
-    run_cli(cli, "calibrate", str(ROOT / "docs" / "data" / "iso2631-5"), "--out", str(out), "--quiet")
+    run_cli(cli, "calibrate", str(ROOT / "docs" / "data" / "iso2631-5"), "--out", str(out), "--quiet",
+            "--effects", "support_contact")
     check_ssv_binds(out, fmu_path, tmp_path)
 
 

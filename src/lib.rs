@@ -29,3 +29,7 @@ pub mod cosim;
 pub mod fmi;
 pub mod model;
 pub mod numerics;
+/// Drawings of the models from their assemblies, mode shapes and the FMUs' icons (a front
+/// end of the model: SVG and PNG, no clap): `cargo xtask fmu` and `seated-human modes --plot`.
+#[cfg(feature = "pictures")]
+pub mod pictures;

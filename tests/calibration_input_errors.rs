@@ -192,7 +192,7 @@ fn synth_and_calibrate_options_name_the_choices() {
     assert!(err.contains("invalid value 'delay'") && err.contains("measurement_delay"), "{err}");
     let (code, err) = cli(&["synth", "--out", out.to_str().unwrap(), "--effect", "measurement_mass", "--effect-values", "6", "--channel", "acceleration"]);
     assert_ne!(code, Some(0), "{err}");
-    assert!(err.contains("measurement_mass cannot sit in the acceleration channel"), "{err}");
+    assert!(err.contains("more --channel than delays, low-passes and gains"), "{err}");
     let (code, err) = cli(&["synth", "--out", out.to_str().unwrap(), "--effect", "measurement_gain", "--effect-values", "2.0"]);
     assert_ne!(code, Some(0), "{err}");
     assert!(err.contains("measurement_gain takes 1 value(s): force_gain [1] in 0.8–1.25"), "{err}");

@@ -3,7 +3,7 @@
 //! shapes carry the model's frequencies and Table 3 characters (Pankoke et al.), the icon
 //! is a PNG with a drawing, and the README's drawing is current.
 
-use seated_human::cli::pictures::{self, models, SEATED_HUMAN_PX_PER_M};
+use seated_human::pictures::{self, models, SEATED_HUMAN_PX_PER_M};
 use seated_human::model::seated_human::{Posture, SeatedHuman, SeatedHumanParameters};
 
 /// The value of attribute `name` in the tag starting at `tag`.

@@ -759,11 +759,15 @@ pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize
         c.delta_bic_vs_base = c.bic - base.bic;
     }
     let (class, decision, selected, reason) = decide(&base, &found, noise, &residual_before);
-    // Posterior weights from BIC over {base} ∪ every candidate fitted.
-    let min_bic = candidates.iter().map(|c| c.bic).fold(base.bic, f64::min);
+    // Posterior weight from BIC of the final model among its rivals: the model it was
+    // fitted on top of and every candidate of its stage (the base and stage 1 for `none`).
+    let stage = selected.effects.len().max(1);
+    let before = found.accepted.get(stage.wrapping_sub(2)).map_or(base.bic, |c| c.bic);
+    let rivals: Vec<f64> = std::iter::once(before).chain(candidates.iter().filter(|c| c.stage == stage && c.rejected.is_none()).map(|c| c.bic)).collect();
+    let min_bic = rivals.iter().copied().fold(f64::INFINITY, f64::min);
     let weight = |b: f64| (-(b - min_bic) / 2.0).exp();
-    let wsum = weight(base.bic) + candidates.iter().map(|c| weight(c.bic)).sum::<f64>();
-    let confidence = if decision == "unexplained" { 0.0 } else { weight(selected.bic) / wsum };
+    let wsum: f64 = rivals.iter().map(|b| weight(*b)).sum();
+    let confidence = if decision == "unexplained" { 0.0 } else { (weight(selected.bic) / wsum).min(1.0) };
     let residual_after = analyse_residual(&records, &selected.predictions);
     let effects = if decision == "none" || decision == "unexplained" { Vec::new() } else { effect_records(&selected, &found.accepted) };
     let base_parameters = model::base_params().iter().map(|s| (s.name.to_string(), selected.parameters[s.name].clone())).collect();
@@ -786,7 +790,7 @@ pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize
         drive_timing,
         effects,
         confidence,
-        confidence_basis: "BIC posterior weight exp(-BIC/2) normalised over the base model and every fitted candidate".into(),
+        confidence_basis: "BIC posterior weight exp(-BIC/2) of the final model normalised over the model it was fitted on top of and every non-rejected candidate of its stage".into(),
         decision: decision.into(),
         reason,
         alternatives: if decision == "ambiguous" { found.alternatives.clone() } else { Vec::new() },

@@ -912,7 +912,7 @@ pub fn with_estimator_bias(subject: &SeatedHumanParameters, effects: &[Applied],
 /// then the measurement chain ([`MeasurementChain::apply`]).
 pub fn predict(subject: &SeatedHumanParameters, effects: &[Applied], values: &[f64], records: &[Measured]) -> Option<Vec<Vec<Prediction>>> {
     let core = core_parameters(subject, effects, values);
-    let mut cache: Vec<(Vec<f64>, Vec<Prediction>)> = Vec::new();
+    let mut cache = BODY_FRF_CACHE.with(|c| c.borrow_mut().take()).filter(|(p, _)| *p == core).map_or_else(Vec::new, |(_, v)| v);
     let mut out = Vec::with_capacity(records.len());
     for r in records {
         let pred = match cache.iter().find(|(f, _)| *f == r.frequencies_hz) {
@@ -935,6 +935,7 @@ pub fn predict(subject: &SeatedHumanParameters, effects: &[Applied], values: &[f
                 .collect::<Vec<_>>(),
         );
     }
+    BODY_FRF_CACHE.with(|c| *c.borrow_mut() = Some((core.clone(), cache)));
     if core.extensions.pelvis_tissue_softening_per_m != 0.0 {
         add_tissue_law_change(&core, records, &mut out)?;
     }
@@ -948,6 +949,11 @@ pub fn predict(subject: &SeatedHumanParameters, effects: &[Applied], values: &[f
 }
 
 thread_local! {
+    /// The body's exact FRFs of the last prediction on this thread: (model core parameters,
+    /// per frequency list). The Jacobian columns of the measurement chain's parameters leave
+    /// the body unchanged and reuse them instead of building and solving the model again.
+    static BODY_FRF_CACHE: std::cell::RefCell<Option<(SeatedHumanParameters, Vec<(Vec<f64>, Vec<Prediction>)>)>> = const { std::cell::RefCell::new(None) };
+
     /// The last tissue-law change computed on this thread: (core parameters, record
     /// names and drive fingerprints, change per record). A fit's Jacobian columns of the measurement
     /// chain's parameters leave the body unchanged and reuse it instead of simulating again.

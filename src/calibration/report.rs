@@ -146,7 +146,7 @@ fn residual_bars(s: &super::Summary) -> String {
 pub fn html(o: &Outcome) -> String {
     let s = &o.summary;
     let mut body = format!(
-        "<h1>SeatedHuman calibration</h1><p>Subject: {} kg, {} m, {} posture. Records: {}.</p>",
+        "<h1>SeatedHuman calibration</h1><p>Subject: {:.1} kg, {:.3} m, {} posture. Records: {}.</p>",
         s.subject.mass_kg, s.subject.height_m, esc(&s.subject.posture), esc(&s.records.join(", "))
     );
     body += &decision_section(s);
@@ -177,7 +177,7 @@ pub fn html(o: &Outcome) -> String {
         }
     }
     body += &format!("<p class=\"small\">Metric: {}</p>", esc(&s.metric));
-    let style = "body{font-family:sans-serif;max-width:980px;margin:auto;padding:0 12px}table{border-collapse:collapse;width:100%;table-layout:fixed;margin:6px 0}td,th{border:1px solid #999;padding:3px 6px;overflow-wrap:anywhere;text-align:left;font-size:13px}svg{max-width:100%;height:auto;display:block}.decision{font-size:16px;background:#eef;padding:8px}.small{font-size:12px;color:#444}";
+    let style = "body{font-family:sans-serif;max-width:980px;margin:auto;padding:0 12px}table{border-collapse:collapse;width:100%;table-layout:fixed;margin:6px 0}td,th{border:1px solid #999;padding:3px 6px;overflow-wrap:anywhere;text-align:left;font-size:13px}svg{max-width:100%;height:auto;display:block}svg.bars{max-width:640px}.decision{font-size:16px;background:#eef;padding:8px}.small{font-size:12px;color:#444}";
     format!("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>SeatedHuman calibration</title><style>{style}</style></head><body>{body}</body></html>\n")
 }
 

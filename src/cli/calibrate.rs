@@ -56,8 +56,8 @@ pub struct SynthArgs {
     /// `--effect` in the same order (units of docs/calibration.md).
     #[arg(long = "effect-values", value_name = "V1,V2,…")]
     pub effect_values: Vec<String>,
-    /// Channel of each measurement-chain effect, in the order of those effects (force by
-    /// default).
+    /// Channel of each delay, low-pass or gain among the `--effect`, in their order (force
+    /// by default; a fixture mass is always on the force channel).
     #[arg(long = "channel", value_name = "CHANNEL")]
     pub channels: Vec<SensorChannel>,
     /// An unmodelled resonance/anti-resonance pair in the force path instead (outside the
@@ -171,10 +171,12 @@ fn injected_effects(a: &SynthArgs) -> Result<synth::Injected, CliError> {
     let mut channels = a.channels.iter();
     let mut list = Vec::new();
     for (e, text) in effects.iter().zip(&a.effect_values) {
-        let channel = if e.channels().is_empty() { None } else { Some(channels.next().copied().unwrap_or(SensorChannel::Force)) };
-        if let Some(c) = channel.filter(|c| !e.channels().contains(c)) {
-            return Err(err(format!("{} cannot sit in the {} channel (choices: {})", e.name(), c.name(), e.channels().iter().map(|c| c.name()).collect::<Vec<_>>().join(", "))));
-        }
+        // A --channel belongs to each effect that can sit in either sensor, in their order.
+        let channel = match e.channels() {
+            [] => None,
+            [only] => Some(*only),
+            _ => Some(channels.next().copied().unwrap_or(SensorChannel::Force)),
+        };
         let applied = Applied::new(*e, channel);
         let specs = applied.params();
         let values: Vec<f64> = text.split(',').map(|v| v.trim().parse::<f64>().map_err(|_| err(format!("--effect-values of {}: '{v}' is not a number", e.name())))).collect::<Result<_, _>>()?;
@@ -184,7 +186,7 @@ fn injected_effects(a: &SynthArgs) -> Result<synth::Injected, CliError> {
         list.push((applied, values));
     }
     if channels.next().is_some() {
-        return Err(err("more --channel than measurement-chain effects"));
+        return Err(err("more --channel than delays, low-passes and gains among the --effect (a fixture mass is always on the force channel)"));
     }
     Ok(if list.is_empty() { synth::Injected::None } else { synth::Injected::Several(list) })
 }

@@ -9,7 +9,6 @@ pub mod bake;
 pub mod calibrate;
 pub mod csv_input;
 pub mod options;
-pub mod pictures;
 pub mod plot;
 pub mod semi_supine;
 pub mod ssv;
@@ -335,14 +334,14 @@ fn run_on_subject(
 /// `modes --plot DIR`: the drawing of the subject and its mode shapes, from the assembly
 /// the model is built from.
 fn write_mode_plots(dir: &Path, parameters: &SeatedHumanParameters) -> Result<(), CliError> {
-    let drawing = pictures::Figure { name: "assembly".into(), caption: String::new(), svg: pictures::seated_human_drawing(parameters).map_err(CliError)? };
-    let lumbar = pictures::Figure { name: "lumbar".into(), caption: String::new(), svg: pictures::seated_human_lumbar_detail(parameters).map_err(CliError)? };
+    let drawing = crate::pictures::Figure { name: "assembly".into(), caption: String::new(), svg: crate::pictures::seated_human_drawing(parameters).map_err(CliError)? };
+    let lumbar = crate::pictures::Figure { name: "lumbar".into(), caption: String::new(), svg: crate::pictures::seated_human_lumbar_detail(parameters).map_err(CliError)? };
     let mut figures = vec![drawing, lumbar];
-    for (i, mut f) in pictures::seated_human_mode_figures(parameters).map_err(CliError)?.into_iter().enumerate() {
+    for (i, mut f) in crate::pictures::seated_human_mode_figures(parameters).map_err(CliError)?.into_iter().enumerate() {
         f.name = format!("mode{}", i + 1);
         figures.push(f);
     }
-    pictures::write_figures(dir, &figures).map_err(CliError)?;
+    crate::pictures::write_figures(dir, &figures).map_err(CliError)?;
     Ok(())
 }
 

@@ -5,7 +5,7 @@
 
 use crate::markdown::{escape, inline, to_html};
 use crate::model_description::{ModelInfo, Variable};
-use seated_human::cli::pictures::Figure;
+use seated_human::pictures::Figure;
 
 const STYLE: &str = "body{font-family:sans-serif;max-width:70em;margin:2em auto;padding:0 1em;line-height:1.4}\
 table{border-collapse:collapse;margin:1em 0}th,td{border:1px solid #bbb;padding:.2em .5em;text-align:left;vertical-align:top}\
@@ -111,7 +111,7 @@ pub const README_DRAWING: &str = "docs/images/seated_human.svg";
 /// `cargo xtask docs`: (re)write the README's drawing from the model's assembly.
 pub fn write_readme_drawing() -> crate::Result<()> {
     let path = crate::workspace::root().join(README_DRAWING);
-    let svg = seated_human::cli::pictures::readme_drawing()?;
+    let svg = seated_human::pictures::readme_drawing()?;
     if std::fs::read_to_string(&path).ok().as_deref() == Some(svg.as_str()) {
         eprintln!("xtask: {} is current", path.display());
         return Ok(());
@@ -261,7 +261,7 @@ mod tests {
     fn figures_are_inline() {
         let path = crate::package::model_descriptions().unwrap().into_iter().find(|p| p.ends_with("StandingHuman.xml")).unwrap();
         let info = ModelInfo::from_path(&path).unwrap();
-        let figures = seated_human::cli::pictures::figures(&info.model_identifier).unwrap();
+        let figures = seated_human::pictures::figures(&info.model_identifier).unwrap();
         let html = index_html(&info, None, &["linux64"], &figures);
         assert_eq!(html.matches("<figure class=\"model-figure\"").count(), figures.len());
         assert_eq!(html.matches("<svg xmlns=").count(), figures.len());

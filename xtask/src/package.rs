@@ -68,8 +68,8 @@ pub fn build_fmus_with(which: Binaries) -> crate::Result<Vec<Fmu>> {
             eprintln!("xtask: {id}: no {} (documentation/index.html lists the variables only)", crate::docs::documentation_file(&id).display());
         }
         // Drawings, mode shapes and icon from the assembly the binary runs.
-        let figures = seated_human::cli::pictures::figures(&id).map_err(|e| format!("{id}: drawings: {e}"))?;
-        let icon = seated_human::cli::pictures::icon_png(&id)?;
+        let figures = seated_human::pictures::figures(&id).map_err(|e| format!("{id}: drawings: {e}"))?;
+        let icon = seated_human::pictures::icon_png(&id)?;
         let html = crate::docs::index_html(&info, model_md.as_deref(), &folders, &figures);
         let fmu_path = out_dir.join(format!("{id}.fmu"));
         let mut files: Vec<(String, &[u8])> = vec![
