@@ -112,7 +112,7 @@ fn fit_biased(subject: &SeatedHumanParameters, effects: &[Applied], records: &[M
     let mut values: Vec<f64> = model::all_params(effects).iter().map(|s| s.start).collect();
     values[..start.values.len()].copy_from_slice(&start.values);
     let biased = model::with_estimator_bias(subject, effects, &values, records)?;
-    let mut first = fit_once(subject, effects, &biased, start, o, false, false)?;
+    let first = fit_once(subject, effects, &biased, start, o, false)?;
     let rebiased = model::with_estimator_bias(subject, effects, &first.values, records)?;
     let norms = channel_norms(records);
     let norm = |name: &str| norms.iter().find(|(n, _)| n == name).map_or(f64::INFINITY, |(_, v)| *v);
@@ -122,12 +122,15 @@ fn fit_biased(subject: &SeatedHumanParameters, effects: &[Applied], records: &[M
         .zip(&rebiased)
         .flat_map(|(a, b)| a.estimator_bias.iter().zip(&b.estimator_bias).map(|(p, q)| ((p.0 - q.0) / am).norm_sqr() + ((p.1 - q.1) / sth).norm_sqr()))
         .sum();
-    if change.sqrt() > BIAS_CHANGE_TOLERANCE {
+    let (mut best, records) = if change.sqrt() > BIAS_CHANGE_TOLERANCE {
         let refine = Start { values: first.values.clone(), held: start.held.clone() };
-        return fit_once(subject, effects, &rebiased, &refine, o, true, true);
-    }
-    first.intervals = intervals_at(subject, effects, &biased, &first.values, &start.held)?;
-    Some(first)
+        (fit_once(subject, effects, &rebiased, &refine, o, true)?, rebiased)
+    } else {
+        (first, biased)
+    };
+    // Intervals of the final pass only (a first pass that is refined would waste them).
+    best.intervals = intervals_at(subject, effects, &records, &best.values, &start.held)?;
+    Some(best)
 }
 
 /// The parameters a fit moves: all but the held ones. With a nonlinear (time-domain)
@@ -204,7 +207,7 @@ fn tissue_law_start(subject: &SeatedHumanParameters, effects: &[Applied], record
 
 /// One fit with the records' estimator bias fixed. `refine`: a single start at the start
 /// values with at most 10 iterations.
-fn fit_once(subject: &SeatedHumanParameters, effects: &[Applied], records: &[Measured], start: &Start, o: &Options, refine: bool, with_intervals: bool) -> Option<Candidate> {
+fn fit_once(subject: &SeatedHumanParameters, effects: &[Applied], records: &[Measured], start: &Start, o: &Options, refine: bool) -> Option<Candidate> {
     let started = std::time::Instant::now();
     let specs: Vec<ParamSpec> = model::all_params(effects);
     let norms = channel_norms(records);
@@ -224,17 +227,14 @@ fn fit_once(subject: &SeatedHumanParameters, effects: &[Applied], records: &[Mea
         }
         u
     };
-    let run = |s: &[f64], iterations: usize, res: &mut dyn FnMut(&[f64]) -> Option<Vec<f64>>| -> Option<(f64, Vec<f64>)> {
-        let v0: Vec<f64> = free.iter().map(|&i| s[i]).collect();
-        lm::minimise(&mut |v: &[f64]| res(&expand(s, v)), &v0, iterations).map(|r| (r.cost, expand(s, &r.u)))
-    };
     let mut best: Option<(f64, Vec<f64>)> = None;
     // Every start runs to convergence: the cost at a start, or after a few iterations,
     // did not tell the basin of the optimum (tried: the cushion's fit then missed it).
     for s in &starts {
-        if let Some(r) = run(s, max_iterations, &mut res) {
-            if best.as_ref().map_or(true, |b| r.0 < b.0) {
-                best = Some(r);
+        let v0: Vec<f64> = free.iter().map(|&i| s[i]).collect();
+        if let Some(r) = lm::minimise(&mut |v: &[f64]| res(&expand(s, v)), &v0, max_iterations) {
+            if best.as_ref().map_or(true, |b| r.cost < b.0) {
+                best = Some((r.cost, expand(s, &r.u)));
             }
         }
     }
@@ -242,9 +242,6 @@ fn fit_once(subject: &SeatedHumanParameters, effects: &[Applied], records: &[Mea
     let values = to_values(&u);
     let predictions = model::predict(subject, effects, &values, records)?;
     let rv = residual_vector(records, &predictions, &norms);
-    // The intervals of a first pass that is refined would be thrown away: only the final
-    // pass computes them (see `fit_biased`).
-    let intervals = if with_intervals { intervals(&specs, &u, &free, &start.held, &rv, &mut |v: &[f64]| res(&expand(&u, v)))? } else { Vec::new() };
     let rss: f64 = rv.iter().map(|v| v * v).sum();
     let n = rv.len() as f64;
     let k = (specs.len() - start.held.len()) as f64;
@@ -259,7 +256,7 @@ fn fit_once(subject: &SeatedHumanParameters, effects: &[Applied], records: &[Mea
         delta_bic_vs_previous: 0.0,
         stage: effects.len(),
         parameters,
-        intervals,
+        intervals: Vec::new(),
         rejected: None,
         runtime_s: started.elapsed().as_secs_f64(),
         values,
