@@ -22,7 +22,7 @@ use seated_human::analysis::frf::{frequency_responses, log_grid, seated_body_frf
 use seated_human::cosim::generated::seated_human::{vr, GUID};
 use seated_human::fmi::types::*;
 use seated_human::fmi::*;
-use seated_human::model::seated_human::{SeatedHuman, SeatedHumanParameters};
+use seated_human::models::seated_human::{SeatedHuman, SeatedHumanParameters};
 use seated_human::calibration::model::second_order_frf;
 use seated_human::numerics::discretisation::{discretise, Simulator};
 use seated_human::numerics::frequency_sweep::FrequencySweep;

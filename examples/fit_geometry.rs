@@ -5,9 +5,9 @@
 //! Run: `cargo run --release --example fit_geometry`; it prints the geometry to put into
 //! `ReconstructedGeometry::default()`.
 use nalgebra::Vector2;
-use seated_human::model::seated_human::geometry::ReconstructedGeometry;
-use seated_human::model::seated_human::linear::TABLE3_FREQUENCIES_HZ;
-use seated_human::model::seated_human::{Posture, SeatedHuman, SeatedHumanParameters};
+use seated_human::models::seated_human::geometry::ReconstructedGeometry;
+use seated_human::models::seated_human::linear::TABLE3_FREQUENCIES_HZ;
+use seated_human::models::seated_human::{Posture, SeatedHuman, SeatedHumanParameters};
 
 /// (name, lower, upper) of each unknown, in mm or degrees.
 const BOUNDS: [(&str, f64, f64); 15] = [

@@ -1,7 +1,7 @@
 //! Compare the model's normalised seat_az → L5S1_Fc transfer with ISO 2631-5:2018 clause 5
 //! H(s) (`tests/data/iso2631-5-2018-clause5-H.csv`); prints the normalised RMS complex error.
 //! Usage: cargo run --release --example iso2631_5_compare [-- PATH/iso2631-5-2018-clause5-H.csv]
-use seated_human::model::seated_human::{SeatedHuman, SeatedHumanParameters};
+use seated_human::models::seated_human::{SeatedHuman, SeatedHumanParameters};
 
 fn main() {
     let path = std::env::args().nth(1).unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/iso2631-5-2018-clause5-H.csv").into());

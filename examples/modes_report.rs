@@ -1,5 +1,5 @@
 //! Prints the modes of the 82 kg / 1.76 m subject against Table 3. of Pankoke et al.
-use seated_human::model::seated_human::{linear::TABLE3_FREQUENCIES_HZ, Posture, SeatedHuman, SeatedHumanParameters};
+use seated_human::models::seated_human::{linear::TABLE3_FREQUENCIES_HZ, Posture, SeatedHuman, SeatedHumanParameters};
 
 fn main() {
     for posture in [Posture::BentForward, Posture::Relaxed] {
@@ -23,7 +23,7 @@ fn main() {
         println!("{n} = {:.1}", m.static_output(n).unwrap());
     }
     println!("total mass {:.2}, weight {:.1}", m.total_mass_kg, m.total_mass_kg * 9.80665);
-    use seated_human::model::seated_human::verification::{segment_response, TABLE5};
+    use seated_human::models::seated_human::verification::{segment_response, TABLE5};
     for row in TABLE5 {
         let r = segment_response(row.case, &SeatedHumanParameters::default(), &Default::default());
         println!("Table 5 {:?}: model z {:.3} mm x {:.3} mm pitch {:.2}° | measured {:?}", row.case, r.0, r.1, r.2, row.measured);

@@ -1,7 +1,7 @@
 //! Seat input-impedance peak of the bent-forward and relaxed postures against their pelvis
 //! pitch (the one posture unknown Table 1 leaves open), next to the standard posture.
-use seated_human::model::seated_human::geometry::ReconstructedGeometry;
-use seated_human::model::seated_human::{Posture, SeatedHuman, SeatedHumanParameters, OUTPUTS};
+use seated_human::models::seated_human::geometry::ReconstructedGeometry;
+use seated_human::models::seated_human::{Posture, SeatedHuman, SeatedHumanParameters, OUTPUTS};
 
 fn peak(m: &SeatedHuman) -> (f64, f64) {
     let row = OUTPUTS.iter().position(|n| *n == "seat_Fz").unwrap();

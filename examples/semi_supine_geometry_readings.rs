@@ -3,7 +3,7 @@
 //! transmissibility peaks. `cargo run --example semi_supine_geometry_readings`
 
 use seated_human::analysis::frf::{self, FrfSpec};
-use seated_human::model::semi_supine::{Geometry, GeometryReading, SemiSupineHuman, SemiSupineParameters};
+use seated_human::models::semi_supine::{Geometry, GeometryReading, SemiSupineHuman, SemiSupineParameters};
 
 fn main() {
     for reading in [GeometryReading::Posture, GeometryReading::AllPositive] {

@@ -13,7 +13,7 @@
 
 use nalgebra::{DMatrix, DVector, Vector2};
 use seated_human::analysis::frf::{self, FrfSpec};
-use seated_human::model::semi_supine::{LeverArmUnit, SemiSupineHuman, SemiSupineParameters};
+use seated_human::models::semi_supine::{LeverArmUnit, SemiSupineHuman, SemiSupineParameters};
 use seated_human::numerics::modal;
 
 /// Modes [Hz] of the model with the joint lever arms d_J scaled by `s_joint` and the contact

@@ -4,7 +4,7 @@
      Outputs carry the names of SeatedHuman's inputs and inputs the names of its outputs,
      so a master connects the two FMUs by name. No output depends directly on an input:
      accelerations at the end of a step use the occupant forces the step was taken with
-     (see src/model/seat_vehicle/mod.rs), which keeps the coupled loop free of algebraic loops. -->
+     (see src/models/seat_vehicle/mod.rs), which keeps the coupled loop free of algebraic loops. -->
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SeatVehicle"

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Hand-written, the single source of truth for the variables of StandingHuman.fmu (build.rs checks it and generates the value-reference table). The six-segment vertical chain of Barbu (src/model/standing/mod.rs); start values are the literature subject of StandingHumanParameters::default() (75 kg). -->
+<!-- Hand-written, the single source of truth for the variables of StandingHuman.fmu (build.rs checks it and generates the value-reference table). The six-segment vertical chain of Barbu (src/models/standing/mod.rs); start values are the literature subject of StandingHumanParameters::default() (75 kg). -->
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StandingHuman"

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Hand-written, the single source of truth for the variables of SuspendedDriver.fmu (build.rs checks it and generates the value-reference table). The 14-mass driver of Tables 1-8 of Gągorowski on a suspension seat, vertical (src/model/suspended_driver/mod.rs); start values are SuspendedDriverParameters::default(). -->
+<!-- Hand-written, the single source of truth for the variables of SuspendedDriver.fmu (build.rs checks it and generates the value-reference table). The 14-mass driver of Tables 1-8 of Gągorowski on a suspension seat, vertical (src/models/suspended_driver/mod.rs); start values are SuspendedDriverParameters::default(). -->
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="SuspendedDriver"

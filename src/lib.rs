@@ -2,18 +2,22 @@
 //! of sitting man of Pankoke, Buck & Wölfel, J. Sound Vib. 1998), as a pure-Rust core and
 //! an FMI 2.0 co-simulation FMU. The papers behind every model: `docs/references.md`.
 //!
-//! Layers, from the physics out:
-//! - [`model`]: planar multibody assembly (rigid bodies, linear springs, rigid joints
-//!   eliminated as constraints) and the model definitions built on it (SeatedHuman,
-//!   SeatVehicle);
-//! - [`numerics`]: state-space form, exact discretisation, modes and modal damping;
-//! - [`analysis`]: frequency response functions;
-//! - [`assessment`]: ISO 2631-1/-5 whole-body vibration assessment, crossing and rainflow counts;
+//! Floors, from the physics out; a module imports only from floors below its own
+//! (`ARCHITECTURE.md`, checked by `tests/architecture.rs`):
+//! - [`numerics`]: state-space form, exact discretisation, modes and modal damping,
+//!   integrators, feedback;
+//! - [`mechanics`]: planar multibody assembly (rigid bodies, linear springs, rigid joints
+//!   eliminated as constraints) and the support-driven state space;
+//! - [`analysis`]: frequency response functions; [`assessment`]: ISO 2631-1/-5 whole-body
+//!   vibration assessment, crossing and rainflow counts (neither knows a model);
+//! - [`models`]: one folder per paper (SeatedHuman, SeatVehicle, SemiSupineHuman,
+//!   SagittalSpine, StandingHuman, SuspendedDriver), physics only;
 //! - [`calibration`]: fitting the model to measured data, effect library, model selection;
-//! - [`cli`]: the `seated-human` command-line tool (modes, FRFs, simulation, export,
-//!   calibrate, synth, sweep);
-//! - [`cosim`]: what a co-simulation model offers (pure Rust), and the registry of FMUs;
-//! - [`fmi`]: the FMI 2.0 C API adapter.
+//! - [`cosim`]: what a co-simulation model offers (pure Rust), the variable bindings of
+//!   each model and the registry of FMUs;
+//! - [`fmi`]: the FMI 2.0 C API adapter; [`studies`]: vehicle coupling scenarios and sweeps;
+//! - `pictures`: drawings of the models; [`cli`]: the `seated-human` command-line tool
+//!   (modes, FRFs, simulation, export, calibrate, synth, sweep).
 //!
 //! The cargo feature `cli` (on by default) adds the command-line tool, calibration, the
 //! sweeps and their reports with the crates only they need (clap, plotters, rustfft,
@@ -27,9 +31,11 @@ pub mod calibration;
 pub mod cli;
 pub mod cosim;
 pub mod fmi;
-pub mod model;
+pub mod mechanics;
+pub mod models;
 pub mod numerics;
 /// Drawings of the models from their assemblies, mode shapes and the FMUs' icons (a front
 /// end of the model: SVG and PNG, no clap): `cargo xtask fmu` and `seated-human modes --plot`.
 #[cfg(feature = "pictures")]
 pub mod pictures;
+pub mod studies;

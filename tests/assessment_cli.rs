@@ -10,7 +10,7 @@ fn the_command_line_definition_is_consistent() {
     // clap's own checks, e.g. a subcommand option that shadows a global one
     Cli::command().debug_assert();
     // The subject options have one name in every command; `sweep` takes them as lists.
-    use seated_human::model::seated_human::Posture;
+    use seated_human::models::seated_human::Posture;
     let cli = Cli::try_parse_from(["seated-human", "sweep", "--k", "7000,15000", "--mass", "60,90", "--posture", "standard,relaxed", "--road-class", "B,4"])
         .unwrap();
     assert_eq!(cli.mass, Some(vec![60.0, 90.0]));

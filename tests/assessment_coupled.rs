@@ -1,10 +1,11 @@
 //! The assessment of a coupled run and a small seat-stiffness sweep (Gągorowski).
 
 use seated_human::assessment::report::{assess, Exposure};
-use seated_human::model::seat_vehicle::coupled::cosimulate;
-use seated_human::model::seat_vehicle::sweep::{grid, plot_svg, run, to_csv, Settings, COLUMNS};
-use seated_human::model::seat_vehicle::SeatVehicleParameters;
-use seated_human::model::seated_human::{Posture, SeatedHuman, SeatedHumanParameters};
+use seated_human::studies::coupled::cosimulate;
+use seated_human::cli::sweep_plot::plot_svg;
+use seated_human::studies::sweep::{grid, run, to_csv, Settings, COLUMNS};
+use seated_human::models::seat_vehicle::SeatVehicleParameters;
+use seated_human::models::seated_human::{Posture, SeatedHuman, SeatedHumanParameters};
 
 #[test]
 fn assessment_of_a_class_c_road_reports_both_doses() {
@@ -57,17 +58,17 @@ fn sweep_subcommand_parses_and_runs() {
     }
     #[derive(clap::Subcommand)]
     enum Command {
-        Sweep(seated_human::assessment::cli::SweepArgs),
+        Sweep(seated_human::cli::assessment::SweepArgs),
     }
     let cli = Cli::try_parse_from(["seated-human", "sweep", "--k", "9000,18000", "--duration", "2", "--step", "0.002", "--threads", "1"]).unwrap();
     let Command::Sweep(args) = cli.command;
     let mut out = Vec::new();
-    let subjects = seated_human::assessment::cli::SweepSubjects {
+    let subjects = seated_human::cli::assessment::SweepSubjects {
         mass_kg: vec![85.0],
         height_m: vec![1.76],
-        postures: vec![seated_human::model::seated_human::Posture::Standard],
+        postures: vec![seated_human::models::seated_human::Posture::Standard],
     };
-    seated_human::assessment::cli::sweep(&args, &subjects, &mut out).unwrap();
+    seated_human::cli::assessment::sweep(&args, &subjects, &mut out).unwrap();
     let text = String::from_utf8(out).unwrap();
     assert_eq!(text.lines().count(), 3, "{text}");
     assert!(text.lines().nth(1).unwrap().starts_with("9000,980,3,15,85,1.76,standard,"));

@@ -3,8 +3,8 @@
 //! with the seat pan; with it the support forces still balance inertia and weight.
 
 use nalgebra::Complex;
-use seated_human::model::multibody::GRAVITY_M_PER_S2;
-use seated_human::model::seated_human::{SeatedHuman, SeatedHumanParameters, OUTPUTS};
+use seated_human::mechanics::multibody::GRAVITY_M_PER_S2;
+use seated_human::models::seated_human::{SeatedHuman, SeatedHumanParameters, OUTPUTS};
 
 fn output(name: &str) -> usize {
     OUTPUTS.iter().position(|n| *n == name).unwrap()
@@ -203,7 +203,7 @@ fn assert_time_response_matches_frf(p: &SeatedHumanParameters) {
 #[test]
 fn fast_frf_from_the_hessenberg_sweep_equals_the_state_space_frf() {
     use seated_human::calibration::model::{fast_frf, SWEEP_FROM_FREQUENCIES};
-    use seated_human::model::seated_human::Posture;
+    use seated_human::models::seated_human::Posture;
     // 0.05 Hz to 2.5 kHz, log-spaced, enough points for the sweep path
     let count = SWEEP_FROM_FREQUENCIES.max(100);
     let freqs: Vec<f64> = (0..count).map(|k| 0.05 * 5.0e4f64.powf(k as f64 / (count - 1) as f64)).collect();

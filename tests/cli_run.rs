@@ -5,7 +5,7 @@ use clap::Parser;
 use nalgebra::{DMatrix, DVector};
 use seated_human::cli::csv_input::parse_input_table;
 use seated_human::cli::{run, simulate, Cli, CliError, LinearModel};
-use seated_human::model::seated_human::{Mode, SeatedHumanParameters, INPUTS, OUTPUTS};
+use seated_human::models::seated_human::{Mode, SeatedHumanParameters, INPUTS, OUTPUTS};
 use seated_human::numerics::modal::{modal_damping_matrix, undamped_modes};
 use seated_human::numerics::state_space::{Signal, StateSpace};
 use std::f64::consts::PI;
@@ -264,7 +264,7 @@ fn binary_reports_errors_with_exit_code_2() {
 /// the law and differs from the linear run.
 #[test]
 fn simulate_integrates_the_pelvis_tissue_law_of_a_parameter_file() {
-    use seated_human::model::seated_human::{SeatedHuman, PELVIS_TISSUE_SUBSTEP_S};
+    use seated_human::models::seated_human::{SeatedHuman, PELVIS_TISSUE_SUBSTEP_S};
     let (input, linear, tissue, params) = (temp_path("tissue_in.csv"), temp_path("tissue_lin.csv"), temp_path("tissue_nl.csv"), temp_path("tissue.json"));
     let fs = 1000.0;
     let drive: Vec<f64> = (0..1500).map(|i| 2.8 * (2.0 * std::f64::consts::PI * 4.0 * i as f64 / fs).sin()).collect();

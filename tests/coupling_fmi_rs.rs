@@ -1,7 +1,7 @@
 //! Rust co-simulation master for the packaged SeatedHuman and SeatVehicle FMUs through the
 //! independent importer crate `fmi-rs`: both shared libraries loaded, connected by name,
 //! outputs exchanged at the end of each step (the scheme of
-//! `seated_human::model::seat_vehicle::coupled`). Checks that it reproduces the in-process
+//! `seated_human::studies::coupled`). Checks that it reproduces the in-process
 //! co-simulation and writes its trajectory (a 5 s ride: fmu-tests/test_omsimulator.py
 //! compares OMSimulator with it over 1–5 s) and the monolithic reference (3 s) to
 //! `$CARGO_TARGET_TMPDIR/coupling/` for the fmpy, SSP and OMSimulator masters in `fmu-tests/`.
@@ -15,9 +15,9 @@ use fmi_rs::fmi2::log::DefaultLogger;
 use fmi_rs::fmi2::types::fmi2Status;
 use fmi_rs::fmi2::{CS, FMU2};
 use fmi_rs::model_description::fmi2::ModelDescription;
-use seated_human::model::seat_vehicle::coupled::{cosimulate, monolithic, relative_rms_error, Trajectory, RECORDED};
-use seated_human::model::seat_vehicle::SeatVehicleParameters;
-use seated_human::model::seated_human::SeatedHumanParameters;
+use seated_human::studies::coupled::{cosimulate, monolithic, relative_rms_error, Trajectory, RECORDED};
+use seated_human::models::seat_vehicle::SeatVehicleParameters;
+use seated_human::models::seated_human::SeatedHumanParameters;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;

@@ -3,9 +3,9 @@
 //! communication steps 0.1–10 ms. Set SEATED_HUMAN_COUPLING_TABLE=1 for the full table
 //! over a longer run (printed; see docs/coupling.md).
 
-use seated_human::model::seat_vehicle::coupled::{cosimulate, cosimulate_with, monolithic, relative_rms_error, Trajectory};
-use seated_human::model::seat_vehicle::SeatVehicleParameters;
-use seated_human::model::seated_human::SeatedHumanParameters;
+use seated_human::studies::coupled::{cosimulate, cosimulate_with, monolithic, relative_rms_error, Trajectory};
+use seated_human::models::seat_vehicle::SeatVehicleParameters;
+use seated_human::models::seated_human::SeatedHumanParameters;
 
 fn human() -> SeatedHumanParameters {
     SeatedHumanParameters { feet_on_seat: false, body_mass_kg: 82.0, body_height_m: 1.76, ..Default::default() }

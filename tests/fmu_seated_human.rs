@@ -7,8 +7,8 @@ use common::{callbacks, Log};
 use seated_human::cosim::generated::seated_human::{vr, DESCRIPTION, GUID};
 use seated_human::fmi::types::*;
 use seated_human::fmi::*;
-use seated_human::model::multibody::GRAVITY_M_PER_S2;
-use seated_human::model::seated_human::{SeatedHuman, SeatedHumanParameters, INPUTS, OUTPUTS};
+use seated_human::mechanics::multibody::GRAVITY_M_PER_S2;
+use seated_human::models::seated_human::{SeatedHuman, SeatedHumanParameters, INPUTS, OUTPUTS};
 use std::ffi::CString;
 
 fn instantiate(log: &Log) -> fmi2Component {
@@ -341,7 +341,7 @@ fn the_seat_cushion_mass_reaches_the_model() {
 /// 2 m/s², keeps its static outputs, and an absurd value is refused by name.
 #[test]
 fn the_pelvis_tissue_parameter_reaches_the_model() {
-    use seated_human::model::seated_human::PELVIS_TISSUE_SUBSTEP_S;
+    use seated_human::models::seated_human::PELVIS_TISSUE_SUBSTEP_S;
     use seated_human::numerics::feedback::FeedbackSimulator;
     let log = Log::default();
     let beta = 150.0;

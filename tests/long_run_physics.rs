@@ -4,7 +4,7 @@
 //! `cargo test --release --test long_run_physics` (or `RIDE_S=3600` with any profile).
 //!
 //! Energy. In the dynamic coordinates y (motion relative to the quasi-static position the
-//! supports impose, see `src/model/seated_human/linear.rs`) the model is
+//! supports impose, see `src/models/seated_human/linear.rs`) the model is
 //!   M ÿ + C ẏ + K y = −L ü,
 //! with the input matrix L = −M B_ẏ (B_ẏ: rows n..2n of the state-space B). Multiplying by
 //! ẏᵀ gives the balance dE/dt = P_in − P_diss with the stored energy E = ½ẏᵀMẏ + ½yᵀKy, the
@@ -21,7 +21,7 @@ use common::{callbacks, Log};
 use nalgebra::{DMatrix, DVector};
 use seated_human::cosim::generated::seated_human::{vr, GUID};
 use seated_human::fmi::types::*;
-use seated_human::model::seated_human::{SeatedHuman, SeatedHumanParameters, OUTPUTS};
+use seated_human::models::seated_human::{SeatedHuman, SeatedHumanParameters, OUTPUTS};
 use seated_human::numerics::discretisation::Simulator;
 use std::ffi::CString;
 

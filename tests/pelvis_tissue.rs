@@ -6,7 +6,7 @@
 
 use seated_human::calibration::synth::{self, Rng};
 use seated_human::calibration::welch;
-use seated_human::model::seated_human::{SeatedHuman, SeatedHumanParameters, OUTPUTS, PELVIS_TISSUE_SUBSTEP_S};
+use seated_human::models::seated_human::{SeatedHuman, SeatedHumanParameters, OUTPUTS, PELVIS_TISSUE_SUBSTEP_S};
 
 const FS: f64 = 128.0;
 

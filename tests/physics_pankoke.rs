@@ -1,10 +1,10 @@
 //! Physics of the seated-human model against Pankoke et al. (tables and trends it prints) and
 //! against mechanics (equilibrium, low-frequency limit).
 
-use seated_human::model::multibody::GRAVITY_M_PER_S2;
-use seated_human::model::seated_human::linear::{TABLE3_FREQUENCIES_HZ, Character, TABLE3_CHARACTERS};
-use seated_human::model::seated_human::verification::{segment_response, TABLE5};
-use seated_human::model::seated_human::{Posture, SeatedHuman, SeatedHumanParameters, OUTPUTS};
+use seated_human::mechanics::multibody::GRAVITY_M_PER_S2;
+use seated_human::models::seated_human::linear::{TABLE3_FREQUENCIES_HZ, Character, TABLE3_CHARACTERS};
+use seated_human::models::seated_human::verification::{segment_response, TABLE5};
+use seated_human::models::seated_human::{Posture, SeatedHuman, SeatedHumanParameters, OUTPUTS};
 
 fn subject(mass_kg: f64, height_m: f64, posture: Posture) -> SeatedHuman {
     let p = SeatedHumanParameters { body_height_m: height_m, body_mass_kg: mass_kg, posture, ..Default::default() };
@@ -53,7 +53,7 @@ fn static_lumbar_compression_is_the_upper_body_weight_plus_the_muscle_force() {
     // Physically plausible: more than the weight above L5/S1, less than weight + 2 F.
     let m = subject(82.0, 1.76, Posture::Standard);
     let fc = m.static_output("L5S1_Fc").unwrap();
-    let scale = seated_human::model::seated_human::assembly::Scaling::of(1.76, 82.0);
+    let scale = seated_human::models::seated_human::assembly::Scaling::of(1.76, 82.0);
     let muscle = 218.0 * scale.force();
     let upper_mass: f64 = (4.42 + 0.88 + 18.0 + 6.67 + 2.74 + 0.17) * scale.mass; // without viscera
     let upper_weight = upper_mass * GRAVITY_M_PER_S2;

@@ -4,7 +4,7 @@
 //! is a PNG with a drawing, and the README's drawing is current.
 
 use seated_human::pictures::{self, models, SEATED_HUMAN_PX_PER_M};
-use seated_human::model::seated_human::{Posture, SeatedHuman, SeatedHumanParameters};
+use seated_human::models::seated_human::{Posture, SeatedHuman, SeatedHumanParameters};
 
 /// The value of attribute `name` in the tag starting at `tag`.
 fn attribute<'a>(tag: &'a str, name: &str) -> Option<&'a str> {

@@ -8,8 +8,8 @@ use common::{callbacks, Log};
 use seated_human::cosim::generated::sagittal_spine::{vr, GUID};
 use seated_human::fmi::types::*;
 use seated_human::fmi::*;
-use seated_human::model::sagittal_spine::parameters::*;
-use seated_human::model::sagittal_spine::*;
+use seated_human::models::sagittal_spine::parameters::*;
+use seated_human::models::sagittal_spine::*;
 use seated_human::numerics::dormand_prince::{DormandPrince, Tolerances};
 use std::ffi::CString;
 
@@ -69,7 +69,7 @@ fn the_l3_impulse_through_the_c_api_equals_the_pure_rust_model() {
 fn at_rest_the_outputs_are_the_static_equilibrium_and_stay() {
     let log = Log::default();
     let c = initialized(&log, 0.0);
-    let weight = get(c, vr::TOTAL_MASS) * seated_human::model::multibody::GRAVITY_M_PER_S2;
+    let weight = get(c, vr::TOTAL_MASS) * seated_human::mechanics::multibody::GRAVITY_M_PER_S2;
     assert!((get(c, vr::SEAT_FZ_STATIC) / weight - 1.0).abs() < 1e-12);
     let start = outputs(c);
     assert_eq!(start[10], get(c, vr::SEAT_FZ_STATIC));

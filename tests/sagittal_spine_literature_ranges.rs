@@ -4,8 +4,8 @@
 //! rotary 1.5–3 N·m/deg stiffness. the paper's shear lies inside the range spanned; its
 //! axial and rotation values do not (docs/models/sagittal_spine.md discusses why).
 
-use seated_human::model::sagittal_spine::parameters::*;
-use seated_human::model::sagittal_spine::*;
+use seated_human::models::sagittal_spine::parameters::*;
+use seated_human::models::sagittal_spine::*;
 use seated_human::numerics::dormand_prince::Tolerances;
 
 fn peak_to_peak(v: impl Iterator<Item = f64>) -> f64 {

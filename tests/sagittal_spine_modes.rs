@@ -3,8 +3,8 @@
 //! damping on, and purely oscillatory with it off (the bond graph is conservative).
 
 use nalgebra::DMatrix;
-use seated_human::model::sagittal_spine::parameters::*;
-use seated_human::model::sagittal_spine::*;
+use seated_human::models::sagittal_spine::parameters::*;
+use seated_human::models::sagittal_spine::*;
 
 /// Eigenvalues of ∂f/∂x at the equilibrium, without the zero ones (the seat integrals and
 /// the redundancy between positions and compliance displacements).

@@ -3,8 +3,8 @@
 //! 10–12), energy conservation without damping, integrator convergence, and the
 //! large-rotation kinematics under vehicle motion.
 
-use seated_human::model::sagittal_spine::parameters::*;
-use seated_human::model::sagittal_spine::*;
+use seated_human::models::sagittal_spine::parameters::*;
+use seated_human::models::sagittal_spine::*;
 use seated_human::numerics::dormand_prince::Tolerances;
 
 const TOLERANCES: Tolerances = Tolerances { relative: 1e-8, absolute: 1e-10, max_step_s: 1e-3 };

@@ -40,7 +40,7 @@ fn tornado_rejects_a_perturbation_outside_0_1() {
 /// all-positive model's (2.21 Hz), not the posture reading's (1.45 Hz).
 #[test]
 fn all_positive_geometry_flag_selects_the_printed_signs() {
-    use seated_human::model::semi_supine::{Geometry, GeometryReading, SemiSupineHuman, SemiSupineParameters};
+    use seated_human::models::semi_supine::{Geometry, GeometryReading, SemiSupineHuman, SemiSupineParameters};
     let first = |text: &str| {
         let json: serde_json::Value = serde_json::from_str(text).unwrap();
         json["modes"][0]["frequency_hz"].as_f64().unwrap()

@@ -9,9 +9,9 @@ use seated_human::analysis::frf;
 use seated_human::cosim::generated::semi_supine_human::{vr, GUID};
 use seated_human::fmi::types::*;
 use seated_human::fmi::*;
-use seated_human::model::multibody::GRAVITY_M_PER_S2;
-use seated_human::model::semi_supine::fmu::OUTPUT_VRS;
-use seated_human::model::semi_supine::{SemiSupineHuman, SemiSupineParameters, OUTPUTS};
+use seated_human::mechanics::multibody::GRAVITY_M_PER_S2;
+use seated_human::cosim::bindings::semi_supine::OUTPUT_VRS;
+use seated_human::models::semi_supine::{SemiSupineHuman, SemiSupineParameters, OUTPUTS};
 use seated_human::numerics::discretisation::Simulator;
 use std::f64::consts::PI;
 
@@ -123,7 +123,7 @@ fn retuning_the_torso_stiffness_moves_the_peak() {
 /// naming the parameter.
 #[test]
 fn geometry_reading_selects_the_table_1_signs() {
-    use seated_human::model::semi_supine::{Geometry, GeometryReading};
+    use seated_human::models::semi_supine::{Geometry, GeometryReading};
     let log = Log::default();
     let c = common::instantiate_fmu(&log, GUID);
     assert_eq!(common::set_integer(c, vr::GEOMETRY_READING, 2), fmi2Status::fmi2OK);

@@ -7,7 +7,7 @@
 //! reading breaks them, which shows that the checks can fail.
 
 use nalgebra::Vector2;
-use seated_human::model::semi_supine::{Geometry, GeometryReading, SemiSupineHuman, SemiSupineParameters};
+use seated_human::models::semi_supine::{Geometry, GeometryReading, SemiSupineHuman, SemiSupineParameters};
 
 const SEGMENTS: [&str; 5] = ["head", "torso", "pelvis", "thighs", "legs"];
 

@@ -16,7 +16,7 @@
 //! compared after the congruence Tᵀ K T with T = diag(1, 1, m / length unit, …).
 
 use nalgebra::{DMatrix, DVector};
-use seated_human::model::semi_supine::{Geometry, GeometryReading, LeverArmUnit, SemiSupineHuman, SemiSupineParameters};
+use seated_human::models::semi_supine::{Geometry, GeometryReading, LeverArmUnit, SemiSupineHuman, SemiSupineParameters};
 
 /// Appendix A, A1.1–A1.4 for one set of coefficients: `stiff` stands for (kh, kv, k, kr) of
 /// the stiffness matrix or (ch, cv, c, cr) of the damping matrix. Returns the 15 × 15 matrix

@@ -5,8 +5,8 @@
 //! default posture reading of the Table 1 signs and, side by side, the all-positive one.
 
 use seated_human::analysis::frf::{self, FrfSpec};
-use seated_human::model::multibody::GRAVITY_M_PER_S2;
-use seated_human::model::semi_supine::{Geometry, GeometryReading, LeverArmUnit, SemiSupineHuman, SemiSupineParameters};
+use seated_human::mechanics::multibody::GRAVITY_M_PER_S2;
+use seated_human::models::semi_supine::{Geometry, GeometryReading, LeverArmUnit, SemiSupineHuman, SemiSupineParameters};
 
 fn published() -> SemiSupineHuman {
     SemiSupineHuman::new(&SemiSupineParameters::default()).unwrap()
@@ -121,7 +121,7 @@ fn ten_modes_below_20_hz_and_the_first_vertical_modes() {
         assert!(head_z > 0.0, "head moves with the torso in the first vertical mode");
         assert!(relative_error(second.frequency_hz, 8.822).abs() < 0.03, "{r:?}");
         const LEGS_Z: usize = 13;
-        let legs_z = |m: &seated_human::model::semi_supine::Mode| m.effective_mass_per_coordinate[LEGS_Z];
+        let legs_z = |m: &seated_human::models::semi_supine::Mode| m.effective_mass_per_coordinate[LEGS_Z];
         let legs_total: f64 = model.modes_in_analysis_range().map(legs_z).sum();
         let legs_share = (legs_z(first) + legs_z(second)) / legs_total;
         println!("legs vertical effective mass in these two modes: {:.0} %", 100.0 * legs_share);

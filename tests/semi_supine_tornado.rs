@@ -2,9 +2,9 @@
 //! (R1) and its frequency (R2) to ±10 % perturbations of the parameters χ of equation (28).
 
 use seated_human::analysis::frf;
-use seated_human::model::semi_supine::sensitivity::{self, Group};
-use seated_human::model::semi_supine::sensitivity::Tornado;
-use seated_human::model::semi_supine::{SemiSupineHuman, SemiSupineParameters};
+use seated_human::models::semi_supine::sensitivity::{self, Group};
+use seated_human::models::semi_supine::sensitivity::Tornado;
+use seated_human::models::semi_supine::{SemiSupineHuman, SemiSupineParameters};
 use std::sync::OnceLock;
 
 /// The ±10 % analysis of the published parameters, computed once for all tests.

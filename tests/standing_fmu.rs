@@ -9,7 +9,8 @@ use seated_human::cosim::generated::standing_human::{vr, DESCRIPTION, GUID};
 use seated_human::cosim::{Causality, Values};
 use seated_human::fmi::types::*;
 use seated_human::fmi::*;
-use seated_human::model::standing::{self, fmu, StandingHumanParameters};
+use seated_human::cosim::bindings::standing as fmu;
+use seated_human::models::standing::{self, StandingHumanParameters};
 use seated_human::numerics::discretisation::Simulator;
 
 #[test]

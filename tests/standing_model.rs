@@ -2,7 +2,7 @@
 //! motion, its eigen-solution, the printed decoupled reduction and the apparent mass.
 
 use nalgebra::DMatrix;
-use seated_human::model::standing::{self, StandingHumanParameters, HEAD, PELVIS};
+use seated_human::models::standing::{self, StandingHumanParameters, HEAD, PELVIS};
 use seated_human::numerics::modal::undamped_modes;
 
 /// The printed equations of motion (Barbu, section 2.2), coded term by term from the
@@ -146,7 +146,7 @@ fn low_frequency_apparent_mass_is_the_total_mass() {
 fn at_rest_the_floor_carries_the_weight() {
     let p = StandingHumanParameters::default();
     let ss = standing::state_space(&p).unwrap();
-    let weight = p.total_mass_kg() * seated_human::model::multibody::GRAVITY_M_PER_S2;
+    let weight = p.total_mass_kg() * seated_human::mechanics::multibody::GRAVITY_M_PER_S2;
     assert!((ss.output_offset[0] / weight - 1.0).abs() < 1e-12, "static floor_Fz {} vs weight {weight}", ss.output_offset[0]);
     assert!(ss.output_offset.rows(1, 12).amax() < 1e-12);
     // the state-space apparent mass (floor_Fz per floor_az) is the direct one

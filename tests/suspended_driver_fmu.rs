@@ -7,7 +7,8 @@ use seated_human::cosim::generated::suspended_driver::{vr, DESCRIPTION, GUID};
 use seated_human::cosim::Values;
 use seated_human::fmi::types::*;
 use seated_human::fmi::*;
-use seated_human::model::suspended_driver::{self as driver, fmu, SuspendedDriverParameters};
+use seated_human::cosim::bindings::suspended_driver as fmu;
+use seated_human::models::suspended_driver::{self as driver, SuspendedDriverParameters};
 use seated_human::numerics::discretisation::Simulator;
 
 #[test]

@@ -1,8 +1,8 @@
 //! SuspendedDriver (Gągorowski): the assembled driver against the paper's Tables 1–8, its
 //! static loads, modes and seat transmissibility.
 
-use seated_human::model::multibody::GRAVITY_M_PER_S2;
-use seated_human::model::suspended_driver::{self as driver, SuspendedDriverParameters, ELEMENT_ENDS, MASSES_KG};
+use seated_human::mechanics::multibody::GRAVITY_M_PER_S2;
+use seated_human::models::suspended_driver::{self as driver, SuspendedDriverParameters, ELEMENT_ENDS, MASSES_KG};
 use seated_human::numerics::modal::undamped_modes;
 
 /// Gągorowski, Table 1: "Total mass M = 85" kg.
@@ -40,7 +40,7 @@ fn tables_3_to_8_elements_are_in_the_assembly() {
         (27, 58000.0, 240.0, "pelvis_thigh", "abdominal_5"),
     ];
     let name = |anchor| match anchor {
-        seated_human::model::multibody::Anchor::Body(i) => a.bodies[i].name.clone(),
+        seated_human::mechanics::multibody::Anchor::Body(i) => a.bodies[i].name.clone(),
         other => format!("{other:?}"),
     };
     for (i, k, c, lower, upper) in printed {

@@ -1,10 +1,10 @@
 //! Gągorowski, section 2: seat stiffness 7–24 kN/m at c = 980 N·s/m, the driver in the
 //! vehicle on a random road, Wk-weighted r.m.s. of head, L3, L4, L5.
 
-use seated_human::model::seat_vehicle::sweep::Settings;
-use seated_human::model::seat_vehicle::SeatVehicleParameters;
-use seated_human::model::suspended_driver::sweep::{self, seed_stiffnesses_n_per_m, SEED_DAMPING_N_S_PER_M};
-use seated_human::model::suspended_driver::SuspendedDriverParameters;
+use seated_human::studies::sweep::Settings;
+use seated_human::models::seat_vehicle::SeatVehicleParameters;
+use seated_human::studies::driver_sweep::{self as sweep, seed_stiffnesses_n_per_m, SEED_DAMPING_N_S_PER_M};
+use seated_human::models::suspended_driver::SuspendedDriverParameters;
 
 #[test]
 fn seat_stiffness_sweep_of_section_2() {

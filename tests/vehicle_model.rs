@@ -4,9 +4,9 @@
 use seated_human::cosim::generated::seat_vehicle::{self, vr};
 use seated_human::cosim::registry;
 use seated_human::cosim::{InputDerivatives, Values};
-use seated_human::model::seat_vehicle::road::Road;
-use seated_human::model::seat_vehicle::{SeatVehicle, SeatVehicleParameters};
-use seated_human::model::seated_human::{SeatedHuman, SeatedHumanParameters};
+use seated_human::models::seat_vehicle::road::Road;
+use seated_human::models::seat_vehicle::{SeatVehicle, SeatVehicleParameters};
+use seated_human::models::seated_human::{SeatedHuman, SeatedHumanParameters};
 
 #[test]
 fn default_static_loads_are_those_of_the_default_occupant_with_feet_on_the_floor() {
@@ -100,8 +100,8 @@ fn road_class_c_has_the_iso_8608_displacement_rms() {
 
 #[test]
 fn xml_start_values_are_the_rust_defaults() {
-    use seated_human::model::seat_vehicle::coupled::coupled_values;
-    use seated_human::model::seated_human::SeatedHumanParameters;
+    use seated_human::studies::coupled::coupled_values;
+    use seated_human::models::seated_human::SeatedHumanParameters;
     let p = SeatVehicleParameters::default();
     let (_, from_rust) = coupled_values(&SeatedHumanParameters { feet_on_seat: false, ..Default::default() }, &p).unwrap();
     let xml = Values::new(&seat_vehicle::DESCRIPTION);

@@ -84,7 +84,6 @@ pub fn daily_dose(dz: f64, measured_s: f64, daily_s: f64) -> f64 {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum Sex {
     Male,
     Female,

@@ -10,8 +10,6 @@
 //!   rainflow count (ASTM E1049 four-point method) for fatigue;
 //! - [`report`]: all of the above for one seated exposure.
 
-#[cfg(feature = "cli")]
-pub mod cli;
 pub mod counting;
 pub mod iso2631_5;
 pub mod metrics;

@@ -22,7 +22,6 @@ type Complex64 = nalgebra::Complex<f64>;
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[cfg_attr(feature = "cli", derive(clap::ValueEnum), value(rename_all = "PascalCase"))]
 pub enum Weighting {
     /// Vertical (z) seated, health/comfort.
     Wk,

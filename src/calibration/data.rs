@@ -269,7 +269,7 @@ pub fn load(path: &Path, subject_for_csv: Option<Subject>) -> Result<Dataset, St
         if !(s.mass_kg > 0.0) || !(s.height_m > 0.0) {
             return Err(format!("{}: subject mass_kg and height_m must be positive", json_path.display()));
         }
-        if crate::model::seated_human::Posture::from_name(&s.posture).is_none() {
+        if crate::models::seated_human::Posture::from_name(&s.posture).is_none() {
             return Err(format!("{}: subject.posture '{}' is not a posture (standard, bent-forward, relaxed)", json_path.display(), s.posture));
         }
         let mut records = Vec::new();

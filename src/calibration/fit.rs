@@ -4,7 +4,7 @@
 use super::lm;
 use super::model::{self, Applied, Measured, ParamSpec, Prediction};
 use super::{channel_norms, residual_vector, Options};
-use crate::model::seated_human::SeatedHumanParameters;
+use crate::models::seated_human::SeatedHumanParameters;
 use serde::Serialize;
 
 /// The 95 % interval of one fitted parameter (see [`intervals`]).

@@ -10,7 +10,6 @@ pub mod data;
 pub mod fit;
 pub mod lm;
 pub mod model;
-pub mod report;
 pub mod synth;
 pub mod welch;
 
@@ -488,7 +487,7 @@ fn with_timing(records: &[Measured], timing: model::DriveTiming) -> Vec<Measured
 /// noise level. The held
 /// timing costed best at the continuous fit's values is the one refitted. Returns the
 /// records, the base fit and the timing, with a note when a held timing was chosen.
-fn choose_timing(subject: &crate::model::seated_human::SeatedHumanParameters, records: Vec<Measured>, base: Candidate, noise: f64, o: &Options) -> (Vec<Measured>, Candidate, model::DriveTiming, Option<String>) {
+fn choose_timing(subject: &crate::models::seated_human::SeatedHumanParameters, records: Vec<Measured>, base: Candidate, noise: f64, o: &Options) -> (Vec<Measured>, Candidate, model::DriveTiming, Option<String>) {
     let continuous = model::DriveTiming::Continuous;
     if !records.iter().any(|r| r.time_series.is_some()) {
         return (records, base, continuous, None);
@@ -554,7 +553,7 @@ fn eligible(records: &[Measured], residual: &ResidualAnalysis, o: &Options) -> V
 
 /// One stage of the search: every remaining effect fitted on top of `current` (all its
 /// parameters refitted from `current`'s values), side by side.
-fn fit_stage(subject: &crate::model::seated_human::SeatedHumanParameters, records: &[Measured], current: &Candidate, remaining: &[Applied], o: &Options) -> Vec<Candidate> {
+fn fit_stage(subject: &crate::models::seated_human::SeatedHumanParameters, records: &[Measured], current: &Candidate, remaining: &[Applied], o: &Options) -> Vec<Candidate> {
     let start = fit::Start { values: current.values.clone(), held: vec![] };
     let fits: Vec<Option<Candidate>> = std::thread::scope(|scope| {
         let handles: Vec<_> = remaining
@@ -626,7 +625,7 @@ struct Search {
 /// at most [`MAX_EFFECTS`], and none once the model is within the random error
 /// ([`within_random_error`]: a model within the model-form tolerance may still miss an
 /// effect that a further stage finds).
-fn search(subject: &crate::model::seated_human::SeatedHumanParameters, records: &[Measured], base: &Candidate, eligible: &[Applied], noise: f64, o: &Options, progress: &mut dyn FnMut(usize, usize, &str)) -> Search {
+fn search(subject: &crate::models::seated_human::SeatedHumanParameters, records: &[Measured], base: &Candidate, eligible: &[Applied], noise: f64, o: &Options, progress: &mut dyn FnMut(usize, usize, &str)) -> Search {
     let mut found = Search { accepted: Vec::new(), alternatives: Vec::new(), candidates: Vec::new() };
     let mut current = base.clone();
     for stage in 1..=MAX_EFFECTS {
@@ -683,7 +682,7 @@ fn effect_records(selected: &Candidate, stages: &[Candidate]) -> Vec<EffectRecor
 
 /// `calibrated.json`: the model core's parameters with every accepted body effect, and the
 /// measurement chain's effects (not part of the FMU) with their channels.
-fn calibrated_json(subject: &crate::model::seated_human::SeatedHumanParameters, class: &str, selected: &Candidate, effects: &[EffectRecord]) -> serde_json::Value {
+fn calibrated_json(subject: &crate::models::seated_human::SeatedHumanParameters, class: &str, selected: &Candidate, effects: &[EffectRecord]) -> serde_json::Value {
     let core = model::core_parameters(subject, &selected.effects, &selected.values);
     let chain: Vec<serde_json::Value> = effects
         .iter()

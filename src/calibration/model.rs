@@ -4,7 +4,7 @@
 //! L5S1_Fc/seat_az, see [`QUASI_STATIC_HZ`]) for a parameter vector.
 
 use super::welch;
-use crate::model::seated_human::{Posture, SeatedHuman, SeatedHumanParameters, OUTPUTS};
+use crate::models::seated_human::{Posture, SeatedHuman, SeatedHumanParameters, OUTPUTS};
 use crate::numerics::frequency_sweep::FrequencySweep;
 use nalgebra::{Complex, DMatrix};
 use std::f64::consts::PI;
@@ -227,7 +227,7 @@ impl Effect {
             Effect::SeatContactCompliance => vec![
                 p("cushion_stiffness_n_per_m", "N/m", 2.0e4, 5.0e6, true, 3.0e5).null(5.0e6),
                 p("cushion_damping_ns_per_m", "N·s/m", 10.0, 2.0e4, true, 500.0),
-                ParamSpec { grid: false, ..p("cushion_mass_kg", "kg", 0.0, crate::model::seated_human::parameters::MAX_CUSHION_MASS_KG, false, 0.5).null(0.0) },
+                ParamSpec { grid: false, ..p("cushion_mass_kg", "kg", 0.0, crate::models::seated_human::parameters::MAX_CUSHION_MASS_KG, false, 0.5).null(0.0) },
             ],
             Effect::SupportContact => vec![p("support_contact_n_per_m", "N/m", 100.0, 2.0e5, true, 5000.0).null(100.0)],
             Effect::MeasurementMass => vec![p("fixture_mass_kg", "kg", -10.0, 30.0, false, 0.0).null(0.0)],

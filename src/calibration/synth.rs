@@ -151,11 +151,11 @@ pub fn write_dataset(cfg: &SynthConfig, dir: &Path) -> Result<Vec<String>, Strin
     }
     let dummy: Vec<Measured> = kinds.iter().map(|(l, _)| Measured { name: String::new(), excitation_rms: Some(*l), time_series: None, frequencies_hz: active_f.clone(), channels: vec![], estimator_bias: vec![] }).collect();
     let pred = model::predict(&subject, &body, &body_values, &dummy).ok_or("model evaluation failed")?;
-    let static_body = crate::model::seated_human::SeatedHuman::new(&model::core_parameters(&subject, &body, &body_values))
+    let static_body = crate::models::seated_human::SeatedHuman::new(&model::core_parameters(&subject, &body, &body_values))
         .ok()
         .and_then(|m| m.static_output("seat_Fz"))
         .unwrap_or(0.0);
-    let static_seat = (static_body + chain.fixture_mass_kg * crate::model::multibody::GRAVITY_M_PER_S2) * chain.force_gain();
+    let static_seat = (static_body + chain.fixture_mass_kg * crate::mechanics::multibody::GRAVITY_M_PER_S2) * chain.force_gain();
     let mut rng = Rng::new(cfg.seed.wrapping_mul(7919).wrapping_add(17));
     let mut planner = FftPlanner::<f64>::new();
     let fwd = planner.plan_fft_forward(n);
@@ -249,8 +249,8 @@ fn rms(v: &[f64]) -> f64 {
 /// domain, driven by the periodic seat acceleration of spectrum `x` (scaled so that the
 /// anti-alias-filtered seat channel has rms `level`) over two periods, the second kept
 /// (steady state); returns (seat_az, seat_Fz dynamic, head_az) at f_s, without noise.
-fn time_domain_record(subject: &crate::model::seated_human::SeatedHumanParameters, effects: &[Applied], values: &[f64], x: &[C64], active: &[usize], level: f64, fs: f64) -> Result<Vec<Vec<f64>>, String> {
-    use crate::model::seated_human::{SeatedHuman, OUTPUTS, PELVIS_TISSUE_SUBSTEP_S};
+fn time_domain_record(subject: &crate::models::seated_human::SeatedHumanParameters, effects: &[Applied], values: &[f64], x: &[C64], active: &[usize], level: f64, fs: f64) -> Result<Vec<Vec<f64>>, String> {
+    use crate::models::seated_human::{SeatedHuman, OUTPUTS, PELVIS_TISSUE_SUBSTEP_S};
     let n = x.len();
     let fine = n * OVERSAMPLING;
     let mut planner = FftPlanner::<f64>::new();

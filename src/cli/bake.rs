@@ -11,8 +11,8 @@
 use super::CliError;
 use crate::cosim::generated::seated_human::DESCRIPTION;
 use crate::cosim::Value;
-use crate::model::seated_human::fmu::parameter_values;
-use crate::model::seated_human::SeatedHumanParameters;
+use crate::cosim::bindings::seated_human::parameter_values;
+use crate::models::seated_human::SeatedHumanParameters;
 use quick_xml::events::{BytesStart, Event};
 use std::collections::HashMap;
 use std::io::{Read, Write};

@@ -2,7 +2,7 @@
 
 use super::CliError;
 use crate::calibration::{self, data, model::{Applied, Effect, SensorChannel}, synth};
-use crate::model::seated_human::SeatedHumanParameters;
+use crate::models::seated_human::SeatedHumanParameters;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -140,10 +140,10 @@ pub fn run_calibrate(a: &CalibrateArgs, subject: &SeatedHumanParameters, out: &m
         w("summary.json", serde_json::to_string_pretty(&outcome.summary).unwrap())?;
         w("calibrated.json", serde_json::to_string_pretty(&outcome.calibrated).unwrap())?;
         super::ssv::write_calibrated_ssv(dir, &outcome.calibrated)?;
-        w("report.html", calibration::report::html(&outcome))
+        w("report.html", super::calibration_report::html(&outcome))
     })?;
     if let Some(path) = &a.plot_svg {
-        let svg = calibration::report::overview_svg(&outcome, 0).ok_or_else(|| err("no data to plot"))?;
+        let svg = super::calibration_report::overview_svg(&outcome, 0).ok_or_else(|| err("no data to plot"))?;
         std::fs::write(path, svg).map_err(|e| err(format!("{}: {e}", path.display())))?;
     }
     let s = &outcome.summary;

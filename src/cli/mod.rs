@@ -5,16 +5,20 @@
 //! they can be exercised on hand-built models; [`run`] takes the model builder as an
 //! argument and the binary passes the real assembly.
 
+pub mod assessment;
 pub mod bake;
 pub mod calibrate;
+pub mod calibration_report;
 pub mod csv_input;
+pub mod driver_sweep;
 pub mod options;
 pub mod plot;
 pub mod semi_supine;
 pub mod ssv;
+pub mod sweep_plot;
 
 use crate::analysis::frf::{frequency_responses, log_grid, seated_body_frf_specs, FrequencyResponse};
-use crate::model::seated_human::{Mode, Posture, SeatedHuman, SeatedHumanParameters};
+use crate::models::seated_human::{Mode, Posture, SeatedHuman, SeatedHumanParameters};
 use crate::numerics::feedback::{Feedback, FeedbackSimulator};
 use crate::numerics::state_space::StateSpace;
 use clap::{Parser, Subcommand};
@@ -130,15 +134,15 @@ pub enum Command {
     /// Virtual lab: write a synthetic shaker dataset, optionally with an injected effect.
     Synth(calibrate::SynthArgs),
     /// Seat k/c × road × speed × subject sweep of the occupant in SeatVehicle (tidy CSV, plot).
-    Sweep(crate::assessment::cli::SweepArgs),
+    Sweep(crate::cli::assessment::SweepArgs),
     /// The semi-supine human model of Govindan et al.: modes, section 4 sensitivity (tornado) analysis.
     SemiSupine(semi_supine::SemiSupineArgs),
     /// ISO 2631-1 weighted values, vector sum, A(8) and ISO 2631-5 dose of signals in a CSV (JSON).
-    Assess(crate::assessment::cli::AssessArgs),
+    Assess(crate::cli::assessment::AssessArgs),
     /// A copy of the SeatedHuman FMU whose start values are a calibration's parameters.
     Bake(bake::BakeArgs),
     /// Gągorowski seat-stiffness sweep of the 14-mass SuspendedDriver in SeatVehicle (tidy CSV).
-    DriverSweep(crate::model::suspended_driver::sweep::DriverSweepArgs),
+    DriverSweep(driver_sweep::DriverSweepArgs),
 }
 
 /// The subject options as given (`None`: not given).
@@ -226,7 +230,7 @@ impl From<SeatedHuman> for LinearModel {
             stiffness: m.stiffness,
             damping: m.damping,
             modes: m.modes,
-            feedback: m.pelvis_tissue.feedback(crate::model::seated_human::PELVIS_TISSUE_SUBSTEP_S),
+            feedback: m.pelvis_tissue.feedback(crate::models::seated_human::PELVIS_TISSUE_SUBSTEP_S),
             state_space: m.state_space,
         }
     }
@@ -248,7 +252,7 @@ pub fn run(
         Command::SemiSupine(args) => cli.refuse_subject("semi-supine").and_then(|_| semi_supine::run(args, stdout)),
         Command::Assess(args) => {
             cli.refuse_subject("assess")?;
-            crate::assessment::cli::assess(args, stdout).map_err(CliError)
+            crate::cli::assessment::assess(args, stdout).map_err(CliError)
         }
         Command::Bake(args) => {
             cli.refuse_subject("bake")?;
@@ -256,18 +260,18 @@ pub fn run(
         }
         Command::DriverSweep(args) => {
             cli.refuse_subject("driver-sweep")?;
-            crate::model::suspended_driver::sweep::run_cli(args, stdout).map_err(CliError)
+            driver_sweep::run_cli(args, stdout).map_err(CliError)
         }
         Command::Sweep(args) => {
             if let Some(path) = &cli.parameters {
                 return Err(error(format!("`sweep` builds its subjects from --mass, --height and --posture lists; --parameters {} is not used by it", path.display())));
             }
-            let subjects = crate::assessment::cli::SweepSubjects {
+            let subjects = crate::cli::assessment::SweepSubjects {
                 mass_kg: cli.mass.clone().unwrap_or_else(|| vec![85.0]),
                 height_m: cli.height.clone().unwrap_or_else(|| vec![1.76]),
                 postures: cli.posture.clone().unwrap_or_else(|| vec![Posture::Standard]),
             };
-            crate::assessment::cli::sweep(args, &subjects, stdout).map_err(CliError)
+            crate::cli::assessment::sweep(args, &subjects, stdout).map_err(CliError)
         }
         command => run_on_subject(command, &cli.parameters()?, build, stdout),
     }

@@ -1,7 +1,59 @@
 //! Option types shared by several commands: closed sets as clap value enums (their errors
-//! list the choices), and plot file names that must end in `.svg`.
+//! list the choices), and plot file names that must end in `.svg`. The closed sets of the
+//! lower floors (posture, weighting, sex) get their command-line names here, so the physics
+//! and the standards carry no clap.
 
+use crate::assessment::iso2631_5::Sex;
+use crate::assessment::Weighting;
+use crate::models::seated_human::Posture;
+use clap::builder::PossibleValue;
 use std::path::PathBuf;
+
+impl clap::ValueEnum for Posture {
+    fn value_variants<'a>() -> &'a [Self] {
+        &Posture::ALL
+    }
+
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        Some(match self {
+            Posture::Standard => PossibleValue::new("standard").help("Erect torso, arms folded in front of the chest"),
+            Posture::BentForward => PossibleValue::new("bent-forward").alias("bent_forward").help("Bent forward, typical for crane operators"),
+            Posture::Relaxed => PossibleValue::new("relaxed").help("Relaxed, hands on a steering wheel, typical for truck drivers"),
+        })
+    }
+}
+
+impl clap::ValueEnum for Weighting {
+    fn value_variants<'a>() -> &'a [Self] {
+        &Weighting::ALL
+    }
+
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        let (name, help) = match self {
+            Weighting::Wk => ("Wk", "Vertical (z) seated, health/comfort"),
+            Weighting::Wd => ("Wd", "Horizontal (x, y), health/comfort"),
+            Weighting::Wf => ("Wf", "Motion sickness (z)"),
+            Weighting::Wc => ("Wc", "Seat back, x"),
+            Weighting::We => ("We", "Rotational"),
+            Weighting::Wj => ("Wj", "Vertical, head of a recumbent person"),
+            Weighting::Wb => ("Wb", "Vertical, railway passengers (ISO 2631-4)"),
+        };
+        Some(PossibleValue::new(name).help(help))
+    }
+}
+
+impl clap::ValueEnum for Sex {
+    fn value_variants<'a>() -> &'a [Self] {
+        &[Sex::Male, Sex::Female]
+    }
+
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        Some(PossibleValue::new(match self {
+            Sex::Male => "male",
+            Sex::Female => "female",
+        }))
+    }
+}
 
 /// ISO 8608 road class (the SeatVehicle road profile): by letter or by its number.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]

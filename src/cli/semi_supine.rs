@@ -2,8 +2,8 @@
 //! analysis with its table and plot).
 
 use super::CliError;
-use crate::model::semi_supine::sensitivity::{self, Effects, Group, Tornado};
-use crate::model::semi_supine::{Geometry, GeometryReading, LeverArmUnit, SemiSupineHuman, SemiSupineParameters};
+use crate::models::semi_supine::sensitivity::{self, Effects, Group, Tornado};
+use crate::models::semi_supine::{Geometry, GeometryReading, LeverArmUnit, SemiSupineHuman, SemiSupineParameters};
 use plotters::prelude::*;
 use std::fmt::Write as _;
 use std::io::Write;

@@ -7,8 +7,8 @@
 //! (1 standard, 2 bent_forward, 3 relaxed), which importers set with fmi2SetInteger.
 
 use crate::cosim::Value;
-use crate::model::seated_human::fmu::parameter_values;
-use crate::model::seated_human::SeatedHumanParameters;
+use crate::cosim::bindings::seated_human::parameter_values;
+use crate::models::seated_human::SeatedHumanParameters;
 
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")

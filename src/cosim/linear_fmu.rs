@@ -142,7 +142,7 @@ mod tests {
     use super::*;
     use crate::cosim::generated::seated_human::{vr, DESCRIPTION};
     use crate::numerics::discretisation::Simulator;
-    use crate::model::seated_human::{SeatedHuman, SeatedHumanParameters, OUTPUTS};
+    use crate::models::seated_human::{SeatedHuman, SeatedHumanParameters, OUTPUTS};
 
     /// The adapter (here serving SeatedHuman) reads inputs and derivatives by value reference,
     /// steps and writes outputs exactly as the simulator driven directly with the same
@@ -152,7 +152,7 @@ mod tests {
     fn adapter_steps_like_the_simulator_it_wraps() {
         let mut values = Values::new(&DESCRIPTION);
         let context = ModelContext::default();
-        let mut adapter = crate::model::seated_human::fmu::create(&values, &context).unwrap();
+        let mut adapter = crate::cosim::bindings::seated_human::create(&values, &context).unwrap();
         let model = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap();
         let mut direct = Simulator::new(model.state_space.clone()).unwrap();
         let mut derivatives = InputDerivatives::default();

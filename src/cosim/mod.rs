@@ -3,9 +3,11 @@
 //! The FMI 2.0 layer (`crate::fmi`) is generic over this: it owns the variable values
 //! (described by the tables `build.rs` generates from `modelDescription/*.xml`), enforces
 //! the call order, and asks the model to configure itself, step and report outputs.
-//! A new FMU is a new `modelDescription/<Id>.xml` plus one `impl CoSimulation`, registered
-//! in [`registry`]; it never copies FMI glue.
+//! A new FMU is a new `modelDescription/<Id>.xml` plus one binding in [`bindings`] (an
+//! `impl CoSimulation`, usually through [`linear_fmu`]), registered in [`registry`]; it
+//! never copies FMI glue.
 
+pub mod bindings;
 pub mod generated;
 pub mod linear_fmu;
 pub mod registry;
@@ -39,6 +41,16 @@ impl std::fmt::Display for ModelError {
 }
 
 impl std::error::Error for ModelError {}
+
+/// A physics failure as the FMI layer reports it (same variable and message).
+impl From<crate::models::PhysicsError> for ModelError {
+    fn from(e: crate::models::PhysicsError) -> Self {
+        match e {
+            crate::models::PhysicsError::InvalidValue { variable, message } => ModelError::InvalidValue { variable, message },
+            crate::models::PhysicsError::Failed(message) => ModelError::Failed(message),
+        }
+    }
+}
 
 /// One instance of a co-simulation model.
 ///

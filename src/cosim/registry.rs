@@ -1,9 +1,10 @@
 //! The FMUs this library serves, found by the GUID the importer passes to `fmi2Instantiate`.
 //!
 //! To add a model: write `modelDescription/<Id>.xml` (build.rs generates
-//! `crate::cosim::generated::<id>::DESCRIPTION`), implement [`super::CoSimulation`], and add
-//! one [`RegisteredModel`] to [`MODELS`]. Tests serve their own models without touching
-//! this list through `crate::fmi::instantiate_registered`.
+//! `generated::<id>::DESCRIPTION`), bind its variables in [`super::bindings`] (an
+//! implementation of [`super::CoSimulation`]), and add one [`RegisteredModel`] to
+//! [`MODELS`]. Tests serve their own models without touching this list through the FMI
+//! layer's `instantiate_registered`.
 
 use super::{ModelDescription, ModelFactory};
 
@@ -21,16 +22,16 @@ pub struct RegisteredModel {
 pub static MODELS: &[RegisteredModel] = &[
     RegisteredModel {
         description: &super::generated::seated_human::DESCRIPTION,
-        factory: crate::model::seated_human::fmu::create,
+        factory: crate::cosim::bindings::seated_human::create,
     },
     RegisteredModel {
         description: &super::generated::seat_vehicle::DESCRIPTION,
-        factory: crate::model::seat_vehicle::fmu::create,
+        factory: crate::cosim::bindings::seat_vehicle::create,
     },
-    RegisteredModel { description: &super::generated::semi_supine_human::DESCRIPTION, factory: crate::model::semi_supine::fmu::create },
-    RegisteredModel { description: &super::generated::sagittal_spine::DESCRIPTION, factory: crate::model::sagittal_spine::fmu::create },
-    RegisteredModel { description: &super::generated::standing_human::DESCRIPTION, factory: crate::model::standing::fmu::create },
-    RegisteredModel { description: &super::generated::suspended_driver::DESCRIPTION, factory: crate::model::suspended_driver::fmu::create },
+    RegisteredModel { description: &super::generated::semi_supine_human::DESCRIPTION, factory: crate::cosim::bindings::semi_supine::create },
+    RegisteredModel { description: &super::generated::sagittal_spine::DESCRIPTION, factory: crate::cosim::bindings::sagittal_spine::create },
+    RegisteredModel { description: &super::generated::standing_human::DESCRIPTION, factory: crate::cosim::bindings::standing::create },
+    RegisteredModel { description: &super::generated::suspended_driver::DESCRIPTION, factory: crate::cosim::bindings::suspended_driver::create },
 ];
 
 pub fn models() -> &'static [RegisteredModel] {

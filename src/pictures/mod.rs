@@ -10,7 +10,7 @@ pub mod models;
 pub mod scene;
 pub mod svg;
 
-use crate::model::seated_human::{Posture, SeatedHumanParameters};
+use crate::models::seated_human::{Posture, SeatedHumanParameters};
 use models::{DrawnAssembly, ModeShape};
 use scene::Scene;
 use svg::Drawing;
@@ -148,10 +148,10 @@ pub fn figures(model_identifier: &str) -> Result<Vec<Figure>, String> {
         }
         "SemiSupineHuman" => {
             let drawn = models::semi_supine()?;
-            let human = crate::model::semi_supine::SemiSupineHuman::new(&Default::default()).map_err(|e| e.to_string())?;
+            let human = crate::models::semi_supine::SemiSupineHuman::new(&Default::default()).map_err(|e| e.to_string())?;
             let scene = drawn.scene();
             let s = fit_scale(&scene, 560.0);
-            let mut modes = models::lumped_modes(&drawn, &human.model.damping, crate::model::semi_supine::ANALYSIS_RANGE_HZ.1, usize::MAX)?;
+            let mut modes = models::lumped_modes(&drawn, &human.model.damping, crate::models::semi_supine::ANALYSIS_RANGE_HZ.1, usize::MAX)?;
             for m in &mut modes {
                 if let Some(own) = human.modes.iter().find(|o| o.index == m.index) {
                     m.character = own.description.clone();

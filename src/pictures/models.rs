@@ -2,8 +2,8 @@
 //! and their undamped mode shapes.
 
 use super::scene::{displaced, largest_point_motion, spread_coincident_masses, BodyShape, Element, ElementKind, Scene, SupportNames};
-use crate::model::multibody::{Assembly, ReducedSystem};
-use crate::model::seated_human::{assembly, geometry::ReconstructedGeometry, SeatedHuman, SeatedHumanParameters};
+use crate::mechanics::multibody::{Assembly, ReducedSystem};
+use crate::models::seated_human::{assembly, geometry::ReconstructedGeometry, SeatedHuman, SeatedHumanParameters};
 use crate::numerics::modal::undamped_modes;
 use nalgebra::{DMatrix, DVector, Vector2};
 
@@ -32,17 +32,17 @@ pub fn seated_human(parameters: &SeatedHumanParameters) -> Result<DrawnAssembly,
 }
 
 pub fn semi_supine() -> Result<DrawnAssembly, String> {
-    let human = crate::model::semi_supine::SemiSupineHuman::new(&Default::default()).map_err(|e| e.to_string())?;
+    let human = crate::models::semi_supine::SemiSupineHuman::new(&Default::default()).map_err(|e| e.to_string())?;
     Ok(DrawnAssembly { assembly: human.model.assembly, supports: SupportNames { seat: "support surface", floor: "floor" } })
 }
 
 pub fn standing() -> DrawnAssembly {
-    let a = crate::model::standing::assembly(&Default::default());
+    let a = crate::models::standing::assembly(&Default::default());
     DrawnAssembly { assembly: spread_coincident_masses(&a, SPREAD_M), supports: SupportNames { seat: "seat", floor: "ground" } }
 }
 
 pub fn suspended_driver() -> DrawnAssembly {
-    let a = crate::model::suspended_driver::assembly(&Default::default());
+    let a = crate::models::suspended_driver::assembly(&Default::default());
     DrawnAssembly { assembly: spread_coincident_masses(&a, SPREAD_M), supports: SupportNames { seat: "seat", floor: "cab floor" } }
 }
 
@@ -74,8 +74,8 @@ fn pair(name: &str, index: usize, a: Vector2<f64>, b: Vector2<f64>, support: Opt
 /// the upper interface of the body below to the lower interface of the body above, and the
 /// cushion under the pelvis.
 pub fn sagittal_spine() -> Result<Scene, String> {
-    use crate::model::sagittal_spine::parameters::{BODIES, BODY_NAMES, JOINT_NAMES};
-    let spine = crate::model::sagittal_spine::SagittalSpine::new(Default::default())?;
+    use crate::models::sagittal_spine::parameters::{BODIES, BODY_NAMES, JOINT_NAMES};
+    let spine = crate::models::sagittal_spine::SagittalSpine::new(Default::default())?;
     let interfaces: Vec<(Vector2<f64>, Vector2<f64>, Vector2<f64>)> = (0..BODIES)
         .map(|b| {
             let cog = Vector2::new(spine.rest_x_m[b], spine.rest_z_m[b]);
@@ -97,7 +97,7 @@ pub fn sagittal_spine() -> Result<Scene, String> {
 /// SeatVehicle: half-car, cab on mounts, suspension seat. The model has x positions (axles,
 /// cab) but no heights: the heights here are schematic.
 pub fn seat_vehicle() -> Scene {
-    let p = crate::model::seat_vehicle::SeatVehicleParameters::default();
+    let p = crate::models::seat_vehicle::SeatVehicleParameters::default();
     let (z_wheel, z_chassis) = (0.45, 0.95);
     let (z_cab, z_seat) = (z_chassis + 0.4, z_chassis + 0.4 + p.cab_floor_height * 0.45);
     let (front, rear, cab) = (p.front_axle_distance, -p.rear_axle_distance, p.cab_position);

@@ -3,7 +3,7 @@
 //! [`Assembly`] (the one the FMU runs) or, for the models not built on it, from their own
 //! geometry; [`super::svg`] turns it into a picture.
 
-use crate::model::multibody::{Anchor, Assembly};
+use crate::mechanics::multibody::{Anchor, Assembly};
 use nalgebra::{DVector, Vector2};
 
 /// A rigid body (outline through its attachment points) or a point mass.

@@ -1,0 +1,47 @@
+//! The SuspendedDriver FMU: the variables of `modelDescription/SuspendedDriver.xml` mapped
+//! onto [`SuspendedDriverParameters`] and the driver's state space, stepped by the shared
+//! linear adapter ([`crate::cosim::linear_fmu`]).
+
+use crate::models::suspended_driver::{state_space, SuspendedDriverParameters};
+use crate::cosim::generated::suspended_driver::vr;
+use crate::cosim::linear_fmu::{self, LinearDefinition};
+use crate::cosim::{CoSimulation, ModelContext, ModelError, Values};
+use crate::mechanics::multibody::GRAVITY_M_PER_S2;
+use crate::numerics::modal::undamped_modes;
+
+/// Inputs and outputs in the order of [`crate::models::suspended_driver::state_space`] / [`crate::models::suspended_driver::OUTPUTS`].
+pub const INPUT_VRS: [u32; 1] = [vr::FLOOR_AZ];
+pub const OUTPUT_VRS: [u32; 9] =
+    [vr::FLOOR_FZ, vr::CUSHION_FZ, vr::SEAT_DEFLECTION, vr::SEAT_AZ, vr::PELVIS_AZ, vr::L5_AZ, vr::L4_AZ, vr::L3_AZ, vr::HEAD_AZ];
+const FREQUENCY_VRS: [u32; 6] = [
+    vr::NATURAL_FREQUENCY_1, vr::NATURAL_FREQUENCY_2, vr::NATURAL_FREQUENCY_3, vr::NATURAL_FREQUENCY_4, vr::NATURAL_FREQUENCY_5,
+    vr::NATURAL_FREQUENCY_6,
+];
+
+pub fn parameters_from(values: &Values) -> SuspendedDriverParameters {
+    SuspendedDriverParameters {
+        seat_stiffness_n_per_m: values.real(vr::SEAT_STIFFNESS),
+        seat_damping_n_s_per_m: values.real(vr::SEAT_DAMPING),
+        seat_mass_kg: values.real(vr::SEAT_MASS),
+        cushion_stiffness_n_per_m: values.real(vr::CUSHION_STIFFNESS),
+        cushion_damping_n_s_per_m: values.real(vr::CUSHION_DAMPING),
+    }
+}
+
+pub fn definition(values: &Values, _context: &ModelContext) -> Result<LinearDefinition, ModelError> {
+    let p = parameters_from(values);
+    p.validate().map_err(|message| ModelError::InvalidValue { variable: "seat or cushion parameter".into(), message })?;
+    let state_space = state_space(&p).map_err(ModelError::Failed)?;
+    let reduced = crate::models::suspended_driver::assembly(&p).reduce().map_err(ModelError::Failed)?;
+    let modes = undamped_modes(&reduced.mass, &reduced.stiffness).map_err(|e| ModelError::Failed(e.to_string()))?;
+    let mut calculated = vec![
+        (vr::TOTAL_MASS, crate::models::suspended_driver::driver_mass_kg()),
+        (vr::SEAT_STATIC_LOAD, crate::models::suspended_driver::seated_mass_kg() * GRAVITY_M_PER_S2),
+    ];
+    calculated.extend(FREQUENCY_VRS.iter().zip(&modes.natural_frequencies_hz).map(|(r, f)| (*r, *f)));
+    Ok(LinearDefinition { state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback: None, parameters_in_force: Vec::new() })
+}
+
+pub fn create(values: &Values, context: &ModelContext) -> Result<Box<dyn CoSimulation>, ModelError> {
+    linear_fmu::create(definition, values, context)
+}

@@ -1,0 +1,434 @@
+//! The linear response of a [`multibody`](super::multibody) assembly driven through its
+//! supports by prescribed accelerations: the state-space builder shared by the lumped models
+//! (the vertical chains and segment models of the papers), so that a model definition is its
+//! bodies, springs and dampers, and the choice of outputs.
+//!
+//! Coordinates. With reduced coordinates η (q = Tη + Pu) and support displacements u, the
+//! reduced equations are M η̈ + M_u ü + C η̇ + C_u u̇ + K η + K_u u = f. The static equilibrium
+//! is η_s = K⁻¹ f, the quasi-static response to a support displacement η = S u with
+//! S = −K⁻¹ K_u. The model is written in the dynamic coordinate y = η − η_s − S u, the motion
+//! relative to the position the supports impose:
+//!   M ÿ + C ẏ + K y = −(M S + M_u) ü,
+//! which holds when the driven supports move rigidly together (then K S + K_u = 0 and
+//! C S + C_u = 0: a rigid translation strains no spring and no damper). Inputs are absolute
+//! support accelerations only, so no double integration of the input enters the response.
+//! [`SupportDrivenModel::new`] checks that every input moves the supports rigidly.
+//!
+//! State x = [y; ẏ]. Output rows are returned as [`OutputRows`] (per state, per input, static
+//! value), to be stacked into the model's [`StateSpace`].
+
+use super::multibody::{Anchor, Assembly, ReducedSystem, SUPPORT_COORDINATES};
+use crate::numerics::state_space::{Signal, StateSpace};
+use nalgebra::{DMatrix, DVector, Vector2};
+
+/// Rows of outputs y = static + state·x + input·u.
+#[derive(Debug, Clone)]
+pub struct OutputRows {
+    pub state: DMatrix<f64>,
+    pub input: DMatrix<f64>,
+    pub static_value: DVector<f64>,
+}
+
+impl OutputRows {
+    fn zeros(rows: usize, states: usize, inputs: usize) -> Self {
+        OutputRows { state: DMatrix::zeros(rows, states), input: DMatrix::zeros(rows, inputs), static_value: DVector::zeros(rows) }
+    }
+
+    /// One row of these rows (e.g. the vertical component of a force).
+    pub fn row(&self, i: usize) -> OutputRows {
+        OutputRows {
+            state: self.state.rows(i, 1).into_owned(),
+            input: self.input.rows(i, 1).into_owned(),
+            static_value: DVector::from_element(1, self.static_value[i]),
+        }
+    }
+
+    /// These rows times a factor (e.g. a sign convention).
+    pub fn scaled(mut self, factor: f64) -> OutputRows {
+        self.state *= factor;
+        self.input *= factor;
+        self.static_value *= factor;
+        self
+    }
+}
+
+/// A linear, support-driven model of an assembly.
+#[derive(Debug, Clone)]
+pub struct SupportDrivenModel {
+    pub assembly: Assembly,
+    pub reduced: ReducedSystem,
+    /// Static equilibrium η_s under gravity and the assembly's loads.
+    pub eta_static: DVector<f64>,
+    /// Quasi-static influence S (reduced × 4 support coordinates).
+    pub influence: DMatrix<f64>,
+    /// Support accelerations (seat x, seat z, floor x, floor z) per unit input (4 × inputs).
+    pub input_map: DMatrix<f64>,
+    /// Damping in reduced coordinates: the assembly's dampers plus any added with
+    /// [`SupportDrivenModel::add_damping`].
+    pub damping: DMatrix<f64>,
+    mass_inverse: DMatrix<f64>,
+}
+
+/// Relative size below which a residual counts as zero.
+const RIGIDITY_TOLERANCE: f64 = 1e-9;
+
+impl SupportDrivenModel {
+    /// Reduce the assembly, solve its static equilibrium and check that the supports the
+    /// inputs drive move rigidly together. `input_map` is 4 × inputs: the support
+    /// accelerations (seat x, seat z, floor x, floor z) per unit of each input.
+    pub fn new(assembly: Assembly, input_map: DMatrix<f64>) -> Result<Self, String> {
+        if input_map.nrows() != SUPPORT_COORDINATES {
+            return Err(format!("input map has {} rows, expected {SUPPORT_COORDINATES}", input_map.nrows()));
+        }
+        let reduced = assembly.reduce()?;
+        let n = reduced.mass.nrows();
+        if n == 0 {
+            return Err("the assembly has no degree of freedom".into());
+        }
+        let stiffness_lu = reduced.stiffness.clone().lu();
+        let eta_static = stiffness_lu
+            .solve(&reduced.load)
+            .ok_or("the stiffness matrix is singular: a body is not held by any spring (free rigid-body motion)")?;
+        let influence = -stiffness_lu.solve(&reduced.stiffness_support).ok_or("the stiffness matrix is singular")?;
+        let mass_inverse = reduced.mass.clone().cholesky().ok_or("the mass matrix is not positive definite")?.inverse();
+
+        let model = SupportDrivenModel { damping: reduced.damping.clone(), assembly, reduced, eta_static, influence, input_map, mass_inverse };
+        model.check_rigid_support_motion()?;
+        Ok(model)
+    }
+
+    /// Every input must translate the supports rigidly: no spring or damper strained by the
+    /// quasi-static motion, so C S + C_u = 0 and the damping needs no support velocity.
+    fn check_rigid_support_motion(&self) -> Result<(), String> {
+        let motion = self.quasi_static_motion() * &self.input_map; // [q; u] per input
+        let scale = self.input_map.amax().max(f64::MIN_POSITIVE);
+        let springs = self.assembly.springs.iter().map(|s| (s.name.as_str(), self.assembly.spring_strain(s).rows));
+        let dampers = self.assembly.dampers.iter().map(|d| (d.name.as_str(), self.assembly.damper_strain(d).rows));
+        for (name, g) in springs.chain(dampers) {
+            let strain = &g * &motion;
+            if strain.amax() > RIGIDITY_TOLERANCE * scale {
+                return Err(format!(
+                    "the inputs move the supports relative to each other (element '{name}' is strained by a quasi-static \
+                     support motion); a support-driven model needs one rigidly moving support frame"
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Full coordinates [q; u] per unit support displacement, quasi-static: (T S + P; I).
+    fn quasi_static_motion(&self) -> DMatrix<f64> {
+        let nq = self.reduced.full_size;
+        let mut x = DMatrix::zeros(nq + SUPPORT_COORDINATES, SUPPORT_COORDINATES);
+        x.view_mut((0, 0), (nq, SUPPORT_COORDINATES))
+            .copy_from(&(&self.reduced.basis * &self.influence + &self.reduced.support_map));
+        for i in 0..SUPPORT_COORDINATES {
+            x[(nq + i, i)] = 1.0;
+        }
+        x
+    }
+
+    /// [q; u] per reduced coordinate: (T; 0).
+    fn basis_augmented(&self) -> DMatrix<f64> {
+        let nq = self.reduced.full_size;
+        let n = self.dof();
+        let mut x = DMatrix::zeros(nq + SUPPORT_COORDINATES, n);
+        x.view_mut((0, 0), (nq, n)).copy_from(&self.reduced.basis);
+        x
+    }
+
+    /// Number of reduced coordinates (degrees of freedom).
+    pub fn dof(&self) -> usize {
+        self.reduced.mass.nrows()
+    }
+
+    pub fn state_count(&self) -> usize {
+        2 * self.dof()
+    }
+
+    pub fn input_count(&self) -> usize {
+        self.input_map.ncols()
+    }
+
+    /// Add a damping matrix in reduced coordinates (e.g. modal damping), acting on ẏ.
+    pub fn add_damping(&mut self, damping: &DMatrix<f64>) -> Result<(), String> {
+        let n = self.dof();
+        if damping.shape() != (n, n) {
+            return Err(format!("damping matrix is {:?}, expected ({n}, {n})", damping.shape()));
+        }
+        self.damping += damping;
+        Ok(())
+    }
+
+    /// Total mass of the bodies [kg].
+    pub fn total_mass_kg(&self) -> f64 {
+        self.assembly.bodies.iter().map(|b| b.mass_kg).sum()
+    }
+
+    /// ẋ = A x + B u for x = [y; ẏ].
+    pub fn state_matrices(&self) -> (DMatrix<f64>, DMatrix<f64>) {
+        let n = self.dof();
+        let nu = self.input_count();
+        let minv_k = &self.mass_inverse * &self.reduced.stiffness;
+        let minv_c = &self.mass_inverse * &self.damping;
+        let load = &self.reduced.mass * &self.influence + &self.reduced.mass_support;
+        let minv_l = &self.mass_inverse * load * &self.input_map;
+        let mut a = DMatrix::zeros(2 * n, 2 * n);
+        let mut b = DMatrix::zeros(2 * n, nu);
+        for i in 0..n {
+            a[(i, n + i)] = 1.0;
+        }
+        a.view_mut((n, 0), (n, n)).copy_from(&(-minv_k));
+        a.view_mut((n, n), (n, n)).copy_from(&(-minv_c));
+        b.view_mut((n, 0), (n, nu)).copy_from(&(-minv_l));
+        (a, b)
+    }
+
+    /// A state-space model with the given outputs (rows and their signals, in order).
+    pub fn state_space(&self, inputs: Vec<Signal>, outputs: Vec<(Signal, OutputRows)>) -> Result<StateSpace, String> {
+        let (a, b) = self.state_matrices();
+        let (nx, nu) = (a.nrows(), b.ncols());
+        if inputs.len() != nu {
+            return Err(format!("{} input signals for {nu} inputs", inputs.len()));
+        }
+        let ny: usize = outputs.iter().map(|(_, r)| r.state.nrows()).sum();
+        if ny != outputs.len() {
+            return Err("each output signal needs exactly one row".into());
+        }
+        let mut c = DMatrix::zeros(ny, nx);
+        let mut d = DMatrix::zeros(ny, nu);
+        let mut offset = DVector::zeros(ny);
+        let mut signals = Vec::with_capacity(ny);
+        for (i, (signal, rows)) in outputs.into_iter().enumerate() {
+            c.row_mut(i).copy_from(&rows.state.row(0));
+            d.row_mut(i).copy_from(&rows.input.row(0));
+            offset[i] = rows.static_value[0];
+            signals.push(signal);
+        }
+        let n = self.dof();
+        let states = (0..n)
+            .map(|i| Signal::new(format!("y{}", i + 1), "1", "reduced coordinate relative to the supports"))
+            .chain((0..n).map(|i| Signal::new(format!("dy{}", i + 1), "1/s", "its rate")))
+            .collect();
+        let model = StateSpace { a, b, c, d, output_offset: offset, states, inputs, outputs: signals };
+        model.validate().map_err(|e| e.to_string())?;
+        Ok(model)
+    }
+
+    /// Forces of a spring (axial, perpendicular, torsional: k × strain, tension positive),
+    /// static preload included.
+    pub fn spring_force_rows(&self, spring: usize) -> OutputRows {
+        let s = &self.assembly.springs[spring];
+        let g = self.assembly.spring_strain(s).rows;
+        let k = [s.axial_n_per_m, s.perpendicular_n_per_m, s.torsional_nm_per_rad];
+        let per_y = &g * self.basis_augmented();
+        let n = self.dof();
+        let mut rows = OutputRows::zeros(3, 2 * n, self.input_count());
+        let static_strain = &per_y * &self.eta_static;
+        for r in 0..3 {
+            for c in 0..n {
+                rows.state[(r, c)] = k[r] * per_y[(r, c)];
+            }
+            rows.static_value[r] = k[r] * static_strain[r];
+        }
+        rows
+    }
+
+    /// Forces of a damper (axial, perpendicular, torsional: c × strain rate), zero at rest.
+    pub fn damper_force_rows(&self, damper: usize) -> OutputRows {
+        let d = &self.assembly.dampers[damper];
+        let g = self.assembly.damper_strain(d).rows;
+        let c = [d.axial_n_s_per_m, d.perpendicular_n_s_per_m, d.torsional_nm_s_per_rad];
+        let per_y = &g * self.basis_augmented();
+        let n = self.dof();
+        let mut rows = OutputRows::zeros(3, 2 * n, self.input_count());
+        for r in 0..3 {
+            for col in 0..n {
+                rows.state[(r, n + col)] = c[r] * per_y[(r, col)];
+            }
+        }
+        rows
+    }
+
+    /// Absolute acceleration (x, z) of a point of a body [m/s²] (gravity not included):
+    /// q̈ = −T M⁻¹ (K y + C ẏ) + (P − T M⁻¹ M_u) ü.
+    pub fn point_acceleration_rows(&self, body: usize, point_m: &Vector2<f64>) -> OutputRows {
+        let n = self.dof();
+        let nq = self.reduced.full_size;
+        let g = self.assembly.point_displacement(Anchor::Body(body), point_m).columns(0, nq).into_owned(); // 2 × nq
+        let t = &self.reduced.basis;
+        let per_y = -(&g * t * &self.mass_inverse * &self.reduced.stiffness);
+        let per_ydot = -(&g * t * &self.mass_inverse * &self.damping);
+        let per_u = &g * (&self.reduced.support_map - t * &self.mass_inverse * &self.reduced.mass_support) * &self.input_map;
+        let mut rows = OutputRows::zeros(2, 2 * n, self.input_count());
+        rows.state.view_mut((0, 0), (2, n)).copy_from(&per_y);
+        rows.state.view_mut((0, n), (2, n)).copy_from(&per_ydot);
+        rows.input.copy_from(&per_u);
+        rows
+    }
+
+    /// Dynamic displacement (x, z) of a point of a body relative to the supports [m]: the
+    /// motion about the quasi-static position the supports impose (zero at rest).
+    pub fn point_relative_displacement_rows(&self, body: usize, point_m: &Vector2<f64>) -> OutputRows {
+        let n = self.dof();
+        let g = self.assembly.point_displacement(Anchor::Body(body), point_m) * self.basis_augmented(); // 2 × n
+        let mut rows = OutputRows::zeros(2, 2 * n, self.input_count());
+        rows.state.view_mut((0, 0), (2, n)).copy_from(&g);
+        rows
+    }
+
+    /// Force (x, z) exerted on the bodies by a support through the springs and dampers
+    /// attached to it, static part (weight carried) included. Rigid joints to the support
+    /// carry constraint forces not counted here: model a support contact with springs.
+    pub fn support_force_rows(&self, support: Anchor) -> OutputRows {
+        let n = self.dof();
+        let mut total = OutputRows::zeros(2, 2 * n, self.input_count());
+        let mut add = |axis: &Vector2<f64>, sign: f64, rows: &OutputRows| {
+            // element forces (axial, perpendicular) along n and n⊥ = (−n_z, n_x)
+            let perpendicular = Vector2::new(-axis.y, axis.x);
+            for (component, direction) in [(0usize, *axis), (1usize, perpendicular)] {
+                for xz in 0..2 {
+                    let f = sign * direction[xz];
+                    for c in 0..2 * n {
+                        total.state[(xz, c)] += f * rows.state[(component, c)];
+                    }
+                    for c in 0..rows.input.ncols() {
+                        total.input[(xz, c)] += f * rows.input[(component, c)];
+                    }
+                    total.static_value[xz] += f * rows.static_value[component];
+                }
+            }
+        };
+        // The strain is that of b relative to a: a tension k·e pulls b back towards a, so
+        // the force on b is −k·e along the axis; on a it is +k·e.
+        let springs = self.assembly.springs.iter().enumerate().map(|(i, s)| (s.a, s.b, s.axis, self.spring_force_rows(i)));
+        let dampers = self.assembly.dampers.iter().enumerate().map(|(i, d)| (d.a, d.b, d.axis, self.damper_force_rows(i)));
+        for (a, b, axis, rows) in springs.chain(dampers) {
+            if a == support && b != support {
+                add(&axis, -1.0, &rows);
+            } else if b == support && a != support {
+                add(&axis, 1.0, &rows);
+            }
+        }
+        total
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mechanics::multibody::{Body, Damper, Joint, Spring, GRAVITY_M_PER_S2};
+
+    /// Two point masses in a vertical chain on the floor (sliders keep them vertical):
+    /// floor –k1,c1– m1 –k2,c2– m2.
+    fn two_mass_chain(k1: f64, c1: f64, k2: f64, c2: f64) -> (Assembly, [usize; 2]) {
+        let mut a = Assembly::default();
+        let z = Vector2::new(0.0, 1.0);
+        let m1 = a.add_body(Body { name: "m1".into(), mass_kg: 40.0, inertia_kg_m2: None, cog_m: Vector2::new(0.0, 0.5) });
+        let m2 = a.add_body(Body { name: "m2".into(), mass_kg: 10.0, inertia_kg_m2: None, cog_m: Vector2::new(0.0, 1.0) });
+        for (b, h) in [(m1, 0.5), (m2, 1.0)] {
+            a.joints.push(Joint {
+                name: "slider".into(),
+                a: Anchor::Floor,
+                b: Anchor::Body(b),
+                point_m: Vector2::new(0.0, h),
+                locked_directions: vec![Vector2::new(1.0, 0.0)],
+                lock_rotation: false,
+            });
+        }
+        let bushing = |name: &str, a_: Anchor, pa: f64, b_: Anchor, pb: f64, k: f64| Spring {
+            name: name.into(),
+            a: a_,
+            point_a_m: Vector2::new(0.0, pa),
+            b: b_,
+            point_b_m: Vector2::new(0.0, pb),
+            axis: z,
+            axial_n_per_m: k,
+            perpendicular_n_per_m: 0.0,
+            torsional_nm_per_rad: 0.0,
+        };
+        a.springs.push(bushing("k1", Anchor::Floor, 0.0, Anchor::Body(m1), 0.5, k1));
+        a.springs.push(bushing("k2", Anchor::Body(m1), 0.5, Anchor::Body(m2), 1.0, k2));
+        for (name, a_, pa, b_, pb, c) in [("c1", Anchor::Floor, 0.0, Anchor::Body(m1), 0.5, c1), ("c2", Anchor::Body(m1), 0.5, Anchor::Body(m2), 1.0, c2)] {
+            a.dampers.push(Damper {
+                name: name.into(),
+                a: a_,
+                point_a_m: Vector2::new(0.0, pa),
+                b: b_,
+                point_b_m: Vector2::new(0.0, pb),
+                axis: z,
+                axial_n_s_per_m: c,
+                perpendicular_n_s_per_m: 0.0,
+                torsional_nm_s_per_rad: 0.0,
+            });
+        }
+        (a, [m1, m2])
+    }
+
+    fn floor_z_input() -> DMatrix<f64> {
+        DMatrix::from_column_slice(4, 1, &[0.0, 0.0, 0.0, 1.0])
+    }
+
+    /// Static floor force = weight; apparent mass → total mass at low frequency; the FRF of
+    /// the two-mass chain equals the closed-form solution of its two equations of motion.
+    #[test]
+    fn two_mass_chain_matches_its_closed_form_response() {
+        let (k1, c1, k2, c2) = (60e3, 900.0, 20e3, 150.0);
+        let (assembly, [_, m2]) = two_mass_chain(k1, c1, k2, c2);
+        let model = SupportDrivenModel::new(assembly, floor_z_input()).unwrap();
+        let floor = model.support_force_rows(Anchor::Floor).row(1);
+        let weight = 50.0 * GRAVITY_M_PER_S2;
+        assert!((floor.static_value[0] - weight).abs() < 1e-9 * weight, "{}", floor.static_value[0]);
+        let head = model.point_acceleration_rows(m2, &Vector2::new(0.0, 1.0)).row(1);
+        let ss = model
+            .state_space(vec![Signal::new("floor_az", "m/s2", "")], vec![(Signal::new("Fz", "N", ""), floor), (Signal::new("a2", "m/s2", ""), head)])
+            .unwrap();
+        for f in [0.01, 1.0, 3.0, 7.5, 20.0] {
+            let w = 2.0 * std::f64::consts::PI * f;
+            let h = ss.frequency_response(f).unwrap();
+            // closed form: absolute displacements z1, z2 per unit floor displacement z0 = 1
+            let s = nalgebra::Complex::new(0.0, w);
+            let (ka, kb) = (k1 + c1 * s, k2 + c2 * s);
+            let m = nalgebra::Matrix2::new(40.0 * s * s + ka + kb, -kb, -kb, 10.0 * s * s + kb);
+            let rhs = nalgebra::Vector2::new(ka, nalgebra::Complex::new(0.0, 0.0));
+            let z = m.lu().solve(&rhs).unwrap();
+            // force on the bodies from the floor per unit floor acceleration s² z0
+            let expected_force = ka * (nalgebra::Complex::new(1.0, 0.0) - z[0]) / (s * s);
+            let expected_a2 = z[1];
+            assert!((h[(0, 0)] - expected_force).norm() < 1e-6 * expected_force.norm(), "{f} Hz: {} vs {}", h[(0, 0)], expected_force);
+            assert!((h[(1, 0)] - expected_a2).norm() < 1e-6 * expected_a2.norm(), "{f} Hz: {} vs {}", h[(1, 0)], expected_a2);
+        }
+        let low = ss.frequency_response(0.001).unwrap()[(0, 0)];
+        assert!((low.re - 50.0).abs() < 1e-3 && low.im.abs() < 0.1, "apparent mass at 1 mHz {low}");
+    }
+
+    /// Seat and floor driven independently strain the elements between them: refused.
+    #[test]
+    fn independent_supports_are_refused() {
+        let (mut assembly, [_, m2]) = two_mass_chain(1e4, 10.0, 1e4, 10.0);
+        assembly.springs.push(Spring {
+            name: "to seat".into(),
+            a: Anchor::Seat,
+            point_a_m: Vector2::new(0.0, 1.5),
+            b: Anchor::Body(m2),
+            point_b_m: Vector2::new(0.0, 1.0),
+            axis: Vector2::new(0.0, 1.0),
+            axial_n_per_m: 1e3,
+            perpendicular_n_per_m: 0.0,
+            torsional_nm_per_rad: 0.0,
+        });
+        let err = SupportDrivenModel::new(assembly.clone(), floor_z_input()).unwrap_err();
+        assert!(err.contains("relative to each other"), "{err}");
+        // seat and floor moved together: accepted
+        SupportDrivenModel::new(assembly, DMatrix::from_column_slice(4, 1, &[0.0, 1.0, 0.0, 1.0])).unwrap();
+    }
+
+    /// A body held by nothing has no static equilibrium.
+    #[test]
+    fn free_body_is_refused() {
+        let mut a = Assembly::default();
+        a.add_body(Body { name: "free".into(), mass_kg: 1.0, inertia_kg_m2: None, cog_m: Vector2::zeros() });
+        let err = SupportDrivenModel::new(a, floor_z_input()).unwrap_err();
+        assert!(err.contains("singular"), "{err}");
+    }
+}

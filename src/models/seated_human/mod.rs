@@ -1,0 +1,171 @@
+//! The seated-human model of Pankoke et al. (2-D dynamic FE model of sitting man): 14 rigid
+//! bodies, L3–L5 lumbar spine, viscera chain, linear springs (Table 2), modal damping
+//! (Table 3), body height/mass scaling (equations 1–4) and three postures (Tables 1, 4).
+
+pub mod assembly;
+pub mod geometry;
+pub mod linear;
+pub mod parameters;
+pub mod verification;
+
+pub use parameters::{Extensions, ModalDampingRatios, Posture, SeatedHumanParameters, Stiffnesses, StaticLoads};
+
+use crate::numerics::feedback::{Feedback, FeedbackSimulator, ScalarFeedback};
+use crate::numerics::state_space::StateSpace;
+use std::sync::Arc;
+use nalgebra::DMatrix;
+
+/// Names of the model's inputs, in the order of the state-space input vector
+/// (absolute accelerations of seat pan and floor, m/s², x forward, z up).
+pub const INPUTS: [&str; 4] = ["seat_ax", "seat_az", "floor_ax", "floor_az"];
+
+/// Names of the model's outputs, in the order of the state-space output vector.
+/// Disc forces: compression positive, anterior shear of the upper vertebra positive [N];
+/// support forces: force from the support on the body, z up [N]; accelerations absolute [m/s²].
+pub const OUTPUTS: [&str; 14] = [
+    "L3L4_Fc", "L3L4_Fs", "L4L5_Fc", "L4L5_Fs", "L5S1_Fc", "L5S1_Fs", "seat_Fx", "seat_Fz",
+    "feet_Fx", "feet_Fz", "head_ax", "head_az", "pelvis_az", "torso_az",
+];
+
+/// One undamped natural mode with its assigned modal damping ratio.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Mode {
+    /// 1-based, by ascending frequency.
+    pub index: usize,
+    pub frequency_hz: f64,
+    pub damping_ratio: f64,
+    /// Where the kinetic energy sits, e.g. "spinal bending (torso 62 %, head 21 %)".
+    pub description: String,
+    /// Share of the modal kinetic energy per body (name, fraction), largest first.
+    pub kinetic_energy_shares: Vec<(String, f64)>,
+}
+
+/// The assembled, linearised model of one subject in one posture.
+#[derive(Debug, Clone)]
+pub struct SeatedHuman {
+    pub parameters: SeatedHumanParameters,
+    /// Total body mass [kg] after scaling (equals the requested body mass).
+    pub total_mass_kg: f64,
+    /// Names of the independent coordinates (reduced, after eliminating rigid joints).
+    pub coordinate_names: Vec<String>,
+    /// Reduced mass, stiffness and modal damping matrices (SI).
+    pub mass: DMatrix<f64>,
+    pub stiffness: DMatrix<f64>,
+    pub damping: DMatrix<f64>,
+    /// Undamped modes, ascending.
+    pub modes: Vec<Mode>,
+    /// State-space model from [`INPUTS`] to [`OUTPUTS`]; its output offset is the static
+    /// part (gravity, muscle force F, pelvis moment M).
+    pub state_space: StateSpace,
+    /// The amplitude-dependent pelvis–seat tissue as a feedback on the state space.
+    pub pelvis_tissue: PelvisTissue,
+    /// Static pitches, the Table 3 match and the reference geometry.
+    pub diagnostics: linear::Diagnostics,
+}
+
+/// The pelvis–seat tissue law ([`Extensions::pelvis_tissue_softening_per_m`]) as a feedback
+/// φ = f(e) on [`SeatedHuman::state_space`]: e the dynamic axial elongation of the
+/// pelvis–seat spring [m], φ the deviation of its axial tension from k_a·e [N].
+#[derive(Debug, Clone)]
+pub struct PelvisTissue {
+    pub coupling: ScalarFeedback,
+    pub axial_stiffness_n_per_m: f64,
+    pub softening_per_m: f64,
+}
+
+/// Largest sub-step of the time integration of the tissue law [s] (second-order accurate in
+/// it: 1 ms keeps the error of the tissue force far below 1 % up to 80 Hz).
+pub const PELVIS_TISSUE_SUBSTEP_S: f64 = 1.0e-3;
+
+impl PelvisTissue {
+    /// φ(e) = k_a·e·(σ(e) − 1) with σ = 1/(1 + β|e|) (β ≥ 0) or 1 + |β||e| (β < 0).
+    pub fn force_deviation_n(axial_stiffness_n_per_m: f64, softening_per_m: f64, elongation_m: f64) -> f64 {
+        let b = softening_per_m;
+        let e = elongation_m;
+        if b >= 0.0 {
+            -axial_stiffness_n_per_m * b * e * e.abs() / (1.0 + b * e.abs())
+        } else {
+            -axial_stiffness_n_per_m * b * e * e.abs()
+        }
+    }
+
+    /// The feedback for a time integration with sub-steps of at most `max_substep_s`;
+    /// `None` for the linear tissue (β = 0), whose response is then exactly the linear one.
+    pub fn feedback(&self, max_substep_s: f64) -> Option<Feedback> {
+        if self.softening_per_m == 0.0 {
+            return None;
+        }
+        let (k, b) = (self.axial_stiffness_n_per_m, self.softening_per_m);
+        Some(Feedback { coupling: self.coupling.clone(), law: Arc::new(move |e| PelvisTissue::force_deviation_n(k, b, e)), max_substep_s })
+    }
+}
+
+impl SeatedHuman {
+    /// Assemble the model. Rejects absurd parameters with a message naming the parameter.
+    pub fn new(parameters: &SeatedHumanParameters) -> Result<Self, crate::models::PhysicsError> {
+        Self::with_geometry(parameters, &geometry::ReconstructedGeometry::default())
+    }
+
+    /// Assemble with a non-default reconstructed geometry (sensitivity studies).
+    pub fn with_geometry(
+        parameters: &SeatedHumanParameters,
+        geometry: &geometry::ReconstructedGeometry,
+    ) -> Result<Self, crate::models::PhysicsError> {
+        parameters.validate()?;
+        linear::build(parameters, geometry)
+    }
+
+    /// Dynamic response (outputs minus their static values, by index of [`OUTPUTS`]) to a
+    /// seat-pan vertical acceleration history sampled at `sample_rate_hz` (first-order hold
+    /// between samples; seat x and floor at rest, or the floor with the seat when the feet are
+    /// on the seat), from rest, with the pelvis tissue law integrated in sub-steps of at most
+    /// `max_substep_s` (exact linear steps when the tissue is linear).
+    pub fn vertical_seat_response(&self, seat_az: &[f64], sample_rate_hz: f64, outputs: &[usize], max_substep_s: f64) -> Result<Vec<Vec<f64>>, String> {
+        if let Some(&o) = outputs.iter().find(|&&o| o >= OUTPUTS.len()) {
+            return Err(format!("output index {o} is not one of the {} outputs", OUTPUTS.len()));
+        }
+        let (c, d, d_phi) = (&self.state_space.c, &self.state_space.d, &self.pelvis_tissue.coupling.output_column);
+        let mut out: Vec<Vec<f64>> = outputs.iter().map(|_| Vec::with_capacity(seat_az.len())).collect();
+        self.drive_seat_vertically(seat_az, sample_rate_hz, max_substep_s, |sim, a| {
+            // Only the requested rows of y − y₀ = C x + D u + d φ (φ = 0 for a linear tissue).
+            let phi = sim.feedback_value();
+            for (series, &o) in out.iter_mut().zip(outputs) {
+                series.push(c.row(o).transpose().dot(sim.state()) + d[(o, 1)] * a + d_phi[o] * phi);
+            }
+        })?;
+        Ok(out)
+    }
+
+    /// Dynamic axial deflection e [m] of the pelvis–seat tissue (the quantity its law acts
+    /// on) at every sample of the drive of [`SeatedHuman::vertical_seat_response`].
+    pub fn pelvis_tissue_deflection_m(&self, seat_az: &[f64], sample_rate_hz: f64, max_substep_s: f64) -> Result<Vec<f64>, String> {
+        let sensed = &self.pelvis_tissue.coupling.sensed_row;
+        let mut deflection = Vec::with_capacity(seat_az.len());
+        self.drive_seat_vertically(seat_az, sample_rate_hz, max_substep_s, |sim, _| deflection.push(sensed.dot(sim.state())))?;
+        Ok(deflection)
+    }
+
+    /// Steps the model from rest through a seat-pan vertical acceleration history (as
+    /// [`SeatedHuman::vertical_seat_response`]); `at_sample(simulator, seat_az)` sees the
+    /// state at every sample, before the step to the next.
+    fn drive_seat_vertically(&self, seat_az: &[f64], sample_rate_hz: f64, max_substep_s: f64, mut at_sample: impl FnMut(&FeedbackSimulator, f64)) -> Result<(), String> {
+        if !(sample_rate_hz.is_finite() && sample_rate_hz > 0.0) {
+            return Err(format!("sample rate {sample_rate_hz} Hz must be positive"));
+        }
+        let mut sim = FeedbackSimulator::new(self.state_space.clone(), self.pelvis_tissue.feedback(max_substep_s)).map_err(|e| e.to_string())?;
+        let h = 1.0 / sample_rate_hz;
+        for (i, &a) in seat_az.iter().enumerate() {
+            at_sample(&sim, a);
+            if let Some(&next) = seat_az.get(i + 1) {
+                sim.step(&[0.0, a, 0.0, 0.0], &[0.0, (next - a) * sample_rate_hz, 0.0, 0.0], &[0.0; 4], h).map_err(|e| e.to_string())?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Static value of an output (before any vibration), by name of [`OUTPUTS`].
+    pub fn static_output(&self, name: &str) -> Option<f64> {
+        let i = OUTPUTS.iter().position(|n| *n == name)?;
+        Some(self.state_space.output_offset[i])
+    }
+}
