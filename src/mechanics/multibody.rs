@@ -232,92 +232,13 @@ impl Assembly {
     pub fn reduce(&self) -> Result<ReducedSystem, String> {
         let (offsets, n) = self.coordinate_offsets();
         let width = n + SUPPORT_COORDINATES;
-
-        let mut full_mass = DMatrix::zeros(n, n);
-        let mut load = DVector::zeros(n);
-        for (i, b) in self.bodies.iter().enumerate() {
-            let o = offsets[i];
-            full_mass[(o, o)] = b.mass_kg;
-            full_mass[(o + 1, o + 1)] = b.mass_kg;
-            load[o + 1] -= b.mass_kg * GRAVITY_M_PER_S2;
-            if let Some(j) = b.inertia_kg_m2 {
-                full_mass[(o + 2, o + 2)] = j;
-            }
-        }
-        for l in &self.loads {
-            let d = self.point_displacement(Anchor::Body(l.body), &l.point_m);
-            let generalized = d.columns(0, n).transpose() * l.force_n;
-            load += generalized;
-            let r = self.rotation(Anchor::Body(l.body));
-            load += r.columns(0, n).transpose() * DVector::from_element(1, l.moment_nm);
-        }
-
-        let mut full_stiffness = DMatrix::zeros(width, width);
-        for s in &self.springs {
-            let g = self.spring_strain(s).rows;
-            let k = DMatrix::from_diagonal(&DVector::from_vec(vec![
-                s.axial_n_per_m,
-                s.perpendicular_n_per_m,
-                s.torsional_nm_per_rad,
-            ]));
-            full_stiffness += g.transpose() * k * &g;
-        }
-        let mut full_damping = DMatrix::zeros(width, width);
-        for d in &self.dampers {
-            let g = self.damper_strain(d).rows;
-            let c = DMatrix::from_diagonal(&DVector::from_vec(vec![
-                d.axial_n_s_per_m,
-                d.perpendicular_n_s_per_m,
-                d.torsional_nm_s_per_rad,
-            ]));
-            full_damping += g.transpose() * c * &g;
-        }
-
-        // Constraint rows G [q; u] = 0.
-        let mut constraint_rows: Vec<DMatrix<f64>> = Vec::new();
-        for j in &self.joints {
-            let relative = self.point_displacement(j.b, &j.point_m) - self.point_displacement(j.a, &j.point_m);
-            for d in &j.locked_directions {
-                let row = relative.row(0) * d.x + relative.row(1) * d.y;
-                constraint_rows.push(DMatrix::from_row_slice(1, width, row.as_slice()));
-            }
-            if j.lock_rotation {
-                constraint_rows.push(self.rotation(j.b) - self.rotation(j.a));
-            }
-        }
-        let nc = constraint_rows.len();
-        let mut g = DMatrix::zeros(nc, width);
-        for (i, r) in constraint_rows.iter().enumerate() {
-            g.row_mut(i).copy_from(&r.row(0));
-        }
+        let (full_mass, load) = self.full_mass_and_load(&offsets, n);
+        let (full_stiffness, full_damping) = self.full_stiffness_and_damping(width);
+        let g = self.constraint_matrix(width);
+        let nc = g.nrows();
         let g_q = g.columns(0, n).into_owned();
         let g_u = g.columns(n, SUPPORT_COORDINATES).into_owned();
-
-        // Null space of G_q by SVD (full V from the eigen-decomposition of G_qᵀG_q).
-        let (basis, support_map) = if nc == 0 {
-            (DMatrix::identity(n, n), DMatrix::zeros(n, SUPPORT_COORDINATES))
-        } else {
-            let gram = g_q.transpose() * &g_q;
-            let eig = nalgebra::SymmetricEigen::new(gram);
-            let max_ev = eig.eigenvalues.iter().cloned().fold(0.0, f64::max);
-            let tol = max_ev * 1e-12;
-            let null: Vec<usize> = (0..n).filter(|&i| eig.eigenvalues[i] <= tol).collect();
-            let rank = n - null.len();
-            if rank != nc {
-                return Err(format!("constraints are redundant: {nc} equations, rank {rank}"));
-            }
-            let mut t = DMatrix::zeros(n, null.len());
-            for (c, &i) in null.iter().enumerate() {
-                t.column_mut(c).copy_from(&eig.eigenvectors.column(i));
-            }
-            // Particular solution of G_q q = −G_u u with the least norm.
-            let pinv = g_q
-                .clone()
-                .pseudo_inverse(1e-12)
-                .map_err(|e| format!("constraint pseudo-inverse failed: {e}"))?;
-            let p = -(pinv * &g_u);
-            (t, p)
-        };
+        let (basis, support_map) = constraint_null_space(&g_q, &g_u, n, nc)?;
 
         let t_aug = {
             let mut m = DMatrix::zeros(width, basis.ncols());
@@ -354,6 +275,107 @@ impl Assembly {
             full_mass,
             full_stiffness,
         })
+    }
+
+    /// The unreduced mass matrix and load vector (gravity, applied loads) of the bodies'
+    /// coordinates.
+    fn full_mass_and_load(&self, offsets: &[usize], n: usize) -> (DMatrix<f64>, DVector<f64>) {
+        let mut full_mass = DMatrix::zeros(n, n);
+        let mut load = DVector::zeros(n);
+        for (i, b) in self.bodies.iter().enumerate() {
+            let o = offsets[i];
+            full_mass[(o, o)] = b.mass_kg;
+            full_mass[(o + 1, o + 1)] = b.mass_kg;
+            load[o + 1] -= b.mass_kg * GRAVITY_M_PER_S2;
+            if let Some(j) = b.inertia_kg_m2 {
+                full_mass[(o + 2, o + 2)] = j;
+            }
+        }
+        for l in &self.loads {
+            let d = self.point_displacement(Anchor::Body(l.body), &l.point_m);
+            let generalized = d.columns(0, n).transpose() * l.force_n;
+            load += generalized;
+            let r = self.rotation(Anchor::Body(l.body));
+            load += r.columns(0, n).transpose() * DVector::from_element(1, l.moment_nm);
+        }
+        (full_mass, load)
+    }
+
+    /// The unreduced stiffness and damping matrices over the bodies' and supports' coordinates.
+    fn full_stiffness_and_damping(&self, width: usize) -> (DMatrix<f64>, DMatrix<f64>) {
+        let mut full_stiffness = DMatrix::zeros(width, width);
+        for s in &self.springs {
+            let g = self.spring_strain(s).rows;
+            let k = DMatrix::from_diagonal(&DVector::from_vec(vec![
+                s.axial_n_per_m,
+                s.perpendicular_n_per_m,
+                s.torsional_nm_per_rad,
+            ]));
+            full_stiffness += g.transpose() * k * &g;
+        }
+        let mut full_damping = DMatrix::zeros(width, width);
+        for d in &self.dampers {
+            let g = self.damper_strain(d).rows;
+            let c = DMatrix::from_diagonal(&DVector::from_vec(vec![
+                d.axial_n_s_per_m,
+                d.perpendicular_n_s_per_m,
+                d.torsional_nm_s_per_rad,
+            ]));
+            full_damping += g.transpose() * c * &g;
+        }
+        (full_stiffness, full_damping)
+    }
+
+    /// The joints' constraint rows G over the bodies' and supports' coordinates.
+    fn constraint_matrix(&self, width: usize) -> DMatrix<f64> {
+        // Constraint rows G [q; u] = 0.
+        let mut constraint_rows: Vec<DMatrix<f64>> = Vec::new();
+        for j in &self.joints {
+            let relative = self.point_displacement(j.b, &j.point_m) - self.point_displacement(j.a, &j.point_m);
+            for d in &j.locked_directions {
+                let row = relative.row(0) * d.x + relative.row(1) * d.y;
+                constraint_rows.push(DMatrix::from_row_slice(1, width, row.as_slice()));
+            }
+            if j.lock_rotation {
+                constraint_rows.push(self.rotation(j.b) - self.rotation(j.a));
+            }
+        }
+        let nc = constraint_rows.len();
+        let mut g = DMatrix::zeros(nc, width);
+        for (i, r) in constraint_rows.iter().enumerate() {
+            g.row_mut(i).copy_from(&r.row(0));
+        }
+        g
+    }
+}
+
+/// The null space T of G_q (coordinates that keep the joints closed) and the least-norm
+/// particular solution P of G_q q = −G_u u (how the supports move the bodies).
+fn constraint_null_space(g_q: &DMatrix<f64>, g_u: &DMatrix<f64>, n: usize, nc: usize) -> Result<(DMatrix<f64>, DMatrix<f64>), String> {
+    // Null space of G_q by SVD (full V from the eigen-decomposition of G_qᵀG_q).
+    if nc == 0 {
+        Ok((DMatrix::identity(n, n), DMatrix::zeros(n, SUPPORT_COORDINATES)))
+    } else {
+        let gram = g_q.transpose() * g_q;
+        let eig = nalgebra::SymmetricEigen::new(gram);
+        let max_ev = eig.eigenvalues.iter().cloned().fold(0.0, f64::max);
+        let tol = max_ev * 1e-12;
+        let null: Vec<usize> = (0..n).filter(|&i| eig.eigenvalues[i] <= tol).collect();
+        let rank = n - null.len();
+        if rank != nc {
+            return Err(format!("constraints are redundant: {nc} equations, rank {rank}"));
+        }
+        let mut t = DMatrix::zeros(n, null.len());
+        for (c, &i) in null.iter().enumerate() {
+            t.column_mut(c).copy_from(&eig.eigenvectors.column(i));
+        }
+        // Particular solution of G_q q = −G_u u with the least norm.
+        let pinv = g_q
+            .clone()
+            .pseudo_inverse(1e-12)
+            .map_err(|e| format!("constraint pseudo-inverse failed: {e}"))?;
+        let p = -(pinv * g_u);
+        Ok((t, p))
     }
 }
 

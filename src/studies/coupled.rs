@@ -179,42 +179,7 @@ pub fn monolithic(human: &SeatedHumanParameters, vehicle: &SeatVehicleParameters
     let out = |name: &str| crate::models::seated_human::OUTPUTS.iter().position(|n| *n == name).unwrap();
     let force_rows = [out("seat_Fx"), out("seat_Fz"), out("feet_Fx"), out("feet_Fz")];
 
-    // The vehicle's linear equations, q̈ = Kq q + Kv q̇ + Kr r + Kf (f − f_static), read off
-    // its own acceleration function with small unit perturbations (inside the free travel).
-    let eps = 1e-3;
-    let zero_q = [0.0; DOF];
-    let zero_r = crate::models::seat_vehicle::RoadInput::default();
-    let column = |q: [f64; DOF], qd: [f64; DOF], r: crate::models::seat_vehicle::RoadInput, f: [f64; 4]| -> DVector<f64> {
-        DVector::from_row_slice(&v.accelerations(&q, &qd, &r, &f)) / eps
-    };
-    let mut kq = DMatrix::zeros(DOF, DOF);
-    let mut kv = DMatrix::zeros(DOF, DOF);
-    for j in 0..DOF {
-        let mut e = zero_q;
-        e[j] = eps;
-        kq.set_column(j, &column(e, zero_q, zero_r, statics));
-        kv.set_column(j, &column(zero_q, e, zero_r, statics));
-    }
-    let mut kr = DMatrix::zeros(DOF, 4);
-    for j in 0..4 {
-        let mut r = [0.0; 4];
-        r[j] = eps;
-        let ri = crate::models::seat_vehicle::RoadInput { front: r[0], rear: r[1], front_rate: r[2], rear_rate: r[3] };
-        kr.set_column(j, &column(zero_q, zero_q, ri, statics));
-    }
-    let mut kf = DMatrix::zeros(DOF, 4);
-    for j in 0..4 {
-        let mut f = statics;
-        f[j] += eps;
-        kf.set_column(j, &column(zero_q, zero_q, zero_r, f));
-    }
-    // occupant inputs u = S q̈
-    let mut s = DMatrix::zeros(4, DOF);
-    for j in 0..DOF {
-        let mut e = [0.0; DOF];
-        e[j] = 1.0;
-        s.set_column(j, &DVector::from_row_slice(&v.occupant_accelerations(&e)));
-    }
+    let VehicleLinearisation { kq, kv, kr, kf, s } = linearise_vehicle(&v, statics);
     let n = ss.state_count();
     let cf = DMatrix::from_fn(4, n, |i, j| ss.c[(force_rows[i], j)]);
     let df = DMatrix::from_fn(4, 4, |i, j| ss.d[(force_rows[i], j)]);
@@ -300,6 +265,56 @@ pub fn monolithic(human: &SeatedHumanParameters, vehicle: &SeatVehicleParameters
         sample(&x, &road(t), t, &mut trajectory)?;
     }
     Ok(trajectory)
+}
+
+/// The vehicle's linear equations about the static state and how its motion drives the
+/// occupant: q̈ = Kq q + Kv q̇ + Kr r + Kf (f − f_static), u = S q̈.
+struct VehicleLinearisation {
+    kq: DMatrix<f64>,
+    kv: DMatrix<f64>,
+    kr: DMatrix<f64>,
+    kf: DMatrix<f64>,
+    s: DMatrix<f64>,
+}
+
+/// The vehicle's linear equations, q̈ = Kq q + Kv q̇ + Kr r + Kf (f − f_static), read off
+/// its own acceleration function with small unit perturbations (inside the free travel).
+fn linearise_vehicle(v: &SeatVehicle, statics: [f64; 4]) -> VehicleLinearisation {
+    let eps = 1e-3;
+    let zero_q = [0.0; DOF];
+    let zero_r = crate::models::seat_vehicle::RoadInput::default();
+    let column = |q: [f64; DOF], qd: [f64; DOF], r: crate::models::seat_vehicle::RoadInput, f: [f64; 4]| -> DVector<f64> {
+        DVector::from_row_slice(&v.accelerations(&q, &qd, &r, &f)) / eps
+    };
+    let mut kq = DMatrix::zeros(DOF, DOF);
+    let mut kv = DMatrix::zeros(DOF, DOF);
+    for j in 0..DOF {
+        let mut e = zero_q;
+        e[j] = eps;
+        kq.set_column(j, &column(e, zero_q, zero_r, statics));
+        kv.set_column(j, &column(zero_q, e, zero_r, statics));
+    }
+    let mut kr = DMatrix::zeros(DOF, 4);
+    for j in 0..4 {
+        let mut r = [0.0; 4];
+        r[j] = eps;
+        let ri = crate::models::seat_vehicle::RoadInput { front: r[0], rear: r[1], front_rate: r[2], rear_rate: r[3] };
+        kr.set_column(j, &column(zero_q, zero_q, ri, statics));
+    }
+    let mut kf = DMatrix::zeros(DOF, 4);
+    for j in 0..4 {
+        let mut f = statics;
+        f[j] += eps;
+        kf.set_column(j, &column(zero_q, zero_q, zero_r, f));
+    }
+    // occupant inputs u = S q̈
+    let mut s = DMatrix::zeros(4, DOF);
+    for j in 0..DOF {
+        let mut e = [0.0; DOF];
+        e[j] = 1.0;
+        s.set_column(j, &DVector::from_row_slice(&v.occupant_accelerations(&e)));
+    }
+    VehicleLinearisation { kq, kv, kr, kf, s }
 }
 
 /// Relative r.m.s. difference of `a` from `reference` (about the reference's mean).
