@@ -185,7 +185,7 @@ fn run_case(case: &Case, duration_s: f64, fs: f64, seed: u64) -> Result<String, 
     let line = format!(
         "{} {} kg feet_on_seat {} timing {}: {} default {:.4} base {:.4} noise {:.4}; model vs H1: mean |Δ|²/2var {mean_z:.2}, beyond 3σ {:.0} %; bands {}",
         posture_name(case.posture), case.mass_kg, case.feet_on_seat, s.drive_timing.name(), s.effect_class, s.error_default, s.error_after, s.noise_error, 100.0 * beyond,
-        s.residual_before.bands.iter().map(|b| format!("{} {:.3}", b["band"].as_str().unwrap(), b["relative_rms_error"].as_f64().unwrap())).collect::<Vec<_>>().join(", ")
+        s.residual_before.bands.iter().map(|b| format!("{} {:.3}", b.band, b.relative_rms_error)).collect::<Vec<_>>().join(", ")
     );
     let ok = timing_ok && s.effect_class == "none" && s.error_after <= 1.5 * s.noise_error && mean_z <= MAX_MEAN_SCALED_DEVIATION && beyond <= MAX_SHARE_BEYOND_3_SIGMA;
     if ok { Ok(line) } else { Err(line) }

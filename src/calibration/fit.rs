@@ -2,7 +2,7 @@
 //! parameters (docs/calibration.md, "Metric and fit" and "Uncertainty").
 
 use super::lm;
-use super::model::{self, Applied, Measured, ParamSpec, Prediction};
+use super::model::{self, Applied, BaseParameter, Measured, ParamSpec, Prediction};
 use super::{channel_norms, residual_vector, Options};
 use crate::models::seated_human::SeatedHumanParameters;
 use serde::Serialize;
@@ -141,7 +141,8 @@ fn fit_biased(subject: &SeatedHumanParameters, effects: &[Applied], records: &[M
 fn free_parameters(effects: &[Applied], held: &[usize]) -> Vec<usize> {
     let n = model::all_params(effects).len();
     let time_domain = effects.iter().any(|a| a.effect.is_time_domain());
-    (0..n).filter(|k| !held.contains(k) && (!time_domain || *k >= model::BASE_PARAMETERS || *k == 0 || *k == 2)).collect()
+    let traded = [BaseParameter::PelvisSeatStiffnessScale.index(), BaseParameter::DampingRatioVertical1.index()];
+    (0..n).filter(|k| !held.contains(k) && (!time_domain || *k >= model::BASE_PARAMETERS || traded.contains(k))).collect()
 }
 
 /// Starts of the fit in unit coordinates: the start values; for a new effect's parameters
@@ -193,8 +194,9 @@ fn tissue_law_start(subject: &SeatedHumanParameters, effects: &[Applied], record
     for b in [-150.0, 30.0, 100.0, 300.0, 1000.0] {
         let mut u = u0.to_vec();
         let secant = 1.0 + 0.8 * f64::abs(b) * typical;
-        let scale = values[0] * if b > 0.0 { secant } else { 1.0 / secant };
-        u[0] = specs[0].to_unit(scale);
+        let k = BaseParameter::PelvisSeatStiffnessScale.index();
+        let scale = values[k] * if b > 0.0 { secant } else { 1.0 / secant };
+        u[k] = specs[k].to_unit(scale);
         u[beta] = specs[beta].to_unit(b);
         if let Some(c) = cost(&u) {
             if c < best.0 {

@@ -6,6 +6,7 @@
 //! over all records and valid frequency points; the error is e = √(mean_c e_c²): the
 //! normalised RMS of the complex FRF error. The fits minimise exactly e².
 
+pub mod error;
 pub mod data;
 pub mod fit;
 pub mod lm;
@@ -13,6 +14,7 @@ pub mod model;
 pub mod synth;
 pub mod welch;
 
+pub use error::CalibrationError;
 pub use fit::{Candidate, Interval};
 use model::{Applied, Channel, Measured, Prediction, Ratio};
 use nalgebra::Complex;
@@ -58,7 +60,7 @@ pub fn segment_length(samples: usize, sample_rate_hz: f64) -> usize {
 }
 
 /// Reduce a dataset to FRFs on log-spaced bands over the valid band.
-pub fn prepare(ds: &data::Dataset, o: &Options) -> Result<(Vec<Measured>, Vec<String>), String> {
+pub fn prepare(ds: &data::Dataset, o: &Options) -> Result<(Vec<Measured>, Vec<String>), CalibrationError> {
     let mut out = Vec::new();
     let mut notes = ds.notes.clone();
     let edges: Vec<f64> = {
@@ -82,7 +84,7 @@ pub fn prepare(ds: &data::Dataset, o: &Options) -> Result<(Vec<Measured>, Vec<St
                 let mut freqs_common: Option<Vec<f64>> = None;
                 for (name, col) in [("apparent_mass", "seat_Fz"), ("sth", "head_az")] {
                     let Some(y) = t.column(col) else { continue };
-                    let est = welch::h1(x, y, fs, nperseg).map_err(|e| format!("{}: {e}", t.source))?;
+                    let est = welch::h1(x, y, fs, nperseg).map_err(|e| CalibrationError::record(t.source.to_string(), e.to_string()))?;
                     let mut f_b = Vec::new();
                     let mut h_b = Vec::new();
                     let mut g_b = Vec::new();
@@ -127,10 +129,10 @@ pub fn prepare(ds: &data::Dataset, o: &Options) -> Result<(Vec<Measured>, Vec<St
                     channels.push((name, h_b, g_b, v_b));
                     band_bins.push((name.to_string(), bins_b));
                 }
-                let freqs = freqs_common.ok_or_else(|| format!("{}: no output channel", t.source))?;
+                let freqs = freqs_common.ok_or_else(|| CalibrationError::record(t.source.to_string(), "no output channel"))?;
                 let keep: Vec<usize> = (0..freqs.len()).filter(|&i| freqs[i].is_finite()).collect();
                 if keep.len() < 5 {
-                    return Err(format!("{}: only {} frequency bands with coherence ≥ {} in {}–{} Hz", t.source, keep.len(), o.min_coherence, o.f_min_hz, f_top));
+                    return Err(CalibrationError::record(t.source.to_string(), format!("only {} frequency bands with coherence ≥ {} in {}–{} Hz", keep.len(), o.min_coherence, o.f_min_hz, f_top)));
                 }
                 let band_bins = band_bins.into_iter().map(|(name, bins)| (name, keep.iter().map(|&i| bins[i].clone()).collect())).collect();
                 let time_series = model::TimeSeriesDrive::new(x, fs, nperseg, band_bins, f_top);
@@ -155,7 +157,7 @@ pub fn prepare(ds: &data::Dataset, o: &Options) -> Result<(Vec<Measured>, Vec<St
                 let f = t.column("frequency_hz").unwrap();
                 let keep: Vec<usize> = (0..f.len()).filter(|&i| f[i] >= o.f_min_hz * 0.999 && f[i] <= o.f_max_hz * 1.001).collect();
                 if keep.len() < 5 {
-                    return Err(format!("{}: only {} frequencies in {}–{} Hz", t.source, keep.len(), o.f_min_hz, o.f_max_hz));
+                    return Err(CalibrationError::record(t.source.to_string(), format!("only {} frequencies in {}–{} Hz", keep.len(), o.f_min_hz, o.f_max_hz)));
                 }
                 let mut channels = Vec::new();
                 for name in data::FRF_CHANNELS {
@@ -219,8 +221,8 @@ pub(crate) fn residual_vector(records: &[Measured], pred: &[Vec<Prediction>], no
 #[derive(Debug, Clone, Serialize)]
 pub struct ResidualAnalysis {
     /// Share of the residual power per band and the relative rms error in it.
-    pub bands: Vec<serde_json::Value>,
-    pub per_channel: Vec<serde_json::Value>,
+    pub bands: Vec<BandResidual>,
+    pub per_channel: Vec<ChannelResidual>,
     /// RMS of ln|H_meas/H_model| (magnitude) and of the phase error [deg], apparent mass
     /// (or the first channel measured when there is no apparent mass).
     pub magnitude_rms_log: f64,
@@ -233,10 +235,43 @@ pub struct ResidualAnalysis {
     /// Regression of ln(peak frequency of the measured apparent mass) on ln(excitation rms):
     /// negative for softening with level (≈ 0 for a linear body).
     pub peak_frequency_level_exponent: Option<f64>,
-    pub per_record: Vec<serde_json::Value>,
+    pub per_record: Vec<RecordResidual>,
     /// Estimated noise level of the error metric (from coherence or point-to-point scatter).
     pub noise_error: f64,
     pub largest_misfit: String,
+}
+
+/// The residual in one frequency band of [`ResidualAnalysis`].
+#[derive(Debug, Clone, Serialize)]
+pub struct BandResidual {
+    /// "< 2 Hz", "2–4 Hz", "4–8 Hz", "8–16 Hz" or "> 16 Hz".
+    pub band: &'static str,
+    /// The band's share of the whole residual power [1].
+    pub share_of_residual: f64,
+    /// RMS of the residual relative to the measured ratio's in the band [1].
+    pub relative_rms_error: f64,
+}
+
+/// The normalised error of one measured ratio over every record [1].
+#[derive(Debug, Clone, Serialize)]
+pub struct ChannelResidual {
+    pub channel: String,
+    pub error: f64,
+}
+
+/// The fit of one ratio of one record: where measurement and model peak, and the error.
+#[derive(Debug, Clone, Serialize)]
+pub struct RecordResidual {
+    pub record: String,
+    pub channel: String,
+    /// Excitation rms of the record [m/s²], when the dataset gives it.
+    pub excitation_rms: Option<f64>,
+    pub measured_peak_hz: f64,
+    pub measured_peak_modulus: f64,
+    pub model_peak_hz: f64,
+    pub model_peak_modulus: f64,
+    /// RMS of the complex error relative to the measured ratio's [1].
+    pub error: f64,
 }
 
 fn regression_slope(x: &[f64], y: &[f64]) -> f64 {
@@ -302,7 +337,7 @@ pub fn analyse_residual(records: &[Measured], pred: &[Vec<Prediction>]) -> Resid
                 }
             }
         }
-        per_channel.push(serde_json::json!({"channel": name, "error": (s * norms.len() as f64).sqrt()}));
+        per_channel.push(ChannelResidual { channel: name.clone(), error: (s * norms.len() as f64).sqrt() });
     }
     let mut levels = Vec::new();
     let mut peaks = Vec::new();
@@ -312,9 +347,16 @@ pub fn analyse_residual(records: &[Measured], pred: &[Vec<Prediction>]) -> Resid
             let i = (0..c.h.len()).max_by(|&a, &b| c.h[a].norm().total_cmp(&c.h[b].norm())).unwrap();
             let j = (0..c.h.len()).max_by(|&a, &b| q[a].norm().total_cmp(&q[b].norm())).unwrap();
             let e: f64 = c.h.iter().zip(&q).map(|(h, q)| (q - h).norm_sqr()).sum::<f64>() / c.h.iter().map(|h| h.norm_sqr()).sum::<f64>();
-            per_record.push(serde_json::json!({"record": rec.name, "channel": c.name, "excitation_rms": rec.excitation_rms,
-                "measured_peak_hz": rec.frequencies_hz[i], "measured_peak_modulus": c.h[i].norm(),
-                "model_peak_hz": rec.frequencies_hz[j], "model_peak_modulus": q[j].norm(), "error": e.sqrt()}));
+            per_record.push(RecordResidual {
+                record: rec.name.clone(),
+                channel: c.name.clone(),
+                excitation_rms: rec.excitation_rms,
+                measured_peak_hz: rec.frequencies_hz[i],
+                measured_peak_modulus: c.h[i].norm(),
+                model_peak_hz: rec.frequencies_hz[j],
+                model_peak_modulus: q[j].norm(),
+                error: e.sqrt(),
+            });
             if c.name != "apparent_mass" {
                 continue;
             }
@@ -327,9 +369,9 @@ pub fn analyse_residual(records: &[Measured], pred: &[Vec<Prediction>]) -> Resid
     let level_spread = levels.iter().cloned().fold(f64::NEG_INFINITY, f64::max) - levels.iter().cloned().fold(f64::INFINITY, f64::min);
     let peak_exp = if levels.len() >= 2 && level_spread > 0.3 { Some(regression_slope(&levels, &peaks)) } else { None };
     let band_names = ["< 2 Hz", "2–4 Hz", "4–8 Hz", "8–16 Hz", "> 16 Hz"];
-    let bands: Vec<serde_json::Value> = (0..5)
+    let bands: Vec<BandResidual> = (0..5)
         .filter(|&b| band_ref[b] > 0.0)
-        .map(|b| serde_json::json!({"band": band_names[b], "share_of_residual": band_power[b] / total.max(1e-300), "relative_rms_error": (band_power[b] / band_ref[b]).sqrt()}))
+        .map(|b| BandResidual { band: band_names[b], share_of_residual: band_power[b] / total.max(1e-300), relative_rms_error: (band_power[b] / band_ref[b]).sqrt() })
         .collect();
     let largest = (0..5).filter(|&b| band_ref[b] > 0.0).max_by(|&a, &b| band_power[a].total_cmp(&band_power[b])).map(|b| band_names[b]).unwrap_or("-");
     let slope = regression_slope(&fs, &phs);
@@ -729,14 +771,14 @@ fn decide(base: &Candidate, found: &Search, noise: f64, residual_before: &Residu
 }
 
 /// The whole loop. `progress(step, total, message)` is called as it goes.
-pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Outcome, String> {
+pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Outcome, CalibrationError> {
     let t0 = std::time::Instant::now();
     let subject = model::subject_model(ds.subject.mass_kg, ds.subject.height_m, &ds.subject.posture, ds.subject.feet_on_seat)?;
     let (records, mut notes) = prepare(ds, o)?;
     let total = MAX_EFFECTS + 1;
     progress(0, total, "base fit");
     let norms = channel_norms(&records);
-    let continuous_base = fit::fit(&subject, &[], &records, &fit::Start::default(), o).ok_or("base fit failed")?;
+    let continuous_base = fit::fit(&subject, &[], &records, &fit::Start::default(), o).ok_or_else(|| CalibrationError::Model("base fit failed".into()))?;
     let noise = analyse_residual(&records, &continuous_base.predictions).noise_error;
     let (records, mut base, drive_timing, timing_note) = choose_timing(&subject, records, continuous_base, noise, o);
     notes.extend(timing_note);
@@ -744,7 +786,7 @@ pub fn calibrate(ds: &data::Dataset, o: &Options, progress: &mut dyn FnMut(usize
     let start: Vec<f64> = model::base_params().iter().map(|s| s.start).collect();
     let default_prediction = model::with_estimator_bias(&subject, &[], &start, &records)
         .and_then(|biased| model::predict(&subject, &[], &start, &biased))
-        .ok_or("the default model could not be evaluated")?;
+        .ok_or_else(|| CalibrationError::Model("the default model could not be evaluated".into()))?;
     let error_default = residual_vector(&records, &default_prediction, &norms).iter().map(|v| v * v).sum::<f64>().sqrt();
     let found = if within_random_error(base.error, noise) {
         Search { accepted: Vec::new(), alternatives: Vec::new(), candidates: Vec::new() }

@@ -55,18 +55,45 @@ impl ParamSpec {
     }
 }
 
-/// Base parameters free in every fit (body mass, height and posture stay the subject's).
+/// The base parameters, free in every fit (body mass, height and posture stay the
+/// subject's), in their order at the head of every parameter vector.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BaseParameter {
+    /// Scale of the pelvis–seat stiffnesses of Table 2 of Pankoke et al. [1].
+    PelvisSeatStiffnessScale,
+    /// Scale of the lumbar disc stiffnesses [1].
+    LumbarDiscStiffnessScale,
+    /// Damping ratio of the first vertical mode (mode 3 of Table 3 of Pankoke et al.) [1].
+    DampingRatioVertical1,
+    /// Damping ratio of the second vertical mode (mode 8 of Table 3 of Pankoke et al.) [1].
+    DampingRatioVertical2,
+}
+
+impl BaseParameter {
+    pub const ALL: [BaseParameter; 4] = [Self::PelvisSeatStiffnessScale, Self::LumbarDiscStiffnessScale, Self::DampingRatioVertical1, Self::DampingRatioVertical2];
+
+    /// Position in a parameter vector.
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    fn spec(self) -> ParamSpec {
+        match self {
+            Self::PelvisSeatStiffnessScale => ParamSpec::new("pelvis_seat_stiffness_scale", "1", 0.3, 3.0, true, 1.0),
+            Self::LumbarDiscStiffnessScale => ParamSpec::new("lumbar_disc_stiffness_scale", "1", 0.3, 3.0, true, 1.0),
+            Self::DampingRatioVertical1 => ParamSpec::new("damping_ratio_vertical_1", "1", 0.03, 0.9, true, 0.26),
+            Self::DampingRatioVertical2 => ParamSpec::new("damping_ratio_vertical_2", "1", 0.03, 0.9, true, 0.15),
+        }
+    }
+}
+
+/// Specifications of the base parameters in vector order ([`BaseParameter`]).
 pub fn base_params() -> Vec<ParamSpec> {
-    vec![
-        ParamSpec::new("pelvis_seat_stiffness_scale", "1", 0.3, 3.0, true, 1.0),
-        ParamSpec::new("lumbar_disc_stiffness_scale", "1", 0.3, 3.0, true, 1.0),
-        ParamSpec::new("damping_ratio_vertical_1", "1", 0.03, 0.9, true, 0.26),
-        ParamSpec::new("damping_ratio_vertical_2", "1", 0.03, 0.9, true, 0.15),
-    ]
+    BaseParameter::ALL.iter().map(|b| b.spec()).collect()
 }
 
 /// Number of base parameters (the first entries of every parameter vector).
-pub const BASE_PARAMETERS: usize = 4;
+pub const BASE_PARAMETERS: usize = BaseParameter::ALL.len();
 
 /// Which sensor of the measurement chain an effect of the chain sits in. Every measured
 /// ratio is a response per seat acceleration, so an effect on the force channel multiplies
@@ -450,13 +477,15 @@ pub const TIME_DOMAIN_SUBSTEP_S: f64 = 4.0e-3;
 pub fn subject_parameters(base: &SeatedHumanParameters, values: &[f64]) -> SeatedHumanParameters {
     let mut p = base.clone();
     let d = SeatedHumanParameters::default();
-    p.stiffness.pelvis_seat_axial_n_per_m = d.stiffness.pelvis_seat_axial_n_per_m * values[0];
-    p.stiffness.pelvis_seat_perpendicular_n_per_m = d.stiffness.pelvis_seat_perpendicular_n_per_m * values[0];
-    p.stiffness.pelvis_seat_torsional_nm_per_rad = d.stiffness.pelvis_seat_torsional_nm_per_rad * values[0];
-    p.stiffness.lumbar_disc_axial_n_per_m = d.stiffness.lumbar_disc_axial_n_per_m * values[1];
-    p.stiffness.lumbar_disc_perpendicular_n_per_m = d.stiffness.lumbar_disc_perpendicular_n_per_m * values[1];
-    p.damping.table3[2] = values[2];
-    p.damping.table3[7] = values[3];
+    let v = |b: BaseParameter| values[b.index()];
+    let (pelvis, disc) = (v(BaseParameter::PelvisSeatStiffnessScale), v(BaseParameter::LumbarDiscStiffnessScale));
+    p.stiffness.pelvis_seat_axial_n_per_m = d.stiffness.pelvis_seat_axial_n_per_m * pelvis;
+    p.stiffness.pelvis_seat_perpendicular_n_per_m = d.stiffness.pelvis_seat_perpendicular_n_per_m * pelvis;
+    p.stiffness.pelvis_seat_torsional_nm_per_rad = d.stiffness.pelvis_seat_torsional_nm_per_rad * pelvis;
+    p.stiffness.lumbar_disc_axial_n_per_m = d.stiffness.lumbar_disc_axial_n_per_m * disc;
+    p.stiffness.lumbar_disc_perpendicular_n_per_m = d.stiffness.lumbar_disc_perpendicular_n_per_m * disc;
+    p.damping.table3[2] = v(BaseParameter::DampingRatioVertical1);
+    p.damping.table3[7] = v(BaseParameter::DampingRatioVertical2);
     p
 }
 
@@ -913,16 +942,10 @@ pub fn with_estimator_bias(subject: &SeatedHumanParameters, effects: &[Applied],
 pub fn predict(subject: &SeatedHumanParameters, effects: &[Applied], values: &[f64], records: &[Measured]) -> Option<Vec<Vec<Prediction>>> {
     let core = core_parameters(subject, effects, values);
     let mut cache = BODY_FRF_CACHE.with(|c| c.borrow_mut().take()).filter(|(p, _)| *p == core).map_or_else(Vec::new, |(_, v)| v);
+    body_frfs_into(&core, records, &mut cache)?;
     let mut out = Vec::with_capacity(records.len());
     for r in records {
-        let pred = match cache.iter().find(|(f, _)| *f == r.frequencies_hz) {
-            Some((_, v)) => v.clone(),
-            None => {
-                let v = predict_core(&core, &r.frequencies_hz)?;
-                cache.push((r.frequencies_hz.clone(), v.clone()));
-                v
-            }
-        };
+        let pred = cache.iter().find(|(f, _)| *f == r.frequencies_hz).map(|(_, v)| v.clone())?;
         let bias = |i: usize| r.estimator_bias.get(i).copied().unwrap_or_default();
         out.push(
             pred.into_iter()
@@ -946,6 +969,31 @@ pub fn predict(subject: &SeatedHumanParameters, effects: &[Applied], values: &[f
         }
     }
     Some(out)
+}
+
+/// Fill `cache` with the body's FRFs on every record's frequency list it lacks: one model
+/// build and one FRF evaluation on the union of the missing lists (records of one rig
+/// share most of their bands), each list then taken from it.
+fn body_frfs_into(core: &SeatedHumanParameters, records: &[Measured], cache: &mut Vec<(Vec<f64>, Vec<Prediction>)>) -> Option<()> {
+    let mut missing: Vec<&[f64]> = Vec::new();
+    for r in records {
+        let list = r.frequencies_hz.as_slice();
+        if !cache.iter().any(|(f, _)| f == list) && !missing.contains(&list) {
+            missing.push(list);
+        }
+    }
+    if missing.is_empty() {
+        return Some(());
+    }
+    let mut union: Vec<f64> = missing.iter().flat_map(|l| l.iter().copied()).collect();
+    union.sort_by(f64::total_cmp);
+    union.dedup();
+    let all = predict_core(core, &union)?;
+    for list in missing {
+        let picked = list.iter().map(|f| union.binary_search_by(|u| u.total_cmp(f)).ok().map(|i| all[i])).collect::<Option<Vec<_>>>()?;
+        cache.push((list.to_vec(), picked));
+    }
+    Some(())
 }
 
 thread_local! {
@@ -1001,9 +1049,9 @@ fn add_tissue_law_change(core: &SeatedHumanParameters, records: &[Measured], out
 }
 
 /// Subject parameters from the dataset's subject.
-pub fn subject_model(mass_kg: f64, height_m: f64, posture: &str, feet_on_seat: bool) -> Result<SeatedHumanParameters, String> {
-    let posture = Posture::from_name(posture).ok_or_else(|| format!("unknown posture '{posture}' (standard, bent-forward, relaxed)"))?;
+pub fn subject_model(mass_kg: f64, height_m: f64, posture: &str, feet_on_seat: bool) -> Result<SeatedHumanParameters, super::CalibrationError> {
+    let posture = Posture::from_name(posture).ok_or_else(|| super::CalibrationError::UnknownPosture(posture.to_string()))?;
     let p = SeatedHumanParameters { body_mass_kg: mass_kg, body_height_m: height_m, posture, feet_on_seat, ..Default::default() };
-    p.validate().map_err(|e| format!("subject: {e}"))?;
+    p.validate().map_err(|e| super::CalibrationError::Subject(e.to_string()))?;
     Ok(p)
 }

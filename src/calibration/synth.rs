@@ -11,6 +11,7 @@
 //! the same anti-alias filter and decimation to f_s.
 
 use super::model::{self, Applied, Effect, Measured, MeasurementChain};
+use super::CalibrationError;
 use nalgebra::Complex;
 use rustfft::FftPlanner;
 use std::f64::consts::PI;
@@ -123,8 +124,8 @@ fn butterworth4_lowpass(f: f64, fc: f64) -> C64 {
 }
 
 /// Generate the records and write `dataset.json` and CSV files into `dir`.
-pub fn write_dataset(cfg: &SynthConfig, dir: &Path) -> Result<Vec<String>, String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+pub fn write_dataset(cfg: &SynthConfig, dir: &Path) -> Result<Vec<String>, CalibrationError> {
+    std::fs::create_dir_all(dir).map_err(|e| CalibrationError::io(dir, e))?;
     let subject = model::subject_model(cfg.mass_kg, cfg.height_m, &cfg.posture, true)?;
     let n = (cfg.duration_s * cfg.sample_rate_hz).round() as usize;
     let fs = cfg.sample_rate_hz;
@@ -137,7 +138,7 @@ pub fn write_dataset(cfg: &SynthConfig, dir: &Path) -> Result<Vec<String>, Strin
     let effects: Vec<Applied> = injected.iter().map(|(a, _)| *a).collect();
     let all: Vec<f64> = cfg.base_values.iter().copied().chain(injected.iter().flat_map(|(_, v)| v.iter().copied())).collect();
     if all.len() != model::all_params(&effects).len() {
-        return Err(format!("the injected effects take {} values, {} given", model::all_params(&effects).len() - cfg.base_values.len(), all.len() - cfg.base_values.len()));
+        return Err(CalibrationError::EffectValues { expected: model::all_params(&effects).len() - cfg.base_values.len(), given: all.len() - cfg.base_values.len() });
     }
     // The body (with the body effects) first; the measurement chain acts on the signals.
     let body: Vec<Applied> = effects.iter().copied().filter(|a| !a.effect.is_measurement()).collect();
@@ -150,7 +151,7 @@ pub fn write_dataset(cfg: &SynthConfig, dir: &Path) -> Result<Vec<String>, Strin
         kinds.push((cfg.levels[0], true));
     }
     let dummy: Vec<Measured> = kinds.iter().map(|(l, _)| Measured { name: String::new(), excitation_rms: Some(*l), time_series: None, frequencies_hz: active_f.clone(), channels: vec![], estimator_bias: vec![] }).collect();
-    let pred = model::predict(&subject, &body, &body_values, &dummy).ok_or("model evaluation failed")?;
+    let pred = model::predict(&subject, &body, &body_values, &dummy).ok_or_else(|| CalibrationError::Model("model evaluation failed".into()))?;
     let static_body = crate::models::seated_human::SeatedHuman::new(&model::core_parameters(&subject, &body, &body_values))
         .ok()
         .and_then(|m| m.static_output("seat_Fz"))
@@ -214,7 +215,7 @@ pub fn write_dataset(cfg: &SynthConfig, dir: &Path) -> Result<Vec<String>, Strin
         "subject": {"mass_kg": cfg.mass_kg, "height_m": cfg.height_m, "posture": cfg.posture, "feet_on_seat": true},
         "records": entries,
     });
-    std::fs::write(dir.join("dataset.json"), serde_json::to_string_pretty(&ds).unwrap()).map_err(|e| e.to_string())?;
+    std::fs::write(dir.join("dataset.json"), serde_json::to_string_pretty(&ds).unwrap()).map_err(|e| CalibrationError::io(&dir.join("dataset.json"), e))?;
     Ok(files)
 }
 
@@ -249,7 +250,7 @@ fn rms(v: &[f64]) -> f64 {
 /// domain, driven by the periodic seat acceleration of spectrum `x` (scaled so that the
 /// anti-alias-filtered seat channel has rms `level`) over two periods, the second kept
 /// (steady state); returns (seat_az, seat_Fz dynamic, head_az) at f_s, without noise.
-fn time_domain_record(subject: &crate::models::seated_human::SeatedHumanParameters, effects: &[Applied], values: &[f64], x: &[C64], active: &[usize], level: f64, fs: f64) -> Result<Vec<Vec<f64>>, String> {
+fn time_domain_record(subject: &crate::models::seated_human::SeatedHumanParameters, effects: &[Applied], values: &[f64], x: &[C64], active: &[usize], level: f64, fs: f64) -> Result<Vec<Vec<f64>>, CalibrationError> {
     use crate::models::seated_human::{SeatedHuman, OUTPUTS, PELVIS_TISSUE_SUBSTEP_S};
     let n = x.len();
     let fine = n * OVERSAMPLING;
@@ -278,9 +279,9 @@ fn time_domain_record(subject: &crate::models::seated_human::SeatedHumanParamete
     inv_fine.process(&mut drive);
     let one: Vec<f64> = drive.iter().map(|v| v.re / n as f64).collect();
     let two: Vec<f64> = one.iter().chain(one.iter()).copied().collect();
-    let model = SeatedHuman::new(&model::core_parameters(subject, effects, values)).map_err(|e| e.to_string())?;
+    let model = SeatedHuman::new(&model::core_parameters(subject, effects, values)).map_err(|e| CalibrationError::Model(e.to_string()))?;
     let outputs = [OUTPUTS.iter().position(|n| *n == "seat_Fz").unwrap(), OUTPUTS.iter().position(|n| *n == "head_az").unwrap()];
-    let response = model.vertical_seat_response(&two, fs * OVERSAMPLING as f64, &outputs, PELVIS_TISSUE_SUBSTEP_S)?;
+    let response = model.vertical_seat_response(&two, fs * OVERSAMPLING as f64, &outputs, PELVIS_TISSUE_SUBSTEP_S).map_err(|e| CalibrationError::Model(e.to_string()))?;
     let mut series = vec![seat.iter().map(|v| v * scale).collect::<Vec<f64>>()];
     for y in response {
         let mut spectrum: Vec<C64> = y[fine..].iter().map(|v| C64::new(*v, 0.0)).collect();
@@ -332,7 +333,7 @@ fn apply_chain(series: &mut [Vec<f64>], fs: f64, chain: &MeasurementChain, level
 
 /// Add sensor noise to a record's channels and write its CSV and its dataset entry.
 #[allow(clippy::too_many_arguments)]
-fn write_record(cfg: &SynthConfig, dir: &Path, r: usize, level: f64, sweep: bool, mut series: Vec<Vec<f64>>, static_seat: f64, rng: &mut Rng, entries: &mut Vec<serde_json::Value>, files: &mut Vec<String>) -> Result<(), String> {
+fn write_record(cfg: &SynthConfig, dir: &Path, r: usize, level: f64, sweep: bool, mut series: Vec<Vec<f64>>, static_seat: f64, rng: &mut Rng, entries: &mut Vec<serde_json::Value>, files: &mut Vec<String>) -> Result<(), CalibrationError> {
     let n = series[0].len();
     let fs = cfg.sample_rate_hz;
     for s in &mut series {
@@ -350,7 +351,7 @@ fn write_record(cfg: &SynthConfig, dir: &Path, r: usize, level: f64, sweep: bool
         }
         text.push('\n');
     }
-    std::fs::write(dir.join(&name), text).map_err(|e| format!("{}: {e}", dir.join(&name).display()))?;
+    std::fs::write(dir.join(&name), text).map_err(|e| CalibrationError::io(&dir.join(&name), e))?;
     entries.push(serde_json::json!({"file": name, "kind": "time_series", "excitation_rms": level, "labels": {"excitation": if sweep {"sine sweep 0.5-20 Hz"} else {"random 0.5-20 Hz"}}}));
     files.push(name);
     Ok(())

@@ -16,10 +16,10 @@ pub struct H1Estimate {
 }
 
 /// Welch H1 of y over x, segment length `nperseg` (power of two not required).
-pub fn h1(x: &[f64], y: &[f64], sample_rate_hz: f64, nperseg: usize) -> Result<H1Estimate, String> {
+pub fn h1(x: &[f64], y: &[f64], sample_rate_hz: f64, nperseg: usize) -> Result<H1Estimate, super::CalibrationError> {
     let n = x.len().min(y.len());
     if nperseg < 16 || n < nperseg {
-        return Err(format!("{n} samples are too few for segments of {nperseg}"));
+        return Err(super::CalibrationError::TooFewSamples { samples: n, segment: nperseg });
     }
     let step = nperseg / 2;
     let window: Vec<f64> = (0..nperseg).map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / nperseg as f64).cos()).collect();

@@ -133,7 +133,7 @@ pub fn run_calibrate(a: &CalibrateArgs, subject: &SeatedHumanParameters, out: &m
         bar.set_position(i as u64);
         bar.set_message(m.to_string());
     })
-    .map_err(err)?;
+    .map_err(|e| err(e.to_string()))?;
     bar.finish_and_clear();
     write_folder_whole(&a.out, |dir| {
         let w = |name: &str, text: String| std::fs::write(dir.join(name), text).map_err(|e| err(format!("{}: {e}", dir.join(name).display())));
@@ -204,7 +204,7 @@ pub fn run_synth(a: &SynthArgs, out: &mut dyn Write) -> Result<(), CliError> {
     cfg.sample_rate_hz = a.sample_rate;
     let mut files = Vec::new();
     write_folder_whole(&a.out, |dir| {
-        files = synth::write_dataset(&cfg, dir).map_err(err)?;
+        files = synth::write_dataset(&cfg, dir).map_err(|e| err(e.to_string()))?;
         Ok(())
     })?;
     writeln!(out, "{} records written to {} (subject {:.1} kg, {:.3} m)", files.len(), a.out.display(), cfg.mass_kg, cfg.height_m).map_err(|e| err(e.to_string()))

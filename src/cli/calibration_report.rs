@@ -128,7 +128,7 @@ fn candidates_section(s: &crate::calibration::Summary) -> String {
 
 /// Residual per band before and after as horizontal bars (relative r.m.s. error).
 fn residual_bars(s: &crate::calibration::Summary) -> String {
-    let bands = |r: &crate::calibration::ResidualAnalysis| -> Vec<(String, f64)> { r.bands.iter().filter_map(|b| Some((b.get("band")?.as_str()?.to_string(), b.get("relative_rms_error")?.as_f64()?))).collect() };
+    let bands = |r: &crate::calibration::ResidualAnalysis| -> Vec<(String, f64)> { r.bands.iter().map(|b| (b.band.to_string(), b.relative_rms_error)).collect() };
     let (before, after) = (bands(&s.residual_before), bands(&s.residual_after));
     let largest = before.iter().chain(&after).map(|b| b.1).fold(1e-9, f64::max);
     let (row_px, width_px) = (22.0, 440.0);
