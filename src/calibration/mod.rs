@@ -69,111 +69,117 @@ pub fn prepare(ds: &data::Dataset, o: &Options) -> Result<(Vec<Measured>, Vec<St
         (0..=n).map(|i| o.f_min_hz * (o.f_max_hz / o.f_min_hz).powf(i as f64 / n as f64)).collect()
     };
     for r in &ds.records {
-        let t = &r.table;
-        match r.kind {
-            data::RecordKind::TimeSeries => {
-                let time = t.column("time").unwrap();
-                let fs = 1.0 / (time[1] - time[0]);
-                let x = t.column("seat_az").unwrap();
-                let mean = x.iter().sum::<f64>() / x.len() as f64;
-                let rms = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / x.len() as f64).sqrt();
-                let nperseg = segment_length(x.len(), fs);
-                let f_top = o.f_max_hz.min(0.4 * fs);
-                let mut channels = Vec::new();
-                let mut band_bins = Vec::new();
-                let mut freqs_common: Option<Vec<f64>> = None;
-                for (name, col) in [("apparent_mass", "seat_Fz"), ("sth", "head_az")] {
-                    let Some(y) = t.column(col) else { continue };
-                    let est = welch::h1(x, y, fs, nperseg).map_err(|e| CalibrationError::record(t.source.to_string(), e.to_string()))?;
-                    let mut f_b = Vec::new();
-                    let mut h_b = Vec::new();
-                    let mut g_b = Vec::new();
-                    let mut v_b = Vec::new();
-                    let mut bins_b: Vec<Vec<usize>> = Vec::new();
-                    let mut rejected = 0;
-                    for w in edges.windows(2) {
-                        if w[0] > f_top {
-                            break;
-                        }
-                        let bins: Vec<usize> = (0..est.frequencies_hz.len()).filter(|&k| est.frequencies_hz[k] >= w[0] && est.frequencies_hz[k] < w[1]).collect();
-                        if bins.is_empty() {
-                            continue;
-                        }
-                        let good: Vec<usize> = bins.iter().copied().filter(|&k| est.coherence[k] >= o.min_coherence).collect();
-                        if good.len() * 2 < bins.len() || good.is_empty() {
-                            rejected += 1;
-                            f_b.push(f64::NAN);
-                            h_b.push(C64::new(0.0, 0.0));
-                            g_b.push(0.0);
-                            v_b.push(0.0);
-                            bins_b.push(Vec::new());
-                            continue;
-                        }
-                        let m = good.len() as f64;
-                        f_b.push(good.iter().map(|&k| est.frequencies_hz[k]).sum::<f64>() / m);
-                        let h = good.iter().map(|&k| est.h[k]).sum::<C64>() / m;
-                        h_b.push(h);
-                        g_b.push(good.iter().map(|&k| est.coherence[k]).sum::<f64>() / m);
-                        // Hann, 50 % overlap: adjacent bins correlate; ~m/1.5 independent bins.
-                        let var = good.iter().map(|&k| welch::relative_variance(est.coherence[k], est.segments) * est.h[k].norm_sqr()).sum::<f64>() / (m * m) * 1.5;
-                        v_b.push(var);
-                        bins_b.push(good);
-                    }
-                    if rejected > 0 {
-                        notes.push(format!("{} {name}: {rejected} band(s) rejected for coherence below {}", r.name, o.min_coherence));
-                    }
-                    freqs_common = Some(match freqs_common {
-                        None => f_b.clone(),
-                        Some(prev) => prev.iter().zip(&f_b).map(|(a, b)| if a.is_nan() || b.is_nan() { f64::NAN } else { *a }).collect(),
-                    });
-                    channels.push((name, h_b, g_b, v_b));
-                    band_bins.push((name.to_string(), bins_b));
-                }
-                let freqs = freqs_common.ok_or_else(|| CalibrationError::record(t.source.to_string(), "no output channel"))?;
-                let keep: Vec<usize> = (0..freqs.len()).filter(|&i| freqs[i].is_finite()).collect();
-                if keep.len() < 5 {
-                    return Err(CalibrationError::record(t.source.to_string(), format!("only {} frequency bands with coherence ≥ {} in {}–{} Hz", keep.len(), o.min_coherence, o.f_min_hz, f_top)));
-                }
-                let band_bins = band_bins.into_iter().map(|(name, bins)| (name, keep.iter().map(|&i| bins[i].clone()).collect())).collect();
-                let time_series = model::TimeSeriesDrive::new(x, fs, nperseg, band_bins, f_top);
-                out.push(Measured {
-                    name: r.name.clone(),
-                    excitation_rms: Some(r.excitation_rms.unwrap_or(rms)),
-                    time_series: Some(time_series),
-                    frequencies_hz: keep.iter().map(|&i| freqs[i]).collect(),
-                    channels: channels
-                        .into_iter()
-                        .map(|(name, h, g, v)| Channel {
-                            name: name.into(),
-                            h: keep.iter().map(|&i| h[i]).collect(),
-                            coherence: Some(keep.iter().map(|&i| g[i]).collect()),
-                            variance: Some(keep.iter().map(|&i| v[i]).collect()),
-                        })
-                        .collect(),
-                    estimator_bias: Vec::new(),
-                });
-            }
-            data::RecordKind::Frf => {
-                let f = t.column("frequency_hz").unwrap();
-                let keep: Vec<usize> = (0..f.len()).filter(|&i| f[i] >= o.f_min_hz * 0.999 && f[i] <= o.f_max_hz * 1.001).collect();
-                if keep.len() < 5 {
-                    return Err(CalibrationError::record(t.source.to_string(), format!("only {} frequencies in {}–{} Hz", keep.len(), o.f_min_hz, o.f_max_hz)));
-                }
-                let mut channels = Vec::new();
-                for name in data::FRF_CHANNELS {
-                    let (Some(m), Some(ph)) = (data::modulus_column(t, name), data::phase_column(t, name)) else { continue };
-                    channels.push(Channel {
-                        name: name.into(),
-                        h: keep.iter().map(|&i| C64::from_polar(m[i], ph[i].to_radians())).collect(),
-                        coherence: None,
-                        variance: None,
-                    });
-                }
-                out.push(Measured { name: r.name.clone(), excitation_rms: r.excitation_rms, time_series: None, frequencies_hz: keep.iter().map(|&i| f[i]).collect(), channels, estimator_bias: Vec::new() });
-            }
-        }
+        out.push(match r.kind {
+            data::RecordKind::TimeSeries => time_series_record(r, o, &edges, &mut notes)?,
+            data::RecordKind::Frf => frf_record(r, o)?,
+        });
     }
     Ok((out, notes))
+}
+
+/// One channel's H1 estimate averaged over the bands between `edges` up to `f_top`: per band
+/// the mean frequency (NaN for a band rejected for coherence), H, coherence, the relative
+/// variance of the mean and the bins averaged; and how many bands were rejected.
+struct ChannelBands {
+    frequencies_hz: Vec<f64>,
+    h: Vec<C64>,
+    coherence: Vec<f64>,
+    variance: Vec<f64>,
+    bins: Vec<Vec<usize>>,
+    rejected: usize,
+}
+
+fn channel_bands(est: &welch::H1Estimate, edges: &[f64], f_top: f64, min_coherence: f64) -> ChannelBands {
+    let mut b = ChannelBands { frequencies_hz: Vec::new(), h: Vec::new(), coherence: Vec::new(), variance: Vec::new(), bins: Vec::new(), rejected: 0 };
+    for w in edges.windows(2) {
+        if w[0] > f_top {
+            break;
+        }
+        let bins: Vec<usize> = (0..est.frequencies_hz.len()).filter(|&k| est.frequencies_hz[k] >= w[0] && est.frequencies_hz[k] < w[1]).collect();
+        if bins.is_empty() {
+            continue;
+        }
+        let good: Vec<usize> = bins.iter().copied().filter(|&k| est.coherence[k] >= min_coherence).collect();
+        if good.len() * 2 < bins.len() || good.is_empty() {
+            b.rejected += 1;
+            b.frequencies_hz.push(f64::NAN);
+            b.h.push(C64::new(0.0, 0.0));
+            b.coherence.push(0.0);
+            b.variance.push(0.0);
+            b.bins.push(Vec::new());
+            continue;
+        }
+        let m = good.len() as f64;
+        b.frequencies_hz.push(good.iter().map(|&k| est.frequencies_hz[k]).sum::<f64>() / m);
+        b.h.push(good.iter().map(|&k| est.h[k]).sum::<C64>() / m);
+        b.coherence.push(good.iter().map(|&k| est.coherence[k]).sum::<f64>() / m);
+        // Hann, 50 % overlap: adjacent bins correlate; ~m/1.5 independent bins.
+        b.variance.push(good.iter().map(|&k| welch::relative_variance(est.coherence[k], est.segments) * est.h[k].norm_sqr()).sum::<f64>() / (m * m) * 1.5);
+        b.bins.push(good);
+    }
+    b
+}
+
+/// A time-series record reduced to band FRFs of seat_Fz and head_az per seat_az, on the
+/// bands where every channel is coherent.
+fn time_series_record(r: &data::Record, o: &Options, edges: &[f64], notes: &mut Vec<String>) -> Result<Measured, CalibrationError> {
+    let t = &r.table;
+    let time = t.column("time").unwrap();
+    let fs = 1.0 / (time[1] - time[0]);
+    let x = t.column("seat_az").unwrap();
+    let mean = x.iter().sum::<f64>() / x.len() as f64;
+    let rms = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / x.len() as f64).sqrt();
+    let nperseg = segment_length(x.len(), fs);
+    let f_top = o.f_max_hz.min(0.4 * fs);
+    let mut channels = Vec::new();
+    let mut freqs_common: Option<Vec<f64>> = None;
+    for (name, col) in [("apparent_mass", "seat_Fz"), ("sth", "head_az")] {
+        let Some(y) = t.column(col) else { continue };
+        let est = welch::h1(x, y, fs, nperseg).map_err(|e| CalibrationError::record(t.source.to_string(), e.to_string()))?;
+        let bands = channel_bands(&est, edges, f_top, o.min_coherence);
+        if bands.rejected > 0 {
+            notes.push(format!("{} {name}: {} band(s) rejected for coherence below {}", r.name, bands.rejected, o.min_coherence));
+        }
+        freqs_common = Some(match freqs_common {
+            None => bands.frequencies_hz.clone(),
+            Some(prev) => prev.iter().zip(&bands.frequencies_hz).map(|(a, b)| if a.is_nan() || b.is_nan() { f64::NAN } else { *a }).collect(),
+        });
+        channels.push((name, bands));
+    }
+    let freqs = freqs_common.ok_or_else(|| CalibrationError::record(t.source.to_string(), "no output channel"))?;
+    let keep: Vec<usize> = (0..freqs.len()).filter(|&i| freqs[i].is_finite()).collect();
+    if keep.len() < 5 {
+        return Err(CalibrationError::record(t.source.to_string(), format!("only {} frequency bands with coherence ≥ {} in {}–{} Hz", keep.len(), o.min_coherence, o.f_min_hz, f_top)));
+    }
+    let kept = |v: &[f64]| -> Vec<f64> { keep.iter().map(|&i| v[i]).collect() };
+    let band_bins = channels.iter().map(|(name, b)| (name.to_string(), keep.iter().map(|&i| b.bins[i].clone()).collect())).collect();
+    Ok(Measured {
+        name: r.name.clone(),
+        excitation_rms: Some(r.excitation_rms.unwrap_or(rms)),
+        time_series: Some(model::TimeSeriesDrive::new(x, fs, nperseg, band_bins, f_top)),
+        frequencies_hz: kept(&freqs),
+        channels: channels
+            .iter()
+            .map(|(name, b)| Channel { name: name.to_string(), h: keep.iter().map(|&i| b.h[i]).collect(), coherence: Some(kept(&b.coherence)), variance: Some(kept(&b.variance)) })
+            .collect(),
+        estimator_bias: Vec::new(),
+    })
+}
+
+/// An FRF record (modulus and phase per frequency) within the analysed band.
+fn frf_record(r: &data::Record, o: &Options) -> Result<Measured, CalibrationError> {
+    let t = &r.table;
+    let f = t.column("frequency_hz").unwrap();
+    let keep: Vec<usize> = (0..f.len()).filter(|&i| f[i] >= o.f_min_hz * 0.999 && f[i] <= o.f_max_hz * 1.001).collect();
+    if keep.len() < 5 {
+        return Err(CalibrationError::record(t.source.to_string(), format!("only {} frequencies in {}–{} Hz", keep.len(), o.f_min_hz, o.f_max_hz)));
+    }
+    let mut channels = Vec::new();
+    for name in data::FRF_CHANNELS {
+        let (Some(m), Some(ph)) = (data::modulus_column(t, name), data::phase_column(t, name)) else { continue };
+        channels.push(Channel { name: name.into(), h: keep.iter().map(|&i| C64::from_polar(m[i], ph[i].to_radians())).collect(), coherence: None, variance: None });
+    }
+    Ok(Measured { name: r.name.clone(), excitation_rms: r.excitation_rms, time_series: None, frequencies_hz: keep.iter().map(|&i| f[i]).collect(), channels, estimator_bias: Vec::new() })
 }
 
 /// Normalisation per channel: √(n_channels · Σ|H|²).
@@ -299,7 +305,6 @@ pub fn analyse_residual(records: &[Measured], pred: &[Vec<Prediction>]) -> Resid
     let (mut fs, mut phs) = (Vec::new(), Vec::new());
     let (mut hf_sum, mut hf_n) = (0.0, 0.0);
     let mut noise = 0.0;
-    let mut per_record = Vec::new();
     // Magnitude/phase statistics on the apparent mass, else on the first channel measured.
     let primary = norms.iter().map(|(n, _)| n.as_str()).find(|n| *n == "apparent_mass").or(norms.first().map(|(n, _)| n.as_str())).unwrap_or("apparent_mass").to_string();
     for (name, norm) in &norms {
@@ -339,33 +344,7 @@ pub fn analyse_residual(records: &[Measured], pred: &[Vec<Prediction>]) -> Resid
         }
         per_channel.push(ChannelResidual { channel: name.clone(), error: (s * norms.len() as f64).sqrt() });
     }
-    let mut levels = Vec::new();
-    let mut peaks = Vec::new();
-    for (rec, p) in records.iter().zip(pred) {
-        for c in &rec.channels {
-            let q: Vec<C64> = p.iter().map(|q| pick(q, &c.name)).collect();
-            let i = (0..c.h.len()).max_by(|&a, &b| c.h[a].norm().total_cmp(&c.h[b].norm())).unwrap();
-            let j = (0..c.h.len()).max_by(|&a, &b| q[a].norm().total_cmp(&q[b].norm())).unwrap();
-            let e: f64 = c.h.iter().zip(&q).map(|(h, q)| (q - h).norm_sqr()).sum::<f64>() / c.h.iter().map(|h| h.norm_sqr()).sum::<f64>();
-            per_record.push(RecordResidual {
-                record: rec.name.clone(),
-                channel: c.name.clone(),
-                excitation_rms: rec.excitation_rms,
-                measured_peak_hz: rec.frequencies_hz[i],
-                measured_peak_modulus: c.h[i].norm(),
-                model_peak_hz: rec.frequencies_hz[j],
-                model_peak_modulus: q[j].norm(),
-                error: e.sqrt(),
-            });
-            if c.name != "apparent_mass" {
-                continue;
-            }
-            if let Some(a) = rec.excitation_rms {
-                levels.push(a.ln());
-                peaks.push(rec.frequencies_hz[i].ln());
-            }
-        }
-    }
+    let (per_record, levels, peaks) = record_residuals(records, pred);
     let level_spread = levels.iter().cloned().fold(f64::NEG_INFINITY, f64::max) - levels.iter().cloned().fold(f64::INFINITY, f64::min);
     let peak_exp = if levels.len() >= 2 && level_spread > 0.3 { Some(regression_slope(&levels, &peaks)) } else { None };
     let band_names = ["< 2 Hz", "2–4 Hz", "4–8 Hz", "8–16 Hz", "> 16 Hz"];
@@ -391,6 +370,39 @@ pub fn analyse_residual(records: &[Measured], pred: &[Vec<Prediction>]) -> Resid
         noise_error: noise.sqrt(),
         largest_misfit: format!("{largest}, mostly in {kind} (|ln ratio| rms {mag:.3}, phase rms {ph:.1}°)"),
     }
+}
+
+/// Per record and channel where measurement and model peak and the error; with the
+/// ln(excitation rms) and ln(measured apparent-mass peak frequency) of the records that give
+/// a level (the regression of [`ResidualAnalysis::peak_frequency_level_exponent`]).
+fn record_residuals(records: &[Measured], pred: &[Vec<Prediction>]) -> (Vec<RecordResidual>, Vec<f64>, Vec<f64>) {
+    let (mut per_record, mut levels, mut peaks) = (Vec::new(), Vec::new(), Vec::new());
+    for (rec, p) in records.iter().zip(pred) {
+        for c in &rec.channels {
+            let q: Vec<C64> = p.iter().map(|q| pick(q, &c.name)).collect();
+            let i = (0..c.h.len()).max_by(|&a, &b| c.h[a].norm().total_cmp(&c.h[b].norm())).unwrap();
+            let j = (0..c.h.len()).max_by(|&a, &b| q[a].norm().total_cmp(&q[b].norm())).unwrap();
+            let e: f64 = c.h.iter().zip(&q).map(|(h, q)| (q - h).norm_sqr()).sum::<f64>() / c.h.iter().map(|h| h.norm_sqr()).sum::<f64>();
+            per_record.push(RecordResidual {
+                record: rec.name.clone(),
+                channel: c.name.clone(),
+                excitation_rms: rec.excitation_rms,
+                measured_peak_hz: rec.frequencies_hz[i],
+                measured_peak_modulus: c.h[i].norm(),
+                model_peak_hz: rec.frequencies_hz[j],
+                model_peak_modulus: q[j].norm(),
+                error: e.sqrt(),
+            });
+            if c.name != "apparent_mass" {
+                continue;
+            }
+            if let Some(a) = rec.excitation_rms {
+                levels.push(a.ln());
+                peaks.push(rec.frequencies_hz[i].ln());
+            }
+        }
+    }
+    (per_record, levels, peaks)
 }
 
 /// One accepted effect of the final model (`summary.json` → `effects`).
