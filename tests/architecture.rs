@@ -31,11 +31,8 @@ const FRONT_END_CRATES: &[&str] = &["clap", "plotters"];
 /// The floor from which [`FRONT_END_CRATES`] may be used.
 const FRONT_END_FLOOR: &str = "cli";
 
-/// Known crossings still to be removed, each with its reason: (file, what it uses).
-/// `calibration::model`'s `SensorChannel` and `Effect` derive `clap::ValueEnum` (under the
-/// `cli` feature); they move out with the typed calibration (issue 13, step 2), which
-/// rewrites that file.
-const PENDING: &[(&str, &str)] = &[("src/calibration/model.rs", "clap")];
+/// Known crossings still to be removed, each with its reason: (file, what it uses). None now.
+const PENDING: &[(&str, &str)] = &[];
 
 /// The floor index of a top-level module, `None` if no floor holds it.
 fn floor_of(module: &str) -> Option<usize> {

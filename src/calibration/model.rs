@@ -100,8 +100,6 @@ pub const BASE_PARAMETERS: usize = BaseParameter::ALL.len();
 /// the ratios with a force in the numerator (apparent mass, spine transfer), and the same
 /// effect on the acceleration channel divides every ratio (the H1 estimate is Y/(B·A)).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
-#[cfg_attr(feature = "cli", value(rename_all = "snake_case"))]
 #[serde(rename_all = "snake_case")]
 pub enum SensorChannel {
     /// The load cells (seat_Fz, feet_Fz).
@@ -122,8 +120,6 @@ impl SensorChannel {
 
 /// The effect library (see docs/calibration.md for the physics of each element).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
-#[cfg_attr(feature = "cli", value(rename_all = "snake_case"))]
 #[serde(rename_all = "snake_case")]
 pub enum Effect {
     /// Base model only.

@@ -81,6 +81,53 @@ pub struct SynthArgs {
     pub no_sweep: bool,
 }
 
+/// `--effect`, `--effects`: the library's names, each with a line of help (the
+/// calibration library knows no command line).
+impl clap::ValueEnum for Effect {
+    fn value_variants<'a>() -> &'a [Self] {
+        const CHOICES: [Effect; 1 + Effect::LIBRARY.len()] = {
+            let mut all = [Effect::None; 1 + Effect::LIBRARY.len()];
+            let mut i = 0;
+            while i < Effect::LIBRARY.len() {
+                all[i + 1] = Effect::LIBRARY[i];
+                i += 1;
+            }
+            all
+        };
+        &CHOICES
+    }
+
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        let help = match self {
+            Effect::None => "base model only",
+            Effect::TissueViscoelasticity => "dashpots in parallel with the lumbar discs",
+            Effect::AmplitudeNonlinearity => "amplitude-dependent pelvis–seat tissue (softening or hardening; time domain)",
+            Effect::SeatContactCompliance => "a seat cushion (spring ∥ damper, top plate mass) under the pelvis",
+            Effect::SupportContact => "backrest or hand contact: a spring from torso to the seat frame",
+            Effect::MeasurementMass => "uncancelled fixture mass above the force plate",
+            Effect::MeasurementDelay => "delay of one channel of the measurement chain",
+            Effect::SensorFilter => "2nd-order Butterworth low-pass in one channel of the measurement chain",
+            Effect::MeasurementGain => "sensitivity error of one channel (gain 0.8–1.25)",
+        };
+        Some(clap::builder::PossibleValue::new(self.name()).help(help))
+    }
+}
+
+/// `--channel`, `--channels`: the sensor of the measurement chain an effect sits in.
+impl clap::ValueEnum for SensorChannel {
+    fn value_variants<'a>() -> &'a [Self] {
+        &SensorChannel::ALL
+    }
+
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        let help = match self {
+            SensorChannel::Force => "the load cells (seat_Fz, feet_Fz)",
+            SensorChannel::Acceleration => "the seat accelerometer (seat_az)",
+        };
+        Some(clap::builder::PossibleValue::new(self.name()).help(help))
+    }
+}
+
 fn err(s: impl Into<String>) -> CliError {
     CliError(s.into())
 }
