@@ -135,22 +135,23 @@ pub struct SignalTable {
     pub columns: Vec<(String, Vec<f64>)>,
 }
 
-/// Parse `time,<name>,…` CSV text; the time step must be constant within 10⁻⁶ relative.
+/// Parse `time,<name>,…` CSV text (read by [`crate::tabular`]: BOM, quoting, `,`/`;`/tab);
+/// the time step must be constant within 10⁻⁶ relative.
 pub fn parse_signal_table(source: &str, text: &str) -> Result<SignalTable, String> {
-    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
-    let (_, header) = lines.next().ok_or_else(|| format!("{source}: empty file"))?;
-    let names: Vec<String> = header.split(',').map(|s| s.trim().trim_matches('"').to_string()).collect();
-    let time_index = names.iter().position(|n| n == "time").ok_or_else(|| format!("{source}:1: no 'time' column"))?;
+    use crate::tabular::{self, TabularError};
+    let table = tabular::read(source, text, tabular::Options::default()).map_err(|e| match e {
+        TabularError::Empty { .. } => format!("{source}: empty file"),
+        TabularError::Ragged { line, fields, expected, .. } => format!("{source}:{line}: {fields} fields, header has {expected}"),
+        other => other.to_string(),
+    })?;
+    let names = table.header.clone();
+    let time_index = names.iter().position(|n| n == "time").ok_or_else(|| format!("{source}:{}: no 'time' column", table.header_line))?;
     let mut values: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
-    for (i, line) in lines {
-        let fields: Vec<&str> = line.split(',').collect();
-        if fields.len() != names.len() {
-            return Err(format!("{source}:{}: {} fields, header has {}", i + 1, fields.len(), names.len()));
-        }
-        for (column, field) in fields.iter().enumerate() {
-            let v: f64 = field.trim().parse().map_err(|_| format!("{source}:{}: column {}: not a number: '{field}'", i + 1, column + 1))?;
+    for (row, r) in table.rows.iter().enumerate() {
+        for (column, field) in r.fields.iter().enumerate() {
+            let v = table.number(row, column).map_err(|_| format!("{source}:{}: column {}: not a number: '{field}'", r.line, column + 1))?;
             if !v.is_finite() {
-                return Err(format!("{source}:{}: column {}: not finite", i + 1, column + 1));
+                return Err(format!("{source}:{}: column {}: not finite", r.line, column + 1));
             }
             values[column].push(v);
         }

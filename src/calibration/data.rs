@@ -98,13 +98,13 @@ pub struct Dataset {
 
 pub const TIME_SERIES_CHANNELS: [&str; 7] = ["seat_az", "seat_ax", "seat_Fz", "seat_Fx", "feet_Fz", "head_az", "head_ax"];
 
-/// Parse a CSV with a header row. Empty cells and `nan` are kept as NaN (reported by the
-/// caller); anything else that is not a number is an error naming line and column.
+/// Parse a CSV with a header row (read by [`crate::tabular`]: BOM, quoting, `,`/`;`/tab,
+/// `#` comment lines). Empty cells and `nan` are kept as NaN (reported by the caller);
+/// anything else that is not a number is an error naming line and column.
 pub fn parse_csv(source: &str, text: &str) -> Result<Table, String> {
-    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-    let (header_index, header) = lines.next().ok_or_else(|| format!("{source}: empty file (expected a header row)"))?;
-    let header_line = header_index + 1;
-    let names: Vec<String> = header.split(',').map(|s| s.trim().trim_matches('"').to_string()).collect();
+    let table = crate::tabular::read(source, text, crate::tabular::Options { comments: true }).map_err(|e| e.to_string())?;
+    let header_line = table.header_line;
+    let names = table.header.clone();
     for (c, n) in names.iter().enumerate() {
         if n.is_empty() {
             return Err(format!("{source}: line {header_line}, column {}: empty column name", c + 1));
@@ -118,22 +118,12 @@ pub fn parse_csv(source: &str, text: &str) -> Result<Table, String> {
     }
     let mut columns = vec![Vec::new(); names.len()];
     let mut row_lines = Vec::new();
-    for (i, line) in lines {
-        let cells: Vec<&str> = line.split(',').collect();
-        if cells.len() != names.len() {
-            let column = cells.len().min(names.len()) + 1;
-            return Err(format!("{source}: line {}, column {column}: {} fields, the header has {}", i + 1, cells.len(), names.len()));
-        }
-        row_lines.push(i + 1);
-        for (c, cell) in cells.iter().enumerate() {
-            let t = cell.trim();
-            let v = if t.is_empty() || t.eq_ignore_ascii_case("nan") {
-                f64::NAN
-            } else {
-                t.parse::<f64>().map_err(|_| format!("{source}: line {}, column {} ('{}'): '{t}' is not a number", i + 1, c + 1, names[c]))?
-            };
+    for (row, r) in table.rows.iter().enumerate() {
+        row_lines.push(r.line);
+        for (c, cell) in r.fields.iter().enumerate() {
+            let v = if cell.is_empty() || cell.eq_ignore_ascii_case("nan") { f64::NAN } else { table.number(row, c).map_err(|e| e.to_string())? };
             if v.is_infinite() {
-                return Err(format!("{source}: line {}, column {} ('{}'): infinite value", i + 1, c + 1, names[c]));
+                return Err(format!("{source}: line {}, column {} ('{}'): infinite value", r.line, c + 1, names[c]));
             }
             columns[c].push(v);
         }

@@ -2,6 +2,7 @@
 //! and column.
 
 use super::CliError;
+use crate::tabular::{self, TabularError};
 use std::path::Path;
 
 /// Input columns the tool accepts besides `time`.
@@ -31,13 +32,17 @@ pub fn read_input_table(path: &Path) -> Result<InputTable, CliError> {
 }
 
 /// Parse CSV text: a header `time,seat_az[,seat_ax,floor_ax,floor_az]` (any order,
-/// `time` and `seat_az` required), then one row of numbers per sample. Blank lines are
-/// skipped. Time must be finite and strictly increasing, values finite.
+/// `time` and `seat_az` required), then one row of numbers per sample, read by
+/// [`crate::tabular`] (BOM, quoting, `,`/`;`/tab). Blank lines are skipped. Time must be
+/// finite and strictly increasing, values finite.
 pub fn parse_input_table(source: &str, text: &str) -> Result<InputTable, CliError> {
     let fail = |line: usize, message: String| CliError(format!("{source}:{line}: {message}"));
-    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())).filter(|(_, l)| !l.is_empty());
-    let (header_line, header) = lines.next().ok_or_else(|| CliError(format!("{source}: empty file, expected a header line")))?;
-    let names: Vec<String> = header.split(',').map(|s| s.trim().trim_matches('"').to_string()).collect();
+    let table = tabular::read(source, text, tabular::Options::default()).map_err(|e| match e {
+        TabularError::Empty { .. } => CliError(format!("{source}: empty file, expected a header line")),
+        TabularError::Ragged { line, fields, expected, .. } => fail(line, format!("{fields} fields, the header has {expected}")),
+        other => CliError(other.to_string()),
+    })?;
+    let (header_line, names) = (table.header_line, &table.header);
     let mut time_column = None;
     let mut input_columns: Vec<(usize, String)> = Vec::new();
     for (i, name) in names.iter().enumerate() {
@@ -66,15 +71,12 @@ pub fn parse_input_table(source: &str, text: &str) -> Result<InputTable, CliErro
 
     let mut times_s: Vec<f64> = Vec::new();
     let mut values: Vec<Vec<f64>> = vec![Vec::new(); input_columns.len()];
-    for (line, row) in lines {
-        let fields: Vec<&str> = row.split(',').map(str::trim).collect();
-        if fields.len() != names.len() {
-            return Err(fail(line, format!("{} fields, the header has {}", fields.len(), names.len())));
-        }
+    for (row, tabular::Row { line, fields }) in table.rows.iter().enumerate() {
+        let line = *line;
         let number = |i: usize| -> Result<f64, CliError> {
-            let field = fields[i];
-            let v: f64 = field
-                .parse()
+            let field = &fields[i];
+            let v = table
+                .number(row, i)
                 .map_err(|_| fail(line, format!("column {} ({}): '{field}' is not a number", i + 1, names[i])))?;
             if !v.is_finite() {
                 return Err(fail(line, format!("column {} ({}): '{field}' is not finite", i + 1, names[i])));
