@@ -1,7 +1,10 @@
-//! Just enough of an FMI 2.0 `modelDescription.xml` for packaging and documentation.
+//! Just enough of an FMI 2.0 `modelDescription.xml` for packaging and documentation, read
+//! with the serde structs build.rs checks the descriptions with (one reader, one spelling of
+//! each element).
 
-use quick_xml::events::{BytesStart, Event};
-use quick_xml::Reader;
+#[path = "../../src/model_description_schema.rs"]
+mod schema;
+
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -11,10 +14,8 @@ pub struct ModelInfo {
     pub model_name: String,
     pub guid: String,
     pub description: String,
-    pub generation_tool: String,
     /// `modelIdentifier` of the CoSimulation element.
     pub model_identifier: String,
-    pub has_model_exchange: bool,
     /// Attributes of the CoSimulation element (capability flags).
     pub co_simulation: BTreeMap<String, String>,
     pub default_experiment: BTreeMap<String, String>,
@@ -40,19 +41,6 @@ pub struct Variable {
     pub max: String,
 }
 
-fn attributes(e: &BytesStart) -> crate::Result<BTreeMap<String, String>> {
-    let mut map = BTreeMap::new();
-    for attr in e.attributes() {
-        let attr = attr.map_err(|err| format!("bad XML attribute: {err}"))?;
-        let key = attr.key.as_ref().to_string();
-        let value = quick_xml::escape::unescape(&attr.value)
-            .map_err(|err| format!("bad XML attribute value of {key}: {err}"))?
-            .into_owned();
-        map.insert(key, value);
-    }
-    Ok(map)
-}
-
 impl ModelInfo {
     pub fn from_path(path: &Path) -> crate::Result<ModelInfo> {
         let text = std::fs::read_to_string(path)
@@ -60,90 +48,43 @@ impl ModelInfo {
         ModelInfo::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
     }
 
+    /// The description read by the serde structs build.rs checks with, then flattened to
+    /// text for the pages and the packaging.
     pub fn parse(text: &str) -> crate::Result<ModelInfo> {
-        let mut reader = Reader::from_str(text);
-        let mut info = ModelInfo::default();
-        let mut in_variable = false;
-        let mut in_enumeration_type: Option<usize> = None;
-        let mut simple_type_name = String::new();
-        loop {
-            let event = reader
-                .read_event()
-                .map_err(|e| format!("XML error at byte {}: {e}", reader.error_position()))?;
-            let (e, is_empty) = match &event {
-                Event::Start(e) => (e, false),
-                Event::Empty(e) => (e, true),
-                Event::End(e) => {
-                    match e.name().as_ref() {
-                        "ScalarVariable" => in_variable = false,
-                        "SimpleType" => in_enumeration_type = None,
-                        _ => {}
-                    }
-                    continue;
+        let document: schema::XmlModelDescription =
+            quick_xml::de::from_str(text).map_err(|e| format!("not a valid FMI 2.0 model description: {e}"))?;
+        if document.fmi_version != "2.0" {
+            return Err(format!("fmiVersion is {:?}, expected \"2.0\"", document.fmi_version));
+        }
+        let co_simulation = document.co_simulation.as_ref().filter(|c| !c.model_identifier.is_empty());
+        let co_simulation = co_simulation.ok_or("no CoSimulation element with a modelIdentifier")?;
+        let mut capabilities: BTreeMap<String, String> =
+            co_simulation.capabilities().into_iter().map(|(k, v)| (k.to_string(), v.to_string())).collect();
+        capabilities.insert("modelIdentifier".into(), co_simulation.model_identifier.clone());
+        let mut default_experiment = BTreeMap::new();
+        if let Some(d) = &document.default_experiment {
+            let attributes = [("startTime", &d.start_time), ("stopTime", &d.stop_time), ("tolerance", &d.tolerance), ("stepSize", &d.step_size)];
+            for (name, value) in attributes {
+                if let Some(v) = value {
+                    default_experiment.insert(name.to_string(), v.clone());
                 }
-                Event::Eof => break,
-                _ => continue,
-            };
-            let a = attributes(e)?;
-            let get = |k: &str| a.get(k).cloned().unwrap_or_default();
-            match e.name().as_ref() {
-                "fmiModelDescription" => {
-                    info.fmi_version = get("fmiVersion");
-                    info.model_name = get("modelName");
-                    info.guid = get("guid");
-                    info.description = get("description");
-                    info.generation_tool = get("generationTool");
-                }
-                "CoSimulation" => {
-                    info.model_identifier = get("modelIdentifier");
-                    info.co_simulation = a.clone();
-                }
-                "ModelExchange" => info.has_model_exchange = true,
-                "DefaultExperiment" => info.default_experiment = a.clone(),
-                "SimpleType" => simple_type_name = get("name"),
-                "Enumeration" if !in_variable => {
-                    info.enumerations.push((simple_type_name.clone(), Vec::new()));
-                    in_enumeration_type = Some(info.enumerations.len() - 1);
-                }
-                "Item" => {
-                    if let Some(i) = in_enumeration_type {
-                        info.enumerations[i].1.push((get("name"), get("value")));
-                    }
-                }
-                "ScalarVariable" => {
-                    info.variables.push(Variable {
-                        name: get("name"),
-                        value_reference: get("valueReference"),
-                        description: get("description"),
-                        causality: a.get("causality").cloned().unwrap_or("local".into()),
-                        variability: a.get("variability").cloned().unwrap_or("continuous".into()),
-                        initial: get("initial"),
-                        ..Variable::default()
-                    });
-                    in_variable = !is_empty;
-                }
-                name @ ("Real" | "Integer" | "Boolean" | "String" | "Enumeration")
-                    if in_variable =>
-                {
-                    if let Some(v) = info.variables.last_mut() {
-                        v.type_name = name.to_string();
-                        v.declared_type = get("declaredType");
-                        v.start = get("start");
-                        v.unit = get("unit");
-                        v.min = get("min");
-                        v.max = get("max");
-                    }
-                }
-                _ => {}
             }
         }
-        if info.fmi_version != "2.0" {
-            return Err(format!("fmiVersion is {:?}, expected \"2.0\"", info.fmi_version));
-        }
-        if info.model_identifier.is_empty() {
-            return Err("no CoSimulation element with a modelIdentifier".into());
-        }
-        Ok(info)
+        let simple_types = document.type_definitions.iter().flat_map(|t| &t.simple_types);
+        let enumerations = simple_types
+            .filter_map(|t| t.enumeration.as_ref().map(|e| (t.name.clone(), e.items.iter().map(|i| (i.name.clone(), i.value.clone())).collect())))
+            .collect();
+        Ok(ModelInfo {
+            fmi_version: document.fmi_version.clone(),
+            model_name: document.model_name.clone().unwrap_or_default(),
+            guid: document.guid.clone(),
+            description: document.description.clone().unwrap_or_default(),
+            model_identifier: co_simulation.model_identifier.clone(),
+            co_simulation: capabilities,
+            default_experiment,
+            enumerations,
+            variables: document.model_variables.variables.iter().map(variable).collect(),
+        })
     }
 
     pub fn variable(&self, name: &str) -> Option<&Variable> {
@@ -160,6 +101,38 @@ impl ModelInfo {
     }
 }
 
+/// One variable as text: its type element's attributes, FMI's defaults for causality and
+/// variability.
+fn variable(v: &schema::XmlScalarVariable) -> Variable {
+    let typed = [("Real", &v.real), ("Integer", &v.integer), ("Boolean", &v.boolean), ("String", &v.string), ("Enumeration", &v.enumeration)];
+    let (type_name, attributes) = typed.into_iter().find_map(|(n, a)| a.as_ref().map(|a| (n, a))).unwrap_or(("", &EMPTY));
+    let text = |a: &Option<String>| a.clone().unwrap_or_default();
+    Variable {
+        name: v.name.clone(),
+        value_reference: v.value_reference.clone(),
+        description: text(&v.description),
+        causality: v.causality.clone().unwrap_or("local".into()),
+        variability: v.variability.clone().unwrap_or("continuous".into()),
+        initial: text(&v.initial),
+        type_name: type_name.to_string(),
+        declared_type: text(&attributes.declared_type),
+        start: text(&attributes.start),
+        unit: text(&attributes.unit),
+        min: text(&attributes.min),
+        max: text(&attributes.max),
+    }
+}
+
+const EMPTY: schema::XmlTypeAttributes = schema::XmlTypeAttributes {
+    declared_type: None,
+    unit: None,
+    display_unit: None,
+    start: None,
+    min: None,
+    max: None,
+    derivative: None,
+};
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -173,6 +146,7 @@ mod tests {
     <ScalarVariable name="p" valueReference="4" causality="parameter" variability="fixed"><Enumeration declaredType="P" start="1"/></ScalarVariable>
     <ScalarVariable name="y" valueReference="5" causality="output"><Real/></ScalarVariable>
   </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="3"/></Outputs></ModelStructure>
 </fmiModelDescription>"#;
 
     #[test]
