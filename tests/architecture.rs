@@ -11,7 +11,9 @@ use std::path::{Path, PathBuf};
 /// any module on a lower floor, never from a higher floor nor sideways from another module
 /// of its own floor. `bin` is `src/bin/` (the `seated-human` executable).
 const FLOORS: &[(&str, &[&str])] = &[
-    ("numerics", &["numerics"]),
+    // The leaves: numerics, the one CSV reader and the modelDescription.xml schema that
+    // build.rs and xtask include (not a module of the library).
+    ("numerics, tabular, model_description_schema", &["numerics", "tabular", "model_description_schema"]),
     ("mechanics", &["mechanics"]),
     ("analysis, assessment", &["analysis", "assessment"]),
     ("models", &["models"]),
@@ -276,7 +278,12 @@ fn the_floors_are_written_in_architecture_md() {
     let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("ARCHITECTURE.md")).unwrap();
     for (name, modules) in FLOORS {
         for module in *modules {
-            let shown = if *module == "bin" { "src/bin/".to_string() } else { format!("src/{module}/") };
+            let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+            let shown = match *module {
+                "bin" => "src/bin/".to_string(),
+                m if root.join(format!("{m}.rs")).is_file() => format!("src/{m}.rs"),
+                m => format!("src/{m}/"),
+            };
             assert!(text.contains(&shown), "ARCHITECTURE.md does not show {shown} (floor {name})");
         }
     }
