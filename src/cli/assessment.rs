@@ -175,46 +175,153 @@ fn summary_json(s: &crate::assessment::metrics::Summary) -> serde_json::Value {
 
 /// The evaluation of `table` as JSON (see [`AssessArgs`]).
 pub fn assessment_json(args: &AssessArgs, table: &SignalTable) -> Result<serde_json::Value, String> {
-    use crate::assessment::iso2631_5::{self, Population};
-    use crate::assessment::metrics;
-    use crate::assessment::weight;
     let fs = table.sample_rate_hz;
     let samples = table.columns.first().map_or(0, |c| c.1.len());
     let skip = (args.settle * fs).round() as usize;
     if skip >= samples {
         return Err(format!("--settle {} s leaves no samples of {}", args.settle, samples));
     }
-    let measured_s = (samples - skip) as f64 / fs;
-    let exposure_s = args.exposure_hours * 3600.0;
-    let weightings = args.weighting.clone();
-    let column = |name: &str| {
-        table.columns.iter().find(|(n, _)| n == name).map(|(_, v)| v.as_slice()).ok_or_else(|| format!("no column '{name}' in {}", args.input.display()))
-    };
-    let evaluate = |w: Weighting, x: &[f64]| {
-        let weighted = weight(w, x, fs);
-        let tail = weighted[skip..].to_vec();
-        (metrics::summary(&tail, fs), tail)
-    };
+    let run = Evaluation { args, table, fs, skip, measured_s: (samples - skip) as f64 / fs, exposure_s: args.exposure_hours * 3600.0 };
+    let (bands, moduli) = weighting_moduli_json(&args.weighting, fs);
+    let mut out = serde_json::json!({
+        "source": args.input.display().to_string(),
+        "sample_rate_hz": fs,
+        "samples": samples,
+        "settle_s": skip as f64 / fs,
+        "measured_s": run.measured_s,
+        "signals": run.signals_json(),
+        "band_frequencies_hz": bands,
+        "weighting_moduli": moduli,
+    });
+    if args.x.is_some() || args.y.is_some() || args.z.is_some() {
+        out["vector_sum"] = run.vector_sum_json()?;
+    }
+    if let (Some(name), Some(static_force)) = (&args.l5s1, args.l5s1_static) {
+        out["iso2631_5_l5s1"] = run.l5s1_dose_json(name, static_force)?;
+    }
+    if let Some(name) = args.spine.as_ref().or(args.z.as_ref()) {
+        out["iso2631_5"] = run.spine_dose_json(name)?;
+    }
+    Ok(out)
+}
 
-    let mut signals = serde_json::Map::new();
-    for (name, x) in &table.columns {
-        let mut per_weighting = serde_json::Map::new();
-        for &w in &weightings {
-            let (s, tail) = evaluate(w, x);
-            let mut entry = summary_json(&s);
-            if args.series {
-                entry["weighted"] = serde_json::json!(tail);
-                entry["running_rms"] = serde_json::json!(metrics::running_rms(&tail, fs, 1.0));
-            }
-            per_weighting.insert(w.name().to_string(), entry);
-        }
-        signals.insert(name.clone(), serde_json::Value::Object(per_weighting));
+/// One table after the settling time, shared by the parts of [`assessment_json`].
+struct Evaluation<'a> {
+    args: &'a AssessArgs,
+    table: &'a SignalTable,
+    fs: f64,
+    /// Samples dropped at the start (`--settle`).
+    skip: usize,
+    measured_s: f64,
+    exposure_s: f64,
+}
+
+impl Evaluation<'_> {
+    fn column(&self, name: &str) -> Result<&[f64], String> {
+        self.table.columns.iter().find(|(n, _)| n == name).map(|(_, v)| v.as_slice()).ok_or_else(|| format!("no column '{name}' in {}", self.args.input.display()))
     }
 
-    // weighting moduli at the 1/3-octave bands 10^(n/10) Hz, n = -20 … 20
+    /// The weighted signal after settling, and its metrics.
+    fn evaluate(&self, w: Weighting, x: &[f64]) -> (crate::assessment::metrics::Summary, Vec<f64>) {
+        let weighted = crate::assessment::weight(w, x, self.fs);
+        let tail = weighted[self.skip..].to_vec();
+        (crate::assessment::metrics::summary(&tail, self.fs), tail)
+    }
+
+    /// Every column under every weighting.
+    fn signals_json(&self) -> serde_json::Map<String, serde_json::Value> {
+        let mut signals = serde_json::Map::new();
+        for (name, x) in &self.table.columns {
+            let mut per_weighting = serde_json::Map::new();
+            for &w in &self.args.weighting {
+                let (s, tail) = self.evaluate(w, x);
+                let mut entry = summary_json(&s);
+                if self.args.series {
+                    entry["weighted"] = serde_json::json!(tail);
+                    entry["running_rms"] = serde_json::json!(crate::assessment::metrics::running_rms(&tail, self.fs, 1.0));
+                }
+                per_weighting.insert(w.name().to_string(), entry);
+            }
+            signals.insert(name.clone(), serde_json::Value::Object(per_weighting));
+        }
+        signals
+    }
+
+    /// ISO 2631-1 vector sum and daily exposure of the x, y, z columns.
+    fn vector_sum_json(&self) -> Result<serde_json::Value, String> {
+        use crate::assessment::metrics;
+        let args = self.args;
+        let axes = [(&args.x, Weighting::Wd), (&args.y, Weighting::Wd), (&args.z, Weighting::Wk)];
+        let mut rms = [0.0; 3];
+        let mut vdv = [0.0; 3];
+        for (i, (name, w)) in axes.iter().enumerate() {
+            if let Some(name) = name {
+                let (s, _) = self.evaluate(*w, self.column(name)?);
+                rms[i] = s.rms;
+                vdv[i] = s.vdv;
+            }
+        }
+        let daily = metrics::daily_exposure(rms, vdv, self.measured_s, self.exposure_s);
+        Ok(serde_json::json!({
+            "weightings": ["Wd", "Wd", "Wk"],
+            "k": metrics::K_HEALTH,
+            "rms": rms,
+            "vdv": vdv,
+            "a_v": metrics::vector_sum(rms, metrics::K_HEALTH),
+            "a8": daily.a8,
+            "daily_vdv": daily.vdv,
+            "a8_level": format!("{:?}", daily.a8_level),
+            "vdv_level": format!("{:?}", daily.vdv_level),
+        }))
+    }
+
+    /// ISO 2631-5 daily dose and risk of a dose `dz` measured over the run.
+    fn daily_risk(&self, dz: f64) -> (f64, crate::assessment::iso2631_5::Risk) {
+        use crate::assessment::iso2631_5::{self, Population};
+        let args = self.args;
+        let dzd = iso2631_5::daily_dose(dz, self.measured_s, self.exposure_s);
+        (dzd, iso2631_5::risk(dzd, Population::of(args.sex), args.days_per_year, args.start_age, args.years))
+    }
+
+    /// ISO 2631-5 dose from a column of L5/S1 compression force.
+    fn l5s1_dose_json(&self, name: &str, static_force: f64) -> Result<serde_json::Value, String> {
+        let force = &self.column(name)?[self.skip..];
+        let dz = crate::assessment::iso2631_5::dose_from_force(force, static_force);
+        let (dzd, risk) = self.daily_risk(dz);
+        Ok(serde_json::json!({
+            "column": name, "static_force": static_force, "dz": dz, "dzd": dzd, "s_d": risk.s_d, "r": risk.r, "p": risk.p,
+        }))
+    }
+
+    /// ISO 2631-5 dose from the seat's vertical acceleration through the lumbar response.
+    fn spine_dose_json(&self, name: &str) -> Result<serde_json::Value, String> {
+        use crate::assessment::iso2631_5;
+        let response = iso2631_5::lumbar_response(self.column(name)?, self.fs)[self.skip..].to_vec();
+        let peaks = iso2631_5::positive_peaks(&response);
+        let dz = iso2631_5::dose_from_peaks(&peaks);
+        let (dzd, risk) = self.daily_risk(dz);
+        let mut entry = serde_json::json!({
+            "column": name,
+            "peaks": peaks.len(),
+            "dz": dz,
+            "dzd": dzd,
+            "s_d": risk.s_d,
+            "r": risk.r,
+            "p": risk.p,
+        });
+        if self.args.series {
+            entry["response"] = serde_json::json!(response);
+        }
+        Ok(entry)
+    }
+}
+
+/// The weighting moduli at the 1/3-octave bands 10^(n/10) Hz, n = -20 … 20: the band
+/// frequencies and, per weighting, the analogue and digital moduli.
+fn weighting_moduli_json(weightings: &[Weighting], fs: f64) -> (Vec<f64>, serde_json::Map<String, serde_json::Value>) {
     let bands: Vec<f64> = (-20..=20).map(|n| 10f64.powf(n as f64 / 10.0)).collect();
     let mut moduli = serde_json::Map::new();
-    for &w in &weightings {
+    for &w in weightings {
         let filter = w.filter(fs);
         let digital: Vec<Option<f64>> = bands.iter().map(|&f| (f < 0.5 * fs).then(|| filter.response(f, fs).norm())).collect();
         moduli.insert(
@@ -226,74 +333,7 @@ pub fn assessment_json(args: &AssessArgs, table: &SignalTable) -> Result<serde_j
             }),
         );
     }
-
-    let mut out = serde_json::json!({
-        "source": args.input.display().to_string(),
-        "sample_rate_hz": fs,
-        "samples": samples,
-        "settle_s": skip as f64 / fs,
-        "measured_s": measured_s,
-        "signals": signals,
-        "band_frequencies_hz": bands,
-        "weighting_moduli": moduli,
-    });
-
-    if args.x.is_some() || args.y.is_some() || args.z.is_some() {
-        let axes = [(&args.x, Weighting::Wd), (&args.y, Weighting::Wd), (&args.z, Weighting::Wk)];
-        let mut rms = [0.0; 3];
-        let mut vdv = [0.0; 3];
-        for (i, (name, w)) in axes.iter().enumerate() {
-            if let Some(name) = name {
-                let (s, _) = evaluate(*w, column(name)?);
-                rms[i] = s.rms;
-                vdv[i] = s.vdv;
-            }
-        }
-        let daily = metrics::daily_exposure(rms, vdv, measured_s, exposure_s);
-        out["vector_sum"] = serde_json::json!({
-            "weightings": ["Wd", "Wd", "Wk"],
-            "k": metrics::K_HEALTH,
-            "rms": rms,
-            "vdv": vdv,
-            "a_v": metrics::vector_sum(rms, metrics::K_HEALTH),
-            "a8": daily.a8,
-            "daily_vdv": daily.vdv,
-            "a8_level": format!("{:?}", daily.a8_level),
-            "vdv_level": format!("{:?}", daily.vdv_level),
-        });
-    }
-
-    let sex = args.sex;
-    if let (Some(name), Some(static_force)) = (&args.l5s1, args.l5s1_static) {
-        let force = &column(name)?[skip..];
-        let dz = iso2631_5::dose_from_force(force, static_force);
-        let dzd = iso2631_5::daily_dose(dz, measured_s, exposure_s);
-        let risk = iso2631_5::risk(dzd, Population::of(sex), args.days_per_year, args.start_age, args.years);
-        out["iso2631_5_l5s1"] = serde_json::json!({
-            "column": name, "static_force": static_force, "dz": dz, "dzd": dzd, "s_d": risk.s_d, "r": risk.r, "p": risk.p,
-        });
-    }
-    if let Some(name) = args.spine.as_ref().or(args.z.as_ref()) {
-        let response = iso2631_5::lumbar_response(column(name)?, fs)[skip..].to_vec();
-        let peaks = iso2631_5::positive_peaks(&response);
-        let dz = iso2631_5::dose_from_peaks(&peaks);
-        let dzd = iso2631_5::daily_dose(dz, measured_s, exposure_s);
-        let risk = iso2631_5::risk(dzd, Population::of(sex), args.days_per_year, args.start_age, args.years);
-        let mut entry = serde_json::json!({
-            "column": name,
-            "peaks": peaks.len(),
-            "dz": dz,
-            "dzd": dzd,
-            "s_d": risk.s_d,
-            "r": risk.r,
-            "p": risk.p,
-        });
-        if args.series {
-            entry["response"] = serde_json::json!(response);
-        }
-        out["iso2631_5"] = entry;
-    }
-    Ok(out)
+    (bands, moduli)
 }
 
 pub fn assess(args: &AssessArgs, stdout: &mut dyn Write) -> Result<(), String> {
