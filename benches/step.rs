@@ -34,22 +34,31 @@ const OUTPUT_VRS: [u32; 14] = [
     vr::FEET_FZ, vr::HEAD_AX, vr::HEAD_AZ, vr::PELVIS_AZ, vr::TORSO_AZ,
 ];
 
-fn bench(c: &mut Criterion) {
+/// An initialised SeatedHuman instance, optionally with the pelvis tissue softening [1/m].
+fn instance(tissue_softening: Option<f64>) -> fmi2Component {
     let name = CString::new("bench").unwrap();
     let guid = CString::new(GUID).unwrap();
     let comp = fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), std::ptr::null(), fmi2False, fmi2False);
     assert!(!comp.is_null());
+    if let Some(beta) = tissue_softening {
+        assert_eq!(fmi2SetReal(comp, &vr::PELVIS_TISSUE_SOFTENING, 1, &beta), fmi2Status::fmi2OK);
+    }
     assert_eq!(fmi2SetupExperiment(comp, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
     assert_eq!(fmi2EnterInitializationMode(comp), fmi2Status::fmi2OK);
     assert_eq!(fmi2ExitInitializationMode(comp), fmi2Status::fmi2OK);
+    comp
+}
+
+/// fmi2SetReal (seat_ax, seat_az of the call count `k`) + fmi2DoStep (1 ms) + fmi2GetReal
+/// (all outputs) on `comp`, which is freed afterwards.
+fn bench_do_step(c: &mut Criterion, id: &str, comp: fmi2Component, k: &mut u64, seat_az: fn(u64) -> f64) {
     let inputs = [vr::SEAT_AX, vr::SEAT_AZ];
     let mut t = 0.0;
-    let mut k = 0u64;
     let mut y = [0.0; 14];
-    c.bench_function("fmi/doStep_1ms", |b| {
+    c.bench_function(id, |b| {
         b.iter(|| {
-            k += 1;
-            let u = [0.1 * ((k % 17) as f64 - 8.0), 0.05 * ((k % 23) as f64 - 11.0)];
+            *k += 1;
+            let u = [0.1 * ((*k % 17) as f64 - 8.0), seat_az(*k)];
             fmi2SetReal(comp, inputs.as_ptr(), 2, u.as_ptr());
             fmi2DoStep(comp, t, 1e-3, fmi2True);
             t += 1e-3;
@@ -58,29 +67,14 @@ fn bench(c: &mut Criterion) {
         })
     });
     fmi2FreeInstance(comp);
+}
 
+fn bench(c: &mut Criterion) {
+    let mut k = 0u64;
+    bench_do_step(c, "fmi/doStep_1ms", instance(None), &mut k, |k| 0.05 * ((k % 23) as f64 - 11.0));
     // The same with the amplitude-dependent pelvis tissue (nonlinear: one 1 ms sub-step with
     // predictor and corrector passes instead of the exact linear step).
-    let comp = fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), std::ptr::null(), fmi2False, fmi2False);
-    assert!(!comp.is_null());
-    let beta = 150.0;
-    assert_eq!(fmi2SetReal(comp, &vr::PELVIS_TISSUE_SOFTENING, 1, &beta), fmi2Status::fmi2OK);
-    assert_eq!(fmi2SetupExperiment(comp, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
-    assert_eq!(fmi2EnterInitializationMode(comp), fmi2Status::fmi2OK);
-    assert_eq!(fmi2ExitInitializationMode(comp), fmi2Status::fmi2OK);
-    let mut t = 0.0;
-    c.bench_function("fmi/doStep_1ms_tissue_law", |b| {
-        b.iter(|| {
-            k += 1;
-            let u = [0.1 * ((k % 17) as f64 - 8.0), 2.0 * ((k % 23) as f64 - 11.0) / 11.0];
-            fmi2SetReal(comp, inputs.as_ptr(), 2, u.as_ptr());
-            fmi2DoStep(comp, t, 1e-3, fmi2True);
-            t += 1e-3;
-            fmi2GetReal(comp, OUTPUT_VRS.as_ptr(), 14, y.as_mut_ptr());
-            black_box(&y);
-        })
-    });
-    fmi2FreeInstance(comp);
+    bench_do_step(c, "fmi/doStep_1ms_tissue_law", instance(Some(150.0)), &mut k, |k| 2.0 * ((k % 23) as f64 - 11.0) / 11.0);
 
     let model = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap();
     let ss = model.state_space.clone();

@@ -220,31 +220,32 @@ impl SupportDrivenModel {
     pub fn spring_force_rows(&self, spring: usize) -> OutputRows {
         let s = &self.assembly.springs[spring];
         let g = self.assembly.spring_strain(s).rows;
-        let k = [s.axial_n_per_m, s.perpendicular_n_per_m, s.torsional_nm_per_rad];
-        let per_y = &g * self.basis_augmented();
-        let n = self.dof();
-        let mut rows = OutputRows::zeros(3, 2 * n, self.input_count());
-        let static_strain = &per_y * &self.eta_static;
-        for r in 0..3 {
-            for c in 0..n {
-                rows.state[(r, c)] = k[r] * per_y[(r, c)];
-            }
-            rows.static_value[r] = k[r] * static_strain[r];
-        }
-        rows
+        self.bushing_force_rows(&g, [s.axial_n_per_m, s.perpendicular_n_per_m, s.torsional_nm_per_rad], false)
     }
 
     /// Forces of a damper (axial, perpendicular, torsional: c × strain rate), zero at rest.
     pub fn damper_force_rows(&self, damper: usize) -> OutputRows {
         let d = &self.assembly.dampers[damper];
         let g = self.assembly.damper_strain(d).rows;
-        let c = [d.axial_n_s_per_m, d.perpendicular_n_s_per_m, d.torsional_nm_s_per_rad];
-        let per_y = &g * self.basis_augmented();
+        self.bushing_force_rows(&g, [d.axial_n_s_per_m, d.perpendicular_n_s_per_m, d.torsional_nm_s_per_rad], true)
+    }
+
+    /// `coefficients[r]` × row r of the strain `g` per reduced coordinate: on the
+    /// displacements with the static preload (a spring), or on the rates (a damper).
+    fn bushing_force_rows(&self, g: &DMatrix<f64>, coefficients: [f64; 3], on_rates: bool) -> OutputRows {
+        let per_y = g * self.basis_augmented();
         let n = self.dof();
         let mut rows = OutputRows::zeros(3, 2 * n, self.input_count());
+        let first = if on_rates { n } else { 0 };
         for r in 0..3 {
-            for col in 0..n {
-                rows.state[(r, n + col)] = c[r] * per_y[(r, col)];
+            for c in 0..n {
+                rows.state[(r, first + c)] = coefficients[r] * per_y[(r, c)];
+            }
+        }
+        if !on_rates {
+            let static_strain = &per_y * &self.eta_static;
+            for r in 0..3 {
+                rows.static_value[r] = coefficients[r] * static_strain[r];
             }
         }
         rows

@@ -160,11 +160,5 @@ pub fn run(stiffnesses: &[f64], damping: f64, base: &SuspendedDriverParameters, 
 
 /// The tidy table: one row per stiffness, [`COLUMNS`] as header.
 pub fn to_csv(rows: &[Row]) -> String {
-    let mut s = COLUMNS.join(",");
-    s.push('\n');
-    for r in rows {
-        s.push_str(&r.csv());
-        s.push('\n');
-    }
-    s
+    crate::studies::sweep::tidy_csv(&COLUMNS, rows.iter().map(Row::csv))
 }

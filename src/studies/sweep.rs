@@ -176,10 +176,15 @@ pub fn run_indexed<R: Send>(
 
 /// The tidy table: one row per point, [`COLUMNS`] as header.
 pub fn to_csv(rows: &[Row]) -> String {
-    let mut s = COLUMNS.join(",");
+    tidy_csv(&COLUMNS, rows.iter().map(Row::csv))
+}
+
+/// A tidy table: the header, then one line per row (the sweeps' common CSV form).
+pub fn tidy_csv(header: &[&str], lines: impl IntoIterator<Item = String>) -> String {
+    let mut s = header.join(",");
     s.push('\n');
-    for r in rows {
-        s.push_str(&r.csv());
+    for line in lines {
+        s.push_str(&line);
         s.push('\n');
     }
     s

@@ -48,58 +48,26 @@ pub fn build(p: &SemiSupineParameters) -> (Assembly, Layout) {
     let z_axis = Vector2::new(0.0, 1.0);
     let joints: [usize; JOINTS] = std::array::from_fn(|k| {
         let (a, b, point) = (Anchor::Body(segments[k]), Anchor::Body(segments[k + 1]), g.joint_m[k]);
-        assembly.springs.push(Spring {
-            name: format!("{}_joint", JOINT_NAMES[k]),
-            a,
-            point_a_m: point,
-            b,
-            point_b_m: point,
-            axis: x_axis,
-            axial_n_per_m: p.joint_translational_stiffness_n_per_m[k],
-            perpendicular_n_per_m: p.joint_translational_stiffness_n_per_m[k],
-            torsional_nm_per_rad: p.joint_rotational_stiffness_nm_per_rad[k] * rotational,
-        });
-        assembly.dampers.push(Damper {
-            name: format!("{}_joint", JOINT_NAMES[k]),
-            a,
-            point_a_m: point,
-            b,
-            point_b_m: point,
-            axis: x_axis,
-            axial_n_s_per_m: p.joint_translational_damping_n_s_per_m[k],
-            perpendicular_n_s_per_m: p.joint_translational_damping_n_s_per_m[k],
-            torsional_nm_s_per_rad: p.joint_rotational_damping_nm_s_per_rad[k] * rotational,
-        });
-        assembly.springs.len() - 1
+        let translational = (p.joint_translational_stiffness_n_per_m[k], p.joint_translational_damping_n_s_per_m[k]);
+        let torsional = (p.joint_rotational_stiffness_nm_per_rad[k] * rotational, p.joint_rotational_damping_nm_s_per_rad[k] * rotational);
+        add_bushing(&mut assembly, format!("{}_joint", JOINT_NAMES[k]), a, b, point, x_axis, [translational, translational, torsional])
     });
     // Contact axis z: axial = vertical, perpendicular = (−1, 0), i.e. horizontal.
     let contacts: [usize; SEGMENTS] = std::array::from_fn(|i| {
-        let point = g.contact_m[i];
-        assembly.springs.push(Spring {
-            name: format!("{}_contact", SEGMENT_NAMES[i]),
-            a: Anchor::Seat,
-            point_a_m: point,
-            b: Anchor::Body(segments[i]),
-            point_b_m: point,
-            axis: z_axis,
-            axial_n_per_m: p.contact_vertical_stiffness_n_per_m[i],
-            perpendicular_n_per_m: p.contact_horizontal_stiffness_n_per_m[i],
-            torsional_nm_per_rad: 0.0,
-        });
-        assembly.dampers.push(Damper {
-            name: format!("{}_contact", SEGMENT_NAMES[i]),
-            a: Anchor::Seat,
-            point_a_m: point,
-            b: Anchor::Body(segments[i]),
-            point_b_m: point,
-            axis: z_axis,
-            axial_n_s_per_m: p.contact_vertical_damping_n_s_per_m[i],
-            perpendicular_n_s_per_m: p.contact_horizontal_damping_n_s_per_m[i],
-            torsional_nm_s_per_rad: 0.0,
-        });
-        assembly.springs.len() - 1
+        let vertical = (p.contact_vertical_stiffness_n_per_m[i], p.contact_vertical_damping_n_s_per_m[i]);
+        let horizontal = (p.contact_horizontal_stiffness_n_per_m[i], p.contact_horizontal_damping_n_s_per_m[i]);
+        add_bushing(&mut assembly, format!("{}_contact", SEGMENT_NAMES[i]), Anchor::Seat, Anchor::Body(segments[i]), g.contact_m[i], z_axis, [vertical, horizontal, (0.0, 0.0)])
     });
     (assembly, Layout { segments, joints, contacts })
+}
+
+/// A spring and the damper beside it at one point of `a` and `b`, with (stiffness, damping)
+/// axial, perpendicular and torsional (equations 7–9, 12–13); returns their common index.
+fn add_bushing(assembly: &mut Assembly, name: String, a: Anchor, b: Anchor, point: Vector2<f64>, axis: Vector2<f64>, kc: [(f64, f64); 3]) -> usize {
+    let (k, c) = (kc.map(|(k, _)| k), kc.map(|(_, c)| c));
+    assembly.springs.push(Spring { name: name.clone(), a, point_a_m: point, b, point_b_m: point, axis, axial_n_per_m: k[0], perpendicular_n_per_m: k[1], torsional_nm_per_rad: k[2] });
+    assembly.dampers.push(Damper { name, a, point_a_m: point, b, point_b_m: point, axis, axial_n_s_per_m: c[0], perpendicular_n_s_per_m: c[1], torsional_nm_s_per_rad: c[2] });
+    assembly.springs.len() - 1
 }
 
 /// Names of the 15 coordinates q in order: x1, z1, θ1, …, x5, z5, θ5 (as `head_x`, …).
