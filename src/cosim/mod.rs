@@ -15,7 +15,7 @@ pub mod values;
 pub mod variable_kinds;
 pub mod variables;
 
-pub use values::{InputDerivatives, Values};
+pub use values::{InputDerivatives, Values, ValuesError};
 pub use values::Value;
 pub use variables::{
     Causality, Initial, ModelDescription, StartValue, ValueType, VariableSpec, Variability,

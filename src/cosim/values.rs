@@ -34,6 +34,36 @@ impl Value {
     }
 }
 
+/// Why [`Values`] refused a value reference or a set of values. `Display` gives the
+/// message the FMI layer logs.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ValuesError {
+    /// No variable of the description has this value reference.
+    UnknownReference { value_reference: u32 },
+    /// The variable exists but holds another type than the value given or asked for.
+    WrongType { value_reference: u32, name: &'static str, value_type: ValueType, value: Value },
+    /// [`Values::from_slots`] got another number of values than the description has
+    /// variables.
+    WrongCount { given: usize, expected: usize },
+    /// [`Values::from_slots`] got a value of another type than its variable's.
+    SlotType { name: &'static str, value_type: ValueType },
+}
+
+impl std::fmt::Display for ValuesError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ValuesError::UnknownReference { value_reference } => write!(f, "unknown value reference {value_reference}"),
+            ValuesError::WrongType { value_reference, name, value_type, value } => {
+                write!(f, "value reference {value_reference} ({name}) is {}, not {value:?}", value_type.name())
+            }
+            ValuesError::WrongCount { given, expected } => write!(f, "{given} values for {expected} variables"),
+            ValuesError::SlotType { name, value_type } => write!(f, "value of {name} is not of type {}", value_type.name()),
+        }
+    }
+}
+
+impl std::error::Error for ValuesError {}
+
 /// Values of every variable, initialised from the start values of the description.
 /// Value references are unique across types (checked by `build.rs`).
 #[derive(Debug, Clone, PartialEq)]
@@ -60,17 +90,13 @@ impl Values {
 
     /// Rebuilds values from [`Values::as_slice`] of the same description (FMU state
     /// deserialization); refuses a wrong count or a type that does not fit.
-    pub fn from_slots(description: &'static ModelDescription, slots: Vec<Value>) -> Result<Self, String> {
+    pub fn from_slots(description: &'static ModelDescription, slots: Vec<Value>) -> Result<Self, ValuesError> {
         if slots.len() != description.variables.len() {
-            return Err(format!(
-                "{} values for {} variables",
-                slots.len(),
-                description.variables.len()
-            ));
+            return Err(ValuesError::WrongCount { given: slots.len(), expected: description.variables.len() });
         }
         for (spec, value) in description.variables.iter().zip(&slots) {
             if !value.fits(spec.value_type) {
-                return Err(format!("value of {} is not of type {}", spec.name, spec.value_type.name()));
+                return Err(ValuesError::SlotType { name: spec.name, value_type: spec.value_type });
             }
         }
         Ok(Values { description, slots })
@@ -97,18 +123,11 @@ impl Values {
 
     /// Replaces a value and returns the old one; refuses an unknown reference or a value
     /// of another type. Range checks are the FMI layer's business.
-    pub fn set(&mut self, value_reference: u32, value: Value) -> Result<Value, String> {
-        let i = self
-            .description
-            .index_of(value_reference)
-            .ok_or_else(|| format!("unknown value reference {value_reference}"))?;
+    pub fn set(&mut self, value_reference: u32, value: Value) -> Result<Value, ValuesError> {
+        let i = self.description.index_of(value_reference).ok_or(ValuesError::UnknownReference { value_reference })?;
         let spec = &self.description.variables[i];
         if !value.fits(spec.value_type) {
-            return Err(format!(
-                "value reference {value_reference} ({}) is {}, not {value:?}",
-                spec.name,
-                spec.value_type.name()
-            ));
+            return Err(ValuesError::WrongType { value_reference, name: spec.name, value_type: spec.value_type, value });
         }
         Ok(std::mem::replace(&mut self.slots[i], value))
     }

@@ -164,7 +164,7 @@ pub extern "C" fn fmi2SetDebugLogging(
                 .iter()
                 .map(|&p| unsafe { required_str(p, "categories[i]") }.map(str::to_string))
                 .collect::<FmiResult<Vec<String>>>()?;
-            instance.logger.set_debug_logging(loggingOn != fmi2False, &names).map_err(error)?;
+            instance.logger.set_debug_logging(loggingOn != fmi2False, &names).map_err(|e| error(e.to_string()))?;
             Ok(fmi2OK)
         },
     )
@@ -295,7 +295,7 @@ unsafe fn instantiate(
         };
         let resource_dir = match parse_resource_location(location) {
             Ok(dir) => dir,
-            Err(message) => return refuse(description.log_categories, message),
+            Err(e) => return refuse(description.log_categories, e.to_string()),
         };
         let logger = Logger::new(callbacks, name, description.log_categories, logging_on != fmi2False);
         logger.log(
@@ -309,7 +309,7 @@ unsafe fn instantiate(
         );
         let instance = match Instance::from_resources(model, logger, resource_dir) {
             Ok(instance) => Box::new(instance),
-            Err(message) => return refuse(description.log_categories, message),
+            Err(e) => return refuse(description.log_categories, e.to_string()),
         };
         Box::into_raw(instance) as fmi2Component
     }));
@@ -572,7 +572,7 @@ pub extern "C" fn fmi2DeSerializeFMUstate(
     run(c, "fmi2DeSerializeFMUstate", Call::FmuState, || format!("size = {size}"), |instance| {
         let bytes = unsafe { input_slice(serializedState as *const u8, size, "serializedState")? };
         let target = unsafe { output(FMUstate, "FMUstate")? };
-        let snapshot = Snapshot::from_bytes(bytes, instance.model.description).map_err(error)?;
+        let snapshot = Snapshot::from_bytes(bytes, instance.model.description).map_err(|e| error(e.to_string()))?;
         if target.is_null() {
             *target = Box::into_raw(Box::new(BoxedSnapshot { marker: SNAPSHOT_MARKER, snapshot })) as fmi2FMUstate;
         } else {

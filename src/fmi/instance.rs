@@ -77,7 +77,7 @@ impl Instance {
 
     /// A new instance at the start values of the description and of the FMU's
     /// `resources/start_values.json`, if it has one (errors name the key and the file).
-    pub fn from_resources(model: &'static RegisteredModel, logger: Logger, resource_dir: Option<PathBuf>) -> Result<Instance, String> {
+    pub fn from_resources(model: &'static RegisteredModel, logger: Logger, resource_dir: Option<PathBuf>) -> Result<Instance, super::start_values::StartValueError> {
         let start = super::start_values::start_values(model.description, resource_dir.as_deref())?;
         Ok(Instance::with_start_values(model, logger, resource_dir, start))
     }
@@ -247,7 +247,7 @@ impl Instance {
         let retune = parameters_changed && self.state == InstanceState::StepComplete;
         let mut previous = Vec::new();
         for (i, &vr) in value_references.iter().enumerate() {
-            let old = self.values.set(vr, value_at(i)?).map_err(error)?;
+            let old = self.values.set(vr, value_at(i)?).map_err(|e| error(e.to_string()))?;
             if retune {
                 previous.push((vr, old));
             }

@@ -17,6 +17,24 @@ pub fn category_for_status(status: fmi2Status) -> &'static str {
     }
 }
 
+/// `fmi2SetDebugLogging` named a category the model description does not declare.
+/// `Display` gives the message logged.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UnknownLogCategory {
+    /// The category asked for.
+    pub category: String,
+    /// The categories the model declares.
+    pub declared: Vec<&'static str>,
+}
+
+impl std::fmt::Display for UnknownLogCategory {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "unknown log category \"{}\" (declared: {})", self.category, self.declared.join(", "))
+    }
+}
+
+impl std::error::Error for UnknownLogCategory {}
+
 /// The importer's logger for one instance.
 ///
 /// Policy: messages with `fmi2Error` or `fmi2Fatal` always reach the logger (an importer
@@ -68,14 +86,14 @@ impl Logger {
     }
 
     /// `fmi2SetDebugLogging`: refuses (and changes nothing) when a category is not declared.
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), UnknownLogCategory> {
         let mut enabled = Vec::new();
         for category in categories {
             match self.categories.iter().find(|c| c.name == category) {
                 Some(c) => enabled.push(c.name),
                 None => {
-                    let declared: Vec<&str> = self.categories.iter().map(|c| c.name).collect();
-                    return Err(format!("unknown log category \"{category}\" (declared: {})", declared.join(", ")));
+                    let declared = self.categories.iter().map(|c| c.name).collect();
+                    return Err(UnknownLogCategory { category: category.clone(), declared });
                 }
             }
         }

@@ -24,4 +24,4 @@ pub mod state_machine;
 pub mod types;
 
 pub use exports::*;
-pub use resource_location::parse_resource_location;
+pub use resource_location::{parse_resource_location, ResourceLocationError};

@@ -7,8 +7,62 @@
 
 use std::path::PathBuf;
 
+/// Why an `fmuResourceLocation` names no local folder (fmi2Instantiate fails). `location`
+/// is the text given, trimmed; `Display` gives the message logged.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ResourceLocationError {
+    /// A `file://host/…` URI whose host is neither empty nor `localhost`.
+    RemoteHost { location: String, host: String },
+    /// A `%` not followed by two hex digits.
+    BadPercentEncoding { location: String, error: PercentDecodeError },
+    /// A URI of another scheme than `file:`.
+    NotFileUri { location: String },
+    /// A `file:` URI without a path.
+    NoPath { location: String },
+}
+
+impl std::fmt::Display for ResourceLocationError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ResourceLocationError::RemoteHost { location, host } => {
+                write!(f, "fmuResourceLocation \"{location}\": host \"{host}\" is not local")
+            }
+            ResourceLocationError::BadPercentEncoding { location, error } => {
+                write!(f, "fmuResourceLocation \"{location}\": {error}")
+            }
+            ResourceLocationError::NotFileUri { location } => {
+                write!(f, "fmuResourceLocation \"{location}\": only file: URIs are supported")
+            }
+            ResourceLocationError::NoPath { location } => write!(f, "fmuResourceLocation \"{location}\" has no path"),
+        }
+    }
+}
+
+impl std::error::Error for ResourceLocationError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            ResourceLocationError::BadPercentEncoding { error, .. } => Some(error),
+            _ => None,
+        }
+    }
+}
+
+/// A `%` at byte `at` of the path is not followed by two hex digits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PercentDecodeError {
+    pub at: usize,
+}
+
+impl std::fmt::Display for PercentDecodeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "bad percent-encoding at byte {}", self.at)
+    }
+}
+
+impl std::error::Error for PercentDecodeError {}
+
 /// Parses a resource location; `None` in, `None` out (the FMU then has no resources).
-pub fn parse_resource_location(location: Option<&str>) -> Result<Option<PathBuf>, String> {
+pub fn parse_resource_location(location: Option<&str>) -> Result<Option<PathBuf>, ResourceLocationError> {
     let Some(location) = location else { return Ok(None) };
     let location = location.trim();
     if location.is_empty() {
@@ -22,24 +76,28 @@ pub fn parse_resource_location(location: Option<&str>) -> Result<Option<PathBuf>
                 Some(after) if !after.starts_with('/') => {
                     let (authority, path) = after.split_at(after.find('/').unwrap_or(after.len()));
                     if !authority.eq_ignore_ascii_case("localhost") {
-                        return Err(format!(
-                            "fmuResourceLocation \"{location}\": host \"{authority}\" is not local"
-                        ));
+                        return Err(ResourceLocationError::RemoteHost {
+                            location: location.to_string(),
+                            host: authority.to_string(),
+                        });
                     }
                     path
                 }
                 _ => rest,
             };
-            percent_decode(rest).map_err(|e| format!("fmuResourceLocation \"{location}\": {e}"))?
+            percent_decode(rest).map_err(|error| ResourceLocationError::BadPercentEncoding {
+                location: location.to_string(),
+                error,
+            })?
         }
         None if location.contains("://") => {
-            return Err(format!("fmuResourceLocation \"{location}\": only file: URIs are supported"));
+            return Err(ResourceLocationError::NotFileUri { location: location.to_string() });
         }
         None => location.as_bytes().to_vec(),
     };
     let path = normalise_leading_slashes(path);
     if path.is_empty() {
-        return Err(format!("fmuResourceLocation \"{location}\" has no path"));
+        return Err(ResourceLocationError::NoPath { location: location.to_string() });
     }
     Ok(Some(bytes_to_path(strip_trailing_slashes(path))))
 }
@@ -50,7 +108,7 @@ fn strip_prefix_ignore_case<'a>(text: &'a str, prefix: &str) -> Option<&'a str> 
 }
 
 /// `%41` → `A`; a `%` not followed by two hex digits is an error.
-fn percent_decode(text: &str) -> Result<Vec<u8>, String> {
+fn percent_decode(text: &str) -> Result<Vec<u8>, PercentDecodeError> {
     let bytes = text.as_bytes();
     let mut out = Vec::with_capacity(bytes.len());
     let mut i = 0;
@@ -60,7 +118,7 @@ fn percent_decode(text: &str) -> Result<Vec<u8>, String> {
             let value = hex.and_then(|h| u8::from_str_radix(h, 16).ok());
             match value {
                 Some(v) => out.push(v),
-                None => return Err(format!("bad percent-encoding at byte {i}")),
+                None => return Err(PercentDecodeError { at: i }),
             }
             i += 3;
         } else {

@@ -16,7 +16,7 @@
 
 use super::state_machine::InstanceState;
 use super::types::fmi2Status;
-use crate::cosim::{InputDerivatives, ModelDescription, Value, Values};
+use crate::cosim::{InputDerivatives, ModelDescription, Value, Values, ValuesError};
 
 const MAGIC: &[u8; 8] = b"SHfmust\0";
 const FORMAT_VERSION: u32 = 1;
@@ -37,6 +37,79 @@ pub struct Snapshot {
     pub derivatives: InputDerivatives,
     /// `CoSimulation::state` of the model, if one was built.
     pub model_state: Option<Vec<f64>>,
+}
+
+/// Why bytes given to `fmi2DeSerializeFMUstate` are not an FMU state of this model.
+/// `Display` gives the message the FMI layer logs.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SnapshotError {
+    /// Shorter than the smallest state, or not starting with this library's magic bytes.
+    BadMagic,
+    /// Written by another version of the format.
+    FormatVersion { found: u32 },
+    /// The length in the header is not the length of the buffer.
+    LengthMismatch { actual: usize, header: u64 },
+    /// The checksum over the bytes does not match: the bytes were changed.
+    Corrupt,
+    /// The state was saved by a model with another GUID.
+    ForeignGuid { found: String, expected: &'static str },
+    /// The buffer ends inside a field.
+    Truncated,
+    /// The instance state code is none of the known states.
+    BadInstanceState,
+    /// The last-step status code is none of the FMI statuses.
+    BadStepStatus,
+    /// A string value is not UTF-8.
+    StringNotUtf8,
+    /// A value carries a type tag that is none of Real, Integer, Boolean, String.
+    BadValueTag { tag: u8 },
+    /// The values do not fit the variables of the model (count or type).
+    Values(ValuesError),
+    /// The model state claims more elements than the buffer holds.
+    ModelStateTooLong,
+    /// Bytes are left after the last field.
+    TrailingBytes { count: usize },
+}
+
+impl std::fmt::Display for SnapshotError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SnapshotError::BadMagic => f.write_str("not a serialized FMU state of this library (bad magic or too short)"),
+            SnapshotError::FormatVersion { found } => {
+                write!(f, "serialized FMU state has format version {found}, expected {FORMAT_VERSION}")
+            }
+            SnapshotError::LengthMismatch { actual, header } => {
+                write!(f, "serialized FMU state is {actual} bytes, its header says {header}")
+            }
+            SnapshotError::Corrupt => f.write_str("serialized FMU state is corrupt (checksum mismatch)"),
+            SnapshotError::ForeignGuid { found, expected } => {
+                write!(f, "serialized FMU state belongs to GUID {found}, this model is {expected}")
+            }
+            SnapshotError::Truncated => f.write_str("serialized FMU state is truncated"),
+            SnapshotError::BadInstanceState => f.write_str("bad instance state"),
+            SnapshotError::BadStepStatus => f.write_str("bad step status"),
+            SnapshotError::StringNotUtf8 => f.write_str("string value is not UTF-8"),
+            SnapshotError::BadValueTag { tag } => write!(f, "bad value tag {tag}"),
+            SnapshotError::Values(e) => e.fmt(f),
+            SnapshotError::ModelStateTooLong => f.write_str("model state longer than the buffer"),
+            SnapshotError::TrailingBytes { count } => write!(f, "{count} unexpected bytes at the end"),
+        }
+    }
+}
+
+impl std::error::Error for SnapshotError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            SnapshotError::Values(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+impl From<ValuesError> for SnapshotError {
+    fn from(e: ValuesError) -> Self {
+        SnapshotError::Values(e)
+    }
 }
 
 /// What an `fmi2FMUstate` points at.
@@ -140,49 +213,49 @@ impl Snapshot {
 
     /// Parses bytes of [`Snapshot::to_bytes`] for a model of `description`; refuses
     /// anything truncated, corrupted, of another format version or of another model.
-    pub fn from_bytes(bytes: &[u8], description: &'static ModelDescription) -> Result<Snapshot, String> {
+    pub fn from_bytes(bytes: &[u8], description: &'static ModelDescription) -> Result<Snapshot, SnapshotError> {
         if bytes.len() < 28 || &bytes[..8] != MAGIC {
-            return Err("not a serialized FMU state of this library (bad magic or too short)".into());
+            return Err(SnapshotError::BadMagic);
         }
         let mut reader = Reader { bytes, position: 8 };
         let version = reader.u32()?;
         if version != FORMAT_VERSION {
-            return Err(format!("serialized FMU state has format version {version}, expected {FORMAT_VERSION}"));
+            return Err(SnapshotError::FormatVersion { found: version });
         }
         let total = reader.u64()?;
         if total != bytes.len() as u64 {
-            return Err(format!("serialized FMU state is {} bytes, its header says {total}", bytes.len()));
+            return Err(SnapshotError::LengthMismatch { actual: bytes.len(), header: total });
         }
         let (body, hash) = bytes.split_at(bytes.len() - 8);
-        if fnv1a(body) != u64::from_le_bytes(hash.try_into().expect("8 bytes")) {
-            return Err("serialized FMU state is corrupt (checksum mismatch)".into());
+        let hash: [u8; 8] = hash.try_into().map_err(|_| SnapshotError::BadMagic)?;
+        if fnv1a(body) != u64::from_le_bytes(hash) {
+            return Err(SnapshotError::Corrupt);
         }
         reader.bytes = body;
         let guid = reader.bytes_field()?;
         if guid != description.guid.as_bytes() {
-            return Err(format!(
-                "serialized FMU state belongs to GUID {}, this model is {}",
-                String::from_utf8_lossy(guid),
-                description.guid
-            ));
+            return Err(SnapshotError::ForeignGuid {
+                found: String::from_utf8_lossy(guid).into_owned(),
+                expected: description.guid,
+            });
         }
-        let state = state_from_code(reader.u8()?).ok_or("bad instance state")?;
+        let state = state_from_code(reader.u8()?).ok_or(SnapshotError::BadInstanceState)?;
         let time = reader.f64()?;
         let start_time = reader.f64()?;
         let has_stop = reader.u8()? != 0;
         let stop = reader.f64()?;
-        let last_step_status = status_from_code(reader.u8()?).ok_or("bad step status")?;
+        let last_step_status = status_from_code(reader.u8()?).ok_or(SnapshotError::BadStepStatus)?;
         let count = reader.u32()? as usize;
         let mut slots = Vec::with_capacity(count.min(description.variables.len()));
         for _ in 0..count {
             slots.push(match reader.u8()? {
                 0 => Value::Real(reader.f64()?),
-                1 => Value::Integer(i32::from_le_bytes(reader.take(4)?.try_into().expect("4 bytes"))),
+                1 => Value::Integer(i32::from_le_bytes(reader.array()?)),
                 2 => Value::Boolean(reader.u8()? != 0),
                 3 => Value::String(
-                    String::from_utf8(reader.bytes_field()?.to_vec()).map_err(|_| "string value is not UTF-8")?,
+                    String::from_utf8(reader.bytes_field()?.to_vec()).map_err(|_| SnapshotError::StringNotUtf8)?,
                 ),
-                tag => return Err(format!("bad value tag {tag}")),
+                tag => return Err(SnapshotError::BadValueTag { tag }),
             });
         }
         let values = Values::from_slots(description, slots)?;
@@ -196,11 +269,11 @@ impl Snapshot {
         let has_model_state = reader.u8()? != 0;
         let length = reader.u32()? as usize;
         if length > reader.remaining() / 8 {
-            return Err("model state longer than the buffer".into());
+            return Err(SnapshotError::ModelStateTooLong);
         }
         let model_state: Vec<f64> = (0..length).map(|_| reader.f64()).collect::<Result<_, _>>()?;
         if reader.remaining() != 0 {
-            return Err(format!("{} unexpected bytes at the end", reader.remaining()));
+            return Err(SnapshotError::TrailingBytes { count: reader.remaining() });
         }
         Ok(Snapshot {
             guid: description.guid,
@@ -239,32 +312,38 @@ impl<'a> Reader<'a> {
         self.bytes.len() - self.position
     }
 
-    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8], SnapshotError> {
         if n > self.remaining() {
-            return Err("serialized FMU state is truncated".into());
+            return Err(SnapshotError::Truncated);
         }
         let slice = &self.bytes[self.position..self.position + n];
         self.position += n;
         Ok(slice)
     }
 
-    fn u8(&mut self) -> Result<u8, String> {
-        Ok(self.take(1)?[0])
+    /// The next `N` bytes.
+    fn array<const N: usize>(&mut self) -> Result<[u8; N], SnapshotError> {
+        self.take(N)?.try_into().map_err(|_| SnapshotError::Truncated)
     }
 
-    fn u32(&mut self) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
+    fn u8(&mut self) -> Result<u8, SnapshotError> {
+        let [byte] = self.array()?;
+        Ok(byte)
     }
 
-    fn u64(&mut self) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
+    fn u32(&mut self) -> Result<u32, SnapshotError> {
+        Ok(u32::from_le_bytes(self.array()?))
     }
 
-    fn f64(&mut self) -> Result<f64, String> {
+    fn u64(&mut self) -> Result<u64, SnapshotError> {
+        Ok(u64::from_le_bytes(self.array()?))
+    }
+
+    fn f64(&mut self) -> Result<f64, SnapshotError> {
         Ok(f64::from_bits(self.u64()?))
     }
 
-    fn bytes_field(&mut self) -> Result<&'a [u8], String> {
+    fn bytes_field(&mut self) -> Result<&'a [u8], SnapshotError> {
         let n = self.u32()? as usize;
         self.take(n)
     }
@@ -309,7 +388,7 @@ mod tests {
         let bytes = sample().to_bytes();
         let mut flipped = bytes.clone();
         flipped[40] ^= 1;
-        assert!(Snapshot::from_bytes(&flipped, &seated_human::DESCRIPTION).unwrap_err().contains("corrupt"));
+        assert!(Snapshot::from_bytes(&flipped, &seated_human::DESCRIPTION).unwrap_err().to_string().contains("corrupt"));
         assert!(Snapshot::from_bytes(&bytes[..bytes.len() - 1], &seated_human::DESCRIPTION).is_err());
         assert!(Snapshot::from_bytes(&bytes[..10], &seated_human::DESCRIPTION).is_err());
         assert!(Snapshot::from_bytes(b"not a state at all, clearly not", &seated_human::DESCRIPTION).is_err());
