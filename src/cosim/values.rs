@@ -42,6 +42,8 @@ pub enum ValuesError {
     UnknownReference { value_reference: u32 },
     /// The variable exists but holds another type than the value given or asked for.
     WrongType { value_reference: u32, name: &'static str, value_type: ValueType, value: Value },
+    /// The variable exists but is of another type than the accessor asked for.
+    NotOfType { value_reference: u32, name: &'static str, value_type: ValueType, requested: ValueType },
     /// [`Values::from_slots`] got another number of values than the description has
     /// variables.
     WrongCount { given: usize, expected: usize },
@@ -56,6 +58,12 @@ impl std::fmt::Display for ValuesError {
             ValuesError::WrongType { value_reference, name, value_type, value } => {
                 write!(f, "value reference {value_reference} ({name}) is {}, not {value:?}", value_type.name())
             }
+            ValuesError::NotOfType { value_reference, name, value_type, requested } => write!(
+                f,
+                "value reference {value_reference} ({name}) is {}, not {}",
+                value_type.name(),
+                requested.name()
+            ),
             ValuesError::WrongCount { given, expected } => write!(f, "{given} values for {expected} variables"),
             ValuesError::SlotType { name, value_type } => write!(f, "value of {name} is not of type {}", value_type.name()),
         }
@@ -132,62 +140,150 @@ impl Values {
         Ok(std::mem::replace(&mut self.slots[i], value))
     }
 
-    fn slot(&self, value_reference: u32) -> &Value {
-        self.get(value_reference)
-            .unwrap_or_else(|| panic!("unknown value reference {value_reference}"))
-    }
-
-    fn set_or_panic(&mut self, value_reference: u32, value: Value) {
-        if let Err(message) = self.set(value_reference, value) {
-            panic!("{message}");
+    /// The value of a variable of type `requested`; refuses an unknown reference or a
+    /// variable of another type.
+    fn typed(&self, value_reference: u32, requested: ValueType) -> Result<&Value, ValuesError> {
+        let i = self.description.index_of(value_reference).ok_or(ValuesError::UnknownReference { value_reference })?;
+        let value = &self.slots[i];
+        if value.fits(requested) {
+            Ok(value)
+        } else {
+            let spec = &self.description.variables[i];
+            Err(ValuesError::NotOfType { value_reference, name: spec.name, value_type: spec.value_type, requested })
         }
     }
 
-    /// Value of a Real variable. Panics on an unknown reference or a type mismatch:
-    /// models only use the generated `vr::` constants.
+    /// Value of a Real variable; refuses an unknown reference or another type.
+    pub fn try_real(&self, value_reference: u32) -> Result<f64, ValuesError> {
+        match self.typed(value_reference, ValueType::Real)? {
+            Value::Real(x) => Ok(*x),
+            _ => unreachable!("typed() checked the type"),
+        }
+    }
+
+    /// Value of an Integer or Enumeration variable; refuses an unknown reference or
+    /// another type.
+    pub fn try_integer(&self, value_reference: u32) -> Result<i32, ValuesError> {
+        match self.typed(value_reference, ValueType::Integer)? {
+            Value::Integer(i) => Ok(*i),
+            _ => unreachable!("typed() checked the type"),
+        }
+    }
+
+    /// Value of a Boolean variable; refuses an unknown reference or another type.
+    pub fn try_boolean(&self, value_reference: u32) -> Result<bool, ValuesError> {
+        match self.typed(value_reference, ValueType::Boolean)? {
+            Value::Boolean(b) => Ok(*b),
+            _ => unreachable!("typed() checked the type"),
+        }
+    }
+
+    /// Value of a String variable; refuses an unknown reference or another type.
+    pub fn try_string(&self, value_reference: u32) -> Result<&str, ValuesError> {
+        match self.typed(value_reference, ValueType::String)? {
+            Value::String(s) => Ok(s),
+            _ => unreachable!("typed() checked the type"),
+        }
+    }
+
+    // The accessors below are for value references fixed in the code: the generated
+    // `vr::` constants of the same description, which build.rs checks to exist with their
+    // type. References that come from outside (an importer, a file, a lookup by name) go
+    // through `get`/`set` or the `try_` accessors: the FMI layer checks every reference
+    // an importer passes (`Instance::get_values`, `Instance::set_values`) before it
+    // reaches a model.
+
+    /// Value of a Real variable.
+    ///
+    /// # Panics
+    /// On a reference that is not a Real variable of this description (a programming
+    /// error: see [`Values::try_real`] for references from outside).
     pub fn real(&self, value_reference: u32) -> f64 {
-        match self.slot(value_reference) {
-            Value::Real(x) => *x,
-            other => panic!("value reference {value_reference} is not Real: {other:?}"),
-        }
+        self.try_real(value_reference).unwrap_or_else(|e| panic!("{e}"))
     }
 
     /// Value of an Integer or Enumeration variable.
+    ///
+    /// # Panics
+    /// On a reference that is not an Integer or Enumeration variable of this description.
     pub fn integer(&self, value_reference: u32) -> i32 {
-        match self.slot(value_reference) {
-            Value::Integer(i) => *i,
-            other => panic!("value reference {value_reference} is not Integer: {other:?}"),
-        }
+        self.try_integer(value_reference).unwrap_or_else(|e| panic!("{e}"))
     }
 
+    /// Value of a Boolean variable.
+    ///
+    /// # Panics
+    /// On a reference that is not a Boolean variable of this description.
     pub fn boolean(&self, value_reference: u32) -> bool {
-        match self.slot(value_reference) {
-            Value::Boolean(b) => *b,
-            other => panic!("value reference {value_reference} is not Boolean: {other:?}"),
-        }
+        self.try_boolean(value_reference).unwrap_or_else(|e| panic!("{e}"))
     }
 
+    /// Value of a String variable.
+    ///
+    /// # Panics
+    /// On a reference that is not a String variable of this description.
     pub fn string(&self, value_reference: u32) -> &str {
-        match self.slot(value_reference) {
-            Value::String(s) => s,
-            other => panic!("value reference {value_reference} is not String: {other:?}"),
+        self.try_string(value_reference).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    fn set_or_panic(&mut self, value_reference: u32, value: Value) {
+        if let Err(e) = self.set(value_reference, value) {
+            panic!("{e}");
         }
     }
 
+    // The setters below, like the accessors above, are for the generated `vr::`
+    // constants; [`Values::set`] refuses instead of panicking.
+
+    /// # Panics
+    /// On a reference that is not a Real variable of this description.
     pub fn set_real(&mut self, value_reference: u32, value: f64) {
         self.set_or_panic(value_reference, Value::Real(value));
     }
 
+    /// # Panics
+    /// On a reference that is not an Integer or Enumeration variable of this description.
     pub fn set_integer(&mut self, value_reference: u32, value: i32) {
         self.set_or_panic(value_reference, Value::Integer(value));
     }
 
+    /// # Panics
+    /// On a reference that is not a Boolean variable of this description.
     pub fn set_boolean(&mut self, value_reference: u32, value: bool) {
         self.set_or_panic(value_reference, Value::Boolean(value));
     }
 
+    /// # Panics
+    /// On a reference that is not a String variable of this description.
     pub fn set_string(&mut self, value_reference: u32, value: &str) {
         self.set_or_panic(value_reference, Value::String(value.to_string()));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cosim::generated::seated_human::{vr, DESCRIPTION};
+
+    #[test]
+    fn typed_accessors_refuse_unknown_references_and_other_types() {
+        let values = Values::new(&DESCRIPTION);
+        assert_eq!(values.try_real(999_999), Err(ValuesError::UnknownReference { value_reference: 999_999 }));
+        assert_eq!(values.try_integer(999_999).unwrap_err().to_string(), "unknown value reference 999999");
+        let error = values.try_integer(vr::SEAT_AZ).unwrap_err();
+        assert!(matches!(error, ValuesError::NotOfType { value_reference: vr::SEAT_AZ, .. }), "{error:?}");
+        assert!(error.to_string().ends_with("is Real, not Integer"), "{error}");
+        assert_eq!(values.try_real(vr::SEAT_AZ), Ok(values.real(vr::SEAT_AZ)));
+    }
+
+    #[test]
+    fn set_and_from_slots_refuse_with_the_messages_the_fmi_layer_logs() {
+        let mut values = Values::new(&DESCRIPTION);
+        assert_eq!(values.set(999_999, Value::Real(1.0)).unwrap_err().to_string(), "unknown value reference 999999");
+        let wrong = values.set(vr::SEAT_AZ, Value::Boolean(true)).unwrap_err();
+        assert!(wrong.to_string().starts_with(&format!("value reference {} (", vr::SEAT_AZ)), "{wrong}");
+        let count = Values::from_slots(&DESCRIPTION, vec![]).unwrap_err();
+        assert_eq!(count.to_string(), format!("0 values for {} variables", DESCRIPTION.variables.len()));
     }
 }
 

@@ -217,7 +217,14 @@ impl Instance {
             self.refresh_outputs()?;
         }
         for (i, &vr) in value_references.iter().enumerate() {
-            write(i, self.values.get(vr).expect("checked above"));
+            // Checked above: the values belong to the description that knows every `vr`.
+            let Some(value) = self.values.get(vr) else {
+                return Err(error(format!(
+                    "unknown value reference {vr} (model {})",
+                    self.model.description.model_identifier
+                )));
+            };
+            write(i, value);
         }
         Ok(fmi2Status::fmi2OK)
     }

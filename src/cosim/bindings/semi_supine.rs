@@ -65,7 +65,8 @@ pub fn parameters_from(values: &Values) -> Result<SemiSupineParameters, ModelErr
         let variable = DESCRIPTION
             .variable_by_name(&name)
             .ok_or_else(|| ModelError::Failed(format!("the model description has no parameter {name}")))?;
-        parameters.set(id, values.real(variable.value_reference));
+        let value = values.try_real(variable.value_reference).map_err(|e| ModelError::Failed(e.to_string()))?;
+        parameters.set(id, value);
     }
     Ok(parameters)
 }
