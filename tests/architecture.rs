@@ -294,7 +294,7 @@ fn the_floors_are_written_in_architecture_md() {
     assert_eq!(positions, descending, "ARCHITECTURE.md draws the floors top (cli) to bottom (numerics) in another order than FLOORS");
 }
 
-/// The crossings issue 13 lists, as they were written in the code: each would fail the test.
+/// The crossings the floors removed, as they were written in the code before: each would fail the test.
 mod the_cycles_of_issue_13_fail {
     use super::violations;
 
