@@ -60,7 +60,7 @@ pub fn sweep(args: &SweepArgs, subjects: &SweepSubjects, stdout: &mut dyn Write)
     if let Some(t) = args.threads {
         settings.threads = t;
     }
-    let rows = run(&points, &SeatVehicleParameters::default(), &settings, &|done, total| eprintln!("sweep: {done}/{total} points"))?;
+    let rows = run(&points, &SeatVehicleParameters::default(), &settings, &|done, total| eprintln!("sweep: {done}/{total} points")).map_err(|e| e.to_string())?;
     let csv = to_csv(&rows);
     match &args.csv {
         Some(path) => std::fs::write(path, csv).map_err(|e| format!("{}: {e}", path.display()))?,

@@ -46,7 +46,7 @@ pub fn run_cli(args: &DriverSweepArgs, stdout: &mut dyn std::io::Write) -> Resul
         settings.threads = t;
     }
     let vehicle = SeatVehicleParameters { road_class: args.road_class.number(), speed_m_per_s: args.speed, ..Default::default() };
-    let rows = run(&k, args.c, &SuspendedDriverParameters::default(), &vehicle, &settings)?;
+    let rows = run(&k, args.c, &SuspendedDriverParameters::default(), &vehicle, &settings).map_err(|e| e.to_string())?;
     let csv = to_csv(&rows);
     match &args.csv {
         Some(path) => std::fs::write(path, csv).map_err(|e| format!("{}: {e}", path.display())),

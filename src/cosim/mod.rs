@@ -5,11 +5,13 @@
 //! the call order, and asks the model to configure itself, step and report outputs.
 //! A new FMU is a new `modelDescription/<Id>.xml` plus one binding in [`bindings`] (an
 //! `impl CoSimulation`, usually through [`linear_fmu`]), registered in [`registry`]; it
-//! never copies FMI glue.
+//! never copies FMI glue. Coupled instances run under the one fixed-step master,
+//! [`master`], wired by a connection table.
 
 pub mod bindings;
 pub mod generated;
 pub mod linear_fmu;
+pub mod master;
 pub mod registry;
 pub mod values;
 pub mod variable_kinds;

@@ -1,24 +1,27 @@
 //! The occupant on the seat, two ways, in one process:
 //! - [`cosimulate`]: SeatedHuman and SeatVehicle as co-simulation models (the same
-//!   `CoSimulation` instances the FMUs serve) under a fixed-step Jacobi master that
-//!   exchanges outputs at the end of each step — the scheme of the fmpy and fmi-rs masters
-//!   and of `fmpy.ssp`;
+//!   `CoSimulation` instances the FMUs serve) under the library's fixed-step Jacobi master,
+//!   [`crate::cosim::master`], wired by `connections/seated_human_in_vehicle.csv` — the
+//!   scheme of the fmpy and fmi-rs masters and of `fmpy.ssp`;
 //! - [`monolithic`]: the reference — the vehicle's equations (end stops inactive) and the
 //!   SeatedHuman state space as one linear system, the algebraic coupling through the
 //!   occupant's direct feedthrough (feet forces depend on the floor acceleration) solved
 //!   exactly, stepped by exact discretisation with the road as a first-order-hold input.
 //!
-//! The co-simulation master, step n → n+1 (all inputs are the connection values at t_n):
+//! The master, step n → n+1 (all inputs are the connection values at t_n):
 //! 1. set the human's inputs (seat/floor accelerations) and the vehicle's inputs
 //!    (occupant forces) from the connection values;
 //! 2. `do_step(t_n, h)` on both;
-//! 3. read both outputs; they become the connection values at t_{n+1}.
+//! 3. read both outputs (with the inputs held: Jacobi); they become the connection values
+//!    at t_{n+1}.
 //!
 //! Initial connection values are the outputs after initialization (static equilibrium).
 
 use crate::models::seat_vehicle::{SeatVehicle, SeatVehicleParameters, DOF};
-use crate::cosim::generated::{seat_vehicle, seated_human};
-use crate::cosim::{CoSimulation, InputDerivatives, ModelError, Values};
+use crate::cosim::generated::seat_vehicle;
+use crate::cosim::master::{ConnectionTable, Exchange, Master, ModelInstance, Participant, Scheme, Signal};
+use crate::cosim::{ModelError, Values};
+use crate::studies::StudyError;
 use crate::models::seated_human::{SeatedHuman, SeatedHumanParameters};
 use crate::numerics::discretisation::Simulator;
 use crate::numerics::state_space::StateSpace;
@@ -44,11 +47,6 @@ impl Trajectory {
         &self.columns[RECORDED.iter().position(|n| *n == name).unwrap_or_else(|| panic!("{name} not recorded"))]
     }
 }
-
-const HUMAN_IN: [u32; 4] = [seated_human::vr::SEAT_AX, seated_human::vr::SEAT_AZ, seated_human::vr::FLOOR_AX, seated_human::vr::FLOOR_AZ];
-const HUMAN_OUT: [u32; 4] = [seated_human::vr::SEAT_FX, seated_human::vr::SEAT_FZ, seated_human::vr::FEET_FX, seated_human::vr::FEET_FZ];
-const VEHICLE_IN: [u32; 4] = [seat_vehicle::vr::SEAT_FX, seat_vehicle::vr::SEAT_FZ, seat_vehicle::vr::FEET_FX, seat_vehicle::vr::FEET_FZ];
-const VEHICLE_OUT: [u32; 4] = [seat_vehicle::vr::SEAT_AX, seat_vehicle::vr::SEAT_AZ, seat_vehicle::vr::FLOOR_AX, seat_vehicle::vr::FLOOR_AZ];
 
 /// Variable values of both models for a coupled run: the human with its feet on the cab
 /// floor, the vehicle levelled for the human's static seat and feet forces.
@@ -95,30 +93,14 @@ pub fn coupled_values(human: &SeatedHumanParameters, vehicle: &SeatVehicleParame
     Ok((h, v))
 }
 
-fn record(trajectory: &mut Trajectory, t: f64, human: &Values, vehicle: &Values) {
-    trajectory.time.push(t);
-    use seat_vehicle::vr as v;
-    use seated_human::vr as h;
-    let row = [
-        vehicle.real(v::SEAT_AZ),
-        vehicle.real(v::FLOOR_AZ),
-        vehicle.real(v::SEAT_AX),
-        human.real(h::SEAT_FZ),
-        human.real(h::FEET_FZ),
-        human.real(h::L5S1_FC),
-        human.real(h::L5S1_FS),
-        human.real(h::HEAD_AZ),
-        human.real(h::HEAD_AX),
-        human.real(h::TORSO_AZ),
-        human.real(h::PELVIS_AZ),
-    ];
-    for (c, x) in trajectory.columns.iter_mut().zip(row) {
-        c.push(x);
-    }
+/// Where each [`RECORDED`] signal is read: the accelerations from the vehicle, the rest
+/// from the occupant.
+fn recorded_signals() -> [Signal<'static>; RECORDED.len()] {
+    RECORDED.map(|variable| Signal { instance: if ["seat_az", "floor_az", "seat_ax"].contains(&variable) { "vehicle" } else { "human" }, variable })
 }
 
 /// Co-simulation of the pair with communication step `h` up to `stop_s` (module docs).
-pub fn cosimulate(human: &SeatedHumanParameters, vehicle: &SeatVehicleParameters, h: f64, stop_s: f64) -> Result<Trajectory, ModelError> {
+pub fn cosimulate(human: &SeatedHumanParameters, vehicle: &SeatVehicleParameters, h: f64, stop_s: f64) -> Result<Trajectory, StudyError> {
     cosimulate_with(human, vehicle, h, stop_s, false)
 }
 
@@ -131,38 +113,16 @@ pub fn cosimulate_with(
     h: f64,
     stop_s: f64,
     extrapolate: bool,
-) -> Result<Trajectory, ModelError> {
-    let (mut hv, mut vv) = coupled_values(human, vehicle)?;
-    let mut hm: Box<dyn CoSimulation> = crate::cosim::bindings::seated_human::create(&hv, &Default::default())?;
-    let mut vm: Box<dyn CoSimulation> = crate::cosim::bindings::seat_vehicle::create(&vv, &Default::default())?;
-    hm.write_outputs(&mut hv);
-    vm.write_outputs(&mut vv);
-    let mut trajectory = Trajectory::new();
-    record(&mut trajectory, 0.0, &hv, &vv);
-    let steps = (stop_s / h).round() as usize;
-    let mut human_derivatives = InputDerivatives::default();
-    let mut vehicle_derivatives = InputDerivatives::default();
-    let mut previous: Option<(Vec<f64>, Vec<f64>)> = None;
-    for n in 0..steps {
-        let t = n as f64 * h;
-        let accelerations: Vec<f64> = VEHICLE_OUT.iter().map(|r| vv.real(*r)).collect();
-        let forces: Vec<f64> = HUMAN_OUT.iter().map(|r| hv.real(*r)).collect();
-        for i in 0..4 {
-            hv.set_real(HUMAN_IN[i], accelerations[i]);
-            vv.set_real(VEHICLE_IN[i], forces[i]);
-            if let (true, Some((a0, f0))) = (extrapolate, &previous) {
-                human_derivatives.set(HUMAN_IN[i], 1, (accelerations[i] - a0[i]) / h);
-                vehicle_derivatives.set(VEHICLE_IN[i], 1, (forces[i] - f0[i]) / h);
-            }
-        }
-        previous = Some((accelerations, forces));
-        hm.do_step(t, h, &hv, &human_derivatives)?;
-        vm.do_step(t, h, &vv, &vehicle_derivatives)?;
-        hm.write_outputs(&mut hv);
-        vm.write_outputs(&mut vv);
-        record(&mut trajectory, (n + 1) as f64 * h, &hv, &vv);
-    }
-    Ok(trajectory)
+) -> Result<Trajectory, StudyError> {
+    let (hv, vv) = coupled_values(human, vehicle)?;
+    let hm = crate::cosim::bindings::seated_human::create(&hv, &Default::default())?;
+    let vm = crate::cosim::bindings::seat_vehicle::create(&vv, &Default::default())?;
+    let (mut human_instance, mut vehicle_instance) = (ModelInstance::new(hm, hv), ModelInstance::new(vm, vv));
+    let scheme = Scheme { exchange: Exchange::Jacobi, extrapolate_inputs: extrapolate };
+    let instances: Vec<(&str, &mut dyn Participant)> = vec![("human", &mut human_instance), ("vehicle", &mut vehicle_instance)];
+    let mut master = Master::new(instances, &ConnectionTable::seated_human_in_vehicle(), scheme)?;
+    let recording = master.run(h, stop_s, &recorded_signals())?;
+    Ok(Trajectory { time: recording.time_s, columns: recording.columns })
 }
 
 /// The monolithic reference, sampled every `h` (a multiple of the internal step `dt`).

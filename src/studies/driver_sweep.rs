@@ -3,8 +3,8 @@
 //! suspension stiffness k (7–24 kN/m at c = 980 N·s/m).
 //!
 //! The cab floor motion comes from the SeatVehicle model (half-car on an ISO 8608 road, cab
-//! on mounts), two-way coupled by a fixed-step Jacobi master as in
-//! [`crate::studies::coupled`]: the driver (SuspendedDriver's `CoSimulation`)
+//! on mounts), two-way coupled by the fixed-step master of [`crate::cosim::master`]
+//! (`connections/suspended_driver_in_vehicle.csv`, outputs read sequentially): the driver (SuspendedDriver's `CoSimulation`)
 //! takes the cab `floor_az`, and its `floor_Fz` (suspension and feet) loads the cab through
 //! SeatVehicle's `feet_Fz` input. SeatVehicle's own seat is not used — SuspendedDriver
 //! carries the suspension — so it is unloaded and made a light, stiff part (0.5 kg at
@@ -16,7 +16,9 @@
 use crate::models::suspended_driver::SuspendedDriverParameters;
 use crate::assessment::{metrics, weight, Weighting};
 use crate::cosim::generated::{seat_vehicle, suspended_driver};
-use crate::cosim::{CoSimulation, InputDerivatives, ModelError, Values};
+use crate::cosim::master::{ConnectionTable, Exchange, Master, ModelInstance, Participant, Scheme, Signal};
+use crate::cosim::{ModelError, Values};
+use crate::studies::StudyError;
 use crate::studies::sweep::Settings;
 use crate::models::seat_vehicle::SeatVehicleParameters;
 use crate::models::seated_human::SeatedHumanParameters;
@@ -63,41 +65,24 @@ pub fn driver_values(p: &SuspendedDriverParameters) -> Values {
 }
 
 /// Coupled run with communication step `h_s` up to `stop_s`: time and the [`RECORDED`]
-/// columns.
-pub fn cosimulate(driver: &SuspendedDriverParameters, vehicle: &SeatVehicleParameters, h_s: f64, stop_s: f64) -> Result<(Vec<f64>, Vec<Vec<f64>>), ModelError> {
-    use seat_vehicle::vr as v;
-    use suspended_driver::vr as d;
-    let mut dv = driver_values(driver);
-    let mut dm: Box<dyn CoSimulation> = crate::cosim::bindings::suspended_driver::create(&dv, &Default::default())?;
-    dm.write_outputs(&mut dv);
-    let mut vv = vehicle_values(vehicle, dv.real(d::FLOOR_FZ))?;
-    let mut vm: Box<dyn CoSimulation> = crate::cosim::bindings::seat_vehicle::create(&vv, &Default::default())?;
-    vm.write_outputs(&mut vv);
-    let steps = (stop_s / h_s).round() as usize;
-    let mut time = Vec::with_capacity(steps + 1);
-    let mut columns = vec![Vec::with_capacity(steps + 1); RECORDED.len()];
-    let outputs = [d::SEAT_AZ, d::PELVIS_AZ, d::L5_AZ, d::L4_AZ, d::L3_AZ, d::HEAD_AZ];
-    let none = InputDerivatives::default();
-    for n in 0..=steps {
-        if n > 0 {
-            let t = (n - 1) as f64 * h_s;
-            let floor_az = vv.real(v::FLOOR_AZ);
-            let floor_force = dv.real(d::FLOOR_FZ);
-            dv.set_real(d::FLOOR_AZ, floor_az);
-            vv.set_real(v::FEET_FZ, floor_force);
-            dm.do_step(t, h_s, &dv, &none)?;
-            vm.do_step(t, h_s, &vv, &none)?;
-            vm.write_outputs(&mut vv);
-            dv.set_real(d::FLOOR_AZ, vv.real(v::FLOOR_AZ));
-            dm.write_outputs(&mut dv);
-        }
-        time.push(n as f64 * h_s);
-        columns[0].push(vv.real(v::FLOOR_AZ));
-        for (c, r) in columns[1..].iter_mut().zip(outputs) {
-            c.push(dv.real(r));
-        }
-    }
-    Ok((time, columns))
+/// columns. The master reads the outputs sequentially, the vehicle first
+/// ([`Exchange::Sequential`]): the driver's outputs are absolute accelerations and the
+/// floor force, all with direct feedthrough of `floor_az`, so at each communication point
+/// they are computed with the cab floor acceleration of that point, not the one held over
+/// the step before.
+pub fn cosimulate(driver: &SuspendedDriverParameters, vehicle: &SeatVehicleParameters, h_s: f64, stop_s: f64) -> Result<(Vec<f64>, Vec<Vec<f64>>), StudyError> {
+    let dv = driver_values(driver);
+    let dm = crate::cosim::bindings::suspended_driver::create(&dv, &Default::default())?;
+    let mut driver_instance = ModelInstance::new(dm, dv);
+    let vv = vehicle_values(vehicle, driver_instance.values().real(suspended_driver::vr::FLOOR_FZ))?;
+    let vm = crate::cosim::bindings::seat_vehicle::create(&vv, &Default::default())?;
+    let mut vehicle_instance = ModelInstance::new(vm, vv);
+    let scheme = Scheme { exchange: Exchange::Sequential, extrapolate_inputs: false };
+    let instances: Vec<(&str, &mut dyn Participant)> = vec![("vehicle", &mut vehicle_instance), ("driver", &mut driver_instance)];
+    let mut master = Master::new(instances, &ConnectionTable::suspended_driver_in_vehicle(), scheme)?;
+    let signals = RECORDED.map(|variable| Signal { instance: if variable == "floor_az" { "vehicle" } else { "driver" }, variable });
+    let recording = master.run(h_s, stop_s, &signals)?;
+    Ok((recording.time_s, recording.columns))
 }
 
 /// One point of the stiffness sweep: Wk-weighted r.m.s. accelerations [m/s²].
@@ -127,8 +112,8 @@ impl Row {
 }
 
 /// Runs one stiffness: coupled run, the first `settle_s` seconds left out, Wk weighting.
-pub fn run_point(driver: &SuspendedDriverParameters, vehicle: &SeatVehicleParameters, settings: &Settings) -> Result<Row, String> {
-    let (_, columns) = cosimulate(driver, vehicle, settings.step_s, settings.duration_s).map_err(|e| e.to_string())?;
+pub fn run_point(driver: &SuspendedDriverParameters, vehicle: &SeatVehicleParameters, settings: &Settings) -> Result<Row, StudyError> {
+    let (_, columns) = cosimulate(driver, vehicle, settings.step_s, settings.duration_s)?;
     let fs = 1.0 / settings.step_s;
     let skip = (settings.settle_s / settings.step_s).round() as usize;
     let awz = |i: usize| {
@@ -150,7 +135,7 @@ pub fn run_point(driver: &SuspendedDriverParameters, vehicle: &SeatVehicleParame
 
 /// The sweep over `stiffnesses` at damping `damping`, on `settings.threads` workers; rows
 /// in the order of `stiffnesses`.
-pub fn run(stiffnesses: &[f64], damping: f64, base: &SuspendedDriverParameters, vehicle: &SeatVehicleParameters, settings: &Settings) -> Result<Vec<Row>, String> {
+pub fn run(stiffnesses: &[f64], damping: f64, base: &SuspendedDriverParameters, vehicle: &SeatVehicleParameters, settings: &Settings) -> Result<Vec<Row>, StudyError> {
     let point = |i: usize| {
         let driver = SuspendedDriverParameters { seat_stiffness_n_per_m: stiffnesses[i], seat_damping_n_s_per_m: damping, ..base.clone() };
         run_point(&driver, vehicle, settings)

@@ -8,6 +8,8 @@
 //! left out of the assessment.
 
 use super::coupled::cosimulate;
+use super::StudyError;
+use crate::cosim::ModelError;
 use crate::models::seat_vehicle::SeatVehicleParameters;
 use crate::assessment::report::{assess, Exposure};
 use crate::assessment::{metrics, weight, Weighting};
@@ -99,7 +101,7 @@ impl Default for Settings {
 }
 
 /// Runs one point.
-pub fn run_point(point: &Point, base: &SeatVehicleParameters, settings: &Settings) -> Result<Row, String> {
+pub fn run_point(point: &Point, base: &SeatVehicleParameters, settings: &Settings) -> Result<Row, StudyError> {
     let human = SeatedHumanParameters {
         body_mass_kg: point.body_mass,
         body_height_m: point.body_height,
@@ -114,11 +116,11 @@ pub fn run_point(point: &Point, base: &SeatVehicleParameters, settings: &Setting
         speed_m_per_s: point.speed,
         ..base.clone()
     };
-    let run = cosimulate(&human, &vehicle, settings.step_s, settings.duration_s).map_err(|e| e.to_string())?;
+    let run = cosimulate(&human, &vehicle, settings.step_s, settings.duration_s)?;
     let fs = 1.0 / settings.step_s;
     let skip = (settings.settle_s * fs).round() as usize;
     let col = |name: &str| run.column(name)[skip.min(run.time.len())..].to_vec();
-    let l5s1_static = SeatedHuman::new(&human).map_err(|e| e.to_string())?.static_output("L5S1_Fc").unwrap();
+    let l5s1_static = SeatedHuman::new(&human).map_err(ModelError::from)?.static_output("L5S1_Fc").unwrap();
     let (ax, az, fc) = (col("seat_ax"), col("seat_az"), col("L5S1_Fc"));
     let a = assess(fs, &ax, &az, &fc, l5s1_static, Exposure::default());
     let awz = |name: &str| metrics::rms(&weight(Weighting::Wk, &col(name), fs));
@@ -142,22 +144,22 @@ pub fn run_point(point: &Point, base: &SeatVehicleParameters, settings: &Setting
 
 /// Runs all points on `settings.threads` workers; `progress(done, total)` after each point.
 /// Rows come back in the order of `points`.
-pub fn run(points: &[Point], base: &SeatVehicleParameters, settings: &Settings, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<Vec<Row>, String> {
+pub fn run(points: &[Point], base: &SeatVehicleParameters, settings: &Settings, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<Vec<Row>, StudyError> {
     run_indexed(points.len(), settings.threads, &|i| run_point(&points[i], base, settings), progress)
 }
 
 /// Evaluates `point(i)` for i in 0..count on up to `threads` scoped workers (each takes the
 /// next index); results in index order, the first error if any; `progress(done, count)`
 /// after each point. Shared by the sweeps of the vehicle models.
-pub fn run_indexed<R: Send>(
+pub fn run_indexed<R: Send, E: Send>(
     count: usize,
     threads: usize,
-    point: &(dyn Fn(usize) -> Result<R, String> + Sync),
+    point: &(dyn Fn(usize) -> Result<R, E> + Sync),
     progress: &(dyn Fn(usize, usize) + Sync),
-) -> Result<Vec<R>, String> {
+) -> Result<Vec<R>, E> {
     let next = AtomicUsize::new(0);
     let done = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Result<R, String>>>> = Mutex::new((0..count).map(|_| None).collect());
+    let results: Mutex<Vec<Option<Result<R, E>>>> = Mutex::new((0..count).map(|_| None).collect());
     std::thread::scope(|scope| {
         for _ in 0..threads.max(1).min(count.max(1)) {
             scope.spawn(|| loop {
