@@ -1,7 +1,8 @@
 //! Second part of `cargo xtask demo`: the occupant in a vehicle. Both packaged FMUs,
-//! `SeatedHuman.fmu` and `SeatVehicle.fmu`, are loaded through `fmi-rs` and driven by a
-//! master loop (Jacobi: set inputs from the connection values, `doStep` both, read the
-//! outputs, exchange by name), over an ISO 8608 random road. The seat is levelled for this
+//! `SeatedHuman.fmu` and `SeatVehicle.fmu`, are loaded through `fmi-rs` and driven by the
+//! library's master, `seated_human::cosim::master` (Jacobi: set inputs from the connection
+//! values, `doStep` both, read the outputs; wired by name by
+//! `connections/seated_human_in_vehicle.csv`), over an ISO 8608 random road. The seat is levelled for this
 //! occupant: its static `seat_Fz`/`feet_Fz`, read in initialization mode, are set as the
 //! vehicle's `seat_static_load`/`feet_static_load` (as `tests/coupling_fmi_rs.rs` does).
 //! The run is assessed with `seated_human::assessment::report::assess` and written to
@@ -15,6 +16,8 @@ use plotters::prelude::*;
 use seated_human::assessment::metrics::{ExposureLevel, A8_ACTION, A8_LIMIT, VDV_ACTION, VDV_LIMIT};
 use seated_human::assessment::report::{assess, Assessment, Exposure};
 use seated_human::assessment::weighting::{weight, Weighting};
+use seated_human::cosim::master::{ConnectionTable, Master, Participant, Scheme, Signal};
+use seated_human::cosim::ModelError;
 use seated_human::studies::coupled::{cosimulate, relative_rms_error};
 use seated_human::models::seat_vehicle::SeatVehicleParameters;
 use seated_human::models::seated_human::SeatedHumanParameters;
@@ -60,8 +63,6 @@ impl Default for Scenario {
     }
 }
 
-const ACCELERATIONS: [&str; 4] = ["seat_ax", "seat_az", "floor_ax", "floor_az"];
-const FORCES: [&str; 4] = ["seat_Fx", "seat_Fz", "feet_Fx", "feet_Fz"];
 /// Recorded from the vehicle and from the occupant, in CSV column order.
 const VEHICLE_RECORDED: [&str; 6] = ["seat_ax", "seat_az", "floor_ax", "floor_az", "seat_deflection", "road_front_z"];
 const HUMAN_RECORDED: [&str; 8] = ["L5S1_Fc", "L5S1_Fs", "L4L5_Fc", "L4L5_Fs", "seat_Fz", "feet_Fz", "head_az", "pelvis_az"];
@@ -117,6 +118,22 @@ impl Slave {
     }
 }
 
+/// The packaged FMU under the library's master.
+impl Participant for Slave {
+    fn value_reference(&self, variable: &str) -> Option<u32> {
+        self.info.value_reference(variable).ok()
+    }
+    fn set_reals(&mut self, value_references: &[u32], values: &[f64]) -> Result<(), ModelError> {
+        self.set(value_references, values).map_err(ModelError::Failed)
+    }
+    fn get_reals(&mut self, value_references: &[u32], values: &mut [f64]) -> Result<(), ModelError> {
+        check(self.fmu.getReal(value_references, values), "fmi2GetReal", self.name()).map_err(ModelError::Failed)
+    }
+    fn do_step(&mut self, current_time_s: f64, step_size_s: f64) -> Result<(), ModelError> {
+        check(self.fmu.doStep(current_time_s, step_size_s, 1), "fmi2DoStep", self.name()).map_err(ModelError::Failed)
+    }
+}
+
 /// The recorded run: time and named columns.
 pub struct Run {
     pub time: Vec<f64>,
@@ -136,8 +153,8 @@ impl Run {
 
 /// Drive both FMUs through `fmi-rs` over the road of `s`.
 pub fn simulate(human_fmu: &Path, vehicle_fmu: &Path, work_dir: &Path, s: &Scenario) -> crate::Result<Run> {
-    let human = Slave::load(human_fmu, &work_dir.join("SeatedHuman"))?;
-    let vehicle = Slave::load(vehicle_fmu, &work_dir.join("SeatVehicle"))?;
+    let mut human = Slave::load(human_fmu, &work_dir.join("SeatedHuman"))?;
+    let mut vehicle = Slave::load(vehicle_fmu, &work_dir.join("SeatVehicle"))?;
     human.set_real("body_mass", s.body_mass)?;
     human.set_real("body_height", s.body_height)?;
     human.set_boolean("feet_on_seat", false)?;
@@ -151,59 +168,45 @@ pub fn simulate(human_fmu: &Path, vehicle_fmu: &Path, work_dir: &Path, s: &Scena
         check(slave.fmu.setupExperiment(None, 0.0, Some(s.duration)), "fmi2SetupExperiment", slave.name())?;
         check(slave.fmu.enterInitializationMode(), "fmi2EnterInitializationMode", slave.name())?;
     }
-    let (accel_h, accel_v) = (human.vrs(&ACCELERATIONS)?, vehicle.vrs(&ACCELERATIONS)?);
-    let (force_h, force_v) = (human.vrs(&FORCES)?, vehicle.vrs(&FORCES)?);
-    // level the seat for this occupant
+    // level the seat for this occupant, and start the vehicle's force inputs at its forces
     let statics = human.get(&human.vrs(&["seat_Fz", "feet_Fz", "L5S1_Fc"])?)?;
     vehicle.set(&vehicle.vrs(&["seat_static_load", "feet_static_load"])?, &statics[..2])?;
-    vehicle.set(&force_v, &human.get(&force_h)?)?;
+    let table = ConnectionTable::seated_human_in_vehicle();
+    for c in table.connections.iter().filter(|c| c.from_instance == "human") {
+        vehicle.set_real(&c.to_variable, human.get(&[human.info.value_reference(&c.from_variable)?])?[0])?;
+    }
     for slave in [&human, &vehicle] {
         check(slave.fmu.exitInitializationMode(), "fmi2ExitInitializationMode", slave.name())?;
     }
 
-    let rec_v = vehicle.vrs(&VEHICLE_RECORDED)?;
-    let rec_h = human.vrs(&HUMAN_RECORDED)?;
-    let steps = (s.duration / s.step).round() as usize;
-    let names: Vec<&'static str> = VEHICLE_RECORDED.iter().chain(HUMAN_RECORDED.iter()).copied().collect();
-    let mut run = Run {
-        time: Vec::with_capacity(steps + 1),
-        names,
-        columns: vec![Vec::with_capacity(steps + 1); VEHICLE_RECORDED.len() + HUMAN_RECORDED.len()],
+    let signals: Vec<Signal> = VEHICLE_RECORDED
+        .iter()
+        .map(|variable| Signal { instance: "vehicle", variable })
+        .chain(HUMAN_RECORDED.iter().map(|variable| Signal { instance: "human", variable }))
+        .collect();
+    let recording = {
+        let instances: Vec<(&str, &mut dyn Participant)> = vec![("human", &mut human), ("vehicle", &mut vehicle)];
+        let mut master = Master::new(instances, &table, Scheme::default()).map_err(|e| format!("coupled run: {e}"))?;
+        master.run(s.step, s.duration, &signals).map_err(|e| format!("coupled run: {e}"))?
+    };
+    for slave in [&human, &vehicle] {
+        check(slave.fmu.terminate(), "fmi2Terminate", slave.name())?;
+    }
+    let run = Run {
+        time: recording.time_s,
+        names: VEHICLE_RECORDED.iter().chain(HUMAN_RECORDED.iter()).copied().collect(),
+        columns: recording.columns,
         l5s1_static: statics[2],
         seat_static_load: statics[0],
         feet_static_load: statics[1],
     };
-    let record = |run: &mut Run, t: f64| -> crate::Result<()> {
-        run.time.push(t);
-        let values = vehicle.get(&rec_v)?.into_iter().chain(human.get(&rec_h)?);
-        for (column, v) in run.columns.iter_mut().zip(values) {
-            column.push(v);
-        }
-        Ok(())
-    };
-    record(&mut run, 0.0)?;
-    let mut accelerations = vehicle.get(&accel_v)?;
-    let mut forces = human.get(&force_h)?;
-    for n in 0..steps {
-        let t = n as f64 * s.step;
-        human.set(&accel_h, &accelerations)?;
-        vehicle.set(&force_v, &forces)?;
-        check(human.fmu.doStep(t, s.step, 1), "fmi2DoStep", human.name())?;
-        check(vehicle.fmu.doStep(t, s.step, 1), "fmi2DoStep", vehicle.name())?;
-        accelerations = vehicle.get(&accel_v)?;
-        forces = human.get(&force_h)?;
-        record(&mut run, (n + 1) as f64 * s.step)?;
-    }
-    for slave in [&human, &vehicle] {
-        check(slave.fmu.terminate(), "fmi2Terminate", slave.name())?;
-    }
     if let Some((name, _)) = run.names.iter().zip(&run.columns).find(|(_, c)| c.iter().any(|x| !x.is_finite())) {
         return Err(format!("coupled run: {name} is not finite"));
     }
     Ok(run)
 }
 
-/// The same scenario co-simulated in process (`seat_vehicle::coupled::cosimulate`, no FMI
+/// The same scenario co-simulated in process (`studies::coupled::cosimulate`, no FMI
 /// calls): the largest relative r.m.s. difference of the fmi-rs run from it over the seat
 /// acceleration and the L5/S1 forces. The two use the same models and master scheme, so
 /// this is round-off (0.0 in practice); anything larger points at the FMI path.
