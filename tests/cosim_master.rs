@@ -134,53 +134,39 @@ fn by_hand(sequential: bool, extrapolate: bool) -> Vec<Vec<f64>> {
 }
 
 #[test]
-fn jacobi_master_reproduces_the_hand_written_exchange_exactly() {
-    let (mut a, mut b) = pair();
-    let columns = run(&mut a, &mut b, Scheme::default()).unwrap();
-    assert_eq!(columns, by_hand(false, false));
-    assert_eq!(columns[0].len(), 51);
+fn the_master_reproduces_the_hand_written_exchanges_exactly() {
+    for (exchange, extrapolate_inputs) in [(Exchange::Jacobi, false), (Exchange::Sequential, false), (Exchange::Jacobi, true)] {
+        let (mut a, mut b) = pair();
+        let columns = run(&mut a, &mut b, Scheme { exchange, extrapolate_inputs }).unwrap();
+        assert_eq!(columns, by_hand(exchange == Exchange::Sequential, extrapolate_inputs), "{exchange:?}, extrapolation {extrapolate_inputs}");
+        assert_eq!(columns[0].len(), 51);
+        if exchange == Exchange::Sequential || extrapolate_inputs {
+            // b's direct feedthrough, or the input slopes: the scheme changes the run
+            assert_ne!(columns, by_hand(false, false), "{exchange:?}, extrapolation {extrapolate_inputs}");
+        }
+    }
 }
 
-#[test]
-fn sequential_master_reproduces_the_hand_written_exchange_exactly() {
+/// The error of wiring the pair by the connections `rows` (the table after its header).
+fn wiring_error(rows: &str) -> MasterError {
     let (mut a, mut b) = pair();
-    let columns = run(&mut a, &mut b, Scheme { exchange: Exchange::Sequential, extrapolate_inputs: false }).unwrap();
-    assert_eq!(columns, by_hand(true, false));
-    // b's output has direct feedthrough: reading it after a's new output changes it
-    assert_ne!(columns, by_hand(false, false));
-}
-
-#[test]
-fn extrapolating_master_reproduces_the_hand_written_exchange_exactly() {
-    let (mut a, mut b) = pair();
-    let columns = run(&mut a, &mut b, Scheme { exchange: Exchange::Jacobi, extrapolate_inputs: true }).unwrap();
-    assert_eq!(columns, by_hand(false, true));
-    assert_ne!(columns, by_hand(false, false));
+    let table = ConnectionTable::parse("t.csv", &format!("from_instance,from_variable,to_instance,to_variable\n{rows}")).unwrap();
+    let instances: Vec<(&str, &mut dyn Participant)> = vec![("a", &mut a), ("b", &mut b)];
+    Master::new(instances, &table, Scheme::default()).err().expect("a wiring error")
 }
 
 #[test]
 fn a_connection_naming_an_unknown_variable_fails_naming_instance_and_variable() {
-    let (mut a, mut b) = pair();
-    let table = ConnectionTable::parse("t.csv", "from_instance,from_variable,to_instance,to_variable\na,y,b,u\nb,force,a,u\n").unwrap();
-    let instances: Vec<(&str, &mut dyn Participant)> = vec![("a", &mut a), ("b", &mut b)];
-    let error = Master::new(instances, &table, Scheme::default()).err().expect("unknown variable");
+    let error = wiring_error("a,y,b,u\nb,force,a,u\n");
     assert_eq!(error, MasterError::UnknownVariable { instance: "b".into(), variable: "force".into() });
     assert_eq!(error.to_string(), "instance b has no Real variable force");
 }
 
 #[test]
 fn unknown_instances_inputs_driven_twice_and_unknown_recorded_signals_fail() {
+    assert_eq!(wiring_error("a,y,c,u\n").to_string(), "no instance named c");
+    assert_eq!(wiring_error("a,y,b,u\nb,y,b,u\n").to_string(), "input u of b is connected twice");
     let (mut a, mut b) = pair();
-    let table = ConnectionTable::parse("t.csv", "from_instance,from_variable,to_instance,to_variable\na,y,c,u\n").unwrap();
-    let instances: Vec<(&str, &mut dyn Participant)> = vec![("a", &mut a), ("b", &mut b)];
-    let error = Master::new(instances, &table, Scheme::default()).err().expect("unknown instance");
-    assert_eq!(error.to_string(), "no instance named c");
-
-    let table = ConnectionTable::parse("t.csv", "from_instance,from_variable,to_instance,to_variable\na,y,b,u\nb,y,b,u\n").unwrap();
-    let instances: Vec<(&str, &mut dyn Participant)> = vec![("a", &mut a), ("b", &mut b)];
-    let error = Master::new(instances, &table, Scheme::default()).err().expect("input driven twice");
-    assert_eq!(error.to_string(), "input u of b is connected twice");
-
     let instances: Vec<(&str, &mut dyn Participant)> = vec![("a", &mut a), ("b", &mut b)];
     let mut master = Master::new(instances, &table_of_one(), Scheme::default()).unwrap();
     let error = master.run(STEP_S, STOP_S, &[Signal { instance: "a", variable: "x" }]).err().expect("unknown signal");
