@@ -3,7 +3,9 @@
 //!
 //! Both components are `type="application/x-fmu-sharedlibrary"` and connected by name
 //! (vehicle seat/floor accelerations → human inputs, human seat/feet forces → vehicle
-//! inputs), which is what OMSimulator and `fmpy.ssp` read. Inline parameter bindings (names
+//! inputs), which is what OMSimulator and `fmpy.ssp` read. The connectors and connections
+//! are those of `connections/seated_human_in_vehicle.csv`, the table the library's master
+//! (`seated_human::cosim::master`) and the fmpy masters run. Inline parameter bindings (names
 //! relative to the component) put the occupant's feet on the cab floor and level the
 //! seat for the occupant's static seat and feet forces; those two numbers are read from
 //! the packaged SeatedHuman FMU itself (through fmi-rs) so they always match the model.
@@ -21,6 +23,7 @@
 
 use crate::package::Fmu;
 use crate::workspace;
+use seated_human::cosim::master::ConnectionTable;
 use fmi_rs::fmi2::log::DefaultLogger;
 use fmi_rs::fmi2::types::fmi2Status;
 use fmi_rs::fmi2::{CS, FMU2};
@@ -30,9 +33,6 @@ use std::sync::Arc;
 
 pub const SSP_NAME: &str = "SeatedHumanInVehicle.ssp";
 
-/// (vehicle output, human input) and (human output, vehicle input) pairs: same names.
-const ACCELERATIONS: [&str; 4] = ["seat_ax", "seat_az", "floor_ax", "floor_az"];
-const FORCES: [&str; 4] = ["seat_Fx", "seat_Fz", "feet_Fx", "feet_Fz"];
 /// The communication step of the vendor annotation (the step the couplings are measured at).
 const STEP_SIZE_S: f64 = 1e-3;
 /// Further outputs exposed as connectors so SSP tools record them.
@@ -112,13 +112,19 @@ fn component(name: &str, fmu_file: &str, inputs: &[&str], outputs: &[&str], para
 
 /// The SSD text for the given static loads.
 pub fn system_structure(seat_static_load: f64, feet_static_load: f64) -> String {
-    let vehicle_outputs: Vec<&str> = ACCELERATIONS.iter().chain(&VEHICLE_RESULTS).copied().collect();
-    let human_outputs: Vec<&str> = FORCES.iter().chain(&HUMAN_RESULTS).copied().collect();
+    let table = ConnectionTable::seated_human_in_vehicle();
+    let inputs = |instance: &str| -> Vec<&str> {
+        table.connections.iter().filter(|c| c.to_instance == instance).map(|c| c.to_variable.as_str()).collect()
+    };
+    let outputs = |instance: &str, results: &[&'static str]| -> Vec<&str> {
+        let connected = table.connections.iter().filter(|c| c.from_instance == instance).map(|c| c.from_variable.as_str());
+        connected.chain(results.iter().copied()).collect()
+    };
     let vehicle = component(
         "vehicle",
         "SeatVehicle.fmu",
-        &FORCES,
-        &vehicle_outputs,
+        &inputs("vehicle"),
+        &outputs("vehicle", &VEHICLE_RESULTS),
         &[
             ("seat_static_load", Parameter::Real(seat_static_load)),
             ("feet_static_load", Parameter::Real(feet_static_load)),
@@ -128,13 +134,13 @@ pub fn system_structure(seat_static_load: f64, feet_static_load: f64) -> String 
             ("feet_Fz", Parameter::Real(feet_static_load)),
         ],
     );
-    let human = component("human", "SeatedHuman.fmu", &ACCELERATIONS, &human_outputs, &[("feet_on_seat", Parameter::Boolean(false))]);
+    let human = component("human", "SeatedHuman.fmu", &inputs("human"), &outputs("human", &HUMAN_RESULTS), &[("feet_on_seat", Parameter::Boolean(false))]);
     let mut connections = String::new();
-    for n in ACCELERATIONS {
-        connections += &format!("      <ssd:Connection startElement=\"vehicle\" startConnector=\"{n}\" endElement=\"human\" endConnector=\"{n}\"/>\n");
-    }
-    for n in FORCES {
-        connections += &format!("      <ssd:Connection startElement=\"human\" startConnector=\"{n}\" endElement=\"vehicle\" endConnector=\"{n}\"/>\n");
+    for c in &table.connections {
+        connections += &format!(
+            "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>\n",
+            c.from_instance, c.from_variable, c.to_instance, c.to_variable
+        );
     }
     format!(
         r#"<?xml version="1.0" encoding="UTF-8"?>
