@@ -3,7 +3,8 @@ half-car on an ISO 8608 road), run three ways with the same master scheme — ou
 end of each step, exchanged by name (Jacobi), initial connection values = the outputs
 after initialization:
 
-1. an fmpy master loop over two FMU2Slave instances;
+1. the fmpy master of sweep/cosim_master.py over two FMU2Slave instances, wired by the
+   connection table connections/seated_human_in_vehicle.csv (the Rust master's);
 2. the SSP archive SeatedHumanInVehicle.ssp (written by `cargo xtask fmu`) read and
    stepped with fmpy.ssp (its SSD reader validates against the SSP 1.0 schema; its
    do_step helper sets inputs, steps and reads outputs of each component);
@@ -18,13 +19,17 @@ import zipfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import sys
+
 import numpy as np
 import pytest
 
-from conftest import target_dirs
+from conftest import ROOT, target_dirs
 
-ACCELERATIONS = ["seat_ax", "seat_az", "floor_ax", "floor_az"]
-FORCES = ["seat_Fx", "seat_Fz", "feet_Fx", "feet_Fz"]
+sys.path.insert(0, str(ROOT / "sweep"))
+import cosim_master  # noqa: E402
+from cosim_master import Slave, read_connections  # noqa: E402
+
 RECORDED = ["seat_az", "floor_az", "seat_ax", "seat_Fz", "feet_Fz", "L5S1_Fc", "L5S1_Fs", "head_az"]
 FROM_VEHICLE = {"seat_az", "floor_az", "seat_ax", "road_front_z", "seat_deflection"}
 STEP = 1e-3
@@ -54,25 +59,9 @@ def rel_rms(a, reference):
     return float(np.sqrt(np.sum((a - reference) ** 2) / np.sum((reference - reference.mean()) ** 2)))
 
 
-class Slave:
-    def __init__(self, path, name):
-        from fmpy import extract, read_model_description
-        from fmpy.fmi2 import FMU2Slave
-
-        md = read_model_description(path)
-        self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path),
-                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        self.fmu.instantiate()
-
-    def get(self, names):
-        return self.fmu.getReal([self.vr[n] for n in names])
-
-    def set(self, names, values):
-        self.fmu.setReal([self.vr[n] for n in names], list(values))
-
-
 def fmpy_master(human_path, vehicle_path, step=STEP, stop=STOP):
+    """The two FMUs through fmpy under sweep/cosim_master.py, wired by the repository's
+    connection table."""
     human, vehicle = Slave(human_path, "human"), Slave(vehicle_path, "vehicle")
     human.fmu.setBoolean([human.vr["feet_on_seat"]], [False])
     vehicle.fmu.setBoolean([vehicle.vr["feet_on_seat"]], [False])
@@ -83,25 +72,12 @@ def fmpy_master(human_path, vehicle_path, step=STEP, stop=STOP):
     vehicle.set(["seat_static_load", "feet_static_load"], human.get(["seat_Fz", "feet_Fz"]))
     for s in (human, vehicle):
         s.fmu.exitInitializationMode()
-
-    def row():
-        return [vehicle.get([n])[0] if n in FROM_VEHICLE else human.get([n])[0] for n in RECORDED]
-
-    rows = [row()]
-    accelerations, forces = vehicle.get(ACCELERATIONS), human.get(FORCES)
-    n = int(round(stop / step))
-    for k in range(n):
-        t = k * step
-        human.set(ACCELERATIONS, accelerations)
-        vehicle.set(FORCES, forces)
-        human.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
-        vehicle.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
-        accelerations, forces = vehicle.get(ACCELERATIONS), human.get(FORCES)
-        rows.append(row())
+    recorded = [("vehicle" if n in FROM_VEHICLE else "human", n) for n in RECORDED]
+    columns = cosim_master.run({"human": human, "vehicle": vehicle}, read_connections(), step, stop, recorded)
     for s in (human, vehicle):
         s.fmu.terminate()
         s.fmu.freeInstance()
-    return {name: np.array([r[i] for r in rows]) for i, name in enumerate(RECORDED)}
+    return dict(zip(RECORDED, columns))
 
 
 def component_parameter_set(ssd):
@@ -190,6 +166,10 @@ def ssp_run(fmu_path):
     return ssp_master(sibling(fmu_path, SSP_NAME))
 
 
+ACCELERATIONS = ["seat_ax", "seat_az", "floor_ax", "floor_az"]
+FORCES = ["seat_Fx", "seat_Fz", "feet_Fx", "feet_Fz"]
+
+
 def test_ssp_archive_layout(fmu_path):
     path = sibling(fmu_path, SSP_NAME)
     ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription"}
@@ -207,6 +187,9 @@ def test_ssp_archive_layout(fmu_path):
         assert c.get("startConnector") == c.get("endConnector"), "connected by name"
     ends = {(c.get("endElement"), c.get("endConnector")) for c in connections}
     assert ends == {("human", n) for n in ACCELERATIONS} | {("vehicle", n) for n in FORCES}
+    # the SSD's connections are the repository's connection table, in its order
+    table = [(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector")) for c in connections]
+    assert table == read_connections()
 
 
 def test_fmpy_master_matches_the_rust_master(fmpy_run):

@@ -11,10 +11,11 @@ with --serial. Every FMU parameter can be swept: --k/--c/--road-class/--speed/--
 either FMU (looked up in their modelDescription.xml; prefix `human.` or `vehicle.` when
 both have it). The grid is the full factorial of all given values.
 
-Each case is the co-simulation master of fmu-tests/test_coupling.py (fixed step, outputs
-exchanged by name at the end of each step, initial connection values = the outputs after
-initialization, the vehicle levelled for the occupant's static seat and feet forces, feet
-on the cab floor) over `duration` seconds; the first `settle` seconds (road fade-in) are
+Each case is the co-simulation master of cosim_master.py (the scheme of the library's
+master: fixed step, outputs exchanged by name at the end of each step through the
+connection table connections/seated_human_in_vehicle.csv, initial connection values = the
+outputs after initialization; the vehicle levelled for the occupant's static seat and feet
+forces, feet on the cab floor) over `duration` seconds; the first `settle` seconds (road fade-in) are
 dropped and the rest is assessed by the project's Rust implementation, `seated-human
 assess` (ISO 2631-1 Wk/Wd weighted r.m.s., VDV, A(8), ISO 2631-5 dose from the seat
 acceleration and from the model's L5/S1 force). With the same settings the rows equal
@@ -42,8 +43,10 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-ACCELERATIONS = ["seat_ax", "seat_az", "floor_ax", "floor_az"]
-FORCES = ["seat_Fx", "seat_Fz", "feet_Fx", "feet_Fz"]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import cosim_master  # noqa: E402
+from cosim_master import Slave, read_connections  # noqa: E402
+
 HUMAN_RECORDED = ["L3L4_Fc", "L4L5_Fc", "L5S1_Fc", "L5S1_Fs", "head_ax", "head_az", "torso_az", "pelvis_az"]
 VEHICLE_RECORDED = ["seat_ax", "seat_az"]
 DISCS = ["L3L4", "L4L5", "L5S1"]
@@ -172,42 +175,13 @@ def _extracted(path):
     return _EXTRACTED[path]
 
 
-class _Slave:
-    def __init__(self, path, name):
-        from fmpy import read_model_description
-        from fmpy.fmi2 import FMU2Slave
-
-        md = read_model_description(path)
-        self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.types = {v.name: v.type for v in md.modelVariables}
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=_extracted(path),
-                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        self.fmu.instantiate()
-
-    def get(self, names):
-        return self.fmu.getReal([self.vr[n] for n in names])
-
-    def set(self, names, values):
-        self.fmu.setReal([self.vr[n] for n in names], list(values))
-
-    def set_parameter(self, name, value):
-        kind, vr = self.types[name], [self.vr[name]]
-        if kind == "Real":
-            self.fmu.setReal(vr, [float(value)])
-        elif kind in ("Integer", "Enumeration"):
-            self.fmu.setInteger(vr, [int(value)])
-        elif kind == "Boolean":
-            self.fmu.setBoolean(vr, [bool(value)])
-        else:
-            raise ValueError(f"{name}: parameters of type {kind} are not swept")
-
-
 def cosimulate(case, fmu_dir, step, duration):
     """The coupled run of one case: {signal: samples at t = 0, h, 2h, …} and the occupant's
     static L5/S1 compression (its value after initialization)."""
     fmu_dir = Path(fmu_dir)
-    human = _Slave(str(fmu_dir / "SeatedHuman.fmu"), "human")
-    vehicle = _Slave(str(fmu_dir / "SeatVehicle.fmu"), "vehicle")
+    human_path, vehicle_path = str(fmu_dir / "SeatedHuman.fmu"), str(fmu_dir / "SeatVehicle.fmu")
+    human = Slave(human_path, "human", _extracted(human_path))
+    vehicle = Slave(vehicle_path, "vehicle", _extracted(vehicle_path))
     try:
         for s in (human, vehicle):
             s.fmu.setBoolean([s.vr["feet_on_seat"]], [False])
@@ -221,32 +195,15 @@ def cosimulate(case, fmu_dir, step, duration):
         vehicle.set(["seat_static_load", "feet_static_load"], human.get(["seat_Fz", "feet_Fz"]))
         for s in (human, vehicle):
             s.fmu.exitInitializationMode()
-        n = int(round(duration / step))
-        record = {name: np.empty(n + 1) for name in HUMAN_RECORDED + VEHICLE_RECORDED}
-
-        def sample(k):
-            for name, value in zip(HUMAN_RECORDED, human.get(HUMAN_RECORDED)):
-                record[name][k] = value
-            for name, value in zip(VEHICLE_RECORDED, vehicle.get(VEHICLE_RECORDED)):
-                record[name][k] = value
-
-        sample(0)
-        static_l5s1 = float(record["L5S1_Fc"][0])
-        accelerations, forces = vehicle.get(ACCELERATIONS), human.get(FORCES)
-        for k in range(n):
-            t = k * step
-            human.set(ACCELERATIONS, accelerations)
-            vehicle.set(FORCES, forces)
-            human.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
-            vehicle.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
-            accelerations, forces = vehicle.get(ACCELERATIONS), human.get(FORCES)
-            sample(k + 1)
+        recorded = [("human", n) for n in HUMAN_RECORDED] + [("vehicle", n) for n in VEHICLE_RECORDED]
+        columns = cosim_master.run({"human": human, "vehicle": vehicle}, read_connections(), step, duration, recorded)
+        record = dict(zip(HUMAN_RECORDED + VEHICLE_RECORDED, columns))
         for s in (human, vehicle):
             s.fmu.terminate()
     finally:
         for s in (human, vehicle):
             s.fmu.freeInstance()
-    return record, static_l5s1
+    return record, float(record["L5S1_Fc"][0])
 
 
 def assess(cli, signals, step, static_l5s1, workdir):
