@@ -1,7 +1,7 @@
-//! Rust co-simulation master for the packaged SeatedHuman and SeatVehicle FMUs through the
-//! independent importer crate `fmi-rs`: both shared libraries loaded, connected by name,
-//! outputs exchanged at the end of each step (the scheme of
-//! `seated_human::studies::coupled`). Checks that it reproduces the in-process
+//! The library's co-simulation master (`seated_human::cosim::master`) on the packaged
+//! SeatedHuman and SeatVehicle FMUs through the independent importer crate `fmi-rs`: both
+//! shared libraries loaded, connected by `connections/seated_human_in_vehicle.csv`,
+//! outputs exchanged at the end of each step (as `seated_human::studies::coupled` runs it). Checks that it reproduces the in-process
 //! co-simulation and writes its trajectory (a 5 s ride: fmu-tests/test_omsimulator.py
 //! compares OMSimulator with it over 1–5 s) and the monolithic reference (3 s) to
 //! `$CARGO_TARGET_TMPDIR/coupling/` for the fmpy, SSP and OMSimulator masters in `fmu-tests/`.
@@ -15,7 +15,9 @@ use fmi_rs::fmi2::log::DefaultLogger;
 use fmi_rs::fmi2::types::fmi2Status;
 use fmi_rs::fmi2::{CS, FMU2};
 use fmi_rs::model_description::fmi2::ModelDescription;
-use seated_human::studies::coupled::{cosimulate, monolithic, relative_rms_error, Trajectory, RECORDED};
+use seated_human::cosim::master::{ConnectionTable, Master, Participant, Scheme};
+use seated_human::cosim::ModelError;
+use seated_human::studies::coupled::{cosimulate, monolithic, recorded_signals, relative_rms_error, Trajectory, RECORDED};
 use seated_human::models::seat_vehicle::SeatVehicleParameters;
 use seated_human::models::seated_human::SeatedHumanParameters;
 use std::io::Write;
@@ -27,7 +29,6 @@ const STEP: f64 = 1e-3;
 const STOP: f64 = 3.0;
 /// Length of the recorded fmi-rs ride (the first `STOP` seconds are the ones checked here).
 const RIDE: f64 = 5.0;
-const ACCELERATIONS: [&str; 4] = ["seat_ax", "seat_az", "floor_ax", "floor_az"];
 const FORCES: [&str; 4] = ["seat_Fx", "seat_Fz", "feet_Fx", "feet_Fz"];
 
 fn unzipped(id: &str) -> PathBuf {
@@ -60,14 +61,36 @@ impl Slave {
     }
 }
 
+fn status(status: fmi2Status, call: &str) -> Result<(), ModelError> {
+    match status {
+        fmi2Status::Ok => Ok(()),
+        other => Err(ModelError::Failed(format!("{call} returned {other:?}"))),
+    }
+}
+
+impl Participant for Slave {
+    fn value_reference(&self, variable: &str) -> Option<u32> {
+        self.md.variable_by_name(variable).ok().map(|v| v.valueReference)
+    }
+    fn set_reals(&mut self, value_references: &[u32], values: &[f64]) -> Result<(), ModelError> {
+        status(self.fmu.setReal(value_references, values), "fmi2SetReal")
+    }
+    fn get_reals(&mut self, value_references: &[u32], values: &mut [f64]) -> Result<(), ModelError> {
+        status(self.fmu.getReal(value_references, values), "fmi2GetReal")
+    }
+    fn do_step(&mut self, current_time_s: f64, step_size_s: f64) -> Result<(), ModelError> {
+        status(self.fmu.doStep(current_time_s, step_size_s, 1), "fmi2DoStep")
+    }
+}
+
 fn human_parameters() -> SeatedHumanParameters {
     SeatedHumanParameters { feet_on_seat: false, ..Default::default() }
 }
 
-/// The master: same scheme as `coupled::cosimulate`.
+/// The master: the library's (`cosim::master`), as `coupled::cosimulate` runs it.
 fn fmi_rs_master(stop: f64) -> Trajectory {
-    let human = Slave::new("SeatedHuman");
-    let vehicle = Slave::new("SeatVehicle");
+    let mut human = Slave::new("SeatedHuman");
+    let mut vehicle = Slave::new("SeatVehicle");
     assert_eq!(human.fmu.setBoolean(&human.vrs(&["feet_on_seat"]), &[0]), fmi2Status::Ok);
     assert_eq!(vehicle.fmu.setBoolean(&vehicle.vrs(&["feet_on_seat"]), &[0]), fmi2Status::Ok);
     for s in [&human, &vehicle] {
@@ -81,31 +104,14 @@ fn fmi_rs_master(stop: f64) -> Trajectory {
     for s in [&human, &vehicle] {
         assert_eq!(s.fmu.exitInitializationMode(), fmi2Status::Ok);
     }
-    let mut trajectory = Trajectory { time: Vec::new(), columns: vec![Vec::new(); RECORDED.len()] };
-    let record = |trajectory: &mut Trajectory, t: f64| {
-        trajectory.time.push(t);
-        for (i, name) in RECORDED.iter().enumerate() {
-            let from = if ["seat_az", "floor_az", "seat_ax"].contains(name) { &vehicle } else { &human };
-            trajectory.columns[i].push(from.get(&[name])[0]);
-        }
+    let recording = {
+        let instances: Vec<(&str, &mut dyn Participant)> = vec![("human", &mut human), ("vehicle", &mut vehicle)];
+        let mut master = Master::new(instances, &ConnectionTable::seated_human_in_vehicle(), Scheme::default()).unwrap();
+        master.run(STEP, stop, &recorded_signals()).unwrap()
     };
-    record(&mut trajectory, 0.0);
-    let mut accelerations = vehicle.get(&ACCELERATIONS);
-    let mut forces = human.get(&FORCES);
-    let steps = (stop / STEP).round() as usize;
-    for n in 0..steps {
-        let t = n as f64 * STEP;
-        human.set(&ACCELERATIONS, &accelerations);
-        vehicle.set(&FORCES, &forces);
-        assert_eq!(human.fmu.doStep(t, STEP, 1), fmi2Status::Ok);
-        assert_eq!(vehicle.fmu.doStep(t, STEP, 1), fmi2Status::Ok);
-        accelerations = vehicle.get(&ACCELERATIONS);
-        forces = human.get(&FORCES);
-        record(&mut trajectory, (n + 1) as f64 * STEP);
-    }
     assert_eq!(human.fmu.terminate(), fmi2Status::Ok);
     assert_eq!(vehicle.fmu.terminate(), fmi2Status::Ok);
-    trajectory
+    Trajectory { time: recording.time_s, columns: recording.columns }
 }
 
 fn write_csv(path: &Path, t: &Trajectory) {

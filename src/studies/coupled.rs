@@ -94,8 +94,8 @@ pub fn coupled_values(human: &SeatedHumanParameters, vehicle: &SeatVehicleParame
 }
 
 /// Where each [`RECORDED`] signal is read: the accelerations from the vehicle, the rest
-/// from the occupant.
-fn recorded_signals() -> [Signal<'static>; RECORDED.len()] {
+/// from the occupant (instances named as in `connections/seated_human_in_vehicle.csv`).
+pub fn recorded_signals() -> [Signal<'static>; RECORDED.len()] {
     RECORDED.map(|variable| Signal { instance: if ["seat_az", "floor_az", "seat_ax"].contains(&variable) { "vehicle" } else { "human" }, variable })
 }
 
