@@ -23,7 +23,7 @@
     canGetAndSetFMUstate="true"
     canSerializeFMUstate="true"
     canNotUseMemoryManagementFunctions="true"
-    providesDirectionalDerivative="false"/>
+    providesDirectionalDerivative="true"/>
 
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>

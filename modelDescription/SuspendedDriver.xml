@@ -21,7 +21,7 @@
     canGetAndSetFMUstate="true"
     canSerializeFMUstate="true"
     canNotUseMemoryManagementFunctions="true"
-    providesDirectionalDerivative="false"/>
+    providesDirectionalDerivative="true"/>
 
   <UnitDefinitions>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>

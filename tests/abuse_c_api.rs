@@ -458,13 +458,35 @@ impl Harness {
         let mut out = [0.0; 2];
         let (function, status) = match rng.below(3) {
             0 => ("fmi2CancelStep", fmi2CancelStep(self.c)),
-            1 => (
-                "fmi2GetDirectionalDerivative",
-                fmi2GetDirectionalDerivative(self.c, &vr::L5S1_FC, 1, &vr::SEAT_AZ, 1, &1.0, out.as_mut_ptr()),
-            ),
+            1 => return self.directional_derivative(rng),
             _ => ("fmi2GetRealOutputDerivatives", fmi2GetRealOutputDerivatives(self.c, &vr::L5S1_FC, 1, &1, out.as_mut_ptr())),
         };
         self.check(function, status, Expect::Refused(fmi2Error));
+    }
+
+    /// Legal wherever Get is: in initialization mode the model is built on demand (which
+    /// absurd parameters may prevent), after an error there may be no model. An output
+    /// given as a known is always refused, and a refused call writes nothing.
+    fn directional_derivative(&mut self, rng: &mut Rng) {
+        let unknowns = [vr::L5S1_FC, vr::FEET_FZ];
+        let mut out = [f64::NAN; 2];
+        if rng.chance(0.3) {
+            let status = fmi2GetDirectionalDerivative(self.c, unknowns.as_ptr(), 2, &vr::L5S1_FC, 1, &1.0, out.as_mut_ptr());
+            self.check("fmi2GetDirectionalDerivative", status, Expect::Refused(fmi2Error));
+            assert!(out.iter().all(|d| d.is_nan()), "a refused fmi2GetDirectionalDerivative wrote {out:?}");
+            return;
+        }
+        let status = fmi2GetDirectionalDerivative(self.c, unknowns.as_ptr(), 2, &vr::SEAT_AZ, 1, &1.0, out.as_mut_ptr());
+        let expect = match self.s {
+            S::Init if self.extreme => Expect::OkOrError,
+            S::Error => Expect::OkOrError,
+            _ => Expect::Ok,
+        };
+        let allowed = self.may_get();
+        self.check("fmi2GetDirectionalDerivative", status, self.gate(allowed, expect));
+        if status == fmi2OK && !self.extreme {
+            assert!(out.iter().all(|d| d.is_finite()), "non-finite directional derivatives: {out:?}");
+        }
     }
 
     fn debug_logging_bad(&mut self, rng: &mut Rng) {

@@ -135,6 +135,10 @@ impl CoSimulation for LinearFmu {
     fn set_state(&mut self, state: &[f64]) -> Result<(), ModelError> {
         self.simulator.set_state(state).map_err(|e| ModelError::Failed(e.to_string()))
     }
+
+    fn output_input_derivative(&self, output_vr: u32, input_vr: u32) -> Option<f64> {
+        super::linear_derivatives::feedthrough(&self.definition, output_vr, input_vr)
+    }
 }
 
 #[cfg(test)]

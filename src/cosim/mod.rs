@@ -9,6 +9,7 @@
 
 pub mod bindings;
 pub mod generated;
+pub mod linear_derivatives;
 pub mod linear_fmu;
 pub mod registry;
 pub mod values;
@@ -87,6 +88,13 @@ pub trait CoSimulation: Send {
 
     /// Restore a state returned by [`CoSimulation::state`] of a model built from the same values.
     fn set_state(&mut self, state: &[f64]) -> Result<(), ModelError>;
+
+    /// The exact partial derivative ∂(output)/∂(input) at the current state and inputs, for
+    /// `fmi2GetDirectionalDerivative`. `None`: the model gives none for this pair (the
+    /// default: a model without an exact Jacobian declares `providesDirectionalDerivative="false"`).
+    fn output_input_derivative(&self, _output_vr: u32, _input_vr: u32) -> Option<f64> {
+        None
+    }
 }
 
 /// What an instance knows of its surroundings, beyond the variable values.

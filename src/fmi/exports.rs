@@ -585,19 +585,31 @@ pub extern "C" fn fmi2DeSerializeFMUstate(
 // ---------------------------------------------------------------------------------------
 // Derivatives.
 
+/// dvUnknown = ∂(outputs)/∂(inputs) · dvKnown ([`Instance::directional_derivative`]);
+/// dvUnknown is left as it was when the call is refused.
 #[no_mangle]
 pub extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    run(c, "fmi2GetDirectionalDerivative", Call::GetDirectionalDerivative, String::new, |_| {
-        Err(error("not supported (providesDirectionalDerivative=\"false\")"))
-    })
+    run(
+        c,
+        "fmi2GetDirectionalDerivative",
+        Call::GetDirectionalDerivative,
+        || format!("nUnknown = {nUnknown}, nKnown = {nKnown}"),
+        |instance| {
+            let unknowns = unsafe { input_slice(vUnknown_ref, nUnknown, "vUnknown_ref")? };
+            let knowns = unsafe { input_slice(vKnown_ref, nKnown, "vKnown_ref")? };
+            let dv_known = unsafe { input_slice(dvKnown, nKnown, "dvKnown")? };
+            let dv_unknown = unsafe { output_slice(dvUnknown, nUnknown, "dvUnknown")? };
+            instance.directional_derivative(unknowns, knowns, dv_known, dv_unknown)
+        },
+    )
 }
 
 #[no_mangle]

@@ -6,6 +6,7 @@
 //!   around a method of [`instance::Instance`];
 //! - [`state_machine`]: which call is allowed in which state (one table);
 //! - [`instance`]: one instance in plain Rust (values, model, time, checks);
+//! - [`derivatives`]: `fmi2GetDirectionalDerivative` (∂outputs/∂inputs);
 //! - [`snapshot`]: FMU states and their serialized form;
 //! - [`logger`]: the importer's logger with the categories of `fmi2SetDebugLogging`;
 //! - [`resource_location`]: `fmuResourceLocation` URI → path;
@@ -14,6 +15,7 @@
 //! Instances share nothing: no mutable globals; the component pointer is a boxed
 //! [`instance::Instance`], so instances can live on different threads.
 
+pub mod derivatives;
 pub mod exports;
 pub mod instance;
 pub mod logger;
