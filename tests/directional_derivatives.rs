@@ -212,23 +212,20 @@ fn assert_refused(unknowns: *const u32, n_unknown: usize, knowns: *const u32, n_
 fn wrong_arguments_are_refused_and_nothing_is_written() {
     let dv = [1.0, 2.0];
     let known = [vr::SEAT_AZ, vr::FLOOR_AZ];
-    // The first unknown is fine, the second is not: the first slot stays untouched too.
-    let parameter = [vr::FEET_FZ, vr::BODY_MASS];
-    assert_refused(parameter.as_ptr(), 2, known.as_ptr(), 2, dv.as_ptr(), &format!("value reference {} (body_mass) is not an output", vr::BODY_MASS));
-    let input = [vr::FEET_FZ, vr::SEAT_AZ];
-    assert_refused(input.as_ptr(), 2, known.as_ptr(), 2, dv.as_ptr(), &format!("value reference {} (seat_az) is not an output", vr::SEAT_AZ));
-    let calculated = [vr::TOTAL_MASS];
-    assert_refused(calculated.as_ptr(), 1, known.as_ptr(), 2, dv.as_ptr(), &format!("value reference {} (total_mass) is not an output", vr::TOTAL_MASS));
-    let unknown = [vr::FEET_FZ, 99_999];
-    assert_refused(unknown.as_ptr(), 2, known.as_ptr(), 2, dv.as_ptr(), "unknown value reference 99999 in vUnknown_ref");
-
     let outputs = [vr::FEET_FZ, vr::PELVIS_AZ];
-    let output_as_known = [vr::SEAT_AZ, vr::L5S1_FC];
-    assert_refused(outputs.as_ptr(), 2, output_as_known.as_ptr(), 2, dv.as_ptr(), &format!("value reference {} (L5S1_Fc) is not a Real input", vr::L5S1_FC));
-    let parameter_as_known = [vr::BODY_MASS];
-    assert_refused(outputs.as_ptr(), 2, parameter_as_known.as_ptr(), 1, dv.as_ptr(), &format!("value reference {} (body_mass) is not a Real input", vr::BODY_MASS));
-    let unknown_known = [vr::SEAT_AZ, 4242];
-    assert_refused(outputs.as_ptr(), 2, unknown_known.as_ptr(), 2, dv.as_ptr(), "unknown value reference 4242 in vKnown_ref");
+    // The first entry is fine, the second is not: the first slot stays untouched too.
+    let cases: [(&[u32], &[u32], String); 7] = [
+        (&[vr::FEET_FZ, vr::BODY_MASS], &known, format!("value reference {} (body_mass) is not an output", vr::BODY_MASS)),
+        (&[vr::FEET_FZ, vr::SEAT_AZ], &known, format!("value reference {} (seat_az) is not an output", vr::SEAT_AZ)),
+        (&[vr::TOTAL_MASS], &known, format!("value reference {} (total_mass) is not an output", vr::TOTAL_MASS)),
+        (&[vr::FEET_FZ, 99_999], &known, "unknown value reference 99999 in vUnknown_ref".into()),
+        (&outputs, &[vr::SEAT_AZ, vr::L5S1_FC], format!("value reference {} (L5S1_Fc) is not a Real input", vr::L5S1_FC)),
+        (&outputs, &[vr::BODY_MASS], format!("value reference {} (body_mass) is not a Real input", vr::BODY_MASS)),
+        (&outputs, &[vr::SEAT_AZ, 4242], "unknown value reference 4242 in vKnown_ref".into()),
+    ];
+    for (unknowns, knowns, expected) in &cases {
+        assert_refused(unknowns.as_ptr(), unknowns.len(), knowns.as_ptr(), knowns.len(), dv.as_ptr(), expected);
+    }
 
     assert_refused(null(), 2, known.as_ptr(), 2, dv.as_ptr(), "vUnknown_ref is NULL");
     assert_refused(outputs.as_ptr(), 2, null(), 2, dv.as_ptr(), "vKnown_ref is NULL");
