@@ -5,7 +5,7 @@ after a driven run; the FMUs that declare "false" refuse the call. SeatedHuman i
 with its nonlinear pelvis tissue too.
 
 The outputs are linear in the inputs at a fixed state, so the central difference is exact
-but for rounding: the tolerance is 1e-7 of the largest entry of an output's row (at least 1).
+but for rounding: the tolerance is 1e-9 of max(1, |entry|) (measured: 3e-12).
 """
 
 import zipfile
@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from test_all_fmus import MODEL_IDENTIFIERS, fmu_of
-TOLERANCE = 1e-7
+TOLERANCE = 1e-9
 STEP = 1e-3
 
 
@@ -69,12 +69,12 @@ def jacobians(fmu, md):
 
 
 def assert_same(exact, difference, md, what):
-    scale = np.maximum(1.0, np.abs(difference).max(axis=1, keepdims=True))
+    scale = np.maximum(1.0, np.abs(difference))
     error = np.abs(exact - difference) / scale
     assert error.max() <= TOLERANCE, f"{what}: largest scaled difference {error.max():.3g}\n{exact}\n{difference}"
     # SemiSupineHuman's and StandingHuman's outputs depend on the states only (D = 0).
     declared = any(u.dependencies for u in md.outputs)
-    significant = np.count_nonzero(np.abs(exact) > 1e-9 * scale)
+    significant = np.count_nonzero(np.abs(exact) > 1e-9 * np.maximum(1.0, np.abs(difference).max(axis=0)))
     assert significant > 0 or not declared, f"{what}: the ModelStructure declares direct feedthrough, every derivative is zero"
 
 
@@ -104,6 +104,8 @@ def test_seated_human_with_the_nonlinear_pelvis_tissue(tmp_path):
     nonlinear = started(md, unzipdir, [(vr["pelvis_tissue_softening"], 2000.0)])
     linear = started(md, unzipdir)
     try:
+        seat_fz = [fmu.getReal([vr["seat_Fz"]])[0] for fmu in (nonlinear, linear)]
+        assert abs(seat_fz[0] - seat_fz[1]) > 1.0, f"seat_Fz {seat_fz}: the tissue law is not in force"
         exact, difference = jacobians(nonlinear, md)
         assert_same(exact, difference, md, "SeatedHuman, pelvis_tissue_softening = 2000")
         assert np.count_nonzero(np.abs(exact) > 1e-6) > 0

@@ -18,10 +18,11 @@ use std::ptr::{null, null_mut};
 
 use fmi2Status::*;
 
-/// |J − FD| ≤ TOLERANCE · max(1, largest |FD| of the output's row): the outputs are linear in
-/// the inputs at a fixed state, so the central difference is exact but for rounding
-/// (≈ 1e-16 · |y| / δ ≈ 1e-10 of a row for forces of kN and δ = 1e-3).
-const TOLERANCE: f64 = 1e-7;
+/// |J − FD| ≤ TOLERANCE · max(1, |FD|) per entry: the outputs are linear in the inputs at a
+/// fixed state, so the central difference is exact but for rounding (at most 1e-16 · |y| / δ,
+/// 1e-10 for forces of kN and δ = 1e-3; measured: 3e-12). A relative error of 1e-6 in D
+/// fails it.
+const TOLERANCE: f64 = 1e-9;
 /// Written into dvUnknown before a call that must be refused: still there after it.
 const UNTOUCHED: f64 = -12345.0;
 
@@ -78,14 +79,16 @@ fn drive(c: fmi2Component, inputs: &[u32], amplitude: f64, steps: usize) {
 /// ModelStructure declares. Returns the number of significant entries.
 fn check_against_differences(c: fmi2Component, description: &ModelDescription, what: &str) -> usize {
     let (outputs, inputs) = (signals(description, Causality::Output), signals(description, Causality::Input));
-    let mut nonzero = 0;
+    let (mut nonzero, mut largest_error) = (0, 0.0_f64);
     let mut combined = vec![0.0; outputs.len()];
     let weights: Vec<f64> = (0..inputs.len()).map(|j| 0.5 - 0.7 * j as f64).collect();
     for (j, &u) in inputs.iter().enumerate() {
         let exact = derivative(c, &outputs, &[u], &[1.0]);
         let difference = central_difference(c, &outputs, u);
+        let column_scale = difference.iter().fold(1.0_f64, |m, d| m.max(d.abs()));
         for (i, &y) in outputs.iter().enumerate() {
-            let scale = difference.iter().fold(1.0_f64, |m, d| m.max(d.abs()));
+            let scale = difference[i].abs().max(1.0);
+            largest_error = largest_error.max((exact[i] - difference[i]).abs() / scale);
             assert!(
                 (exact[i] - difference[i]).abs() <= TOLERANCE * scale,
                 "{what}: ∂(vr {y})/∂(vr {u}) = {} by fmi2GetDirectionalDerivative, {} by central difference",
@@ -93,7 +96,7 @@ fn check_against_differences(c: fmi2Component, description: &ModelDescription, w
                 difference[i]
             );
             // D's rounding residue (1e-31 where an output does not depend on an input) is no dependency.
-            if exact[i].abs() > 1e-9 * scale {
+            if exact[i].abs() > 1e-9 * column_scale {
                 nonzero += 1;
                 let declared = description.outputs.iter().find(|o| o.output == y).and_then(|o| o.depends_on);
                 assert!(declared.is_none_or(|d| d.contains(&u)), "{what}: vr {y} depends on vr {u} (∂ = {}), the ModelStructure does not declare it", exact[i]);
@@ -101,6 +104,7 @@ fn check_against_differences(c: fmi2Component, description: &ModelDescription, w
             combined[i] += weights[j] * exact[i];
         }
     }
+    eprintln!("{what}: {nonzero} significant entries, largest |J - FD| / max(1, |FD|) = {largest_error:.1e}");
     let all = derivative(c, &outputs, &inputs, &weights);
     for (i, (a, b)) in all.iter().zip(&combined).enumerate() {
         assert!((a - b).abs() <= 1e-12 * (1.0 + b.abs()), "{what}: vr {}: J·dv = {a}, the sum of the columns {b}", outputs[i]);
