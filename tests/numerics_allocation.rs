@@ -1,4 +1,7 @@
-//! A step with a cached step size must not allocate (it runs inside fmi2DoStep).
+//! A step with a cached step size must not allocate (it runs inside fmi2DoStep), nor may
+//! fmi2GetDirectionalDerivative on a built model (a master may call it every step).
+
+mod common;
 
 use nalgebra::DMatrix;
 use seated_human::numerics::discretisation::Simulator;
@@ -49,4 +52,24 @@ fn cached_step_and_output_do_not_allocate() {
     }
     COUNTING.with(|c| c.set(false));
     assert_eq!(ALLOCATIONS.with(|a| a.get()), 0);
+}
+
+#[test]
+fn directional_derivative_does_not_allocate() {
+    use seated_human::cosim::generated::seated_human::{vr, GUID};
+    use seated_human::fmi::{fmi2FreeInstance, fmi2GetDirectionalDerivative, types::fmi2Status};
+    let log = common::Log::default();
+    let c = common::initialized_fmu(&log, GUID, &[(vr::PELVIS_TISSUE_SOFTENING, 2000.0)]);
+    let unknowns = [vr::FEET_FX, vr::FEET_FZ, vr::PELVIS_AZ, vr::L5S1_FC];
+    let knowns = [vr::SEAT_AX, vr::SEAT_AZ, vr::FLOOR_AX, vr::FLOOR_AZ];
+    let (dv, mut out) = ([1.0, -1.0, 0.5, 2.0], [0.0; 4]);
+    COUNTING.with(|c| c.set(true));
+    for _ in 0..100 {
+        let status = fmi2GetDirectionalDerivative(c, unknowns.as_ptr(), 4, knowns.as_ptr(), 4, dv.as_ptr(), out.as_mut_ptr());
+        assert_eq!(status, fmi2Status::fmi2OK);
+    }
+    COUNTING.with(|c| c.set(false));
+    assert_eq!(ALLOCATIONS.with(|a| a.get()), 0);
+    assert!(out[1] != 0.0, "{out:?}");
+    fmi2FreeInstance(c);
 }

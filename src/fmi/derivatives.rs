@@ -4,7 +4,8 @@
 //! Unknowns must be outputs and knowns Real inputs: derivatives of calculated parameters
 //! with respect to parameters (initialization mode) are not provided. Every argument is
 //! checked, and the model asked for every entry, before anything is written, so a refused
-//! call leaves `dvUnknown` as it was. Nothing is allocated.
+//! call leaves `dvUnknown` as it was. A call on a built model allocates nothing (messages
+//! are formatted only for a refusal).
 
 use super::instance::{error, FmiResult, Instance};
 use super::types::fmi2Status;
