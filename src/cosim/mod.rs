@@ -60,7 +60,8 @@ impl From<crate::models::PhysicsError> for ModelError {
 ///    (or earlier, when a calculated parameter or output is read in initialization mode);
 /// 2. `write_outputs` whenever outputs or calculated parameters are read;
 /// 3. `do_step` per communication step; `retune` when a tunable parameter changes;
-/// 4. `state`/`set_state` for `fmi2GetFMUstate`/`fmi2SetFMUstate` and serialization.
+/// 4. `state`/`set_state` for `fmi2GetFMUstate`/`fmi2SetFMUstate` and serialization;
+/// 5. `output_input_derivative` for `fmi2GetDirectionalDerivative`, when the model has an exact one.
 pub trait CoSimulation: Send {
     /// Rebuild from changed tunable parameters, keeping the dynamic state (`context` as at
     /// creation, with `retuning` set).
