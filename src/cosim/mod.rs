@@ -10,6 +10,7 @@
 
 pub mod bindings;
 pub mod generated;
+pub mod linear_derivatives;
 pub mod linear_fmu;
 pub mod master;
 pub mod registry;
@@ -61,7 +62,8 @@ impl From<crate::models::PhysicsError> for ModelError {
 ///    (or earlier, when a calculated parameter or output is read in initialization mode);
 /// 2. `write_outputs` whenever outputs or calculated parameters are read;
 /// 3. `do_step` per communication step; `retune` when a tunable parameter changes;
-/// 4. `state`/`set_state` for `fmi2GetFMUstate`/`fmi2SetFMUstate` and serialization.
+/// 4. `state`/`set_state` for `fmi2GetFMUstate`/`fmi2SetFMUstate` and serialization;
+/// 5. `output_input_derivative` for `fmi2GetDirectionalDerivative`, when the model has an exact one.
 pub trait CoSimulation: Send {
     /// Rebuild from changed tunable parameters, keeping the dynamic state (`context` as at
     /// creation, with `retuning` set).
@@ -89,6 +91,13 @@ pub trait CoSimulation: Send {
 
     /// Restore a state returned by [`CoSimulation::state`] of a model built from the same values.
     fn set_state(&mut self, state: &[f64]) -> Result<(), ModelError>;
+
+    /// The exact partial derivative ∂(output)/∂(input) at the current state and inputs, for
+    /// `fmi2GetDirectionalDerivative`. `None`: the model gives none for this pair (the
+    /// default: a model without an exact Jacobian declares `providesDirectionalDerivative="false"`).
+    fn output_input_derivative(&self, _output_vr: u32, _input_vr: u32) -> Option<f64> {
+        None
+    }
 }
 
 /// What an instance knows of its surroundings, beyond the variable values.
