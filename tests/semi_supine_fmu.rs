@@ -12,7 +12,7 @@ use seated_human::fmi::*;
 use seated_human::mechanics::multibody::GRAVITY_M_PER_S2;
 use seated_human::cosim::bindings::semi_supine::OUTPUT_VRS;
 use seated_human::models::semi_supine::{SemiSupineHuman, SemiSupineParameters, OUTPUTS};
-use seated_human::numerics::discretisation::Simulator;
+use seated_human::numerics::modal_stepping::ExactStepper;
 use std::f64::consts::PI;
 
 fn initialized(log: &Log, set: &[(u32, f64)]) -> fmi2Component {
@@ -72,7 +72,7 @@ fn sine_response_equals_the_pure_rust_model() {
     let log = Log::default();
     let c = initialized(&log, &[]);
     let model = SemiSupineHuman::new(&SemiSupineParameters::default()).unwrap();
-    let mut simulator = Simulator::new(model.state_space.clone()).unwrap();
+    let mut simulator = ExactStepper::new(model.state_space.clone()).unwrap();
     let f = 7.85;
     let h = 1e-3;
     let weight = model.total_mass_kg() * GRAVITY_M_PER_S2;
@@ -87,7 +87,7 @@ fn sine_response_equals_the_pure_rust_model() {
             amplitude = amplitude.max((y[1] - weight).abs());
             if k % 500 == 0 {
                 let u_end = sine(1.0, f, t + h)[0];
-                let reference = simulator.output(&[0.0, u_end]).unwrap();
+                let reference: Vec<f64> = (0..OUTPUTS.len()).map(|i| simulator.output_row(i, &[0.0, u_end])).collect();
                 for (i, name) in OUTPUTS.iter().enumerate() {
                     assert_eq!(y[i].to_bits(), reference[i].to_bits(), "{name} at {t} s: {} vs {}", y[i], reference[i]);
                 }

@@ -9,7 +9,7 @@ use seated_human::fmi::types::*;
 use seated_human::fmi::*;
 use seated_human::cosim::bindings::suspended_driver as fmu;
 use seated_human::models::suspended_driver::{self as driver, SuspendedDriverParameters};
-use seated_human::numerics::discretisation::Simulator;
+use seated_human::numerics::modal_stepping::ExactStepper;
 
 #[test]
 fn xml_start_values_are_the_rust_defaults() {
@@ -36,7 +36,7 @@ fn fmu_steps_the_pure_rust_model() {
     let mut total = 0.0;
     assert_eq!(fmi2GetReal(c, &vr::TOTAL_MASS, 1, &mut total), fmi2Status::fmi2OK);
     assert_eq!(total, driver::driver_mass_kg());
-    let mut sim = Simulator::new(driver::state_space(&p).unwrap()).unwrap();
+    let mut sim = ExactStepper::new(driver::state_space(&p).unwrap()).unwrap();
     let h = 1e-3;
     for n in 0..3000 {
         let t = n as f64 * h;
@@ -46,7 +46,7 @@ fn fmu_steps_the_pure_rust_model() {
         sim.step_zero_order_hold(&[a], h).unwrap();
         let mut y = vec![0.0; fmu::OUTPUT_VRS.len()];
         assert_eq!(fmi2GetReal(c, fmu::OUTPUT_VRS.as_ptr(), y.len(), y.as_mut_ptr()), fmi2Status::fmi2OK);
-        let expected = sim.output(&[a]).unwrap();
+        let expected: Vec<f64> = (0..y.len()).map(|o| sim.output_row(o, &[a])).collect();
         for (o, (got, want)) in y.iter().zip(expected.iter()).enumerate() {
             assert!((got - want).abs() <= 1e-12 * (1.0 + want.abs()), "{} at step {n}: {got} vs {want}", driver::OUTPUTS[o]);
         }

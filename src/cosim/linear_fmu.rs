@@ -5,8 +5,10 @@
 //! ([`Simulator::step`]: first- or second-order hold from `fmi2SetRealInputDerivatives`,
 //! zero-order hold otherwise). A model closed by one nonlinear element
 //! ([`LinearDefinition::feedback`]) is stepped in sub-steps with the element's force
-//! integrated by a predictor–corrector ([`FeedbackSimulator`]). Reading and writing
-//! variables allocates nothing.
+//! integrated by a predictor–corrector ([`FeedbackSimulator`]). The linear part is stepped
+//! in modal coordinates where its basis is well conditioned (dense otherwise), and an
+//! output is computed only when it is read ([`CoSimulation::write_output`]: one row).
+//! Reading and writing variables allocates nothing.
 
 use super::{CoSimulation, InputDerivatives, ModelContext, ModelError, Value, Values};
 use crate::numerics::discretisation::DiscretisationError;
@@ -86,6 +88,19 @@ impl CoSimulation for LinearFmu {
         Ok(())
     }
 
+    fn write_output(&self, values: &mut Values, value_reference: u32) -> bool {
+        let Some(row) = self.definition.output_vrs.iter().position(|&r| r == value_reference) else {
+            return false;
+        };
+        let nu = self.input_count();
+        let mut u = [0.0; MAX_INPUTS];
+        for (i, r) in self.definition.input_vrs.iter().enumerate() {
+            u[i] = values.real(*r);
+        }
+        values.set_real(value_reference, self.simulator.output_row(row, &u[..nu]));
+        true
+    }
+
     fn write_outputs(&self, values: &mut Values) {
         let nu = self.input_count();
         let ny = self.definition.output_vrs.len();
@@ -129,7 +144,7 @@ impl CoSimulation for LinearFmu {
     }
 
     fn state(&self) -> Vec<f64> {
-        self.simulator.state().as_slice().to_vec()
+        self.simulator.state()
     }
 
     fn set_state(&mut self, state: &[f64]) -> Result<(), ModelError> {
@@ -141,7 +156,7 @@ impl CoSimulation for LinearFmu {
 mod tests {
     use super::*;
     use crate::cosim::generated::seated_human::{vr, DESCRIPTION};
-    use crate::numerics::discretisation::Simulator;
+    use crate::numerics::modal_stepping::ExactStepper;
     use crate::models::seated_human::{SeatedHuman, SeatedHumanParameters, OUTPUTS};
 
     /// The adapter (here serving SeatedHuman) reads inputs and derivatives by value reference,
@@ -154,7 +169,8 @@ mod tests {
         let context = ModelContext::default();
         let mut adapter = crate::cosim::bindings::seated_human::create(&values, &context).unwrap();
         let model = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap();
-        let mut direct = Simulator::new(model.state_space.clone()).unwrap();
+        let mut direct = ExactStepper::new(model.state_space.clone()).unwrap();
+        assert!(direct.is_modal());
         let mut derivatives = InputDerivatives::default();
         let w = 2.0 * std::f64::consts::PI * 4.0;
         let (mut u, mut du) = ([0.0; 4], [0.0; 4]);
@@ -170,7 +186,8 @@ mod tests {
             direct.step(&u, &du, &[0.0; 4], 1e-3).unwrap();
         }
         adapter.write_outputs(&mut values);
-        let y = direct.output(&u).unwrap();
+        let mut y = vec![0.0; OUTPUTS.len()];
+        direct.output_into(&u, &mut y).unwrap();
         for (i, name) in OUTPUTS.iter().enumerate() {
             let r = DESCRIPTION.variables.iter().find(|v| v.name == *name).unwrap().value_reference;
             assert_eq!(values.real(r).to_bits(), y[i].to_bits(), "{name}: {} vs {}", values.real(r), y[i]);
@@ -185,7 +202,13 @@ mod tests {
 
         values.set_real(vr::PELVIS_SEAT_AXIAL_STIFFNESS, 2.0 * values.real(vr::PELVIS_SEAT_AXIAL_STIFFNESS));
         adapter.retune(&values, &context).unwrap();
-        assert_eq!(adapter.state(), state, "retuning keeps the state");
+        // Retuning keeps the physical state (the first n entries; the modal ones are of the
+        // new basis).
+        let n = model.state_space.state_count();
+        let kept = adapter.state();
+        let scale = state[..n].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let moved = kept[..n].iter().zip(&state[..n]).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        assert!(moved <= 1e-11 * scale, "retuning keeps the state: moved by {moved:e} of {scale:e}");
 
         values.set_real(vr::SEAT_AZ, f64::NAN);
         match adapter.do_step(0.2, 1e-3, &values, &derivatives) {

@@ -71,6 +71,13 @@ pub trait CoSimulation: Send {
     /// (a parameter file), so that reading a parameter gives the value in force.
     fn write_outputs(&self, values: &mut Values);
 
+    /// Write the one output `value_reference` (as [`CoSimulation::write_outputs`] would):
+    /// a master that reads few outputs pays for those. `false`: not an output this model
+    /// writes singly, the caller writes all.
+    fn write_output(&self, _values: &mut Values, _value_reference: u32) -> bool {
+        false
+    }
+
     /// Advance from `current_time` by `step_size` seconds. Inputs are the values in
     /// `values` at `current_time`, extended within the step by `derivatives`
     /// (`fmi2SetRealInputDerivatives`, zero when not given).

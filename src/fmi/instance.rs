@@ -61,6 +61,11 @@ pub struct Instance {
     pub(super) simulation_stale: bool,
     /// The output and calculated-parameter values in `values` match the model.
     pub(super) outputs_current: bool,
+    /// Bumped whenever the outputs go stale (a step, a set, a state restored); an output
+    /// written singly records the generation it was written in (`output_written`, by
+    /// variable index), so a repeated read within a step computes nothing.
+    output_generation: u64,
+    output_written: Vec<u64>,
     pub(super) time: f64,
     pub(super) start_time: f64,
     pub(super) stop_time: Option<f64>,
@@ -96,6 +101,8 @@ impl Instance {
             simulation: None,
             simulation_stale: false,
             outputs_current: false,
+            output_generation: 1,
+            output_written: vec![0; model.description.variables.len()],
             time: start_time,
             start_time,
             stop_time: None,
@@ -177,17 +184,43 @@ impl Instance {
         Ok(())
     }
 
-    /// Brings outputs and calculated parameters up to date (building the model on demand
-    /// in initialization mode).
-    fn refresh_outputs(&mut self) -> FmiResult<()> {
+    /// The outputs in `values` no longer match the model.
+    fn invalidate_outputs(&mut self) {
+        self.outputs_current = false;
+        self.output_generation += 1;
+    }
+
+    /// Brings the outputs among `value_references` up to date, one row each, or (`all`, or
+    /// a model that writes only all at once) every output and calculated parameter; builds
+    /// the model on demand in initialization mode.
+    fn refresh_outputs(&mut self, value_references: &[u32], all: bool) -> FmiResult<()> {
         if self.state == InstanceState::InitializationMode {
             self.ensure_simulation()?;
         }
-        if !self.outputs_current {
-            if let Some(simulation) = &self.simulation {
-                simulation.write_outputs(&mut self.values);
-                self.outputs_current = true;
+        if self.outputs_current {
+            return Ok(());
+        }
+        let Some(simulation) = &self.simulation else {
+            return Ok(());
+        };
+        let description = self.model.description;
+        let mut all = all;
+        if !all {
+            for &vr in value_references {
+                let Some(index) = description.index_of(vr) else { continue };
+                if description.variables[index].causality != Causality::Output || self.output_written[index] == self.output_generation {
+                    continue;
+                }
+                if !simulation.write_output(&mut self.values, vr) {
+                    all = true;
+                    break;
+                }
+                self.output_written[index] = self.output_generation;
             }
+        }
+        if all {
+            simulation.write_outputs(&mut self.values);
+            self.outputs_current = true;
         }
         Ok(())
     }
@@ -206,15 +239,15 @@ impl Instance {
     /// checked before any is handed out; nothing is allocated (this is the hot path of a
     /// master's step).
     pub fn get_values(&mut self, value_references: &[u32], value_type: ValueType, mut write: impl FnMut(usize, &Value)) -> FmiResult {
-        let mut needs_outputs = false;
+        let (mut needs_outputs, mut needs_all) = (false, false);
         for &vr in value_references {
             let spec = self.variable(vr)?;
             check_type(spec, value_type)?;
-            needs_outputs |= matches!(spec.causality, Causality::Output | Causality::CalculatedParameter)
-                || (spec.causality == Causality::Parameter && self.simulation_stale);
+            needs_outputs |= spec.causality == Causality::Output;
+            needs_all |= spec.causality == Causality::CalculatedParameter || (spec.causality == Causality::Parameter && self.simulation_stale);
         }
-        if needs_outputs {
-            self.refresh_outputs()?;
+        if needs_outputs || needs_all {
+            self.refresh_outputs(value_references, needs_all)?;
         }
         for (i, &vr) in value_references.iter().enumerate() {
             // Checked above: the values belong to the description that knows every `vr`.
@@ -262,7 +295,7 @@ impl Instance {
                 self.derivatives.remove(vr);
             }
         }
-        self.outputs_current = false;
+        self.invalidate_outputs();
 
         match self.state {
             InstanceState::InitializationMode => self.simulation_stale = self.simulation.is_some(),
@@ -365,14 +398,14 @@ impl Instance {
             Ok(()) => {
                 self.time = end;
                 self.derivatives.clear();
-                self.outputs_current = false;
+                self.invalidate_outputs();
                 self.last_step_status = fmi2Status::fmi2OK;
                 Ok(fmi2Status::fmi2OK)
             }
             Err(e @ ModelError::InvalidValue { .. }) => {
                 self.state = InstanceState::StepFailed;
                 self.last_step_status = fmi2Status::fmi2Discard;
-                self.outputs_current = false;
+                self.invalidate_outputs();
                 Err(discard(format!("step from t = {current_time} by {step_size} s discarded: {e}")))
             }
             Err(e @ ModelError::Failed(_)) => {
@@ -426,7 +459,7 @@ impl Instance {
         };
         self.simulation = simulation;
         self.simulation_stale = false;
-        self.outputs_current = false;
+        self.invalidate_outputs();
         self.state = snapshot.state;
         self.time = snapshot.time;
         self.start_time = snapshot.start_time;

@@ -20,6 +20,7 @@
 //! time into communication steps (up to roundoff), and the stiff local modes of the model
 //! (up to ≈ 1 kHz) need no step-size restriction.
 
+use crate::numerics::balancing::{balanced, balancing_scales};
 use crate::numerics::state_space::{StateSpace, StateSpaceError};
 use nalgebra::{DMatrix, DVector, DVectorView, DVectorViewMut};
 
@@ -92,10 +93,14 @@ pub fn discretise(a: &DMatrix<f64>, b: &DMatrix<f64>, step_s: f64) -> Result<Dis
             b.ncols()
         ))));
     }
+    // Balanced: Z's state block is D⁻¹AD, its input block D⁻¹B (D powers of two, exact);
+    // unbalanced, a state matrix mixing ω² ≈ 1e8 and 1 loses digits of its slow modes in
+    // the exponential's squarings. Φ = D Φ_b D⁻¹, Γₖ = D Γₖ_b.
+    let scales = balancing_scales(a);
     let size = n + 3 * m;
     let mut z = DMatrix::zeros(size, size);
-    z.view_mut((0, 0), (n, n)).copy_from(&(a * step_s));
-    z.view_mut((0, n), (n, m)).copy_from(&(b * step_s));
+    z.view_mut((0, 0), (n, n)).copy_from(&(balanced(a, &scales) * step_s));
+    z.view_mut((0, n), (n, m)).copy_from(&DMatrix::from_fn(n, m, |r, c| b[(r, c)] / scales[r] * step_s));
     for i in 0..2 * m {
         z[(n + i, n + m + i)] = step_s;
     }
@@ -103,12 +108,15 @@ pub fn discretise(a: &DMatrix<f64>, b: &DMatrix<f64>, step_s: f64) -> Result<Dis
     if e.iter().any(|v| !v.is_finite()) {
         return Err(DiscretisationError::NonFiniteExponential { step_s });
     }
+    let unbalance = |column: usize, width: usize, by_column: bool| {
+        DMatrix::from_fn(n, width, |r, c| e[(r, column + c)] * scales[r] / if by_column { scales[c] } else { 1.0 })
+    };
     Ok(Discretisation {
         step_s,
-        phi: e.view((0, 0), (n, n)).into_owned(),
-        gamma0: e.view((0, n), (n, m)).into_owned(),
-        gamma1: e.view((0, n + m), (n, m)).into_owned(),
-        gamma2: e.view((0, n + 2 * m), (n, m)).into_owned(),
+        phi: unbalance(0, n, true),
+        gamma0: unbalance(n, m, false),
+        gamma1: unbalance(n + m, m, false),
+        gamma2: unbalance(n + 2 * m, m, false),
     })
 }
 
@@ -120,30 +128,38 @@ pub const STEP_SIZE_RELATIVE_TOLERANCE: f64 = 1e-12;
 pub const DISCRETISATION_CACHE_CAPACITY: usize = 8;
 
 #[derive(Debug, Clone)]
-struct CacheEntry {
+struct CacheEntry<T> {
     last_used: u64,
-    discretisation: Discretisation,
+    step_s: f64,
+    value: T,
 }
 
-/// Least-recently-used cache of discretisations keyed by step size.
-#[derive(Debug, Clone, Default)]
-struct DiscretisationCache {
-    entries: Vec<CacheEntry>,
+/// Least-recently-used cache of step maps keyed by step size (the dense and the modal
+/// simulators keep their own kind of step map in one).
+#[derive(Debug, Clone)]
+pub(crate) struct StepSizeCache<T> {
+    entries: Vec<CacheEntry<T>>,
     clock: u64,
 }
 
-impl DiscretisationCache {
+impl<T> Default for StepSizeCache<T> {
+    fn default() -> Self {
+        StepSizeCache { entries: Vec::new(), clock: 0 }
+    }
+}
+
+impl<T> StepSizeCache<T> {
     fn same_step(a: f64, b: f64) -> bool {
         (a - b).abs() <= STEP_SIZE_RELATIVE_TOLERANCE * a.abs().max(b.abs())
     }
 
-    fn get_or_insert(&mut self, model: &StateSpace, step_s: f64) -> Result<&Discretisation, DiscretisationError> {
+    /// The step map for `step_s`, made by `make` when none is cached.
+    pub(crate) fn get_or_insert(&mut self, step_s: f64, make: impl FnOnce() -> Result<T, DiscretisationError>) -> Result<&T, DiscretisationError> {
         self.clock += 1;
-        let index = match self.entries.iter().position(|e| Self::same_step(e.discretisation.step_s, step_s)) {
+        let index = match self.entries.iter().position(|e| Self::same_step(e.step_s, step_s)) {
             Some(i) => i,
             None => {
-                let discretisation = discretise(&model.a, &model.b, step_s)?;
-                let entry = CacheEntry { last_used: self.clock, discretisation };
+                let entry = CacheEntry { last_used: self.clock, step_s, value: make()? };
                 if self.entries.len() < DISCRETISATION_CACHE_CAPACITY {
                     self.entries.push(entry);
                     self.entries.len() - 1
@@ -155,11 +171,15 @@ impl DiscretisationCache {
             }
         };
         self.entries[index].last_used = self.clock;
-        Ok(&self.entries[index].discretisation)
+        Ok(&self.entries[index].value)
     }
 
-    fn clear(&mut self) {
+    pub(crate) fn clear(&mut self) {
         self.entries.clear();
+    }
+
+    pub(crate) fn step_sizes(&self) -> Vec<f64> {
+        self.entries.iter().map(|e| e.step_s).collect()
     }
 }
 
@@ -170,10 +190,10 @@ pub struct Simulator {
     model: StateSpace,
     state: DVector<f64>,
     next_state: DVector<f64>,
-    cache: DiscretisationCache,
+    cache: StepSizeCache<Discretisation>,
 }
 
-fn check_input(argument: &'static str, u: &[f64], expected: usize) -> Result<(), DiscretisationError> {
+pub(crate) fn check_input(argument: &'static str, u: &[f64], expected: usize) -> Result<(), DiscretisationError> {
     if u.len() != expected {
         return Err(DiscretisationError::InputLength { argument, expected, actual: u.len() });
     }
@@ -189,7 +209,7 @@ impl Simulator {
     pub fn new(model: StateSpace) -> Result<Self, DiscretisationError> {
         model.validate()?;
         let n = model.state_count();
-        Ok(Simulator { model, state: DVector::zeros(n), next_state: DVector::zeros(n), cache: DiscretisationCache::default() })
+        Ok(Simulator { model, state: DVector::zeros(n), next_state: DVector::zeros(n), cache: StepSizeCache::default() })
     }
 
     pub fn model(&self) -> &StateSpace {
@@ -238,7 +258,7 @@ impl Simulator {
         if step_s == 0.0 {
             return Ok(());
         }
-        let d = self.cache.get_or_insert(&self.model, step_s)?;
+        let d = self.cache.get_or_insert(step_s, || discretise(&self.model.a, &self.model.b, step_s))?;
         let next = &mut self.next_state;
         next.gemv(1.0, &d.phi, &self.state, 0.0);
         next.gemv(1.0, &d.gamma0, &DVectorView::from_slice(u0, m), 1.0);
@@ -265,7 +285,7 @@ impl Simulator {
         if step_s == 0.0 {
             return Ok(());
         }
-        let d = self.cache.get_or_insert(&self.model, step_s)?;
+        let d = self.cache.get_or_insert(step_s, || discretise(&self.model.a, &self.model.b, step_s))?;
         self.next_state.gemv(1.0, &d.phi, &self.state, 0.0);
         self.next_state.gemv(1.0, &d.gamma0, &DVectorView::from_slice(u, m), 1.0);
         std::mem::swap(&mut self.state, &mut self.next_state);
@@ -287,7 +307,7 @@ impl Simulator {
         if step_s == 0.0 || slope == 0.0 {
             return Ok(());
         }
-        let d = self.cache.get_or_insert(&self.model, step_s)?;
+        let d = self.cache.get_or_insert(step_s, || discretise(&self.model.a, &self.model.b, step_s))?;
         self.state.axpy(slope, &d.gamma1.column(input), 1.0);
         Ok(())
     }
@@ -315,6 +335,6 @@ impl Simulator {
 
     /// Number of cached discretisations (for tests and diagnostics).
     pub fn cached_step_sizes(&self) -> Vec<f64> {
-        self.cache.entries.iter().map(|e| e.discretisation.step_s).collect()
+        self.cache.step_sizes()
     }
 }

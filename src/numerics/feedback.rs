@@ -11,9 +11,11 @@
 //! settles. That is the trapezoidal rule on φ: second order in the sub-step, implicit in
 //! φ, so it stays stable where φ stiffens the element.
 //!
-//! Without a nonlinearity the simulator is the exact linear [`Simulator`] (bit for bit).
+//! Without a nonlinearity the simulator is the exact linear stepper (bit for bit): modal
+//! where the model's basis is well conditioned ([`ExactStepper`]), dense otherwise.
 
-use super::discretisation::{DiscretisationError, Simulator};
+use super::discretisation::DiscretisationError;
+use super::modal_stepping::ExactStepper;
 use super::state_space::{Signal, StateSpace};
 use nalgebra::DVector;
 use std::sync::Arc;
@@ -53,8 +55,10 @@ pub const MAX_OUTPUT_INPUTS: usize = 32;
 /// Steps a linear model, optionally closed by one [`Feedback`] element.
 #[derive(Debug, Clone)]
 pub struct FeedbackSimulator {
-    simulator: Simulator,
+    simulator: ExactStepper,
     feedback: Option<Feedback>,
+    /// The feedback's sensed row as the stepper sees its state.
+    sensed_observer: DVector<f64>,
     /// Input buffers [u; φ] (length nu + 1 with feedback).
     v: [Vec<f64>; 3],
 }
@@ -80,7 +84,17 @@ fn augmented(model: &StateSpace, coupling: &ScalarFeedback) -> Result<StateSpace
 }
 
 impl FeedbackSimulator {
+    /// Modal stepping where possible, dense otherwise.
     pub fn new(model: StateSpace, feedback: Option<Feedback>) -> Result<Self, DiscretisationError> {
+        Self::with_stepper(model, feedback, ExactStepper::new)
+    }
+
+    /// Always the dense path (the reference the modal one is checked against).
+    pub fn dense(model: StateSpace, feedback: Option<Feedback>) -> Result<Self, DiscretisationError> {
+        Self::with_stepper(model, feedback, ExactStepper::dense)
+    }
+
+    fn with_stepper(model: StateSpace, feedback: Option<Feedback>, stepper: fn(StateSpace) -> Result<ExactStepper, DiscretisationError>) -> Result<Self, DiscretisationError> {
         let nu = model.input_count();
         let model = match &feedback {
             Some(f) => {
@@ -92,22 +106,49 @@ impl FeedbackSimulator {
             None => model,
         };
         let width = nu + usize::from(feedback.is_some());
-        Ok(FeedbackSimulator { simulator: Simulator::new(model)?, feedback, v: [vec![0.0; width], vec![0.0; width], vec![0.0; width]] })
+        let simulator = stepper(model)?;
+        let sensed_observer = match &feedback {
+            Some(f) => simulator.observer(&f.coupling.sensed_row),
+            None => DVector::zeros(0),
+        };
+        Ok(FeedbackSimulator { simulator, feedback, sensed_observer, v: [vec![0.0; width], vec![0.0; width], vec![0.0; width]] })
     }
 
     /// Replace model and feedback (a retune); keeps the state when its size is unchanged.
     pub fn set_model(&mut self, model: StateSpace, feedback: Option<Feedback>) -> Result<(), DiscretisationError> {
-        let state = self.simulator.state().clone();
-        let mut next = FeedbackSimulator::new(model, feedback)?;
-        if next.simulator.state().len() == state.len() {
+        let state = self.simulator.physical_state();
+        let mut next = if self.simulator.is_modal() { FeedbackSimulator::new(model, feedback)? } else { FeedbackSimulator::dense(model, feedback)? };
+        if next.simulator.model().state_count() == state.len() {
             next.simulator.set_state(state.as_slice())?;
         }
         *self = next;
         Ok(())
     }
 
-    pub fn state(&self) -> &DVector<f64> {
+    /// Whether the linear part is stepped in modal coordinates.
+    pub fn is_modal(&self) -> bool {
+        self.simulator.is_modal()
+    }
+
+    /// The state for a snapshot: the physical state first (then, when stepped in modal
+    /// coordinates, the modal one, for a bit-exact restore).
+    pub fn state(&self) -> Vec<f64> {
         self.simulator.state()
+    }
+
+    /// The physical state x.
+    pub fn physical_state(&self) -> DVector<f64> {
+        self.simulator.physical_state()
+    }
+
+    /// rᵀx for a row r prepared by [`FeedbackSimulator::observer`] (no allocation).
+    pub fn observe(&self, observer: &DVector<f64>) -> f64 {
+        self.simulator.observe(observer)
+    }
+
+    /// A row r of the physical state, prepared for [`FeedbackSimulator::observe`].
+    pub fn observer(&self, row: &DVector<f64>) -> DVector<f64> {
+        self.simulator.observer(row)
     }
 
     pub fn set_state(&mut self, state: &[f64]) -> Result<(), DiscretisationError> {
@@ -117,7 +158,7 @@ impl FeedbackSimulator {
     /// The feedback force φ at the current state (0 without feedback).
     pub fn feedback_value(&self) -> f64 {
         match &self.feedback {
-            Some(f) => (f.law)(f.coupling.sensed_row.dot(self.simulator.state())),
+            Some(f) => (f.law)(self.simulator.observe(&self.sensed_observer)),
             None => 0.0,
         }
     }
@@ -142,7 +183,8 @@ impl FeedbackSimulator {
         }
         let substeps = (step_s / f.max_substep_s * (1.0 - 1e-12)).ceil().max(1.0) as usize;
         let h = step_s / substeps as f64;
-        let sensed = |sim: &Simulator| f.coupling.sensed_row.dot(sim.state());
+        let observer = &self.sensed_observer;
+        let sensed = |sim: &ExactStepper| sim.observe(observer);
         for i in 0..substeps {
             // The input polynomial re-expanded at the sub-step's start.
             let tau = i as f64 * h;
@@ -173,6 +215,19 @@ impl FeedbackSimulator {
             }
         }
         Ok(())
+    }
+
+    /// Output `row` of y = y₀ + C x + D u + d φ at the current state, alone (n + m
+    /// multiply-adds in modal coordinates); `u` has the model's input count.
+    pub fn output_row(&self, row: usize, u: &[f64]) -> f64 {
+        if self.feedback.is_none() {
+            return self.simulator.output_row(row, u);
+        }
+        let nu = self.v[0].len() - 1;
+        let mut v = [0.0; MAX_OUTPUT_INPUTS];
+        v[..nu].copy_from_slice(&u[..nu]);
+        v[nu] = self.feedback_value();
+        self.simulator.output_row(row, &v[..nu + 1])
     }
 
     /// Outputs y = y₀ + C x + D u + d φ at the current state into `y`.
@@ -275,21 +330,32 @@ mod tests {
         assert!(e1 / e2 > 3.5 && e2 / e3 > 3.5, "second order: {e1} {e2} {e3}");
     }
 
+    /// Without feedback the simulator is the exact stepper it wraps, bit for bit: the modal
+    /// one by default, the dense one when asked.
     #[test]
-    fn without_feedback_it_is_the_exact_simulator() {
+    fn without_feedback_it_is_the_exact_stepper() {
         let (ss, _, _) = duffing();
         let mut a = FeedbackSimulator::new(ss.clone(), None).unwrap();
-        let mut b = Simulator::new(ss).unwrap();
+        let mut b = ExactStepper::new(ss.clone()).unwrap();
+        let mut c = FeedbackSimulator::dense(ss.clone(), None).unwrap();
+        let mut d = crate::numerics::discretisation::Simulator::new(ss).unwrap();
+        assert!(a.is_modal() && !c.is_modal());
         for i in 0..50 {
             let u = [(i as f64 * 0.3).sin()];
             a.step(&u, &[0.2], &[0.0], 0.007).unwrap();
             b.step(&u, &[0.2], &[0.0], 0.007).unwrap();
+            c.step(&u, &[0.2], &[0.0], 0.007).unwrap();
+            d.step(&u, &[0.2], &[0.0], 0.007).unwrap();
         }
         assert_eq!(a.state(), b.state());
+        assert_eq!(c.state(), d.state().as_slice());
         let (mut ya, mut yb) = ([0.0], [0.0]);
         a.output_into(&[0.1], &mut ya).unwrap();
         b.output_into(&[0.1], &mut yb).unwrap();
         assert_eq!(ya, yb);
+        assert_eq!(a.output_row(0, &[0.1]), ya[0]);
+        let (x_modal, x_dense) = (a.physical_state(), c.physical_state());
+        assert!((&x_modal - &x_dense).amax() <= 1e-12 * x_dense.amax(), "{x_modal} vs {x_dense}");
     }
 
     #[test]

@@ -124,13 +124,12 @@ impl SeatedHuman {
         if let Some(&o) = outputs.iter().find(|&&o| o >= OUTPUTS.len()) {
             return Err(format!("output index {o} is not one of the {} outputs", OUTPUTS.len()));
         }
-        let (c, d, d_phi) = (&self.state_space.c, &self.state_space.d, &self.pelvis_tissue.coupling.output_column);
+        let y_static = &self.state_space.output_offset;
         let mut out: Vec<Vec<f64>> = outputs.iter().map(|_| Vec::with_capacity(seat_az.len())).collect();
         self.drive_seat_vertically(seat_az, sample_rate_hz, max_substep_s, |sim, a| {
             // Only the requested rows of y − y₀ = C x + D u + d φ (φ = 0 for a linear tissue).
-            let phi = sim.feedback_value();
             for (series, &o) in out.iter_mut().zip(outputs) {
-                series.push(c.row(o).transpose().dot(sim.state()) + d[(o, 1)] * a + d_phi[o] * phi);
+                series.push(sim.output_row(o, &[0.0, a, 0.0, 0.0]) - y_static[o]);
             }
         })?;
         Ok(out)
@@ -141,7 +140,11 @@ impl SeatedHuman {
     pub fn pelvis_tissue_deflection_m(&self, seat_az: &[f64], sample_rate_hz: f64, max_substep_s: f64) -> Result<Vec<f64>, String> {
         let sensed = &self.pelvis_tissue.coupling.sensed_row;
         let mut deflection = Vec::with_capacity(seat_az.len());
-        self.drive_seat_vertically(seat_az, sample_rate_hz, max_substep_s, |sim, _| deflection.push(sensed.dot(sim.state())))?;
+        let mut observer = None;
+        self.drive_seat_vertically(seat_az, sample_rate_hz, max_substep_s, |sim, _| {
+            let observer = observer.get_or_insert_with(|| sim.observer(sensed));
+            deflection.push(sim.observe(observer))
+        })?;
         Ok(deflection)
     }
 

@@ -1,0 +1,397 @@
+//! Exact steps in modal coordinates: the same step map as [`Simulator`] (inputs polynomial
+//! of order ≤ 2 within the step), with the state kept as z = X⁻¹x in the real block-diagonal
+//! form of [`crate::numerics::modal_form`]. A step costs the 2×2 blocks (≈ 2n multiply-adds)
+//! and the input columns (n per input) instead of the dense n² of e^{Ah}; the step map of a
+//! new step size is closed-form per block instead of an augmented matrix exponential. An
+//! output row costs n, so a caller that reads few outputs pays for few.
+//!
+//! The physical state x = Xz is formed only when asked for ([`ModalSimulator::state`]).
+//! A state handed out is [x; z], so that restoring it is bit-exact; a state of n entries
+//! (physical only, as the dense simulator gives) is accepted too.
+
+use super::discretisation::{check_input, DiscretisationError, StepSizeCache, Simulator};
+use super::modal_form::{block_step, modal_form, ModalBlock, ModalFormError};
+use super::state_space::StateSpace;
+use nalgebra::{DMatrix, DVector, DVectorView, Matrix2};
+
+/// A basis X more ill-conditioned than this is not used: a roundoff of ε in modal
+/// coordinates would show as up to ε·cond(X) in the physical ones (≈ 1e-11 here).
+pub const MODAL_CONDITION_LIMIT: f64 = 1e5;
+
+/// Largest relative difference allowed between the static gains −C A⁻¹ B of the modal and
+/// the physical coordinates.
+pub const STATIC_GAIN_TOLERANCE: f64 = 1e-10;
+
+/// The static gains (outputs per unit constant input, x at rest) in modal coordinates,
+/// −(CX) J⁻¹ (X⁻¹B), against −C A⁻¹ B by LU in physical ones: the largest difference
+/// relative to each output's largest gain. An output that is a small difference of large
+/// modal contributions (a stiff element's force on a quasi-static motion) shows it here;
+/// such a model stays on the dense path. 0 for a singular A (no static state).
+fn static_gain_difference(model: &StateSpace, blocks: &[ModalBlock], modal_input: &DMatrix<f64>, modal_output_columns: &DMatrix<f64>) -> f64 {
+    let Some(physical) = model.a.clone().lu().solve(&model.b) else { return 0.0 };
+    let mut modal = modal_input.clone();
+    for block in blocks {
+        let (o, s) = (block.offset, block.size);
+        let Some(inverse) = (if s == 1 { Some(Matrix2::new(1.0 / block.matrix[(0, 0)], 0.0, 0.0, 0.0)) } else { block.matrix.try_inverse() }) else { return 0.0 };
+        for c in 0..modal.ncols() {
+            let (z0, z1) = (modal_input[(o, c)], if s == 2 { modal_input[(o + 1, c)] } else { 0.0 });
+            modal[(o, c)] = inverse[(0, 0)] * z0 + inverse[(0, 1)] * z1;
+            if s == 2 {
+                modal[(o + 1, c)] = inverse[(1, 0)] * z0 + inverse[(1, 1)] * z1;
+            }
+        }
+    }
+    let (gain_modal, gain_physical) = (modal_output_columns.tr_mul(&modal), &model.c * physical);
+    (0..gain_physical.nrows())
+        .map(|r| {
+            let scale = gain_physical.row(r).amax();
+            if scale == 0.0 { 0.0 } else { (gain_modal.row(r) - gain_physical.row(r)).amax() / scale }
+        })
+        .fold(0.0, f64::max)
+}
+
+/// The step map over one step size, in modal coordinates.
+#[derive(Debug, Clone)]
+struct ModalStep {
+    transitions: Vec<Matrix2<f64>>,
+    /// Γ̃ₖ = hᵏ⁺¹ φₖ₊₁(Jh) X⁻¹B, k = 0, 1, 2 (n × m each).
+    gammas: [DMatrix<f64>; 3],
+}
+
+/// Steps a [`StateSpace`] model exactly in modal coordinates.
+#[derive(Debug, Clone)]
+pub struct ModalSimulator {
+    model: StateSpace,
+    blocks: Vec<ModalBlock>,
+    basis: DMatrix<f64>,
+    inverse_basis: DMatrix<f64>,
+    /// X⁻¹B.
+    modal_input: DMatrix<f64>,
+    /// (C X)ᵀ: column i is output row i in modal coordinates.
+    modal_output_columns: DMatrix<f64>,
+    state: DVector<f64>,
+    next_state: DVector<f64>,
+    cache: StepSizeCache<ModalStep>,
+    pub condition_number: f64,
+}
+
+/// Why a model is stepped densely rather than in modal coordinates.
+#[derive(Debug, Clone, PartialEq)]
+pub enum NoModalForm {
+    Form(ModalFormError),
+    IllConditioned { condition_number: f64 },
+    /// An output's static gain differs between the coordinates by this much (relative).
+    OutputCancellation { relative_difference: f64 },
+    Model(DiscretisationError),
+}
+
+impl std::fmt::Display for NoModalForm {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            NoModalForm::Form(e) => e.fmt(f),
+            NoModalForm::IllConditioned { condition_number } => {
+                write!(f, "modal basis condition number {condition_number:.3e} exceeds {MODAL_CONDITION_LIMIT:.0e}")
+            }
+            NoModalForm::OutputCancellation { relative_difference } => write!(
+                f,
+                "an output's static gain differs by {relative_difference:.2e} (relative) in modal coordinates: it cancels there"
+            ),
+            NoModalForm::Model(e) => e.fmt(f),
+        }
+    }
+}
+
+impl ModalSimulator {
+    /// A simulator at x = 0, if the state matrix has a well-conditioned modal form.
+    pub fn new(model: StateSpace) -> Result<Self, NoModalForm> {
+        model.validate().map_err(|e| NoModalForm::Model(e.into()))?;
+        let form = modal_form(&model.a).map_err(NoModalForm::Form)?;
+        if !(form.condition_number <= MODAL_CONDITION_LIMIT) {
+            return Err(NoModalForm::IllConditioned { condition_number: form.condition_number });
+        }
+        let modal_input = &form.inverse_basis * &model.b;
+        let modal_output_columns = (&model.c * &form.basis).transpose();
+        let static_difference = static_gain_difference(&model, &form.blocks, &modal_input, &modal_output_columns);
+        if !(static_difference <= STATIC_GAIN_TOLERANCE) {
+            return Err(NoModalForm::OutputCancellation { relative_difference: static_difference });
+        }
+        let n = model.state_count();
+        Ok(ModalSimulator {
+            model,
+            blocks: form.blocks,
+            basis: form.basis,
+            inverse_basis: form.inverse_basis,
+            modal_input,
+            modal_output_columns,
+            state: DVector::zeros(n),
+            next_state: DVector::zeros(n),
+            cache: StepSizeCache::default(),
+            condition_number: form.condition_number,
+        })
+    }
+
+    pub fn model(&self) -> &StateSpace {
+        &self.model
+    }
+
+}
+
+/// The cached step map over `step_s`, made per block when new.
+fn step_map<'a>(cache: &'a mut StepSizeCache<ModalStep>, blocks: &[ModalBlock], modal_input: &DMatrix<f64>, step_s: f64) -> Result<&'a ModalStep, DiscretisationError> {
+        cache.get_or_insert(step_s, || {
+            let (n, m) = modal_input.shape();
+            let mut transitions = Vec::with_capacity(blocks.len());
+            let mut gammas: [DMatrix<f64>; 3] = [DMatrix::zeros(n, m), DMatrix::zeros(n, m), DMatrix::zeros(n, m)];
+            for block in blocks {
+                let step = block_step(block, step_s);
+                transitions.push(step.transition);
+                for (gamma, weight) in gammas.iter_mut().zip(step.input_weights.iter()) {
+                    for r in 0..block.size {
+                        for c in 0..m {
+                            gamma[(block.offset + r, c)] = (0..block.size).map(|k| weight[(r, k)] * modal_input[(block.offset + k, c)]).sum();
+                        }
+                    }
+                }
+            }
+            let finite = transitions.iter().all(|t| t.iter().all(|v| v.is_finite())) && gammas.iter().all(|g| g.iter().all(|v| v.is_finite()));
+            if !finite {
+                return Err(DiscretisationError::NonFiniteExponential { step_s });
+            }
+            Ok(ModalStep { transitions, gammas })
+        })
+}
+
+impl ModalSimulator {
+
+    /// Advance by `step_s` with u(τ) = u₀ + u₁τ + u₂τ²/2 (as [`Simulator::step`]).
+    pub fn step(&mut self, u0: &[f64], u1: &[f64], u2: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
+        let m = self.model.input_count();
+        check_input("input", u0, m)?;
+        check_input("first input derivative", u1, m)?;
+        check_input("second input derivative", u2, m)?;
+        if !step_s.is_finite() || step_s < 0.0 {
+            return Err(DiscretisationError::InvalidStepSize(step_s));
+        }
+        if step_s == 0.0 {
+            return Ok(());
+        }
+        let map = step_map(&mut self.cache, &self.blocks, &self.modal_input, step_s)?;
+        let (z, next) = (&self.state, &mut self.next_state);
+        for (block, t) in self.blocks.iter().zip(&map.transitions) {
+            let o = block.offset;
+            if block.size == 1 {
+                next[o] = t[(0, 0)] * z[o];
+            } else {
+                next[o] = t[(0, 0)] * z[o] + t[(0, 1)] * z[o + 1];
+                next[o + 1] = t[(1, 0)] * z[o] + t[(1, 1)] * z[o + 1];
+            }
+        }
+        next.gemv(1.0, &map.gammas[0], &DVectorView::from_slice(u0, m), 1.0);
+        if u1.iter().any(|v| *v != 0.0) {
+            next.gemv(1.0, &map.gammas[1], &DVectorView::from_slice(u1, m), 1.0);
+        }
+        if u2.iter().any(|v| *v != 0.0) {
+            next.gemv(1.0, &map.gammas[2], &DVectorView::from_slice(u2, m), 1.0);
+        }
+        if next.iter().any(|v| !v.is_finite()) {
+            return Err(DiscretisationError::NonFiniteExponential { step_s });
+        }
+        std::mem::swap(&mut self.state, &mut self.next_state);
+        Ok(())
+    }
+
+    /// x += Γ₁[:, input]·slope over a step of `step_s` (as [`Simulator::add_input_ramp`]).
+    pub fn add_input_ramp(&mut self, input: usize, slope: f64, step_s: f64) -> Result<(), DiscretisationError> {
+        let m = self.model.input_count();
+        if input >= m {
+            return Err(DiscretisationError::InputLength { argument: "ramp input index", expected: m, actual: input + 1 });
+        }
+        if !slope.is_finite() {
+            return Err(DiscretisationError::NonFiniteInput { argument: "ramp slope", index: input });
+        }
+        if step_s == 0.0 || slope == 0.0 {
+            return Ok(());
+        }
+        let map = step_map(&mut self.cache, &self.blocks, &self.modal_input, step_s)?;
+        self.state.axpy(slope, &map.gammas[1].column(input), 1.0);
+        Ok(())
+    }
+
+    /// Output `row`: y₀ + (CX)z + D u for that row only (n + m multiply-adds).
+    pub fn output_row(&self, row: usize, u: &[f64]) -> f64 {
+        let d = &self.model.d;
+        let feedthrough: f64 = (0..d.ncols()).map(|j| d[(row, j)] * u[j]).sum();
+        self.model.output_offset[row] + self.modal_output_columns.column(row).dot(&self.state) + feedthrough
+    }
+
+    /// All outputs y = y₀ + C x + D u into `y` (no allocation).
+    pub fn output_into(&self, u: &[f64], y: &mut [f64]) -> Result<(), DiscretisationError> {
+        let (m, p) = (self.model.input_count(), self.model.output_count());
+        check_input("input", u, m)?;
+        if y.len() != p {
+            return Err(DiscretisationError::InvalidState(format!("output buffer has {} entries, the model has {p} outputs", y.len())));
+        }
+        for (row, value) in y.iter_mut().enumerate() {
+            *value = self.output_row(row, u);
+        }
+        Ok(())
+    }
+
+    /// A row vector r of the physical state as seen in modal coordinates (rᵀX), for
+    /// [`ModalSimulator::observe`].
+    pub fn observer(&self, row: &DVector<f64>) -> DVector<f64> {
+        self.basis.tr_mul(row)
+    }
+
+    /// rᵀx for an [`ModalSimulator::observer`] of r.
+    pub fn observe(&self, observer: &DVector<f64>) -> f64 {
+        observer.dot(&self.state)
+    }
+
+    /// The physical state x = Xz.
+    pub fn physical_state(&self) -> DVector<f64> {
+        &self.basis * &self.state
+    }
+
+    /// [x; z]: the physical state and the modal one (restored bit-exactly by `set_state`).
+    pub fn state(&self) -> Vec<f64> {
+        let mut out = self.physical_state().as_slice().to_vec();
+        out.extend_from_slice(self.state.as_slice());
+        out
+    }
+
+    /// Restore x (n entries) or [x; z] (2n entries, z used when Xz reproduces x).
+    pub fn set_state(&mut self, state: &[f64]) -> Result<(), DiscretisationError> {
+        let n = self.state.len();
+        if state.len() != n && state.len() != 2 * n {
+            return Err(DiscretisationError::InvalidState(format!("{} entries, the model has {n} states", state.len())));
+        }
+        if let Some(i) = state.iter().position(|v| !v.is_finite()) {
+            return Err(DiscretisationError::InvalidState(format!("entry {i} is NaN or infinite")));
+        }
+        let x = DVector::from_column_slice(&state[..n]);
+        if state.len() == 2 * n {
+            let z = DVector::from_column_slice(&state[n..]);
+            let scale = x.amax().max(z.amax() * self.basis.amax()).max(f64::MIN_POSITIVE);
+            if (&self.basis * &z - &x).amax() <= 1e-9 * scale {
+                self.state.copy_from(&z);
+                return Ok(());
+            }
+        }
+        self.state = &self.inverse_basis * x;
+        Ok(())
+    }
+
+    /// Number of cached step maps (for tests and diagnostics).
+    pub fn cached_step_sizes(&self) -> Vec<f64> {
+        self.cache.step_sizes()
+    }
+}
+
+/// How a linear model is stepped: in modal coordinates where its basis is well
+/// conditioned, densely otherwise.
+#[derive(Debug, Clone)]
+pub enum ExactStepper {
+    Modal(Box<ModalSimulator>),
+    Dense(Simulator),
+}
+
+impl ExactStepper {
+    /// Modal where possible, dense otherwise.
+    pub fn new(model: StateSpace) -> Result<Self, DiscretisationError> {
+        match ModalSimulator::new(model.clone()) {
+            Ok(modal) => Ok(ExactStepper::Modal(Box::new(modal))),
+            Err(NoModalForm::Model(e)) => Err(e),
+            Err(_) => Ok(ExactStepper::Dense(Simulator::new(model)?)),
+        }
+    }
+
+    /// Always the dense path (the reference the modal one is checked against).
+    pub fn dense(model: StateSpace) -> Result<Self, DiscretisationError> {
+        Ok(ExactStepper::Dense(Simulator::new(model)?))
+    }
+
+    pub fn is_modal(&self) -> bool {
+        matches!(self, ExactStepper::Modal(_))
+    }
+
+    pub fn model(&self) -> &StateSpace {
+        match self {
+            ExactStepper::Modal(s) => s.model(),
+            ExactStepper::Dense(s) => s.model(),
+        }
+    }
+
+    pub fn step(&mut self, u0: &[f64], u1: &[f64], u2: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
+        match self {
+            ExactStepper::Modal(s) => s.step(u0, u1, u2, step_s),
+            ExactStepper::Dense(s) => s.step(u0, u1, u2, step_s),
+        }
+    }
+
+    pub fn add_input_ramp(&mut self, input: usize, slope: f64, step_s: f64) -> Result<(), DiscretisationError> {
+        match self {
+            ExactStepper::Modal(s) => s.add_input_ramp(input, slope, step_s),
+            ExactStepper::Dense(s) => s.add_input_ramp(input, slope, step_s),
+        }
+    }
+
+    pub fn output_into(&self, u: &[f64], y: &mut [f64]) -> Result<(), DiscretisationError> {
+        match self {
+            ExactStepper::Modal(s) => s.output_into(u, y),
+            ExactStepper::Dense(s) => s.output_into(u, y),
+        }
+    }
+
+    /// One output row; `u` must have the model's input count (checked by the caller).
+    pub fn output_row(&self, row: usize, u: &[f64]) -> f64 {
+        match self {
+            ExactStepper::Modal(s) => s.output_row(row, u),
+            ExactStepper::Dense(s) => {
+                let m = s.model();
+                let feedthrough: f64 = (0..m.d.ncols()).map(|j| m.d[(row, j)] * u[j]).sum();
+                m.output_offset[row] + m.c.row(row).transpose().dot(s.state()) + feedthrough
+            }
+        }
+    }
+
+    pub fn observer(&self, row: &DVector<f64>) -> DVector<f64> {
+        match self {
+            ExactStepper::Modal(s) => s.observer(row),
+            ExactStepper::Dense(_) => row.clone(),
+        }
+    }
+
+    pub fn observe(&self, observer: &DVector<f64>) -> f64 {
+        match self {
+            ExactStepper::Modal(s) => s.observe(observer),
+            ExactStepper::Dense(s) => observer.dot(s.state()),
+        }
+    }
+
+    /// The physical state x.
+    pub fn physical_state(&self) -> DVector<f64> {
+        match self {
+            ExactStepper::Modal(s) => s.physical_state(),
+            ExactStepper::Dense(s) => s.state().clone(),
+        }
+    }
+
+    /// The state for a snapshot (see [`ModalSimulator::state`]).
+    pub fn state(&self) -> Vec<f64> {
+        match self {
+            ExactStepper::Modal(s) => s.state(),
+            ExactStepper::Dense(s) => s.state().as_slice().to_vec(),
+        }
+    }
+
+    pub fn set_state(&mut self, state: &[f64]) -> Result<(), DiscretisationError> {
+        match self {
+            ExactStepper::Modal(s) => s.set_state(state),
+            ExactStepper::Dense(s) => {
+                let n = s.state().len();
+                s.set_state(if state.len() == 2 * n { &state[..n] } else { state })
+            }
+        }
+    }
+}
