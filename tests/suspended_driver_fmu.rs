@@ -43,7 +43,7 @@ fn fmu_steps_the_pure_rust_model() {
         let a = 1.5 * (2.0 * std::f64::consts::PI * 1.7 * t).sin() + 0.4 * (2.0 * std::f64::consts::PI * 6.0 * t).sin();
         assert_eq!(fmi2SetReal(c, &vr::FLOOR_AZ, 1, &a), fmi2Status::fmi2OK);
         assert_eq!(fmi2DoStep(c, t, h, fmi2True), fmi2Status::fmi2OK);
-        sim.step_zero_order_hold(&[a], h).unwrap();
+        sim.step(&[a], &[0.0], &[0.0], h).unwrap();
         let mut y = vec![0.0; fmu::OUTPUT_VRS.len()];
         assert_eq!(fmi2GetReal(c, fmu::OUTPUT_VRS.as_ptr(), y.len(), y.as_mut_ptr()), fmi2Status::fmi2OK);
         let expected: Vec<f64> = (0..y.len()).map(|o| sim.output_row(o, &[a])).collect();
