@@ -14,12 +14,52 @@
 //! support accelerations only, so no double integration of the input enters the response.
 //! [`SupportDrivenModel::new`] checks that every input moves the supports rigidly.
 //!
-//! State x = [y; ẏ]. Output rows are returned as [`OutputRows`] (per state, per input, static
+//! A model may instead let the floor move relative to the seat
+//! ([`SupportMotion::FloorRelativeToSeat`], the feet on a floor that is driven apart from the
+//! seat pan): the springs between them are then strained by the relative displacement
+//! d = u_floor − u_seat (x, z), which joins the state as [y; ẏ; d; ḋ]; the damping must
+//! still act on ẏ only (no damper strained by a support motion).
+//!
+//! State x = [y; ẏ] (or [y; ẏ; d; ḋ]). Output rows are returned as [`OutputRows`] (per state, per input, static
 //! value), to be stacked into the model's [`StateSpace`].
 
 use super::multibody::{Anchor, Assembly, ReducedSystem, SUPPORT_COORDINATES};
 use crate::numerics::state_space::{Signal, StateSpace};
-use nalgebra::{DMatrix, DVector, Vector2};
+use nalgebra::{DMatrix, DVector, Dyn, Vector2, LU};
+
+/// How the supports the inputs drive may move against each other.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SupportMotion {
+    /// Every input moves seat and floor rigidly together (checked: no element strained).
+    Rigid,
+    /// The floor moves relative to the seat: its displacement d = u_floor − u_seat (x, z)
+    /// and rate ḋ are four more states after [y; ẏ]; springs may be strained by d, dampers
+    /// may not (checked), and a common translation of all supports strains nothing.
+    FloorRelativeToSeat,
+}
+
+/// Number of relative floor states: d_x, d_z, ḋ_x, ḋ_z.
+pub const FLOOR_STATES: usize = 4;
+
+/// The strain (axial, perpendicular, torsional) of one element, in rows per reduced
+/// coordinate (3 × n), per unit support displacement with the body quasi-static (3 × 4,
+/// zero for a common translation of all supports), and its static value (3 × 1).
+#[derive(Debug, Clone)]
+pub struct ElementStrain {
+    pub per_coordinate: DMatrix<f64>,
+    pub per_support: DMatrix<f64>,
+    pub static_value: DVector<f64>,
+}
+
+/// Absolute accelerations of all full coordinates q [m/s², rad/s²]:
+/// q̈ = per_coordinate·y + per_rate·ẏ + per_input·u, i.e. −T M⁻¹ K, −T M⁻¹ C and
+/// (P − T M⁻¹ M_u)·input map.
+#[derive(Debug, Clone)]
+pub struct CoordinateAccelerations {
+    pub per_coordinate: DMatrix<f64>,
+    pub per_rate: DMatrix<f64>,
+    pub per_input: DMatrix<f64>,
+}
 
 /// Rows of outputs y = static + state·x + input·u.
 #[derive(Debug, Clone)]
@@ -66,8 +106,16 @@ pub struct SupportDrivenModel {
     /// Damping in reduced coordinates: the assembly's dampers plus any added with
     /// [`SupportDrivenModel::add_damping`].
     pub damping: DMatrix<f64>,
+    /// Whether the floor moves relative to the seat (four more states).
+    pub support_motion: SupportMotion,
     mass_inverse: DMatrix<f64>,
+    stiffness_lu: LU<f64, Dyn, Dyn>,
 }
+
+/// Names and units of the relative floor states d_x, d_z, ḋ_x, ḋ_z.
+pub const FLOOR_STATE_SIGNALS: [(&str, &str); FLOOR_STATES] = [("floor_dx", "m"), ("floor_dz", "m"), ("floor_vx", "m/s"), ("floor_vz", "m/s")];
+/// What the relative floor states are.
+pub const FLOOR_STATE_DESCRIPTION: &str = "floor displacement/velocity relative to the seat";
 
 /// Relative size below which a residual counts as zero.
 const RIGIDITY_TOLERANCE: f64 = 1e-9;
@@ -77,6 +125,13 @@ impl SupportDrivenModel {
     /// inputs drive move rigidly together. `input_map` is 4 × inputs: the support
     /// accelerations (seat x, seat z, floor x, floor z) per unit of each input.
     pub fn new(assembly: Assembly, input_map: DMatrix<f64>) -> Result<Self, String> {
+        Self::with_support_motion(assembly, input_map, SupportMotion::Rigid)
+    }
+
+    /// [`SupportDrivenModel::new`] with the given [`SupportMotion`]; for
+    /// [`SupportMotion::FloorRelativeToSeat`] only the dampers must not be strained by the
+    /// inputs, and no element by a common translation of the supports.
+    pub fn with_support_motion(assembly: Assembly, input_map: DMatrix<f64>, support_motion: SupportMotion) -> Result<Self, String> {
         if input_map.nrows() != SUPPORT_COORDINATES {
             return Err(format!("input map has {} rows, expected {SUPPORT_COORDINATES}", input_map.nrows()));
         }
@@ -92,20 +147,40 @@ impl SupportDrivenModel {
         let influence = -stiffness_lu.solve(&reduced.stiffness_support).ok_or("the stiffness matrix is singular")?;
         let mass_inverse = reduced.mass.clone().cholesky().ok_or("the mass matrix is not positive definite")?.inverse();
 
-        let model = SupportDrivenModel { damping: reduced.damping.clone(), assembly, reduced, eta_static, influence, input_map, mass_inverse };
-        model.check_rigid_support_motion()?;
+        let model = SupportDrivenModel {
+            damping: reduced.damping.clone(),
+            assembly,
+            reduced,
+            eta_static,
+            influence,
+            input_map,
+            support_motion,
+            mass_inverse,
+            stiffness_lu,
+        };
+        model.check_support_motion()?;
         Ok(model)
     }
 
-    /// Every input must translate the supports rigidly: no spring or damper strained by the
-    /// quasi-static motion, so C S + C_u = 0 and the damping needs no support velocity.
-    fn check_rigid_support_motion(&self) -> Result<(), String> {
-        let motion = self.quasi_static_motion() * &self.input_map; // [q; u] per input
+    /// Rigid: every input must translate the supports rigidly, no spring or damper strained
+    /// by the quasi-static motion, so C S + C_u = 0 and the damping needs no support
+    /// velocity. Floor relative to the seat: the dampers alone must satisfy this, and a common
+    /// translation of seat and floor must strain no element (so the strain depends on d only).
+    fn check_support_motion(&self) -> Result<(), String> {
+        let motion = self.quasi_static_motion();
         let scale = self.input_map.amax().max(f64::MIN_POSITIVE);
         let springs = self.assembly.springs.iter().map(|s| (s.name.as_str(), self.assembly.spring_strain(s).rows));
         let dampers = self.assembly.dampers.iter().map(|d| (d.name.as_str(), self.assembly.damper_strain(d).rows));
-        for (name, g) in springs.chain(dampers) {
-            let strain = &g * &motion;
+        let rigid_motion = &motion * &self.input_map; // [q; u] per input
+        let checked: Vec<(&str, DMatrix<f64>)> = match self.support_motion {
+            SupportMotion::Rigid => springs.chain(dampers).map(|(name, g)| (name, &g * &rigid_motion)).collect(),
+            SupportMotion::FloorRelativeToSeat => {
+                let common = &motion * DMatrix::from_row_slice(SUPPORT_COORDINATES, 2, &[1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0]);
+                let by_inputs = dampers.clone().map(|(name, g)| (name, &g * &rigid_motion));
+                springs.chain(dampers).map(|(name, g)| (name, &g * &common)).chain(by_inputs).collect()
+            }
+        };
+        for (name, strain) in checked {
             if strain.amax() > RIGIDITY_TOLERANCE * scale {
                 return Err(format!(
                     "the inputs move the supports relative to each other (element '{name}' is strained by a quasi-static \
@@ -143,7 +218,25 @@ impl SupportDrivenModel {
     }
 
     pub fn state_count(&self) -> usize {
-        2 * self.dof()
+        2 * self.dof() + self.floor_state_count()
+    }
+
+    /// Four relative floor states for [`SupportMotion::FloorRelativeToSeat`], else none.
+    pub fn floor_state_count(&self) -> usize {
+        match self.support_motion {
+            SupportMotion::Rigid => 0,
+            SupportMotion::FloorRelativeToSeat => FLOOR_STATES,
+        }
+    }
+
+    /// M⁻¹ of the reduced mass matrix.
+    pub fn mass_inverse(&self) -> &DMatrix<f64> {
+        &self.mass_inverse
+    }
+
+    /// K⁻¹ `rhs` (e.g. the quasi-static response to a load or a support coupling).
+    pub fn solve_stiffness(&self, rhs: &DMatrix<f64>) -> Result<DMatrix<f64>, String> {
+        self.stiffness_lu.solve(rhs).ok_or_else(|| "the stiffness matrix is singular".to_string())
     }
 
     pub fn input_count(&self) -> usize {
@@ -165,23 +258,68 @@ impl SupportDrivenModel {
         self.assembly.bodies.iter().map(|b| b.mass_kg).sum()
     }
 
-    /// ẋ = A x + B u for x = [y; ẏ].
+    /// ẋ = A x + B u for x = [y; ẏ] (and d̈ = ü_floor − ü_seat for the floor states).
     pub fn state_matrices(&self) -> (DMatrix<f64>, DMatrix<f64>) {
         let n = self.dof();
         let nu = self.input_count();
+        let nx = self.state_count();
         let minv_k = &self.mass_inverse * &self.reduced.stiffness;
         let minv_c = &self.mass_inverse * &self.damping;
         let load = &self.reduced.mass * &self.influence + &self.reduced.mass_support;
         let minv_l = &self.mass_inverse * load * &self.input_map;
-        let mut a = DMatrix::zeros(2 * n, 2 * n);
-        let mut b = DMatrix::zeros(2 * n, nu);
+        let mut a = DMatrix::zeros(nx, nx);
+        let mut b = DMatrix::zeros(nx, nu);
         for i in 0..n {
             a[(i, n + i)] = 1.0;
         }
         a.view_mut((n, 0), (n, n)).copy_from(&(-minv_k));
         a.view_mut((n, n), (n, n)).copy_from(&(-minv_c));
         b.view_mut((n, 0), (n, nu)).copy_from(&(-minv_l));
+        if self.floor_state_count() > 0 {
+            for i in 0..2 {
+                a[(2 * n + i, 2 * n + 2 + i)] = 1.0;
+                for col in 0..nu {
+                    b[(2 * n + 2 + i, col)] = self.input_map[(2 + i, col)] - self.input_map[(i, col)];
+                }
+            }
+        }
         (a, b)
+    }
+
+    /// Absolute accelerations of the full coordinates (see [`CoordinateAccelerations`]).
+    pub fn coordinate_accelerations(&self) -> CoordinateAccelerations {
+        let t = &self.reduced.basis;
+        let minv_k = &self.mass_inverse * &self.reduced.stiffness;
+        let minv_c = &self.mass_inverse * &self.damping;
+        CoordinateAccelerations {
+            per_coordinate: -(t * &minv_k),
+            per_rate: -(t * &minv_c),
+            per_input: (&self.reduced.support_map - t * &self.mass_inverse * &self.reduced.mass_support) * &self.input_map,
+        }
+    }
+
+    /// The strain of a spring (see [`ElementStrain`]).
+    pub fn spring_strain(&self, spring: usize) -> ElementStrain {
+        let g = self.assembly.spring_strain(&self.assembly.springs[spring]).rows;
+        let basis = self.basis_augmented();
+        let eta_static = &basis * &self.eta_static;
+        ElementStrain { per_coordinate: &g * &basis, per_support: &g * self.quasi_static_motion(), static_value: &g * &eta_static }
+    }
+
+    /// The generalized force on the reduced coordinates per unit displacement of the given
+    /// support coordinates through one spring alone (n × columns): its share
+    /// (G T)ᵀ k (G P) of K_u, e.g. to book the damping reaction of a contact with its support.
+    pub fn spring_support_coupling(&self, spring: usize, support_columns: &[usize]) -> DMatrix<f64> {
+        let s = &self.assembly.springs[spring];
+        let g = self.assembly.spring_strain(s).rows;
+        let ks = DMatrix::from_diagonal(&DVector::from_vec(vec![s.axial_n_per_m, s.perpendicular_n_per_m, s.torsional_nm_per_rad]));
+        let nq = self.reduced.full_size;
+        let mut support = DMatrix::zeros(nq + SUPPORT_COORDINATES, support_columns.len());
+        for (c, &j) in support_columns.iter().enumerate() {
+            support.view_mut((0, c), (nq, 1)).copy_from(&self.reduced.support_map.columns(j, 1));
+            support[(nq + j, c)] = 1.0;
+        }
+        (&g * self.basis_augmented()).transpose() * &ks * (&g * &support)
     }
 
     /// A state-space model with the given outputs (rows and their signals, in order).
@@ -209,6 +347,7 @@ impl SupportDrivenModel {
         let states = (0..n)
             .map(|i| Signal::new(format!("y{}", i + 1), "1", "reduced coordinate relative to the supports"))
             .chain((0..n).map(|i| Signal::new(format!("dy{}", i + 1), "1/s", "its rate")))
+            .chain(FLOOR_STATE_SIGNALS.iter().take(self.floor_state_count()).map(|(name, unit)| Signal::new(*name, *unit, FLOOR_STATE_DESCRIPTION)))
             .collect();
         let model = StateSpace { a, b, c, d, output_offset: offset, states, inputs, outputs: signals };
         model.validate().map_err(|e| e.to_string())?;
@@ -235,11 +374,20 @@ impl SupportDrivenModel {
     fn bushing_force_rows(&self, g: &DMatrix<f64>, coefficients: [f64; 3], on_rates: bool) -> OutputRows {
         let per_y = g * self.basis_augmented();
         let n = self.dof();
-        let mut rows = OutputRows::zeros(3, 2 * n, self.input_count());
+        let mut rows = OutputRows::zeros(3, self.state_count(), self.input_count());
         let first = if on_rates { n } else { 0 };
         for r in 0..3 {
             for c in 0..n {
                 rows.state[(r, first + c)] = coefficients[r] * per_y[(r, c)];
+            }
+        }
+        if self.floor_state_count() > 0 && !on_rates {
+            // the strain of the relative floor displacement d (its rate strains no damper)
+            let per_u = g * self.quasi_static_motion();
+            for r in 0..3 {
+                for i in 0..2 {
+                    rows.state[(r, 2 * n + i)] = coefficients[r] * per_u[(r, 2 + i)];
+                }
             }
         }
         if !on_rates {
@@ -261,7 +409,7 @@ impl SupportDrivenModel {
         let per_y = -(&g * t * &self.mass_inverse * &self.reduced.stiffness);
         let per_ydot = -(&g * t * &self.mass_inverse * &self.damping);
         let per_u = &g * (&self.reduced.support_map - t * &self.mass_inverse * &self.reduced.mass_support) * &self.input_map;
-        let mut rows = OutputRows::zeros(2, 2 * n, self.input_count());
+        let mut rows = OutputRows::zeros(2, self.state_count(), self.input_count());
         rows.state.view_mut((0, 0), (2, n)).copy_from(&per_y);
         rows.state.view_mut((0, n), (2, n)).copy_from(&per_ydot);
         rows.input.copy_from(&per_u);
@@ -273,7 +421,7 @@ impl SupportDrivenModel {
     pub fn point_relative_displacement_rows(&self, body: usize, point_m: &Vector2<f64>) -> OutputRows {
         let n = self.dof();
         let g = self.assembly.point_displacement(Anchor::Body(body), point_m) * self.basis_augmented(); // 2 × n
-        let mut rows = OutputRows::zeros(2, 2 * n, self.input_count());
+        let mut rows = OutputRows::zeros(2, self.state_count(), self.input_count());
         rows.state.view_mut((0, 0), (2, n)).copy_from(&g);
         rows
     }
@@ -282,15 +430,15 @@ impl SupportDrivenModel {
     /// attached to it, static part (weight carried) included. Rigid joints to the support
     /// carry constraint forces not counted here: model a support contact with springs.
     pub fn support_force_rows(&self, support: Anchor) -> OutputRows {
-        let n = self.dof();
-        let mut total = OutputRows::zeros(2, 2 * n, self.input_count());
+        let nx = self.state_count();
+        let mut total = OutputRows::zeros(2, nx, self.input_count());
         let mut add = |axis: &Vector2<f64>, sign: f64, rows: &OutputRows| {
             // element forces (axial, perpendicular) along n and n⊥ = (−n_z, n_x)
             let perpendicular = Vector2::new(-axis.y, axis.x);
             for (component, direction) in [(0usize, *axis), (1usize, perpendicular)] {
                 for xz in 0..2 {
                     let f = sign * direction[xz];
-                    for c in 0..2 * n {
+                    for c in 0..nx {
                         total.state[(xz, c)] += f * rows.state[(component, c)];
                     }
                     for c in 0..rows.input.ncols() {
@@ -422,6 +570,46 @@ mod tests {
         assert!(err.contains("relative to each other"), "{err}");
         // seat and floor moved together: accepted
         SupportDrivenModel::new(assembly, DMatrix::from_column_slice(4, 1, &[0.0, 1.0, 0.0, 1.0])).unwrap();
+    }
+
+    /// The floor driven apart from the seat: the relative floor displacement strains the
+    /// spring to the seat, and the response to a floor displacement with the seat at rest is
+    /// that of the chain floor–m1–m2–seat; a damper strained by the inputs is refused.
+    #[test]
+    fn floor_relative_to_seat_matches_the_closed_form_of_the_three_spring_chain() {
+        let (k1, k2, k3) = (60e3, 20e3, 5e3);
+        let (mut assembly, [_, m2]) = two_mass_chain(k1, 0.0, k2, 0.0);
+        assembly.springs.push(Spring {
+            name: "to seat".into(),
+            a: Anchor::Seat,
+            point_a_m: Vector2::new(0.0, 1.5),
+            b: Anchor::Body(m2),
+            point_b_m: Vector2::new(0.0, 1.0),
+            axis: Vector2::new(0.0, 1.0),
+            axial_n_per_m: k3,
+            perpendicular_n_per_m: 0.0,
+            torsional_nm_per_rad: 0.0,
+        });
+        let seat_and_floor_z = DMatrix::from_column_slice(4, 2, &[0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+        let err = SupportDrivenModel::with_support_motion(assembly.clone(), seat_and_floor_z.clone(), SupportMotion::FloorRelativeToSeat).unwrap_err();
+        assert!(err.contains("'c1'"), "{err}");
+        assembly.dampers.clear();
+        let model = SupportDrivenModel::with_support_motion(assembly, seat_and_floor_z, SupportMotion::FloorRelativeToSeat).unwrap();
+        assert_eq!(model.state_count(), 2 * model.dof() + FLOOR_STATES);
+        let to_seat = model.spring_force_rows(2).row(0);
+        let a2 = model.point_acceleration_rows(m2, &Vector2::new(0.0, 1.0)).row(1);
+        let inputs = vec![Signal::new("seat_az", "m/s2", ""), Signal::new("floor_az", "m/s2", "")];
+        let ss = model.state_space(inputs, vec![(Signal::new("F3", "N", ""), to_seat), (Signal::new("a2", "m/s2", ""), a2)]).unwrap();
+        for f in [0.5, 2.0, 9.0] {
+            let w = 2.0 * std::f64::consts::PI * f;
+            // absolute displacements z1, z2 per unit floor displacement, seat at rest
+            let m = nalgebra::Matrix2::new(k1 + k2 - 40.0 * w * w, -k2, -k2, k2 + k3 - 10.0 * w * w);
+            let z = m.lu().solve(&nalgebra::Vector2::new(k1, 0.0)).unwrap();
+            let h = ss.frequency_response(f).unwrap();
+            let expected_force = k3 * z[1] / (-w * w); // per unit floor acceleration
+            assert!((h[(0, 1)].re - expected_force).abs() < 1e-6 * expected_force.abs() && h[(0, 1)].im.abs() < 1e-9, "{f} Hz: {}", h[(0, 1)]);
+            assert!((h[(1, 1)].re - z[1]).abs() < 1e-6 * z[1].abs(), "{f} Hz: {} vs {}", h[(1, 1)], z[1]);
+        }
     }
 
     /// A body held by nothing has no static equilibrium.

@@ -96,9 +96,27 @@ fn check_square(name: &'static str, a: &DMatrix<f64>) -> Result<(), ModalError> 
     Ok(())
 }
 
+/// How the generalised eigenproblem is reduced to a standard one with the Cholesky factor L
+/// of M. Both give the same modes to roundoff (relative 1e-12 for SeatedHuman); they differ
+/// in the last bits, so a model keeps the one its published numbers were computed with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reduction {
+    /// L⁻¹ K L⁻ᵀ by two triangular solves, on the symmetrised M and K; φ = L⁻ᵀ v by a
+    /// triangular solve. The better-conditioned form, and the default.
+    TriangularSolves,
+    /// L⁻¹ formed explicitly: L⁻¹ K L⁻ᵀ and φ = L⁻ᵀ v as products, on M and K as given (the
+    /// form SeatedHuman's reference outputs were computed with).
+    ExplicitInverseFactor,
+}
+
 /// Undamped modes of M q̈ + K q = 0 for symmetric positive-definite `mass` and symmetric
 /// positive-semidefinite `stiffness`.
 pub fn undamped_modes(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<UndampedModes, ModalError> {
+    undamped_modes_by(mass, stiffness, Reduction::TriangularSolves)
+}
+
+/// [`undamped_modes`] with a chosen [`Reduction`].
+pub fn undamped_modes_by(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>, reduction: Reduction) -> Result<UndampedModes, ModalError> {
     check_square("mass", mass)?;
     check_square("stiffness", stiffness)?;
     if mass.shape() != stiffness.shape() {
@@ -110,22 +128,16 @@ pub fn undamped_modes(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<U
             stiffness.ncols()
         )));
     }
-    let n = mass.nrows();
-    let mass_sym = (mass + mass.transpose()) * 0.5;
-    let stiffness_sym = (stiffness + stiffness.transpose()) * 0.5;
-    let cholesky = mass_sym.cholesky().ok_or(ModalError::MassNotPositiveDefinite)?;
-    let l = cholesky.l();
-    // L⁻¹ K L⁻ᵀ by two triangular solves: X = L⁻¹ K, then (L⁻¹ Xᵀ)ᵀ = L⁻¹ K L⁻ᵀ (K symmetric).
-    let x = l.solve_lower_triangular(&stiffness_sym).ok_or(ModalError::MassNotPositiveDefinite)?;
-    let reduced = l.solve_lower_triangular(&x.transpose()).ok_or(ModalError::MassNotPositiveDefinite)?;
-    let reduced = (&reduced + reduced.transpose()) * 0.5;
+    let (reduced, to_shape) = match reduction {
+        Reduction::TriangularSolves => reduce_by_triangular_solves(mass, stiffness)?,
+        Reduction::ExplicitInverseFactor => reduce_by_explicit_inverse(mass, stiffness)?,
+    };
     let eigen = SymmetricEigen::new(reduced);
-
+    let n = mass.nrows();
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
     let largest = eigen.eigenvalues.amax();
 
-    let lt = l.transpose();
     let mut angular = Vec::with_capacity(n);
     let mut shapes = DMatrix::zeros(n, n);
     for (column, &i) in order.iter().enumerate() {
@@ -134,8 +146,7 @@ pub fn undamped_modes(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<U
             return Err(ModalError::NegativeStiffness { mode_index: column + 1, eigenvalue_rad2_per_s2: lambda });
         }
         angular.push(lambda.max(0.0).sqrt());
-        let v = eigen.eigenvectors.column(i).into_owned();
-        let mut phi = lt.solve_upper_triangular(&v).ok_or(ModalError::MassNotPositiveDefinite)?;
+        let mut phi = to_shape.shape(&eigen.eigenvectors.column(i).into_owned())?;
         let imax = phi.iamax();
         if phi[imax] < 0.0 {
             phi.neg_mut();
@@ -144,6 +155,43 @@ pub fn undamped_modes(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<U
     }
     let natural_frequencies_hz = angular.iter().map(|w| w / (2.0 * PI)).collect();
     Ok(UndampedModes { angular_frequencies_rad_s: angular, natural_frequencies_hz, shapes })
+}
+
+/// From an eigenvector v of the reduced problem back to the mode shape φ = L⁻ᵀ v.
+enum BackTransform {
+    /// Lᵀ, to solve Lᵀ φ = v.
+    SolveUpper(DMatrix<f64>),
+    /// L⁻ᵀ, to multiply.
+    MultiplyInverse(DMatrix<f64>),
+}
+
+impl BackTransform {
+    fn shape(&self, v: &DVector<f64>) -> Result<DVector<f64>, ModalError> {
+        match self {
+            BackTransform::SolveUpper(lt) => lt.solve_upper_triangular(v).ok_or(ModalError::MassNotPositiveDefinite),
+            BackTransform::MultiplyInverse(l_inv_t) => Ok(l_inv_t * v),
+        }
+    }
+}
+
+/// L⁻¹ K L⁻ᵀ (symmetrised) by two triangular solves on the symmetrised M and K:
+/// X = L⁻¹ K, then (L⁻¹ Xᵀ)ᵀ = L⁻¹ K L⁻ᵀ (K symmetric).
+fn reduce_by_triangular_solves(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<(DMatrix<f64>, BackTransform), ModalError> {
+    let mass_sym = (mass + mass.transpose()) * 0.5;
+    let stiffness_sym = (stiffness + stiffness.transpose()) * 0.5;
+    let cholesky = mass_sym.cholesky().ok_or(ModalError::MassNotPositiveDefinite)?;
+    let l = cholesky.l();
+    let x = l.solve_lower_triangular(&stiffness_sym).ok_or(ModalError::MassNotPositiveDefinite)?;
+    let reduced = l.solve_lower_triangular(&x.transpose()).ok_or(ModalError::MassNotPositiveDefinite)?;
+    Ok(((&reduced + reduced.transpose()) * 0.5, BackTransform::SolveUpper(l.transpose())))
+}
+
+/// L⁻¹ K L⁻ᵀ (symmetrised) with L⁻¹ formed explicitly, on M and K as given.
+fn reduce_by_explicit_inverse(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<(DMatrix<f64>, BackTransform), ModalError> {
+    let cholesky = mass.clone().cholesky().ok_or(ModalError::MassNotPositiveDefinite)?;
+    let l_inv = cholesky.l().try_inverse().ok_or(ModalError::MassNotPositiveDefinite)?;
+    let reduced = &l_inv * stiffness * l_inv.transpose();
+    Ok(((&reduced + reduced.transpose()) * 0.5, BackTransform::MultiplyInverse(l_inv.transpose())))
 }
 
 /// Viscous damping matrix with the given modal damping ratios:
