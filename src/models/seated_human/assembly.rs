@@ -66,7 +66,12 @@ pub struct Layout {
     pub viscera: [usize; VISCERA_MASSES],
     /// Disc springs L3/L4, L4/L5, L5/S1 (lower body first, upper second).
     pub disc_springs: [usize; 3],
+    /// The torso/L3 disc spring (no force output, but damped with the lumbar discs).
+    pub torso_l3_disc_spring: usize,
+    /// The pelvis–seat spring (Table 2).
     pub seat_spring: usize,
+    /// The backrest/hand contact of the seat frame with the torso, when present.
+    pub support_contact_spring: Option<usize>,
     /// The foot moves with its support; its mass enters the feet force.
     pub foot_mass_kg: f64,
     pub foot_cog_m: Vector2<f64>,
@@ -121,7 +126,7 @@ pub fn build(parameters: &SeatedHumanParameters, geometry: &ReconstructedGeometr
     let bodies = frame.add_bodies(&mut a, &spine);
     frame.add_neck(&mut a, &bodies, k);
     let (shoulder, elbow) = frame.add_arms(&mut a, &bodies, k);
-    let disc_springs = frame.add_lumbar_springs(&mut a, &bodies, &spine, k);
+    let (disc_springs, torso_l3_disc_spring) = frame.add_lumbar_springs(&mut a, &bodies, &spine, k);
     let (muscle_torso, muscle_pelvis, muscle_axis) = frame.add_back_muscle(&mut a, &bodies, k);
     frame.add_viscera_chain(&mut a, &bodies, &spine, k);
 
@@ -133,10 +138,11 @@ pub fn build(parameters: &SeatedHumanParameters, geometry: &ReconstructedGeometr
     // Optional backrest / hand contact (off unless its stiffness is positive): added after
     // the seat spring so the paper's spring numbering is unchanged.
     let contact_k = parameters.extensions.support_contact_n_per_m;
-    if contact_k > 0.0 {
+    let support_contact_spring = (contact_k > 0.0).then(|| {
         let p = frame.cog(Segment::Torso);
         a.springs.push(spring("support contact", Anchor::Seat, p, Anchor::Body(bodies.torso), p, Vector2::new(1.0, 0.0), contact_k, contact_k, 0.0));
-    }
+        a.springs.len() - 1
+    });
 
     // Legs: hip carried with the pelvis; knee and ankle from the Table 1 centres of gravity
     // (Dempster); pin joints at hip and knee (Table 2: ∞, ∞, 0), ankle pinned to the
@@ -172,7 +178,9 @@ pub fn build(parameters: &SeatedHumanParameters, geometry: &ReconstructedGeometr
         lower_leg: bodies.lower_leg,
         viscera: bodies.viscera,
         disc_springs: [disc_springs[2], disc_springs[1], disc_springs[0]],
+        torso_l3_disc_spring,
         seat_spring,
+        support_contact_spring,
         foot_mass_kg: Segment::Foot.mass_kg() * scale.mass,
         foot_cog_m: frame.cog(Segment::Foot),
         points: KeyPoints {
@@ -395,8 +403,8 @@ impl Frame<'_> {
     }
 
     /// Lumbar discs between endplate midpoints, posterior springs between spinous tips.
-    /// Returns the disc springs L5/S1, L4/L5, L3/L4.
-    fn add_lumbar_springs(&self, a: &mut Assembly, b: &Bodies, spine: &Spine, k: &Stiffnesses) -> [usize; 3] {
+    /// Returns the disc springs L5/S1, L4/L5, L3/L4 and the torso/L3 disc spring.
+    fn add_lumbar_springs(&self, a: &mut Assembly, b: &Bodies, spine: &Spine, k: &Stiffnesses) -> ([usize; 3], usize) {
         let (vert, centres) = (b.vertebrae, spine.vertebra_centres);
         let tip = |centre: Vector2<f64>, level: f64| centre + across(self.axis(level)) * (self.geometry.spinous_offset_m * self.s);
         let pitch = spine.disc + spine.body_h;
@@ -418,8 +426,9 @@ impl Frame<'_> {
         }
         let axis_top = self.axis(3.0);
         a.springs.push(spring("torso/L3 disc", Anchor::Body(vert[2]), spine.upper_endplates[2], Anchor::Body(b.torso), spine.torso_lower_plate, axis_top, k.torso_l3_disc_axial_n_per_m, k.torso_l3_disc_perpendicular_n_per_m, 0.0));
+        let torso_l3_disc = a.springs.len() - 1;
         a.springs.push(spring("torso/L3 posterior", Anchor::Body(vert[2]), vertebra_tips[2], Anchor::Body(b.torso), torso_tip, line(vertebra_tips[2], torso_tip), k.torso_l3_posterior_n_per_m, 0.0, 0.0));
-        disc_springs
+        (disc_springs, torso_l3_disc)
     }
 
     /// Back muscle: torso to pelvis, behind the disc line. Returns its torso and pelvis

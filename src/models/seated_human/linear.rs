@@ -22,12 +22,15 @@
 
 use super::assembly::{self, Layout};
 use super::geometry::ReconstructedGeometry;
-use super::{Mode, SeatedHuman, SeatedHumanParameters, INPUTS, OUTPUTS};
+use super::outputs::{Output, DISC_OUTPUTS, OUTPUT_TABLE};
+use super::{Extensions, Mode, SeatedHuman, SeatedHumanParameters, INPUTS};
+use crate::mechanics::multibody::GRAVITY_M_PER_S2;
+use crate::mechanics::support_driven::{CoordinateAccelerations, ElementStrain, SupportDrivenModel, SupportMotion, FLOOR_STATE_DESCRIPTION, FLOOR_STATE_SIGNALS};
 use crate::models::PhysicsError;
-use crate::mechanics::multibody::{Anchor, GRAVITY_M_PER_S2};
 use crate::numerics::feedback::ScalarFeedback;
+use crate::numerics::modal::{self, Reduction};
 use crate::numerics::state_space::{Signal, StateSpace};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, Vector2};
 
 /// Mode characters of Table 3.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -71,55 +74,85 @@ pub struct Diagnostics {
 
 pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &ReconstructedGeometry) -> Result<SeatedHuman, PhysicsError> {
     let (assembly, layout) = assembly::build(parameters, geometry);
-    let reduced = assembly.reduce().map_err(PhysicsError::Failed)?;
-    let n = reduced.mass.nrows();
-    let nq = reduced.full_size;
-    let m = &reduced.mass;
-    let k = &reduced.stiffness;
+    let feet_free = !parameters.feet_on_seat;
+    let support_motion = if feet_free { SupportMotion::FloorRelativeToSeat } else { SupportMotion::Rigid };
+    let mut model = SupportDrivenModel::with_support_motion(assembly, input_map(feet_free), support_motion).map_err(PhysicsError::Failed)?;
+    let ModalDamping { modes, characters, table3_match, matrix: modal_damping } = add_modal_damping(&mut model, &layout, parameters)?;
+    add_disc_dampers(&mut model, &layout, parameters.extensions.disc_damping_ns_per_m);
 
-    // Static equilibrium.
-    let k_lu = k.clone().lu();
-    let eta_static = k_lu.solve(&reduced.load).ok_or_else(|| PhysicsError::Failed("stiffness matrix is singular".into()))?;
-    let s = -k_lu.solve(&reduced.stiffness_support).ok_or_else(|| PhysicsError::Failed("stiffness matrix is singular".into()))?;
-    let l = m * &s + &reduced.mass_support;
-
-    // Undamped modes: Cholesky of M, symmetric eigenproblem of L⁻¹ K L⁻ᵀ.
-    let chol = m.clone().cholesky().ok_or_else(|| PhysicsError::Failed("mass matrix is not positive definite".into()))?;
-    let l_inv = chol.l().try_inverse().ok_or_else(|| PhysicsError::Failed("mass matrix is singular".into()))?;
-    let a_sym = &l_inv * k * l_inv.transpose();
-    let a_sym = (&a_sym + a_sym.transpose()) * 0.5;
-    let eig = nalgebra::SymmetricEigen::new(a_sym);
-    let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
-    let mut omegas = Vec::with_capacity(n);
-    let mut shapes = DMatrix::zeros(n, n);
-    for (c, &i) in order.iter().enumerate() {
-        let lambda = eig.eigenvalues[i];
-        if lambda <= 0.0 {
-            return Err(PhysicsError::Failed(format!("mode {} has a non-positive stiffness eigenvalue {lambda}", c + 1)));
-        }
-        omegas.push(lambda.sqrt());
-        let shape = l_inv.transpose() * eig.eigenvectors.column(i);
-        shapes.column_mut(c).copy_from(&shape);
+    let mut rows = OutputBuilder::new(&model, &layout, parameters);
+    rows.disc_forces();
+    let seat = rows.seat_force(&modal_damping)?;
+    rows.feet_force();
+    if rows.cushion.top_mass {
+        rows.cushion_plate_force();
     }
+    rows.body_accelerations();
+    let pelvis_tissue = rows.pelvis_tissue(&seat);
+    let total_mass_kg = rows.total_mass_kg;
+    let coordinate_names = coordinate_names(&model.assembly, &model.reduced.basis, &model.reduced.coordinate_offsets);
+    let state_space = rows.into_state_space(&coordinate_names);
 
-    // Mode characters from the kinetic energy of each mode in full coordinates.
-    let full_shapes = &reduced.basis * &shapes;
-    let mut characters = Vec::with_capacity(n);
-    let mut modes = Vec::with_capacity(n);
-    for c in 0..n {
-        let (character, shares) = classify(&assembly, &reduced.coordinate_offsets, &reduced.full_mass, &layout, &full_shapes.column(c).into_owned());
+    let diagnostics = diagnostics(&model, table3_match, characters, layout);
+    Ok(SeatedHuman {
+        parameters: parameters.clone(),
+        total_mass_kg,
+        coordinate_names,
+        mass: model.reduced.mass.clone(),
+        stiffness: model.reduced.stiffness.clone(),
+        damping: model.damping.clone(),
+        modes,
+        state_space,
+        pelvis_tissue,
+        diagnostics,
+    })
+}
+
+/// Effective support accelerations (seat x, z, floor x, z) per input: the floor follows its
+/// own inputs when the feet are free, the seat's when they rest on the seat.
+fn input_map(feet_free: bool) -> DMatrix<f64> {
+    let mut map = DMatrix::zeros(4, INPUTS.len());
+    map[(0, 0)] = 1.0;
+    map[(1, 1)] = 1.0;
+    if feet_free {
+        map[(2, 2)] = 1.0;
+        map[(3, 3)] = 1.0;
+    } else {
+        map[(2, 0)] = 1.0;
+        map[(3, 1)] = 1.0;
+    }
+    map
+}
+
+/// The undamped modes with their Table 3 damping, and the modal damping matrix added to the model.
+struct ModalDamping {
+    modes: Vec<Mode>,
+    characters: Vec<Character>,
+    table3_match: [Option<usize>; 8],
+    matrix: DMatrix<f64>,
+}
+
+/// Modal damping C = M Φ diag(2 ζ ω) Φᵀ M (Table 3): each undamped mode gets the ratio of the
+/// Table 3 mode of its character (in ascending frequency within a character), the others
+/// `damping.higher_modes`. The modes are solved with the explicit inverse factor, the form
+/// the reference outputs were computed with.
+fn add_modal_damping(model: &mut SupportDrivenModel, layout: &Layout, parameters: &SeatedHumanParameters) -> Result<ModalDamping, PhysicsError> {
+    let undamped = modal::undamped_modes_by(&model.reduced.mass, &model.reduced.stiffness, Reduction::ExplicitInverseFactor)
+        .map_err(|e| PhysicsError::Failed(e.to_string()))?;
+    if let Some(i) = undamped.angular_frequencies_rad_s.iter().position(|w| *w <= 0.0) {
+        return Err(PhysicsError::Failed(format!("mode {} has a non-positive stiffness eigenvalue 0", i + 1)));
+    }
+    let full_shapes = &model.reduced.basis * &undamped.shapes;
+    let mut characters = Vec::with_capacity(undamped.len());
+    let mut modes = Vec::with_capacity(undamped.len());
+    for (c, omega) in undamped.angular_frequencies_rad_s.iter().enumerate() {
+        let shape = full_shapes.column(c).into_owned();
+        let (character, shares) = classify(&model.assembly, &model.reduced.coordinate_offsets, &model.reduced.full_mass, layout, &shape);
         characters.push(character);
         let description = describe(character, &shares);
-        modes.push(Mode {
-            index: c + 1,
-            frequency_hz: omegas[c] / (2.0 * std::f64::consts::PI),
-            damping_ratio: parameters.damping.higher_modes,
-            description,
-            kinetic_energy_shares: shares,
-        });
+        let frequency_hz = omega / (2.0 * std::f64::consts::PI);
+        modes.push(Mode { index: c + 1, frequency_hz, damping_ratio: parameters.damping.higher_modes, description, kinetic_energy_shares: shares });
     }
-    // Assign Table 3 modes by character, in ascending frequency within each character.
     let mut table3_match = [None; 8];
     for (t, (character, occurrence)) in TABLE3_CHARACTERS.iter().enumerate() {
         table3_match[t] = characters.iter().enumerate().filter(|(_, ch)| *ch == character).map(|(i, _)| i).nth(*occurrence);
@@ -128,365 +161,379 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
             modes[i].description = format!("Table 3 mode {}: {}", t + 1, modes[i].description);
         }
     }
+    let ratios: Vec<f64> = modes.iter().map(|m| m.damping_ratio).collect();
+    let matrix = modal::modal_damping_matrix(&model.reduced.mass, &undamped.shapes, &undamped.angular_frequencies_rad_s, &ratios)
+        .map_err(|e| PhysicsError::Failed(e.to_string()))?;
+    model.add_damping(&matrix).map_err(PhysicsError::Failed)?;
+    Ok(ModalDamping { modes, characters, table3_match, matrix })
+}
 
-    // Modal damping C = M Φ diag(2 ζ ω) Φᵀ M.
-    let modal = DMatrix::from_diagonal(&DVector::from_iterator(n, (0..n).map(|c| 2.0 * modes[c].damping_ratio * omegas[c])));
-    let mphi = m * &shapes;
-    let damping = &mphi * modal * mphi.transpose();
-    let damping = (&damping + damping.transpose()) * 0.5;
+/// Optional discrete disc dampers (Extensions) on the axial elongation rate of the lumbar
+/// discs and the torso/L3 disc: internal elements, so they enter the equation of motion but,
+/// unlike the modal damping, have no reaction on the supports (the seat force keeps the
+/// modal damping only).
+fn add_disc_dampers(model: &mut SupportDrivenModel, layout: &Layout, damping_ns_per_m: f64) {
+    if damping_ns_per_m <= 0.0 {
+        return;
+    }
+    let nq = model.reduced.full_size;
+    let discs = layout.disc_springs.iter().chain(std::iter::once(&layout.torso_l3_disc_spring));
+    for &spring in discs {
+        let g = model.assembly.spring_strain(&model.assembly.springs[spring]).rows;
+        let axial = g.view((0, 0), (1, nq)) * &model.reduced.basis; // 1 × n: axial elongation per y
+        let added = axial.transpose() * &axial * damping_ns_per_m;
+        model.damping += added;
+    }
+}
 
-    // Optional discrete disc dampers (Extensions): internal elements, so they enter the
-    // equation of motion but, unlike the modal damping, have no reaction on the supports
-    // (the seat-force row below keeps the modal damping only).
-    let modal_damping = damping.clone();
-    let mut damping = damping;
-    let c_disc = parameters.extensions.disc_damping_ns_per_m;
-    if c_disc > 0.0 {
-        let t_full = &reduced.basis;
-        let mut discs: Vec<usize> = layout.disc_springs.to_vec();
-        if let Some(top) = assembly.springs.iter().position(|sp| sp.name == "torso/L3 disc") {
-            discs.push(top);
+/// Where the optional seat cushion's states sit: the dynamic deflection w of the cushion top
+/// relative to the seat pan (z up) after the floor states, with a top mass also its rate ẇ.
+#[derive(Debug, Clone, Copy)]
+struct CushionStates {
+    present: bool,
+    top_mass: bool,
+    /// Index of w in the state vector.
+    deflection: usize,
+}
+
+/// The pelvis–seat spring's strain and axis, which the seat force, the cushion and the
+/// tissue law share.
+struct SeatSpring {
+    strain: ElementStrain,
+    axis: Vector2<f64>,
+    axial_n_per_m: f64,
+}
+
+/// The state space under construction: A and B of the support-driven model (widened by the
+/// cushion states) and the output rows C, D, y₀, addressed by [`Output`].
+struct OutputBuilder<'a> {
+    model: &'a SupportDrivenModel,
+    layout: &'a Layout,
+    extensions: &'a Extensions,
+    dof: usize,
+    feet_free: bool,
+    cushion: CushionStates,
+    accelerations: CoordinateAccelerations,
+    /// Absolute accelerations of the full coordinates per unit cushion lift w (nq × 1).
+    cushion_accelerations: Option<DMatrix<f64>>,
+    /// Σ m over the moving bodies, per full coordinate (2 × nq: x and z rows).
+    inertia_rows: DMatrix<f64>,
+    total_mass_kg: f64,
+    a: DMatrix<f64>,
+    b: DMatrix<f64>,
+    c: DMatrix<f64>,
+    d: DMatrix<f64>,
+    y0: DVector<f64>,
+}
+
+impl<'a> OutputBuilder<'a> {
+    /// A and B from the model with room for the cushion states; empty output rows; the
+    /// bodies' masses for the feet force (the foot moves with its support and counts in the
+    /// total mass).
+    fn new(model: &'a SupportDrivenModel, layout: &'a Layout, parameters: &'a SeatedHumanParameters) -> Self {
+        let present = parameters.extensions.cushion_stiffness_n_per_m > 0.0;
+        let top_mass = present && parameters.extensions.cushion_mass_kg > 0.0;
+        let cushion = CushionStates { present, top_mass, deflection: model.state_count() };
+        let nx = model.state_count() + usize::from(present) + usize::from(top_mass);
+        let (a_model, b_model) = model.state_matrices();
+        let mut a = DMatrix::zeros(nx, nx);
+        let mut b = DMatrix::zeros(nx, INPUTS.len());
+        a.view_mut((0, 0), a_model.shape()).copy_from(&a_model);
+        b.view_mut((0, 0), b_model.shape()).copy_from(&b_model);
+        let nq = model.reduced.full_size;
+        let mut total_mass_kg = layout.foot_mass_kg;
+        let mut inertia_rows = DMatrix::zeros(2, nq);
+        for (i, body) in model.assembly.bodies.iter().enumerate() {
+            let o = model.reduced.coordinate_offsets[i];
+            inertia_rows[(0, o)] = body.mass_kg;
+            inertia_rows[(1, o + 1)] = body.mass_kg;
+            total_mass_kg += body.mass_kg;
         }
-        for sp in discs {
-            let g = assembly.spring_strain(&assembly.springs[sp]).rows;
-            let axial = g.view((0, 0), (1, nq)) * t_full; // 1 × n: axial elongation per y
-            damping += axial.transpose() * &axial * c_disc;
+        let ny = OUTPUT_TABLE.len();
+        OutputBuilder {
+            model,
+            layout,
+            extensions: &parameters.extensions,
+            dof: model.dof(),
+            feet_free: !parameters.feet_on_seat,
+            cushion,
+            accelerations: model.coordinate_accelerations(),
+            cushion_accelerations: None,
+            inertia_rows,
+            total_mass_kg,
+            a,
+            b,
+            c: DMatrix::zeros(ny, nx),
+            d: DMatrix::zeros(ny, INPUTS.len()),
+            y0: DVector::zeros(ny),
         }
     }
 
-    // ---- State space ----
-    let feet_free = !parameters.feet_on_seat;
-    // Optional seat cushion: one more state, the dynamic deflection w of the cushion top
-    // relative to the seat pan (z up), after the floor states; with a top mass also its
-    // rate ẇ (second order).
-    let cushion = parameters.extensions.cushion_stiffness_n_per_m > 0.0;
-    let top_mass = cushion && parameters.extensions.cushion_mass_kg > 0.0;
-    let iw = 2 * n + if feet_free { 4 } else { 0 };
-    let nx = iw + usize::from(cushion) + usize::from(top_mass);
-    let nu = INPUTS.len();
-    let ny = OUTPUTS.len();
-    // Effective support accelerations (seat x, z, floor x, z) from the inputs.
-    let mut input_map = DMatrix::zeros(4, nu);
-    input_map[(0, 0)] = 1.0;
-    input_map[(1, 1)] = 1.0;
-    if feet_free {
-        input_map[(2, 2)] = 1.0;
-        input_map[(3, 3)] = 1.0;
-    } else {
-        input_map[(2, 0)] = 1.0;
-        input_map[(3, 1)] = 1.0;
-    }
-    let m_inv = chol.inverse();
-    let minv_k = &m_inv * k;
-    let minv_c = &m_inv * &damping;
-    let minv_l = &m_inv * &l * &input_map;
-
-    let mut a = DMatrix::zeros(nx, nx);
-    let mut b = DMatrix::zeros(nx, nu);
-    for i in 0..n {
-        a[(i, n + i)] = 1.0;
-    }
-    a.view_mut((n, 0), (n, n)).copy_from(&(-&minv_k));
-    a.view_mut((n, n), (n, n)).copy_from(&(-&minv_c));
-    b.view_mut((n, 0), (n, nu)).copy_from(&(-&minv_l));
-    if feet_free {
-        // d = floor − seat displacement, ḋ.
-        for i in 0..2 {
-            a[(2 * n + i, 2 * n + 2 + i)] = 1.0;
-            b[(2 * n + 2 + i, 2 + i)] = 1.0;
-            b[(2 * n + 2 + i, i)] = -1.0;
-        }
-    }
-
-    // Absolute accelerations of the full coordinates: q̈ = −T M⁻¹(C ẏ + K y) + D_q ü.
-    let t = &reduced.basis;
-    let accel_y = -(t * &minv_k); // nq × n
-    let accel_ydot = -(t * &minv_c);
-    let accel_u = (&reduced.support_map - t * &m_inv * &reduced.mass_support) * &input_map; // nq × nu
-
-    let mut c = DMatrix::zeros(ny, nx);
-    let mut d = DMatrix::zeros(ny, nu);
-    let mut y0 = DVector::zeros(ny);
-
-    // Strain of a spring in y (and d): rows 3 × n, plus static strain.
-    let t_aug = {
-        let mut x = DMatrix::zeros(nq + 4, n);
-        x.view_mut((0, 0), (nq, n)).copy_from(t);
-        x
-    };
-    let influence_aug = {
-        // Full [q; u] per unit support displacement, quasi-static: T S + P, and u itself.
-        let mut x = DMatrix::zeros(nq + 4, 4);
-        x.view_mut((0, 0), (nq, 4)).copy_from(&(t * &s + &reduced.support_map));
-        for i in 0..4 {
-            x[(nq + i, i)] = 1.0;
-        }
-        x
-    };
-    let eta_aug = &t_aug * &eta_static;
-    let strain = |spring: usize| {
-        let g = assembly.spring_strain(&assembly.springs[spring]).rows;
-        let per_y = &g * &t_aug;
-        let per_u = &g * &influence_aug; // zero for a common translation of all supports
-        let static_strain = &g * &eta_aug;
-        (per_y, per_u, static_strain)
-    };
-
-    // Disc forces.
-    for (j, &sp) in layout.disc_springs.iter().enumerate() {
-        let spring = &assembly.springs[sp];
-        let (per_y, per_u, st) = strain(sp);
-        let (row_c, row_s) = (2 * j, 2 * j + 1);
-        // Compression = −k_axial · elongation; anterior shear of the upper body = −k_perp ·
-        // (perpendicular displacement, whose direction points backwards).
-        for col in 0..n {
-            c[(row_c, col)] = -spring.axial_n_per_m * per_y[(0, col)];
-            c[(row_s, col)] = -spring.perpendicular_n_per_m * per_y[(1, col)];
-        }
-        if feet_free {
-            for i in 0..2 {
-                c[(row_c, 2 * n + i)] = -spring.axial_n_per_m * per_u[(0, 2 + i)];
-                c[(row_s, 2 * n + i)] = -spring.perpendicular_n_per_m * per_u[(1, 2 + i)];
+    /// Disc forces (Table 2 disc springs L3/L4, L4/L5, L5/S1): compression = −k_axial ·
+    /// elongation; anterior shear of the upper body = −k_perp · (perpendicular displacement,
+    /// whose direction points backwards); the relative floor displacement strains them too.
+    fn disc_forces(&mut self) {
+        let n = self.dof;
+        for (&spring_index, (compression, shear)) in self.layout.disc_springs.iter().zip(DISC_OUTPUTS) {
+            let spring = &self.model.assembly.springs[spring_index];
+            let strain = self.model.spring_strain(spring_index);
+            for (output, k, r) in [(compression, spring.axial_n_per_m, 0), (shear, spring.perpendicular_n_per_m, 1)] {
+                let row = output.row();
+                for col in 0..n {
+                    self.c[(row, col)] = -k * strain.per_coordinate[(r, col)];
+                }
+                if self.feet_free {
+                    for i in 0..2 {
+                        self.c[(row, 2 * n + i)] = -k * strain.per_support[(r, 2 + i)];
+                    }
+                }
+                self.y0[row] = -k * strain.static_value[(r, 0)];
             }
         }
-        y0[row_c] = -spring.axial_n_per_m * st[(0, 0)];
-        y0[row_s] = -spring.perpendicular_n_per_m * st[(1, 0)];
     }
 
-    // Seat force on the body: −(k_a e_a n + k_p e_p n⊥) + damping share −S_seatᵀ C ẏ.
-    let seat = &assembly.springs[layout.seat_spring];
-    let (per_y, per_u, st) = strain(layout.seat_spring);
-    let n_ax = seat.axis;
-    let n_perp = nalgebra::Vector2::new(-n_ax.y, n_ax.x);
-    // The seat frame carries the pelvis–seat spring and, when present, the support contact
-    // (backrest/hands). Their damping reactions are booked with the support each acts on:
-    // with K_u = K_u,pan + K_u,contact (the couplings of y to the seat coordinates through
-    // either spring), S_seat = S_pan + S_contact, S_contact = −K⁻¹ K_u,contact; the seat pan
-    // takes −S_panᵀ C ẏ, the contact's share closes through feet_* like its elastic force.
-    let mut s_pan = s.columns(0, 2).into_owned();
-    if let Some(contact) = assembly.springs.iter().find(|sp| sp.name == "support contact") {
-        let g = assembly.spring_strain(contact).rows;
-        let ks = DMatrix::from_diagonal(&DVector::from_vec(vec![contact.axial_n_per_m, contact.perpendicular_n_per_m, contact.torsional_nm_per_rad]));
-        let mut p_seat = DMatrix::zeros(nq + 4, 2);
-        p_seat.view_mut((0, 0), (nq, 2)).copy_from(&reduced.support_map.columns(0, 2));
-        p_seat[(nq, 0)] = 1.0;
-        p_seat[(nq + 1, 1)] = 1.0;
-        let k_u_contact = (&g * &t_aug).transpose() * &ks * (&g * &p_seat); // n × 2
-        let s_contact = -k_lu.solve(&k_u_contact).ok_or_else(|| PhysicsError::Failed("stiffness matrix is singular".into()))?;
-        s_pan -= s_contact;
+    /// The seat pan's share of the modal damping reaction −S_panᵀ C ẏ (2 × n). The seat frame
+    /// carries the pelvis–seat spring and, when present, the support contact (backrest/hands);
+    /// with K_u = K_u,pan + K_u,contact, S_seat = S_pan + S_contact, S_contact = −K⁻¹ K_u,contact:
+    /// the contact's share closes through feet_* like its elastic force.
+    fn seat_damping_reaction(&self, modal_damping: &DMatrix<f64>) -> Result<DMatrix<f64>, PhysicsError> {
+        let mut s_pan = self.model.influence.columns(0, 2).into_owned();
+        if let Some(contact) = self.layout.support_contact_spring {
+            let k_u_contact = self.model.spring_support_coupling(contact, &[0, 1]); // n × 2
+            let s_contact = -self.model.solve_stiffness(&k_u_contact).map_err(PhysicsError::Failed)?;
+            s_pan -= s_contact;
+        }
+        Ok(-(s_pan.transpose() * modal_damping))
     }
-    let seat_damping = -(s_pan.transpose() * &modal_damping); // 2 × n
-    // Seat cushion: the pelvis–seat spring's lower end rides on the cushion top, w above the
-    // pan. A lift w acts on the body like a seat-z displacement of that spring alone:
-    // generalized force −k_w w with k_w = K_u,pan[:, z] (its coupling to the seat's z), and it
-    // adds k_a·(w·n)·n to the pan force (axis n of the spring).
-    let cushion_coupling = if cushion {
-        let g = assembly.spring_strain(seat).rows;
-        let ks = DMatrix::from_diagonal(&DVector::from_vec(vec![seat.axial_n_per_m, seat.perpendicular_n_per_m, seat.torsional_nm_per_rad]));
-        let mut p_z = DMatrix::zeros(nq + 4, 1);
-        p_z.view_mut((0, 0), (nq, 1)).copy_from(&reduced.support_map.columns(1, 1));
-        p_z[(nq + 1, 0)] = 1.0;
-        let k_w = (&g * &t_aug).transpose() * &ks * (&g * &p_z); // n × 1
-        let minv_kw = &m_inv * &k_w;
+
+    /// Seat cushion (Extensions): the pelvis–seat spring's lower end rides on the cushion
+    /// top, w above the pan. A lift w acts on the body like a seat-z displacement of that
+    /// spring alone: generalized force −k_w w with k_w = K_u,pan[:, z].
+    fn couple_cushion(&mut self) {
+        let n = self.dof;
+        let k_w = self.model.spring_support_coupling(self.layout.seat_spring, &[1]); // n × 1
+        let minv_kw = self.model.mass_inverse() * &k_w;
         for i in 0..n {
-            a[(n + i, iw)] = -minv_kw[(i, 0)];
+            self.a[(n + i, self.cushion.deflection)] = -minv_kw[(i, 0)];
         }
-        Some(-(t * &minv_kw)) // nq × 1: absolute accelerations per unit w
-    } else {
-        None
-    };
-    let (row_sx, row_sz, row_fx, row_fz) = (6, 7, 8, 9);
-    for (row, dir) in [(row_sx, 0usize), (row_sz, 1usize)] {
-        let na = n_ax[dir];
-        let np = n_perp[dir];
-        for col in 0..n {
-            c[(row, col)] = -(seat.axial_n_per_m * per_y[(0, col)] * na + seat.perpendicular_n_per_m * per_y[(1, col)] * np);
-            c[(row, n + col)] = seat_damping[(dir, col)];
+        self.cushion_accelerations = Some(-(&self.model.reduced.basis * &minv_kw));
+    }
+
+    /// Seat force on the body: −(k_a e_a n + k_p e_p n⊥) of the pelvis–seat spring plus the
+    /// damping reaction (see [`OutputBuilder::seat_damping_reaction`]); a cushion lift w adds
+    /// k_a·(w·n)·n, and the cushion top passes the pan force on.
+    fn seat_force(&mut self, modal_damping: &DMatrix<f64>) -> Result<SeatSpring, PhysicsError> {
+        let n = self.dof;
+        let spring = &self.model.assembly.springs[self.layout.seat_spring];
+        let strain = self.model.spring_strain(self.layout.seat_spring);
+        let (axis, k_a, k_p) = (spring.axis, spring.axial_n_per_m, spring.perpendicular_n_per_m);
+        let perpendicular = Vector2::new(-axis.y, axis.x);
+        let damping_reaction = self.seat_damping_reaction(modal_damping)?;
+        if self.cushion.present {
+            self.couple_cushion();
         }
-        if feet_free {
-            for i in 0..2 {
-                c[(row, 2 * n + i)] = -(seat.axial_n_per_m * per_u[(0, 2 + i)] * na + seat.perpendicular_n_per_m * per_u[(1, 2 + i)] * np);
+        let elastic = |axial: f64, perpendicular_strain: f64, na: f64, np: f64| -(k_a * axial * na + k_p * perpendicular_strain * np);
+        for (output, dir) in [(Output::SeatForceX, 0usize), (Output::SeatForceZ, 1usize)] {
+            let (row, na, np) = (output.row(), axis[dir], perpendicular[dir]);
+            for col in 0..n {
+                self.c[(row, col)] = elastic(strain.per_coordinate[(0, col)], strain.per_coordinate[(1, col)], na, np);
+                self.c[(row, n + col)] = damping_reaction[(dir, col)];
+            }
+            if self.feet_free {
+                for i in 0..2 {
+                    self.c[(row, 2 * n + i)] = elastic(strain.per_support[(0, 2 + i)], strain.per_support[(1, 2 + i)], na, np);
+                }
+            }
+            if self.cushion.present {
+                self.c[(row, self.cushion.deflection)] = k_a * axis.y * na;
+            }
+            self.y0[row] = elastic(strain.static_value[0], strain.static_value[1], na, np);
+        }
+        if self.cushion.present {
+            let pan_force = self.c.row(Output::SeatForceZ.row()).transpose();
+            cushion_top_dynamics(&mut self.a, &mut self.b, &pan_force, self.cushion.deflection, self.extensions, &self.model.input_map);
+        }
+        Ok(SeatSpring { strain, axis, axial_n_per_m: k_a })
+    }
+
+    /// Feet force: Newton's law for the whole body closed with the seat force,
+    /// feet = Σ m (a + g) − seat, the foot moving with its support (the floor, or the seat
+    /// when the feet rest on it); so seat + feet equals the total inertial force plus weight.
+    fn feet_force(&mut self) {
+        let n = self.dof;
+        let nx = self.c.ncols();
+        let total_y = &self.inertia_rows * &self.accelerations.per_coordinate;
+        let total_ydot = &self.inertia_rows * &self.accelerations.per_rate;
+        let mut total_u = &self.inertia_rows * &self.accelerations.per_input;
+        for dir in 0..2 {
+            for col in 0..INPUTS.len() {
+                total_u[(dir, col)] += self.layout.foot_mass_kg * self.model.input_map[(2 + dir, col)];
             }
         }
-        if cushion {
-            c[(row, iw)] = seat.axial_n_per_m * n_ax.y * na;
-        }
-        y0[row] = -(seat.axial_n_per_m * st[(0, 0)] * na + seat.perpendicular_n_per_m * st[(1, 0)] * np);
-    }
-    if cushion {
-        let pan_force = c.row(row_sz).transpose();
-        cushion_top_dynamics(&mut a, &mut b, &pan_force, iw, &parameters.extensions, &input_map);
-    }
-
-    // Total inertial force Σ m a (x, z) of the moving bodies, plus the foot with its support.
-    let mut total_mass = layout.foot_mass_kg;
-    let mut sum_rows = DMatrix::zeros(2, nq);
-    for (i, body) in assembly.bodies.iter().enumerate() {
-        let o = reduced.coordinate_offsets[i];
-        sum_rows[(0, o)] = body.mass_kg;
-        sum_rows[(1, o + 1)] = body.mass_kg;
-        total_mass += body.mass_kg;
-    }
-    let total_y = &sum_rows * &accel_y;
-    let total_ydot = &sum_rows * &accel_ydot;
-    let mut total_u = &sum_rows * &accel_u;
-    // Foot: moves with the floor support (seat when the feet are on the seat).
-    for dir in 0..2 {
-        for col in 0..nu {
-            total_u[(dir, col)] += layout.foot_mass_kg * input_map[(2 + dir, col)];
-        }
-    }
-    for (row, seat_row, dir) in [(row_fx, row_sx, 0usize), (row_fz, row_sz, 1usize)] {
-        for col in 0..n {
-            c[(row, col)] = total_y[(dir, col)] - c[(seat_row, col)];
-            c[(row, n + col)] = total_ydot[(dir, col)] - c[(seat_row, n + col)];
-        }
-        for col in 2 * n..nx {
-            c[(row, col)] = -c[(seat_row, col)];
-        }
-        if let Some(accel_w) = &cushion_coupling {
-            c[(row, iw)] += (&sum_rows * accel_w)[(dir, 0)];
-        }
-        for col in 0..nu {
-            d[(row, col)] = total_u[(dir, col)];
-        }
-        let weight = if dir == 1 { total_mass * GRAVITY_M_PER_S2 } else { 0.0 };
-        y0[row] = weight - y0[seat_row];
-    }
-    if top_mass {
-        // With a top mass, the plate under the cushion measures the cushion spring ∥ damper
-        // force −k_c w − c_c ẇ = F_pan + m_c (ẅ + a_seat,z), statically F_pan + m_c g (the
-        // feet rows above keep the force on the body, F_pan).
-        let e = &parameters.extensions;
-        c.row_mut(row_sz).fill(0.0);
-        c[(row_sz, iw)] = -e.cushion_stiffness_n_per_m;
-        c[(row_sz, iw + 1)] = -e.cushion_damping_ns_per_m;
-        y0[row_sz] += e.cushion_mass_kg * GRAVITY_M_PER_S2;
-    }
-
-    // Absolute accelerations of head (x, z), pelvis (z), torso (z) centres of gravity.
-    let acc = |body: usize, dir: usize| reduced.coordinate_offsets[body] + dir;
-    for (row, body, dir) in [(10, layout.head, 0), (11, layout.head, 1), (12, layout.pelvis, 1), (13, layout.torso, 1)] {
-        let q = acc(body, dir);
-        for col in 0..n {
-            c[(row, col)] = accel_y[(q, col)];
-            c[(row, n + col)] = accel_ydot[(q, col)];
-        }
-        if let Some(accel_w) = &cushion_coupling {
-            c[(row, iw)] = accel_w[(q, 0)];
-        }
-        for col in 0..nu {
-            d[(row, col)] = accel_u[(q, col)];
+        let pairs = [(Output::FeetForceX, Output::SeatForceX, 0usize), (Output::FeetForceZ, Output::SeatForceZ, 1usize)];
+        for (feet, seat, dir) in pairs {
+            let (row, seat_row) = (feet.row(), seat.row());
+            for col in 0..n {
+                self.c[(row, col)] = total_y[(dir, col)] - self.c[(seat_row, col)];
+                self.c[(row, n + col)] = total_ydot[(dir, col)] - self.c[(seat_row, n + col)];
+            }
+            for col in 2 * n..nx {
+                self.c[(row, col)] = -self.c[(seat_row, col)];
+            }
+            if let Some(accel_w) = &self.cushion_accelerations {
+                self.c[(row, self.cushion.deflection)] += (&self.inertia_rows * accel_w)[(dir, 0)];
+            }
+            for col in 0..INPUTS.len() {
+                self.d[(row, col)] = total_u[(dir, col)];
+            }
+            let weight = if dir == 1 { self.total_mass_kg * GRAVITY_M_PER_S2 } else { 0.0 };
+            self.y0[row] = weight - self.y0[seat_row];
         }
     }
 
-    // Pelvis–seat tissue law (Extensions::pelvis_tissue_softening_per_m): the deviation φ of
-    // the spring's axial tension from its linear value k_a·e acts like the linear tension:
-    // generalized force −g_yᵀφ on the body (g_y: the spring's axial elongation per y), −φ·n
-    // in the pan force (which the cushion top passes on), and through the body accelerations
-    // in the feet force and the acceleration outputs. Sensed: the dynamic axial elongation e
-    // (y, the floor states, and the cushion lift w, which shortens the spring by w·n_z).
-    let pelvis_tissue = {
+    /// With a cushion top mass, the plate under the cushion measures the cushion spring ∥
+    /// damper force −k_c w − c_c ẇ = F_pan + m_c (ẅ + a_seat,z), statically F_pan + m_c g
+    /// (the feet rows keep the force on the body, F_pan).
+    fn cushion_plate_force(&mut self) {
+        let (e, row, iw) = (self.extensions, Output::SeatForceZ.row(), self.cushion.deflection);
+        self.c.row_mut(row).fill(0.0);
+        self.c[(row, iw)] = -e.cushion_stiffness_n_per_m;
+        self.c[(row, iw + 1)] = -e.cushion_damping_ns_per_m;
+        self.y0[row] += e.cushion_mass_kg * GRAVITY_M_PER_S2;
+    }
+
+    /// Full coordinate (and the output) of each body acceleration output: head x, z, pelvis
+    /// z, torso z of the centres of gravity.
+    fn acceleration_coordinates(&self) -> [(Output, usize); 4] {
+        let at = |body: usize, dir: usize| self.model.reduced.coordinate_offsets[body] + dir;
+        let l = self.layout;
+        [
+            (Output::HeadAccelerationX, at(l.head, 0)),
+            (Output::HeadAccelerationZ, at(l.head, 1)),
+            (Output::PelvisAccelerationZ, at(l.pelvis, 1)),
+            (Output::TorsoAccelerationZ, at(l.torso, 1)),
+        ]
+    }
+
+    /// Absolute accelerations q̈ = −T M⁻¹(C ẏ + K y) + D_q ü of the centres of gravity.
+    fn body_accelerations(&mut self) {
+        let n = self.dof;
+        for (output, q) in self.acceleration_coordinates() {
+            let row = output.row();
+            for col in 0..n {
+                self.c[(row, col)] = self.accelerations.per_coordinate[(q, col)];
+                self.c[(row, n + col)] = self.accelerations.per_rate[(q, col)];
+            }
+            if let Some(accel_w) = &self.cushion_accelerations {
+                self.c[(row, self.cushion.deflection)] = accel_w[(q, 0)];
+            }
+            for col in 0..INPUTS.len() {
+                self.d[(row, col)] = self.accelerations.per_input[(q, col)];
+            }
+        }
+    }
+}
+
+impl OutputBuilder<'_> {
+    /// Pelvis–seat tissue law (Extensions::pelvis_tissue_softening_per_m): the deviation φ of
+    /// the spring's axial tension from its linear value k_a·e acts like the linear tension:
+    /// generalized force −g_yᵀφ on the body (g_y: the spring's axial elongation per y), −φ·n
+    /// in the pan force (which the cushion top passes on), and through the body accelerations
+    /// in the feet force and the acceleration outputs. Sensed: the dynamic axial elongation e
+    /// (y, the floor states, and the cushion lift w, which shortens the spring by w·n_z).
+    fn pelvis_tissue(&self, seat: &SeatSpring) -> super::PelvisTissue {
+        let n = self.dof;
+        let (nx, ny) = (self.c.ncols(), self.c.nrows());
+        let (axis, per_y, per_u) = (seat.axis, &seat.strain.per_coordinate, &seat.strain.per_support);
         let g_y = per_y.row(0).transpose(); // n
-        let minv_g = &m_inv * &g_y;
+        let minv_g = self.model.mass_inverse() * &g_y;
         let mut state_column = DVector::zeros(nx);
         for i in 0..n {
             state_column[n + i] = -minv_g[i];
         }
-        let accel_phi = -(t * &minv_g); // nq: absolute accelerations per unit φ
+        let accel_phi = -(&self.model.reduced.basis * &minv_g); // nq: absolute accelerations per unit φ
         let mut output_column = DVector::zeros(ny);
-        output_column[row_sx] = -n_ax.x;
-        output_column[row_sz] = -n_ax.y;
+        let (sx, sz) = (Output::SeatForceX.row(), Output::SeatForceZ.row());
+        output_column[sx] = -axis.x;
+        output_column[sz] = -axis.y;
         // φ enters the top's equation through F_pan (−φ·n_z): ẇ's row when massless, ẅ's
         // with a top mass, whose plate force then does not feel φ directly.
-        if top_mass {
-            state_column[iw + 1] = n_ax.y / parameters.extensions.cushion_mass_kg;
-        } else if cushion {
-            state_column[iw] = n_ax.y / parameters.extensions.cushion_damping_ns_per_m;
+        let iw = self.cushion.deflection;
+        if self.cushion.top_mass {
+            state_column[iw + 1] = axis.y / self.extensions.cushion_mass_kg;
+        } else if self.cushion.present {
+            state_column[iw] = axis.y / self.extensions.cushion_damping_ns_per_m;
         }
-        let total_phi = &sum_rows * &accel_phi;
-        output_column[row_fx] = total_phi[0] - output_column[row_sx];
-        output_column[row_fz] = total_phi[1] - output_column[row_sz];
-        if top_mass {
-            output_column[row_sz] = 0.0;
+        let total_phi = &self.inertia_rows * &accel_phi;
+        output_column[Output::FeetForceX.row()] = total_phi[0] - output_column[sx];
+        output_column[Output::FeetForceZ.row()] = total_phi[1] - output_column[sz];
+        if self.cushion.top_mass {
+            output_column[sz] = 0.0;
         }
-        for (row, body, dir) in [(10, layout.head, 0), (11, layout.head, 1), (12, layout.pelvis, 1), (13, layout.torso, 1)] {
-            output_column[row] = accel_phi[acc(body, dir)];
+        for (output, q) in self.acceleration_coordinates() {
+            output_column[output.row()] = accel_phi[q];
         }
         let mut sensed_row = DVector::zeros(nx);
         for col in 0..n {
             sensed_row[col] = per_y[(0, col)];
         }
-        if feet_free {
+        if self.feet_free {
             for i in 0..2 {
                 sensed_row[2 * n + i] = per_u[(0, 2 + i)];
             }
         }
-        if cushion {
-            sensed_row[iw] = -n_ax.y;
+        if self.cushion.present {
+            sensed_row[iw] = -axis.y;
         }
         super::PelvisTissue {
             coupling: ScalarFeedback { state_column, output_column, sensed_row },
             axial_stiffness_n_per_m: seat.axial_n_per_m,
-            softening_per_m: parameters.extensions.pelvis_tissue_softening_per_m,
-        }
-    };
-
-    let unit_of = |name: &str| if name.ends_with("_ax") || name.ends_with("_az") { "m/s2" } else { "N" };
-    let mut states: Vec<Signal> = Vec::with_capacity(nx);
-    let coordinate_names = coordinate_names(&assembly, &reduced.basis, &reduced.coordinate_offsets);
-    for name in &coordinate_names {
-        states.push(Signal { name: format!("{name}"), unit: String::new(), description: "dynamic reduced coordinate (relative to the quasi-static position)".into() });
-    }
-    for name in &coordinate_names {
-        states.push(Signal { name: format!("der({name})"), unit: String::new(), description: "rate of the dynamic reduced coordinate".into() });
-    }
-    if feet_free {
-        for (name, unit) in [("floor_dx", "m"), ("floor_dz", "m"), ("floor_vx", "m/s"), ("floor_vz", "m/s")] {
-            states.push(Signal { name: name.into(), unit: unit.into(), description: "floor displacement/velocity relative to the seat".into() });
+            softening_per_m: self.extensions.pelvis_tissue_softening_per_m,
         }
     }
-    if cushion {
-        states.push(Signal { name: "cushion_dz".into(), unit: "m".into(), description: "dynamic deflection of the seat cushion top relative to the seat pan (z up)".into() });
-    }
-    if top_mass {
-        states.push(Signal { name: "cushion_vz".into(), unit: "m/s".into(), description: "rate of the seat cushion top's deflection relative to the seat pan (z up)".into() });
-    }
-    let state_space = StateSpace {
-        a,
-        b,
-        c,
-        d,
-        output_offset: y0,
-        states,
-        inputs: INPUTS.iter().map(|n| Signal { name: n.to_string(), unit: "m/s2".into(), description: "absolute support acceleration".into() }).collect(),
-        outputs: OUTPUTS.iter().map(|n| Signal { name: n.to_string(), unit: unit_of(n).into(), description: String::new() }).collect(),
-    };
 
+    /// The state space with its signals: the dynamic reduced coordinates and their rates,
+    /// the relative floor states, the cushion states; inputs [`INPUTS`]; outputs from
+    /// [`OUTPUT_TABLE`] (names and units).
+    fn into_state_space(self, coordinate_names: &[String]) -> StateSpace {
+        let nx = self.a.nrows();
+        let mut states: Vec<Signal> = Vec::with_capacity(nx);
+        for name in coordinate_names {
+            states.push(Signal { name: name.clone(), unit: String::new(), description: "dynamic reduced coordinate (relative to the quasi-static position)".into() });
+        }
+        for name in coordinate_names {
+            states.push(Signal { name: format!("der({name})"), unit: String::new(), description: "rate of the dynamic reduced coordinate".into() });
+        }
+        for (name, unit) in FLOOR_STATE_SIGNALS.iter().take(self.model.floor_state_count()) {
+            states.push(Signal { name: name.to_string(), unit: unit.to_string(), description: FLOOR_STATE_DESCRIPTION.into() });
+        }
+        if self.cushion.present {
+            states.push(Signal { name: "cushion_dz".into(), unit: "m".into(), description: "dynamic deflection of the seat cushion top relative to the seat pan (z up)".into() });
+        }
+        if self.cushion.top_mass {
+            states.push(Signal { name: "cushion_vz".into(), unit: "m/s".into(), description: "rate of the seat cushion top's deflection relative to the seat pan (z up)".into() });
+        }
+        StateSpace {
+            a: self.a,
+            b: self.b,
+            c: self.c,
+            d: self.d,
+            output_offset: self.y0,
+            states,
+            inputs: INPUTS.iter().map(|n| Signal { name: n.to_string(), unit: "m/s2".into(), description: "absolute support acceleration".into() }).collect(),
+            outputs: OUTPUT_TABLE.iter().map(|o| Signal { name: o.name.to_string(), unit: o.unit.to_string(), description: String::new() }).collect(),
+        }
+    }
+}
+
+/// Static pitches of torso and pelvis under gravity, F and M (equations 3–4: both should
+/// be small, the paper's F and M keep the torso erect), with the Table 3 match.
+fn diagnostics(model: &SupportDrivenModel, table3_match: [Option<usize>; 8], characters: Vec<Character>, layout: Layout) -> Diagnostics {
     let pitch = |body: usize| {
-        let q = &reduced.basis * &eta_static;
-        q[reduced.coordinate_offsets[body] + 2]
+        let q = &model.reduced.basis * &model.eta_static;
+        q[model.reduced.coordinate_offsets[body] + 2]
     };
-    let diagnostics = Diagnostics {
-        static_torso_pitch_rad: pitch(layout.torso),
-        static_pelvis_pitch_rad: pitch(layout.pelvis),
-        table3_match,
-        characters,
-        layout,
-    };
-    let _ = Anchor::Seat;
-    Ok(SeatedHuman {
-        parameters: parameters.clone(),
-        total_mass_kg: total_mass,
-        coordinate_names,
-        mass: m.clone(),
-        stiffness: k.clone(),
-        damping,
-        modes,
-        state_space,
-        pelvis_tissue,
-        diagnostics,
-    })
+    Diagnostics { static_torso_pitch_rad: pitch(layout.torso), static_pelvis_pitch_rad: pitch(layout.pelvis), table3_match, characters, layout }
 }
 
 /// The cushion top's rows of A and B (state w at `iw`, with a top mass ẇ at `iw + 1`), from

@@ -5,6 +5,7 @@
 pub mod assembly;
 pub mod geometry;
 pub mod linear;
+pub mod outputs;
 pub mod parameters;
 pub mod verification;
 
@@ -19,13 +20,9 @@ use nalgebra::DMatrix;
 /// (absolute accelerations of seat pan and floor, m/s², x forward, z up).
 pub const INPUTS: [&str; 4] = ["seat_ax", "seat_az", "floor_ax", "floor_az"];
 
-/// Names of the model's outputs, in the order of the state-space output vector.
-/// Disc forces: compression positive, anterior shear of the upper vertebra positive [N];
-/// support forces: force from the support on the body, z up [N]; accelerations absolute [m/s²].
-pub const OUTPUTS: [&str; 14] = [
-    "L3L4_Fc", "L3L4_Fs", "L4L5_Fc", "L4L5_Fs", "L5S1_Fc", "L5S1_Fs", "seat_Fx", "seat_Fz",
-    "feet_Fx", "feet_Fz", "head_ax", "head_az", "pelvis_az", "torso_az",
-];
+/// Names of the model's outputs, in the order of the state-space output vector (from the
+/// one table [`outputs::OUTPUT_TABLE`], which also holds their units).
+pub const OUTPUTS: [&str; outputs::OUTPUT_COUNT] = outputs::OUTPUT_NAMES;
 
 /// One undamped natural mode with its assigned modal damping ratio.
 #[derive(Debug, Clone, serde::Serialize)]
