@@ -17,6 +17,7 @@ fn main() {
     let manifest_dir = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR"));
     let out_dir = PathBuf::from(std::env::var("OUT_DIR").expect("OUT_DIR"));
     println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=src/models/seated_human/outputs.rs");
 
     let production = generate_for_directory(&manifest_dir, "modelDescription", "crate::cosim");
     let tests = generate_for_directory(&manifest_dir, "tests/models", "::seated_human::cosim");
@@ -29,7 +30,7 @@ fn main() {
             for error in production.err().into_iter().chain(tests.err()).flatten() {
                 eprintln!("error: {error}");
             }
-            eprintln!("error: model description check failed; fix the XML above (see build.rs)");
+            eprintln!("error: model description check failed; fix the XML (or the output table) named above (see build.rs)");
             std::process::exit(1);
         }
     }
@@ -72,7 +73,15 @@ fn generate_for_directory(
                 continue;
             }
         };
-        match check_model_description(&xml, &stem) {
+        let checked = check_model_description(&xml, &stem).and_then(|description| {
+            for (model_identifier, table_source, table) in output_tables() {
+                if description.model_identifier == model_identifier {
+                    check_output_table(&description, table_source, &table)?;
+                }
+            }
+            Ok(description)
+        });
+        match checked {
             Ok(description) => code.push_str(&generate_module(&description, &shown, cosim_path)),
             Err(problems) => errors.extend(problems.into_iter().map(|p| format!("{shown}: {p}"))),
         }
@@ -739,6 +748,55 @@ fn check_unknowns(
 }
 
 // ---------------------------------------------------------------------------------------
+// Output tables kept in the Rust code: the state-space output rows of a model, checked
+// against the output variables of its description, so that the order lives in one place.
+
+#[allow(dead_code)]
+#[path = "src/models/seated_human/outputs.rs"]
+mod seated_human_outputs;
+
+/// The models whose output rows come from a table in the library: modelIdentifier, where
+/// the table is, and its (name, unit) in row order.
+pub fn output_tables() -> Vec<(&'static str, &'static str, Vec<(&'static str, &'static str)>)> {
+    let seated_human = seated_human_outputs::OUTPUT_TABLE.iter().map(|o| (o.name, o.unit)).collect();
+    vec![("SeatedHuman", "src/models/seated_human/outputs.rs", seated_human)]
+}
+
+/// The output variables of `description` (in the order of `<ModelVariables>`) must be the
+/// rows of `table` (name, unit) in order: the FMU writes state-space row i to the i-th
+/// output variable. Every difference is reported, naming row, variable and table entry.
+pub fn check_output_table(description: &CheckedDescription, table_source: &str, table: &[(&str, &str)]) -> Result<(), Vec<String>> {
+    let outputs: Vec<(&str, &str)> = description
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| (v.name.as_str(), v.unit.as_deref().unwrap_or("")))
+        .collect();
+    let mut errors = Vec::new();
+    if outputs.len() != table.len() {
+        errors.push(format!(
+            "{} output variables, but the output table in {table_source} has {} rows",
+            outputs.len(),
+            table.len()
+        ));
+    }
+    for (row, (variable, entry)) in outputs.iter().zip(table).enumerate() {
+        if variable != entry {
+            errors.push(format!(
+                "output {row}: the XML has \"{}\" [{}] but the output table in {table_source} has \"{}\" [{}] in that row; \
+                 the output variables must list the table's rows in order, with the same names and units",
+                variable.0, variable.1, entry.0, entry.1
+            ));
+        }
+    }
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(errors)
+    }
+}
+
+// ---------------------------------------------------------------------------------------
 // Code generation.
 
 fn option_f64(x: Option<f64>) -> String {
@@ -747,6 +805,20 @@ fn option_f64(x: Option<f64>) -> String {
 
 fn option_str(s: Option<&str>) -> String {
     s.map_or_else(|| "None".to_string(), |s| format!("Some({s:?})"))
+}
+
+/// `OUTPUT_VRS`: the value references of the output variables in the order of
+/// `<ModelVariables>` — for a model with an output table, its rows (checked above).
+fn write_output_vrs(w: &mut String, description: &CheckedDescription) {
+    let output_vrs: Vec<String> = description
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| format!("vr::{}", constant_name(&v.name)))
+        .collect();
+    let _ = writeln!(w, "\n    /// Value references of the outputs, in the order of `<ModelVariables>` (for a model with an");
+    let _ = writeln!(w, "    /// output table, its rows: checked by build.rs).");
+    let _ = writeln!(w, "    pub const OUTPUT_VRS: [u32; {}] = [{}];", output_vrs.len(), output_vrs.join(", "));
 }
 
 /// The Rust module for one checked description; `cosim_path` is how the generated code
@@ -840,6 +912,7 @@ pub fn generate_module(description: &CheckedDescription, source: &str, cosim_pat
     );
     let _ = writeln!(w, "    }};");
 
+    write_output_vrs(w, description);
     let _ = writeln!(w, "\n    /// Value references, one constant per variable (upper-cased name).\n    pub mod vr {{");
     for v in &description.variables {
         let unit = v.unit.as_ref().map(|u| format!(" [{u}]")).unwrap_or_default();

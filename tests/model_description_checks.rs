@@ -5,7 +5,7 @@
 #[path = "../build.rs"]
 mod build_script;
 
-use build_script::{check_model_description, constant_name, snake_case, variable_list_guid};
+use build_script::{check_model_description, check_output_table, constant_name, output_tables, snake_case, variable_list_guid};
 
 const GOOD: &str = include_str!("models/MassSpring.xml");
 const SEATED_HUMAN: &str = include_str!("../modelDescription/SeatedHuman.xml");
@@ -163,4 +163,28 @@ fn the_generated_tables_match_the_contract() {
     }
     assert!(DESCRIPTION.has_log_category("logCalls"));
     assert_eq!(DESCRIPTION.default_experiment.step_size, Some(0.001));
+}
+
+/// The shipped SeatedHuman description lists the output table's rows in order; a table in
+/// another order, with another unit or another length is refused, naming row and entries.
+#[test]
+fn output_table_must_match_the_output_variables() {
+    let seated = check_model_description(SEATED_HUMAN, "SeatedHuman").unwrap();
+    let (_, source, table) = output_tables().into_iter().find(|(id, _, _)| *id == "SeatedHuman").unwrap();
+    check_output_table(&seated, source, &table).unwrap();
+
+    let mut swapped = table.clone();
+    swapped.swap(6, 7);
+    let errors = check_output_table(&seated, source, &swapped).unwrap_err();
+    assert_eq!(errors.len(), 2, "{errors:#?}");
+    assert!(errors[0].contains("output 6: the XML has \"seat_Fx\" [N] but the output table in src/models/seated_human/outputs.rs has \"seat_Fz\" [N]"), "{errors:#?}");
+
+    let mut wrong_unit = table.clone();
+    wrong_unit[10].1 = "N";
+    let errors = check_output_table(&seated, source, &wrong_unit).unwrap_err();
+    assert!(errors[0].contains("\"head_ax\" [m/s2]") && errors[0].contains("\"head_ax\" [N]"), "{errors:#?}");
+
+    let short = &table[..13];
+    let errors = check_output_table(&seated, source, short).unwrap_err();
+    assert!(errors[0].contains("14 output variables, but the output table in src/models/seated_human/outputs.rs has 13 rows"), "{errors:#?}");
 }

@@ -5,17 +5,26 @@
 //! (`pelvis_tissue_softening` ≠ 0) in sub-steps of at most 1 ms with the tissue law
 //! integrated by a predictor–corrector.
 
-use crate::models::seated_human::{Posture, SeatedHuman, SeatedHumanParameters, INPUTS, OUTPUTS, PELVIS_TISSUE_SUBSTEP_S};
-use crate::cosim::generated::seated_human::vr;
+use crate::models::seated_human::outputs::{Output, DISC_OUTPUTS, OUTPUT_COUNT};
+use crate::models::seated_human::{Posture, SeatedHuman, SeatedHumanParameters, INPUTS, PELVIS_TISSUE_SUBSTEP_S};
+use crate::cosim::generated::seated_human::{vr, OUTPUT_VRS};
 use crate::cosim::linear_fmu::{self, LinearDefinition};
 use crate::cosim::{Causality, CoSimulation, ModelContext, ModelError, Value, Values, VariableSpec};
 
-/// Value references of the inputs and outputs, in the state-space order.
-const INPUT_VRS: [u32; 4] = [vr::SEAT_AX, vr::SEAT_AZ, vr::FLOOR_AX, vr::FLOOR_AZ];
-const OUTPUT_VRS: [u32; 14] = [
-    vr::L3L4_FC, vr::L3L4_FS, vr::L4L5_FC, vr::L4L5_FS, vr::L5S1_FC, vr::L5S1_FS, vr::SEAT_FX, vr::SEAT_FZ, vr::FEET_FX,
-    vr::FEET_FZ, vr::HEAD_AX, vr::HEAD_AZ, vr::PELVIS_AZ, vr::TORSO_AZ,
-];
+/// Value references of the inputs, in the state-space order. Those of the outputs are
+/// generated from the XML ([`OUTPUT_VRS`]), whose output variables build.rs checks against
+/// the model's output table: row i of the state space is the i-th output variable.
+const INPUT_VRS: [u32; INPUTS.len()] = [vr::SEAT_AX, vr::SEAT_AZ, vr::FLOOR_AX, vr::FLOOR_AZ];
+const _: () = assert!(OUTPUT_VRS.len() == OUTPUT_COUNT, "modelDescription/SeatedHuman.xml and the output table differ in length");
+
+/// The value reference of the output variable that carries `output`.
+pub fn output_value_reference(output: Output) -> u32 {
+    OUTPUT_VRS[output.row()]
+}
+
+/// The calculated parameters holding the static disc forces, per disc output.
+const DISC_STATIC_VRS: [(u32, u32); 3] =
+    [(vr::L3L4_FC_STATIC, vr::L3L4_FS_STATIC), (vr::L4L5_FC_STATIC, vr::L4L5_FS_STATIC), (vr::L5S1_FC_STATIC, vr::L5S1_FS_STATIC)];
 const MODE_VRS: [u32; 8] = [vr::MODE1_F, vr::MODE2_F, vr::MODE3_F, vr::MODE4_F, vr::MODE5_F, vr::MODE6_F, vr::MODE7_F, vr::MODE8_F];
 const DAMPING_VRS: [u32; 8] = [
     vr::DAMPING_RATIO_MODE1, vr::DAMPING_RATIO_MODE2, vr::DAMPING_RATIO_MODE3, vr::DAMPING_RATIO_MODE4,
@@ -179,15 +188,9 @@ fn real_parameters(p: &mut SeatedHumanParameters) -> Vec<(u32, &mut f64)> {
 /// Total mass, static disc forces and the Table 3 mode frequencies of a model.
 fn calculated_parameters(model: &SeatedHuman) -> Vec<(u32, f64)> {
     let mut calculated = vec![(vr::TOTAL_MASS, model.total_mass_kg)];
-    for (name, r) in [
-        ("L3L4_Fc", vr::L3L4_FC_STATIC),
-        ("L3L4_Fs", vr::L3L4_FS_STATIC),
-        ("L4L5_Fc", vr::L4L5_FC_STATIC),
-        ("L4L5_Fs", vr::L4L5_FS_STATIC),
-        ("L5S1_Fc", vr::L5S1_FC_STATIC),
-        ("L5S1_Fs", vr::L5S1_FS_STATIC),
-    ] {
-        calculated.push((r, model.static_output(name).unwrap_or(f64::NAN)));
+    for ((compression, shear), (compression_vr, shear_vr)) in DISC_OUTPUTS.into_iter().zip(DISC_STATIC_VRS) {
+        calculated.push((compression_vr, model.static_value(compression)));
+        calculated.push((shear_vr, model.static_value(shear)));
     }
     for (t, r) in MODE_VRS.iter().enumerate() {
         calculated.push((*r, model.diagnostics.table3_match[t].map_or(f64::NAN, |i| model.modes[i].frequency_hz)));
@@ -204,8 +207,6 @@ pub fn definition(values: &Values, context: &ModelContext) -> Result<LinearDefin
         parameter_values(&parameters).into_iter().map(|(spec, value)| (spec.value_reference, value)).collect()
     };
     let model = SeatedHuman::new(&parameters)?;
-    debug_assert_eq!(INPUTS.len(), INPUT_VRS.len());
-    debug_assert_eq!(OUTPUTS.len(), OUTPUT_VRS.len());
     let calculated = calculated_parameters(&model);
     let feedback = model.pelvis_tissue.feedback(PELVIS_TISSUE_SUBSTEP_S);
     Ok(LinearDefinition { state_space: model.state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback, parameters_in_force })
@@ -219,6 +220,20 @@ pub fn create(values: &Values, context: &ModelContext) -> Result<Box<dyn CoSimul
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Each row of the output table goes to the variable of its name and unit.
+    #[test]
+    fn output_rows_go_to_the_variables_of_their_name() {
+        use crate::models::seated_human::outputs::OUTPUT_TABLE;
+        let described = &crate::cosim::generated::seated_human::DESCRIPTION;
+        for spec in OUTPUT_TABLE {
+            let vr = output_value_reference(spec.output);
+            let variable = described.variables.iter().find(|v| v.value_reference == vr).unwrap();
+            assert_eq!((variable.name, variable.unit), (spec.name, Some(spec.unit)), "{:?}", spec.output);
+            assert_eq!(variable.causality, Causality::Output);
+        }
+        assert_eq!(output_value_reference(Output::SeatForceZ), vr::SEAT_FZ);
+    }
 
     /// Every field of the parameters goes through the variables and back unchanged.
     #[test]

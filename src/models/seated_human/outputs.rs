@@ -95,26 +95,3 @@ const _: () = {
         row += 1;
     }
 };
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::models::seated_human::{SeatedHuman, SeatedHumanParameters};
-
-    /// The state space's outputs are the table's, in names and units, with and without the
-    /// relative floor and cushion states.
-    #[test]
-    fn state_space_outputs_are_the_table() {
-        for (feet_on_seat, cushion_n_per_m) in [(true, 0.0), (false, 0.0), (false, 8e4)] {
-            let mut parameters = SeatedHumanParameters { feet_on_seat, ..Default::default() };
-            parameters.extensions.cushion_stiffness_n_per_m = cushion_n_per_m;
-            parameters.extensions.cushion_damping_ns_per_m = 900.0;
-            let model = SeatedHuman::new(&parameters).unwrap();
-            let outputs: Vec<(&str, &str)> = model.state_space.outputs.iter().map(|s| (s.name.as_str(), s.unit.as_str())).collect();
-            let table: Vec<(&str, &str)> = OUTPUT_TABLE.iter().map(|o| (o.name, o.unit)).collect();
-            assert_eq!(outputs, table, "feet on seat {feet_on_seat}, cushion {cushion_n_per_m} N/m");
-        }
-        assert_eq!(Output::FeetForceZ.spec().name, "feet_Fz");
-        assert_eq!(Output::TorsoAccelerationZ.row(), OUTPUT_COUNT - 1);
-    }
-}
