@@ -9,6 +9,7 @@
 //! floor z). Rigid joints are exact linear constraints G·[q; u] = 0, eliminated by a null-space
 //! basis (reduced coordinates), never by penalty springs.
 
+use super::MechanicsError;
 use nalgebra::{DMatrix, DVector, Vector2};
 
 /// Standard gravity [m/s²].
@@ -229,7 +230,7 @@ impl Assembly {
     }
 
     /// Eliminate the rigid joints and linearise: reduced mass, stiffness, load.
-    pub fn reduce(&self) -> Result<ReducedSystem, String> {
+    pub fn reduce(&self) -> Result<ReducedSystem, MechanicsError> {
         let (offsets, n) = self.coordinate_offsets();
         let width = n + SUPPORT_COORDINATES;
         let (full_mass, load) = self.full_mass_and_load(&offsets, n);
@@ -351,7 +352,7 @@ impl Assembly {
 
 /// The null space T of G_q (coordinates that keep the joints closed) and the least-norm
 /// particular solution P of G_q q = −G_u u (how the supports move the bodies).
-fn constraint_null_space(g_q: &DMatrix<f64>, g_u: &DMatrix<f64>, n: usize, nc: usize) -> Result<(DMatrix<f64>, DMatrix<f64>), String> {
+fn constraint_null_space(g_q: &DMatrix<f64>, g_u: &DMatrix<f64>, n: usize, nc: usize) -> Result<(DMatrix<f64>, DMatrix<f64>), MechanicsError> {
     // Null space of G_q by SVD (full V from the eigen-decomposition of G_qᵀG_q).
     if nc == 0 {
         Ok((DMatrix::identity(n, n), DMatrix::zeros(n, SUPPORT_COORDINATES)))
@@ -363,7 +364,7 @@ fn constraint_null_space(g_q: &DMatrix<f64>, g_u: &DMatrix<f64>, n: usize, nc: u
         let null: Vec<usize> = (0..n).filter(|&i| eig.eigenvalues[i] <= tol).collect();
         let rank = n - null.len();
         if rank != nc {
-            return Err(format!("constraints are redundant: {nc} equations, rank {rank}"));
+            return Err(MechanicsError::RedundantConstraints { equations: nc, rank });
         }
         let mut t = DMatrix::zeros(n, null.len());
         for (c, &i) in null.iter().enumerate() {
@@ -373,7 +374,7 @@ fn constraint_null_space(g_q: &DMatrix<f64>, g_u: &DMatrix<f64>, n: usize, nc: u
         let pinv = g_q
             .clone()
             .pseudo_inverse(1e-12)
-            .map_err(|e| format!("constraint pseudo-inverse failed: {e}"))?;
+            .map_err(|e| MechanicsError::ConstraintPseudoInverse(e.to_string()))?;
         let p = -(pinv * g_u);
         Ok((t, p))
     }

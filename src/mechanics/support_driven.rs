@@ -24,6 +24,7 @@
 //! value), to be stacked into the model's [`StateSpace`].
 
 use super::multibody::{Anchor, Assembly, ReducedSystem, SUPPORT_COORDINATES};
+use super::MechanicsError;
 use crate::numerics::state_space::{Signal, StateSpace};
 use nalgebra::{DMatrix, DVector, Dyn, Vector2, LU};
 
@@ -124,28 +125,28 @@ impl SupportDrivenModel {
     /// Reduce the assembly, solve its static equilibrium and check that the supports the
     /// inputs drive move rigidly together. `input_map` is 4 × inputs: the support
     /// accelerations (seat x, seat z, floor x, floor z) per unit of each input.
-    pub fn new(assembly: Assembly, input_map: DMatrix<f64>) -> Result<Self, String> {
+    pub fn new(assembly: Assembly, input_map: DMatrix<f64>) -> Result<Self, MechanicsError> {
         Self::with_support_motion(assembly, input_map, SupportMotion::Rigid)
     }
 
     /// [`SupportDrivenModel::new`] with the given [`SupportMotion`]; for
     /// [`SupportMotion::FloorRelativeToSeat`] only the dampers must not be strained by the
     /// inputs, and no element by a common translation of the supports.
-    pub fn with_support_motion(assembly: Assembly, input_map: DMatrix<f64>, support_motion: SupportMotion) -> Result<Self, String> {
+    pub fn with_support_motion(assembly: Assembly, input_map: DMatrix<f64>, support_motion: SupportMotion) -> Result<Self, MechanicsError> {
         if input_map.nrows() != SUPPORT_COORDINATES {
-            return Err(format!("input map has {} rows, expected {SUPPORT_COORDINATES}", input_map.nrows()));
+            return Err(MechanicsError::InputMapRows { rows: input_map.nrows() });
         }
         let reduced = assembly.reduce()?;
         let n = reduced.mass.nrows();
         if n == 0 {
-            return Err("the assembly has no degree of freedom".into());
+            return Err(MechanicsError::NoDegreeOfFreedom);
         }
         let stiffness_lu = reduced.stiffness.clone().lu();
         let eta_static = stiffness_lu
             .solve(&reduced.load)
-            .ok_or("the stiffness matrix is singular: a body is not held by any spring (free rigid-body motion)")?;
-        let influence = -stiffness_lu.solve(&reduced.stiffness_support).ok_or("the stiffness matrix is singular")?;
-        let mass_inverse = reduced.mass.clone().cholesky().ok_or("the mass matrix is not positive definite")?.inverse();
+            .ok_or(MechanicsError::SingularStiffness { free_body: true })?;
+        let influence = -stiffness_lu.solve(&reduced.stiffness_support).ok_or(MechanicsError::SingularStiffness { free_body: false })?;
+        let mass_inverse = reduced.mass.clone().cholesky().ok_or(MechanicsError::MassNotPositiveDefinite)?.inverse();
 
         let model = SupportDrivenModel {
             damping: reduced.damping.clone(),
@@ -166,7 +167,7 @@ impl SupportDrivenModel {
     /// by the quasi-static motion, so C S + C_u = 0 and the damping needs no support
     /// velocity. Floor relative to the seat: the dampers alone must satisfy this, and a common
     /// translation of seat and floor must strain no element (so the strain depends on d only).
-    fn check_support_motion(&self) -> Result<(), String> {
+    fn check_support_motion(&self) -> Result<(), MechanicsError> {
         let motion = self.quasi_static_motion();
         let scale = self.input_map.amax().max(f64::MIN_POSITIVE);
         let springs = self.assembly.springs.iter().map(|s| (s.name.as_str(), self.assembly.spring_strain(s).rows));
@@ -182,10 +183,7 @@ impl SupportDrivenModel {
         };
         for (name, strain) in checked {
             if strain.amax() > RIGIDITY_TOLERANCE * scale {
-                return Err(format!(
-                    "the inputs move the supports relative to each other (element '{name}' is strained by a quasi-static \
-                     support motion); a support-driven model needs one rigidly moving support frame"
-                ));
+                return Err(MechanicsError::SupportsMoveRelative { element: name.to_string() });
             }
         }
         Ok(())
@@ -235,8 +233,8 @@ impl SupportDrivenModel {
     }
 
     /// K⁻¹ `rhs` (e.g. the quasi-static response to a load or a support coupling).
-    pub fn solve_stiffness(&self, rhs: &DMatrix<f64>) -> Result<DMatrix<f64>, String> {
-        self.stiffness_lu.solve(rhs).ok_or_else(|| "the stiffness matrix is singular".to_string())
+    pub fn solve_stiffness(&self, rhs: &DMatrix<f64>) -> Result<DMatrix<f64>, MechanicsError> {
+        self.stiffness_lu.solve(rhs).ok_or(MechanicsError::SingularStiffness { free_body: false })
     }
 
     pub fn input_count(&self) -> usize {
@@ -244,10 +242,10 @@ impl SupportDrivenModel {
     }
 
     /// Add a damping matrix in reduced coordinates (e.g. modal damping), acting on ẏ.
-    pub fn add_damping(&mut self, damping: &DMatrix<f64>) -> Result<(), String> {
+    pub fn add_damping(&mut self, damping: &DMatrix<f64>) -> Result<(), MechanicsError> {
         let n = self.dof();
         if damping.shape() != (n, n) {
-            return Err(format!("damping matrix is {:?}, expected ({n}, {n})", damping.shape()));
+            return Err(MechanicsError::DampingShape { rows: damping.nrows(), columns: damping.ncols(), expected: n });
         }
         self.damping += damping;
         Ok(())
@@ -323,15 +321,15 @@ impl SupportDrivenModel {
     }
 
     /// A state-space model with the given outputs (rows and their signals, in order).
-    pub fn state_space(&self, inputs: Vec<Signal>, outputs: Vec<(Signal, OutputRows)>) -> Result<StateSpace, String> {
+    pub fn state_space(&self, inputs: Vec<Signal>, outputs: Vec<(Signal, OutputRows)>) -> Result<StateSpace, MechanicsError> {
         let (a, b) = self.state_matrices();
         let (nx, nu) = (a.nrows(), b.ncols());
         if inputs.len() != nu {
-            return Err(format!("{} input signals for {nu} inputs", inputs.len()));
+            return Err(MechanicsError::Signals(format!("{} input signals for {nu} inputs", inputs.len())));
         }
         let ny: usize = outputs.iter().map(|(_, r)| r.state.nrows()).sum();
         if ny != outputs.len() {
-            return Err("each output signal needs exactly one row".into());
+            return Err(MechanicsError::Signals("each output signal needs exactly one row".into()));
         }
         let mut c = DMatrix::zeros(ny, nx);
         let mut d = DMatrix::zeros(ny, nu);
@@ -350,7 +348,7 @@ impl SupportDrivenModel {
             .chain(FLOOR_STATE_SIGNALS.iter().take(self.floor_state_count()).map(|(name, unit)| Signal::new(*name, *unit, FLOOR_STATE_DESCRIPTION)))
             .collect();
         let model = StateSpace { a, b, c, d, output_offset: offset, states, inputs, outputs: signals };
-        model.validate().map_err(|e| e.to_string())?;
+        model.validate().map_err(|e| MechanicsError::StateSpace(e.to_string()))?;
         Ok(model)
     }
 
@@ -567,7 +565,7 @@ mod tests {
             torsional_nm_per_rad: 0.0,
         });
         let err = SupportDrivenModel::new(assembly.clone(), floor_z_input()).unwrap_err();
-        assert!(err.contains("relative to each other"), "{err}");
+        assert!(err.to_string().contains("relative to each other"), "{err}");
         // seat and floor moved together: accepted
         SupportDrivenModel::new(assembly, DMatrix::from_column_slice(4, 1, &[0.0, 1.0, 0.0, 1.0])).unwrap();
     }
@@ -592,7 +590,7 @@ mod tests {
         });
         let seat_and_floor_z = DMatrix::from_column_slice(4, 2, &[0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
         let err = SupportDrivenModel::with_support_motion(assembly.clone(), seat_and_floor_z.clone(), SupportMotion::FloorRelativeToSeat).unwrap_err();
-        assert!(err.contains("'c1'"), "{err}");
+        assert_eq!(err, MechanicsError::SupportsMoveRelative { element: "c1".into() });
         assembly.dampers.clear();
         let model = SupportDrivenModel::with_support_motion(assembly, seat_and_floor_z, SupportMotion::FloorRelativeToSeat).unwrap();
         assert_eq!(model.state_count(), 2 * model.dof() + FLOOR_STATES);
@@ -618,6 +616,6 @@ mod tests {
         let mut a = Assembly::default();
         a.add_body(Body { name: "free".into(), mass_kg: 1.0, inertia_kg_m2: None, cog_m: Vector2::zeros() });
         let err = SupportDrivenModel::new(a, floor_z_input()).unwrap_err();
-        assert!(err.contains("singular"), "{err}");
+        assert!(err.to_string().contains("singular"), "{err}");
     }
 }

@@ -30,3 +30,10 @@ impl std::fmt::Display for PhysicsError {
 }
 
 impl std::error::Error for PhysicsError {}
+
+/// A model whose assembly cannot be reduced or driven fails with the mechanics' message.
+impl From<crate::mechanics::MechanicsError> for PhysicsError {
+    fn from(error: crate::mechanics::MechanicsError) -> Self {
+        PhysicsError::Failed(error.to_string())
+    }
+}

@@ -166,7 +166,7 @@ pub fn figures(model_identifier: &str) -> Result<Vec<Figure>, String> {
             let scene = drawn.scene();
             // the chains are tall and narrow: more pixels per metre keep their lanes apart
             let s = fit_scale(&scene, 600.0);
-            let damping = drawn.assembly.reduce()?.damping;
+            let damping = drawn.assembly.reduce().map_err(|e| e.to_string())?.damping;
             let modes = models::lumped_modes(&drawn, &damping, 30.0, 8)?;
             let title = vec![format!("{model_identifier}: lumped masses (heights of the model; masses at one height drawn side by side), springs and dampers")];
             let mut all = vec![drawing_figure(&snake(model_identifier), title, &scene, s)];

@@ -161,7 +161,7 @@ fn energy_character(assembly: &Assembly, reduced: &ReducedSystem, full: &DVector
 pub fn seated_human_modes(parameters: &SeatedHumanParameters, count: usize) -> Result<Vec<ModeShape>, String> {
     let model = SeatedHuman::new(parameters).map_err(|e| e.to_string())?;
     let drawn = seated_human(parameters)?;
-    let reduced = drawn.assembly.reduce()?;
+    let reduced = drawn.assembly.reduce().map_err(|e| e.to_string())?;
     let shapes = assembly_modes(&reduced)?;
     let mut result = Vec::new();
     for (mode, (omega, _, full)) in model.modes.iter().zip(shapes).take(count) {
@@ -177,7 +177,7 @@ pub fn seated_human_modes(parameters: &SeatedHumanParameters, count: usize) -> R
 /// Modes of a model with discrete dampers: the damping ratio of each undamped mode from the
 /// diagonal of ΦᵀCΦ (ζ = φᵀCφ / 2ω, mass-normalised φ; the off-diagonal coupling is not shown).
 pub fn lumped_modes(drawn: &DrawnAssembly, damping: &DMatrix<f64>, below_hz: f64, count: usize) -> Result<Vec<ModeShape>, String> {
-    let reduced = drawn.assembly.reduce()?;
+    let reduced = drawn.assembly.reduce().map_err(|e| e.to_string())?;
     let mut result = Vec::new();
     for (i, (omega, shape, full)) in assembly_modes(&reduced)?.into_iter().enumerate() {
         let frequency_hz = omega / (2.0 * std::f64::consts::PI);
@@ -193,7 +193,7 @@ pub fn lumped_modes(drawn: &DrawnAssembly, damping: &DMatrix<f64>, below_hz: f64
 
 /// The undeformed and the deformed scene of a mode, the largest point motion `amplitude_m`.
 pub fn mode_scenes(drawn: &DrawnAssembly, mode: &ModeShape, amplitude_m: f64) -> Result<(Scene, Scene), String> {
-    let reduced = drawn.assembly.reduce()?;
+    let reduced = drawn.assembly.reduce().map_err(|e| e.to_string())?;
     let largest = largest_point_motion(&drawn.assembly, &reduced.coordinate_offsets, &mode.full_shape);
     let factor = amplitude_m / largest.max(f64::MIN_POSITIVE);
     let moved = displaced(&drawn.assembly, &reduced.coordinate_offsets, &mode.full_shape, factor);

@@ -32,7 +32,7 @@ pub fn definition(values: &Values, _context: &ModelContext) -> Result<LinearDefi
     let p = parameters_from(values);
     p.validate().map_err(|message| ModelError::InvalidValue { variable: "seat or cushion parameter".into(), message })?;
     let state_space = state_space(&p).map_err(ModelError::Failed)?;
-    let reduced = crate::models::suspended_driver::assembly(&p).reduce().map_err(ModelError::Failed)?;
+    let reduced = crate::models::suspended_driver::assembly(&p).reduce().map_err(|e| ModelError::Failed(e.to_string()))?;
     let modes = undamped_modes(&reduced.mass, &reduced.stiffness).map_err(|e| ModelError::Failed(e.to_string()))?;
     let mut calculated = vec![
         (vr::TOTAL_MASS, crate::models::suspended_driver::driver_mass_kg()),

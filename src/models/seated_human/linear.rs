@@ -76,7 +76,7 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     let (assembly, layout) = assembly::build(parameters, geometry);
     let feet_free = !parameters.feet_on_seat;
     let support_motion = if feet_free { SupportMotion::FloorRelativeToSeat } else { SupportMotion::Rigid };
-    let mut model = SupportDrivenModel::with_support_motion(assembly, input_map(feet_free), support_motion).map_err(PhysicsError::Failed)?;
+    let mut model = SupportDrivenModel::with_support_motion(assembly, input_map(feet_free), support_motion)?;
     let ModalDamping { modes, characters, table3_match, matrix: modal_damping } = add_modal_damping(&mut model, &layout, parameters)?;
     add_disc_dampers(&mut model, &layout, parameters.extensions.disc_damping_ns_per_m);
 
@@ -164,7 +164,7 @@ fn add_modal_damping(model: &mut SupportDrivenModel, layout: &Layout, parameters
     let ratios: Vec<f64> = modes.iter().map(|m| m.damping_ratio).collect();
     let matrix = modal::modal_damping_matrix(&model.reduced.mass, &undamped.shapes, &undamped.angular_frequencies_rad_s, &ratios)
         .map_err(|e| PhysicsError::Failed(e.to_string()))?;
-    model.add_damping(&matrix).map_err(PhysicsError::Failed)?;
+    model.add_damping(&matrix)?;
     Ok(ModalDamping { modes, characters, table3_match, matrix })
 }
 
@@ -300,7 +300,7 @@ impl<'a> OutputBuilder<'a> {
         let mut s_pan = self.model.influence.columns(0, 2).into_owned();
         if let Some(contact) = self.layout.support_contact_spring {
             let k_u_contact = self.model.spring_support_coupling(contact, &[0, 1]); // n × 2
-            let s_contact = -self.model.solve_stiffness(&k_u_contact).map_err(PhysicsError::Failed)?;
+            let s_contact = -self.model.solve_stiffness(&k_u_contact)?;
             s_pan -= s_contact;
         }
         Ok(-(s_pan.transpose() * modal_damping))

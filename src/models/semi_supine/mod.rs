@@ -100,7 +100,7 @@ impl SemiSupineHuman {
         let (assembly, layout) = assembly::build(parameters);
         // support_ax, support_az drive the seat anchor's x and z.
         let input_map = DMatrix::from_column_slice(4, 2, &[1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
-        let model = SupportDrivenModel::new(assembly, input_map).map_err(PhysicsError::Failed)?;
+        let model = SupportDrivenModel::new(assembly, input_map)?;
 
         let support = model.support_force_rows(Anchor::Seat);
         let mut outputs: Vec<(Signal, OutputRows)> = vec![(signal("support_Fx"), support.row(0)), (signal("support_Fz"), support.row(1))];
@@ -124,7 +124,7 @@ impl SemiSupineHuman {
             Signal::new(INPUTS[0], "m/s2", "absolute fore-aft acceleration of the support surface"),
             Signal::new(INPUTS[1], "m/s2", "absolute vertical acceleration of the support surface"),
         ];
-        let state_space = model.state_space(inputs, outputs).map_err(PhysicsError::Failed)?;
+        let state_space = model.state_space(inputs, outputs)?;
         let modes = modes_of(&model).map_err(|e| PhysicsError::Failed(e.to_string()))?;
         Ok(SemiSupineHuman { parameters: parameters.clone(), model, layout, modes, state_space })
     }

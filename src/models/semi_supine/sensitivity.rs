@@ -139,7 +139,7 @@ pub fn vertical_apparent_mass(reduced: &ReducedSystem, segment_mass_kg: &[f64], 
 pub fn responses(parameters: &SemiSupineParameters) -> Result<Responses, PhysicsError> {
     parameters.validate()?;
     let (assembly, _) = super::assembly::build(parameters);
-    let reduced = assembly.reduce().map_err(PhysicsError::Failed)?;
+    let reduced = assembly.reduce()?;
     let modulus = |f: f64| {
         vertical_apparent_mass(&reduced, &parameters.segment_mass_kg, f)
             .map(|h| h.norm())

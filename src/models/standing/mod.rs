@@ -221,7 +221,7 @@ pub fn assembly(p: &StandingHumanParameters) -> Assembly {
 /// motion: (frequency [Hz], effective mass [kg]) ascending in frequency. The effective
 /// masses sum to the total mass (the whole chain follows a quasi-static floor motion).
 pub fn modes_with_effective_mass(p: &StandingHumanParameters) -> Result<Vec<(f64, f64)>, String> {
-    let r = assembly(p).reduce()?;
+    let r = assembly(p).reduce().map_err(|e| e.to_string())?;
     let modes = crate::numerics::modal::undamped_modes(&r.mass, &r.stiffness).map_err(|e| e.to_string())?;
     // quasi-static response of the reduced coordinates to a unit floor lift
     let lift = nalgebra::DVector::from_vec(vec![0.0, 0.0, 0.0, 1.0]);
@@ -236,7 +236,7 @@ pub fn modes_with_effective_mass(p: &StandingHumanParameters) -> Result<Vec<(f64
 /// F/a = Σ mᵢ zᵢ / u).
 pub fn apparent_mass(p: &StandingHumanParameters, frequencies_hz: &[f64]) -> Result<Vec<nalgebra::Complex<f64>>, String> {
     use nalgebra::{Complex, DMatrix, DVector};
-    let r = assembly(p).reduce()?;
+    let r = assembly(p).reduce().map_err(|e| e.to_string())?;
     let n = r.mass.nrows();
     let basis = r.basis.map(|v| Complex::new(v, 0.0));
     frequencies_hz
@@ -273,7 +273,7 @@ pub fn support_driven(p: &StandingHumanParameters) -> Result<crate::mechanics::s
     p.validate()?;
     // input: floor z acceleration (support coordinate 3)
     let input_map = nalgebra::DMatrix::from_fn(4, 1, |i, _| if i == 3 { 1.0 } else { 0.0 });
-    crate::mechanics::support_driven::SupportDrivenModel::new(assembly(p), input_map)
+    crate::mechanics::support_driven::SupportDrivenModel::new(assembly(p), input_map).map_err(|e| e.to_string())
 }
 
 /// Output names of [`state_space`], in order: floor force, six accelerations, six relative
@@ -301,5 +301,5 @@ pub fn state_space(p: &StandingHumanParameters) -> Result<crate::numerics::state
         let at = Vector2::new(0.0, COG_HEIGHTS_M[i]);
         outputs.push((Signal::new(format!("{s}_dz"), "m", "vertical displacement relative to the floor"), model.point_relative_displacement_rows(i, &at).row(1)));
     }
-    model.state_space(vec![Signal::new("floor_az", "m/s2", "floor acceleration, z up")], outputs)
+    model.state_space(vec![Signal::new("floor_az", "m/s2", "floor acceleration, z up")], outputs).map_err(|e| e.to_string())
 }

@@ -212,7 +212,7 @@ pub fn assembly(p: &SuspendedDriverParameters) -> Assembly {
 pub fn support_driven(p: &SuspendedDriverParameters) -> Result<SupportDrivenModel, String> {
     p.validate()?;
     let input_map = DMatrix::from_fn(4, 1, |i, _| if i == 3 { 1.0 } else { 0.0 });
-    SupportDrivenModel::new(assembly(p), input_map)
+    SupportDrivenModel::new(assembly(p), input_map).map_err(|e| e.to_string())
 }
 
 /// Output names of [`state_space`], in order.
@@ -263,5 +263,5 @@ pub fn state_space(p: &SuspendedDriverParameters) -> Result<StateSpace, String> 
         (Signal::new("L3_az", "m/s2", "L3 acceleration"), model.point_acceleration_rows(L3, &at(L3)).row(1)),
         (Signal::new("head_az", "m/s2", "head acceleration"), model.point_acceleration_rows(HEAD, &at(HEAD)).row(1)),
     ];
-    model.state_space(vec![Signal::new("floor_az", "m/s2", "cab floor acceleration, z up")], outputs)
+    model.state_space(vec![Signal::new("floor_az", "m/s2", "cab floor acceleration, z up")], outputs).map_err(|e| e.to_string())
 }
