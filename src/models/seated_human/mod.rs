@@ -11,6 +11,7 @@ pub mod verification;
 
 pub use parameters::{Extensions, ModalDampingRatios, Posture, SeatedHumanParameters, Stiffnesses, StaticLoads};
 
+use crate::models::PhysicsError;
 use crate::numerics::feedback::{Feedback, FeedbackSimulator, ScalarFeedback};
 use crate::numerics::state_space::StateSpace;
 use std::sync::Arc;
@@ -117,9 +118,9 @@ impl SeatedHuman {
     /// between samples; seat x and floor at rest, or the floor with the seat when the feet are
     /// on the seat), from rest, with the pelvis tissue law integrated in sub-steps of at most
     /// `max_substep_s` (exact linear steps when the tissue is linear).
-    pub fn vertical_seat_response(&self, seat_az: &[f64], sample_rate_hz: f64, outputs: &[usize], max_substep_s: f64) -> Result<Vec<Vec<f64>>, String> {
+    pub fn vertical_seat_response(&self, seat_az: &[f64], sample_rate_hz: f64, outputs: &[usize], max_substep_s: f64) -> Result<Vec<Vec<f64>>, PhysicsError> {
         if let Some(&o) = outputs.iter().find(|&&o| o >= OUTPUTS.len()) {
-            return Err(format!("output index {o} is not one of the {} outputs", OUTPUTS.len()));
+            return Err(PhysicsError::Failed(format!("output index {o} is not one of the {} outputs", OUTPUTS.len())));
         }
         let (c, d, d_phi) = (&self.state_space.c, &self.state_space.d, &self.pelvis_tissue.coupling.output_column);
         let mut out: Vec<Vec<f64>> = outputs.iter().map(|_| Vec::with_capacity(seat_az.len())).collect();
@@ -135,7 +136,7 @@ impl SeatedHuman {
 
     /// Dynamic axial deflection e [m] of the pelvis–seat tissue (the quantity its law acts
     /// on) at every sample of the drive of [`SeatedHuman::vertical_seat_response`].
-    pub fn pelvis_tissue_deflection_m(&self, seat_az: &[f64], sample_rate_hz: f64, max_substep_s: f64) -> Result<Vec<f64>, String> {
+    pub fn pelvis_tissue_deflection_m(&self, seat_az: &[f64], sample_rate_hz: f64, max_substep_s: f64) -> Result<Vec<f64>, PhysicsError> {
         let sensed = &self.pelvis_tissue.coupling.sensed_row;
         let mut deflection = Vec::with_capacity(seat_az.len());
         self.drive_seat_vertically(seat_az, sample_rate_hz, max_substep_s, |sim, _| deflection.push(sensed.dot(sim.state())))?;
@@ -145,16 +146,16 @@ impl SeatedHuman {
     /// Steps the model from rest through a seat-pan vertical acceleration history (as
     /// [`SeatedHuman::vertical_seat_response`]); `at_sample(simulator, seat_az)` sees the
     /// state at every sample, before the step to the next.
-    fn drive_seat_vertically(&self, seat_az: &[f64], sample_rate_hz: f64, max_substep_s: f64, mut at_sample: impl FnMut(&FeedbackSimulator, f64)) -> Result<(), String> {
+    fn drive_seat_vertically(&self, seat_az: &[f64], sample_rate_hz: f64, max_substep_s: f64, mut at_sample: impl FnMut(&FeedbackSimulator, f64)) -> Result<(), PhysicsError> {
         if !(sample_rate_hz.is_finite() && sample_rate_hz > 0.0) {
-            return Err(format!("sample rate {sample_rate_hz} Hz must be positive"));
+            return Err(PhysicsError::Failed(format!("sample rate {sample_rate_hz} Hz must be positive")));
         }
-        let mut sim = FeedbackSimulator::new(self.state_space.clone(), self.pelvis_tissue.feedback(max_substep_s)).map_err(|e| e.to_string())?;
+        let mut sim = FeedbackSimulator::new(self.state_space.clone(), self.pelvis_tissue.feedback(max_substep_s)).map_err(|e| PhysicsError::Failed(e.to_string()))?;
         let h = 1.0 / sample_rate_hz;
         for (i, &a) in seat_az.iter().enumerate() {
             at_sample(&sim, a);
             if let Some(&next) = seat_az.get(i + 1) {
-                sim.step(&[0.0, a, 0.0, 0.0], &[0.0, (next - a) * sample_rate_hz, 0.0, 0.0], &[0.0; 4], h).map_err(|e| e.to_string())?;
+                sim.step(&[0.0, a, 0.0, 0.0], &[0.0, (next - a) * sample_rate_hz, 0.0, 0.0], &[0.0; 4], h).map_err(|e| PhysicsError::Failed(e.to_string()))?;
             }
         }
         Ok(())
