@@ -549,21 +549,26 @@ mod tests {
         assert!((low.re - 50.0).abs() < 1e-3 && low.im.abs() < 0.1, "apparent mass at 1 mHz {low}");
     }
 
-    /// Seat and floor driven independently strain the elements between them: refused.
-    #[test]
-    fn independent_supports_are_refused() {
-        let (mut assembly, [_, m2]) = two_mass_chain(1e4, 10.0, 1e4, 10.0);
-        assembly.springs.push(Spring {
+    /// A vertical spring from the seat (above) to body `m2` at 1 m.
+    fn spring_to_seat(m2: usize, axial_n_per_m: f64) -> Spring {
+        Spring {
             name: "to seat".into(),
             a: Anchor::Seat,
             point_a_m: Vector2::new(0.0, 1.5),
             b: Anchor::Body(m2),
             point_b_m: Vector2::new(0.0, 1.0),
             axis: Vector2::new(0.0, 1.0),
-            axial_n_per_m: 1e3,
+            axial_n_per_m,
             perpendicular_n_per_m: 0.0,
             torsional_nm_per_rad: 0.0,
-        });
+        }
+    }
+
+    /// Seat and floor driven independently strain the elements between them: refused.
+    #[test]
+    fn independent_supports_are_refused() {
+        let (mut assembly, [_, m2]) = two_mass_chain(1e4, 10.0, 1e4, 10.0);
+        assembly.springs.push(spring_to_seat(m2, 1e3));
         let err = SupportDrivenModel::new(assembly.clone(), floor_z_input()).unwrap_err();
         assert!(err.to_string().contains("relative to each other"), "{err}");
         // seat and floor moved together: accepted
@@ -577,17 +582,7 @@ mod tests {
     fn floor_relative_to_seat_matches_the_closed_form_of_the_three_spring_chain() {
         let (k1, k2, k3) = (60e3, 20e3, 5e3);
         let (mut assembly, [_, m2]) = two_mass_chain(k1, 0.0, k2, 0.0);
-        assembly.springs.push(Spring {
-            name: "to seat".into(),
-            a: Anchor::Seat,
-            point_a_m: Vector2::new(0.0, 1.5),
-            b: Anchor::Body(m2),
-            point_b_m: Vector2::new(0.0, 1.0),
-            axis: Vector2::new(0.0, 1.0),
-            axial_n_per_m: k3,
-            perpendicular_n_per_m: 0.0,
-            torsional_nm_per_rad: 0.0,
-        });
+        assembly.springs.push(spring_to_seat(m2, k3));
         let seat_and_floor_z = DMatrix::from_column_slice(4, 2, &[0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
         let err = SupportDrivenModel::with_support_motion(assembly.clone(), seat_and_floor_z.clone(), SupportMotion::FloorRelativeToSeat).unwrap_err();
         assert_eq!(err, MechanicsError::SupportsMoveRelative { element: "c1".into() });

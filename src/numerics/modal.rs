@@ -97,8 +97,9 @@ fn check_square(name: &'static str, a: &DMatrix<f64>) -> Result<(), ModalError> 
 }
 
 /// How the generalised eigenproblem is reduced to a standard one with the Cholesky factor L
-/// of M. Both give the same modes to roundoff (relative 1e-12 for SeatedHuman); they differ
-/// in the last bits, so a model keeps the one its published numbers were computed with.
+/// of M. Both give the same modes to roundoff (for SeatedHuman: natural frequencies within
+/// 5e-11 relative, the modal damping matrix within 3e-13 of its largest entry); they differ
+/// in the last bits, so a model keeps the one its reference outputs were computed with.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Reduction {
     /// L⁻¹ K L⁻ᵀ by two triangular solves, on the symmetrised M and K; φ = L⁻ᵀ v by a
