@@ -5,11 +5,13 @@
 pub mod assembly;
 pub mod geometry;
 pub mod linear;
+pub mod outputs;
 pub mod parameters;
 pub mod verification;
 
 pub use parameters::{Extensions, ModalDampingRatios, Posture, SeatedHumanParameters, Stiffnesses, StaticLoads};
 
+use crate::models::PhysicsError;
 use crate::numerics::feedback::{Feedback, FeedbackSimulator, ScalarFeedback};
 use crate::numerics::state_space::StateSpace;
 use std::sync::Arc;
@@ -19,13 +21,9 @@ use nalgebra::DMatrix;
 /// (absolute accelerations of seat pan and floor, m/s², x forward, z up).
 pub const INPUTS: [&str; 4] = ["seat_ax", "seat_az", "floor_ax", "floor_az"];
 
-/// Names of the model's outputs, in the order of the state-space output vector.
-/// Disc forces: compression positive, anterior shear of the upper vertebra positive [N];
-/// support forces: force from the support on the body, z up [N]; accelerations absolute [m/s²].
-pub const OUTPUTS: [&str; 14] = [
-    "L3L4_Fc", "L3L4_Fs", "L4L5_Fc", "L4L5_Fs", "L5S1_Fc", "L5S1_Fs", "seat_Fx", "seat_Fz",
-    "feet_Fx", "feet_Fz", "head_ax", "head_az", "pelvis_az", "torso_az",
-];
+/// Names of the model's outputs, in the order of the state-space output vector (from the
+/// one table [`outputs::OUTPUT_TABLE`], which also holds their units).
+pub const OUTPUTS: [&str; outputs::OUTPUT_COUNT] = outputs::OUTPUT_NAMES;
 
 /// One undamped natural mode with its assigned modal damping ratio.
 #[derive(Debug, Clone, serde::Serialize)]
@@ -120,9 +118,9 @@ impl SeatedHuman {
     /// between samples; seat x and floor at rest, or the floor with the seat when the feet are
     /// on the seat), from rest, with the pelvis tissue law integrated in sub-steps of at most
     /// `max_substep_s` (exact linear steps when the tissue is linear).
-    pub fn vertical_seat_response(&self, seat_az: &[f64], sample_rate_hz: f64, outputs: &[usize], max_substep_s: f64) -> Result<Vec<Vec<f64>>, String> {
+    pub fn vertical_seat_response(&self, seat_az: &[f64], sample_rate_hz: f64, outputs: &[usize], max_substep_s: f64) -> Result<Vec<Vec<f64>>, PhysicsError> {
         if let Some(&o) = outputs.iter().find(|&&o| o >= OUTPUTS.len()) {
-            return Err(format!("output index {o} is not one of the {} outputs", OUTPUTS.len()));
+            return Err(PhysicsError::Failed(format!("output index {o} is not one of the {} outputs", OUTPUTS.len())));
         }
         let y_static = &self.state_space.output_offset;
         let mut out: Vec<Vec<f64>> = outputs.iter().map(|_| Vec::with_capacity(seat_az.len())).collect();
@@ -137,7 +135,7 @@ impl SeatedHuman {
 
     /// Dynamic axial deflection e [m] of the pelvis–seat tissue (the quantity its law acts
     /// on) at every sample of the drive of [`SeatedHuman::vertical_seat_response`].
-    pub fn pelvis_tissue_deflection_m(&self, seat_az: &[f64], sample_rate_hz: f64, max_substep_s: f64) -> Result<Vec<f64>, String> {
+    pub fn pelvis_tissue_deflection_m(&self, seat_az: &[f64], sample_rate_hz: f64, max_substep_s: f64) -> Result<Vec<f64>, PhysicsError> {
         let sensed = &self.pelvis_tissue.coupling.sensed_row;
         let mut deflection = Vec::with_capacity(seat_az.len());
         let mut observer = None;
@@ -151,24 +149,52 @@ impl SeatedHuman {
     /// Steps the model from rest through a seat-pan vertical acceleration history (as
     /// [`SeatedHuman::vertical_seat_response`]); `at_sample(simulator, seat_az)` sees the
     /// state at every sample, before the step to the next.
-    fn drive_seat_vertically(&self, seat_az: &[f64], sample_rate_hz: f64, max_substep_s: f64, mut at_sample: impl FnMut(&FeedbackSimulator, f64)) -> Result<(), String> {
+    fn drive_seat_vertically(&self, seat_az: &[f64], sample_rate_hz: f64, max_substep_s: f64, mut at_sample: impl FnMut(&FeedbackSimulator, f64)) -> Result<(), PhysicsError> {
         if !(sample_rate_hz.is_finite() && sample_rate_hz > 0.0) {
-            return Err(format!("sample rate {sample_rate_hz} Hz must be positive"));
+            return Err(PhysicsError::Failed(format!("sample rate {sample_rate_hz} Hz must be positive")));
         }
-        let mut sim = FeedbackSimulator::new(self.state_space.clone(), self.pelvis_tissue.feedback(max_substep_s)).map_err(|e| e.to_string())?;
+        let mut sim = FeedbackSimulator::new(self.state_space.clone(), self.pelvis_tissue.feedback(max_substep_s)).map_err(|e| PhysicsError::Failed(e.to_string()))?;
         let h = 1.0 / sample_rate_hz;
         for (i, &a) in seat_az.iter().enumerate() {
             at_sample(&sim, a);
             if let Some(&next) = seat_az.get(i + 1) {
-                sim.step(&[0.0, a, 0.0, 0.0], &[0.0, (next - a) * sample_rate_hz, 0.0, 0.0], &[0.0; 4], h).map_err(|e| e.to_string())?;
+                sim.step(&[0.0, a, 0.0, 0.0], &[0.0, (next - a) * sample_rate_hz, 0.0, 0.0], &[0.0; 4], h).map_err(|e| PhysicsError::Failed(e.to_string()))?;
             }
         }
         Ok(())
+    }
+
+    /// Static value of an output (before any vibration).
+    pub fn static_value(&self, output: outputs::Output) -> f64 {
+        self.state_space.output_offset[output.row()]
     }
 
     /// Static value of an output (before any vibration), by name of [`OUTPUTS`].
     pub fn static_output(&self, name: &str) -> Option<f64> {
         let i = OUTPUTS.iter().position(|n| *n == name)?;
         Some(self.state_space.output_offset[i])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::outputs::{Output, OUTPUT_COUNT, OUTPUT_TABLE};
+    use super::{SeatedHuman, SeatedHumanParameters};
+
+    /// The state space's outputs are the table's, in names and units, with and without the
+    /// relative floor and cushion states.
+    #[test]
+    fn state_space_outputs_are_the_table() {
+        for (feet_on_seat, cushion_n_per_m) in [(true, 0.0), (false, 0.0), (false, 8e4)] {
+            let mut parameters = SeatedHumanParameters { feet_on_seat, ..Default::default() };
+            parameters.extensions.cushion_stiffness_n_per_m = cushion_n_per_m;
+            parameters.extensions.cushion_damping_ns_per_m = 900.0;
+            let model = SeatedHuman::new(&parameters).unwrap();
+            let outputs: Vec<(&str, &str)> = model.state_space.outputs.iter().map(|s| (s.name.as_str(), s.unit.as_str())).collect();
+            let table: Vec<(&str, &str)> = OUTPUT_TABLE.iter().map(|o| (o.name, o.unit)).collect();
+            assert_eq!(outputs, table, "feet on seat {feet_on_seat}, cushion {cushion_n_per_m} N/m");
+        }
+        assert_eq!(Output::FeetForceZ.spec().name, "feet_Fz");
+        assert_eq!(Output::TorsoAccelerationZ.row(), OUTPUT_COUNT - 1);
     }
 }
