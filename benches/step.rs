@@ -1,5 +1,9 @@
 //! Speed of one communication step and its floor (`cargo bench --bench step`).
 //!
+//! - `fmi/call_1in_1out`, `fmi/call_4in_14out` (and `…_tissue_law`): fmi2SetReal (seat_az;
+//!   or all 4 inputs) + fmi2DoStep (1 ms) + fmi2GetReal (L5S1_Fc; or all 14 outputs): the
+//!   call triple of a master, with outputs computed per row when read;
+//! - `fmi/retune_stiffness`: a tunable stiffness set in step mode, then one step;
 //! - `fmi/doStep_1ms`: fmi2SetReal (2 inputs) + fmi2DoStep (1 ms) + fmi2GetReal (all 14
 //!   outputs) through the exported C functions;
 //! - `fmi/doStep_1ms_tissue_law`: the same with `pelvis_tissue_softening` = 150 1/m (the
@@ -69,7 +73,54 @@ fn bench_do_step(c: &mut Criterion, id: &str, comp: fmi2Component, k: &mut u64, 
     fmi2FreeInstance(comp);
 }
 
+/// The call triple of a master that exchanges little: fmi2SetReal (`inputs`) + fmi2DoStep
+/// (1 ms) + fmi2GetReal (`outputs`), on `comp`, which is freed afterwards.
+fn bench_call_triple(c: &mut Criterion, id: &str, comp: fmi2Component, inputs: &[u32], outputs: &[u32]) {
+    let (mut t, mut k) = (0.0, 0u64);
+    let mut u = vec![0.0; inputs.len()];
+    let mut y = vec![0.0; outputs.len()];
+    c.bench_function(id, |b| {
+        b.iter(|| {
+            k += 1;
+            for (i, value) in u.iter_mut().enumerate() {
+                *value = 0.05 * (((k + 7 * i as u64) % 23) as f64 - 11.0);
+            }
+            fmi2SetReal(comp, inputs.as_ptr(), inputs.len(), u.as_ptr());
+            fmi2DoStep(comp, t, 1e-3, fmi2True);
+            t += 1e-3;
+            fmi2GetReal(comp, outputs.as_ptr(), outputs.len(), y.as_mut_ptr());
+            black_box(&y);
+        })
+    });
+    fmi2FreeInstance(comp);
+}
+
+/// A retune: a new `pelvis_seat_axial_stiffness` (alternating ±1 %) set in step mode, then
+/// one step (the model rebuilt from the changed parameter).
+fn bench_retune(c: &mut Criterion) {
+    let comp = instance(None);
+    let mut stiffness = 0.0;
+    fmi2GetReal(comp, &vr::PELVIS_SEAT_AXIAL_STIFFNESS, 1, &mut stiffness);
+    let (mut t, mut k) = (0.0, 0u64);
+    c.bench_function("fmi/retune_stiffness", |b| {
+        b.iter(|| {
+            k += 1;
+            let value = stiffness * if k % 2 == 0 { 1.01 } else { 0.99 };
+            assert_eq!(fmi2SetReal(comp, &vr::PELVIS_SEAT_AXIAL_STIFFNESS, 1, &value), fmi2Status::fmi2OK);
+            fmi2DoStep(comp, t, 1e-3, fmi2True);
+            t += 1e-3;
+        })
+    });
+    fmi2FreeInstance(comp);
+}
+
 fn bench(c: &mut Criterion) {
+    let all_inputs = [vr::SEAT_AX, vr::SEAT_AZ, vr::FLOOR_AX, vr::FLOOR_AZ];
+    bench_call_triple(c, "fmi/call_1in_1out", instance(None), &[vr::SEAT_AZ], &[vr::L5S1_FC]);
+    bench_call_triple(c, "fmi/call_4in_14out", instance(None), &all_inputs, &OUTPUT_VRS);
+    bench_call_triple(c, "fmi/call_1in_1out_tissue_law", instance(Some(150.0)), &[vr::SEAT_AZ], &[vr::L5S1_FC]);
+    bench_call_triple(c, "fmi/call_4in_14out_tissue_law", instance(Some(150.0)), &all_inputs, &OUTPUT_VRS);
+    bench_retune(c);
     let mut k = 0u64;
     bench_do_step(c, "fmi/doStep_1ms", instance(None), &mut k, |k| 0.05 * ((k % 23) as f64 - 11.0));
     // The same with the amplitude-dependent pelvis tissue (nonlinear: one 1 ms sub-step with

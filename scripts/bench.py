@@ -4,7 +4,10 @@ and scipy: `fmu-tests/.venv/bin/python scripts/bench.py`).
 
 1. `cargo bench --bench step` (criterion; skipped with --no-cargo, then the last results in
    <target>/criterion are read): ns per doStep through the C API, real-time factor at 1 ms
-   steps, ratio to the bare mat-vec floor, FRF evaluation rate.
+   steps, ratio to the bare mat-vec floor, FRF evaluation rate; the call triples (1 in,
+   1 out and 4 in, 14 out; linear and with the nonlinear tissue) against a C program of the
+   same size that the script builds and runs (`scripts/step_floor.c`: dense and modal
+   state matrix), and the retune of one stiffness.
 2. The reference a researcher would write: the state-space model of `seated-human export`
    integrated by scipy.integrate.solve_ivp (BDF, analytic Jacobian) over a 10 s ride with
    the same piecewise-linear seat acceleration; the FMU runs the same ride through ctypes
@@ -45,6 +48,34 @@ def seat_az(t):
     return 0.8 * np.sin(2 * np.pi * 4.0 * t) + 0.5 * np.sin(2 * np.pi * 1.3 * t + 0.4) + 0.3 * np.sin(2 * np.pi * 11.0 * t + 1.1)
 
 
+def c_floor():
+    """Builds scripts/step_floor.c with the system's C compiler (portable flags) and runs it:
+    ns per exact first-order-hold step of 56 states, dense and modal, 1 in/1 out and 4 in/14 out."""
+    with tempfile.TemporaryDirectory() as d:
+        exe = Path(d) / "step_floor"
+        compiler = os.environ.get("CC", "cc")
+        subprocess.run([compiler, "-O3", "-o", str(exe), str(ROOT / "scripts" / "step_floor.c")], check=True)
+        out = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout
+    return {k: float(v) for k, v in (line.split() for line in out.splitlines())}
+
+
+def call_triples_against_the_floor():
+    """The call triples (fmi2SetReal + fmi2DoStep 1 ms + fmi2GetReal) against the C floor of the
+    same run, and the retune."""
+    floor = c_floor()
+    print("call triple SetReal + DoStep (1 ms) + GetReal through the C API, against a C program of the same size "
+          "(scripts/step_floor.c, cc -O3):")
+    for label, bench, key in [("1 in, 1 out ", "fmi_call_1in_1out", "1_1"), ("4 in, 14 out", "fmi_call_4in_14out", "4_14")]:
+        ns = estimate_ns(bench)
+        tissue = estimate_ns(bench + "_tissue_law")
+        dense, modal = floor["dense_" + key], floor["modal_" + key]
+        print(f"  {label}: {ns:7.0f} ns (goal ≤ 500 ns for 1 in, 1 out); floor dense {dense:6.0f} ns, modal {modal:6.0f} ns; "
+              f"ratio to the modal floor {ns / modal:.2f} (goal ≤ 1.5), to the dense floor {ns / dense:.2f}")
+        print(f"    with the nonlinear pelvis tissue (150 1/m): {tissue:7.0f} ns (ratio to the linear call {tissue / ns:.2f})")
+    retune_ns = estimate_ns("fmi_retune_stiffness")
+    print(f"retune: pelvis_seat_axial_stiffness set in step mode + one step: {retune_ns / 1e3:8.1f} µs (goal ≤ 150 µs)")
+
+
 def main():
     if "--no-cargo" not in sys.argv:
         subprocess.run(["cargo", "bench", "--bench", "step"], cwd=ROOT, check=True)
@@ -61,7 +92,9 @@ def main():
     print(f"  mat-vec floor ({MULTIPLY_ADDS} multiply-adds, nalgebra gemv): {floor_ns:8.0f} ns "
           f"({MULTIPLY_ADDS / floor_ns:.2f} multiply-adds/ns)")
     print(f"  ratio doStep / floor: {step_ns / floor_ns:.2f} (goal ≤ 2); simulator / floor: {sim_ns / floor_ns:.2f}")
-    print(f"FRF: 4 responses × 200 frequencies in {frf_ns / 1e6:.2f} ms = {200 / (frf_ns * 1e-9):.0f} frequencies/s")
+    print(f"FRF: 4 responses × 200 frequencies in {frf_ns / 1e6:.2f} ms = {200 / (frf_ns * 1e-9):.0f} frequencies/s "
+          f"({4 * 200 / (frf_ns * 1e-9):.0f} FRF points/s)")
+    call_triples_against_the_floor()
 
     # --- reference implementation -------------------------------------------------------
     cli = TARGET / "release" / "seated-human"

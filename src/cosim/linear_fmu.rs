@@ -7,9 +7,11 @@
 //! ([`LinearDefinition::feedback`]) is stepped in sub-steps with the element's force
 //! integrated by a predictor–corrector ([`FeedbackSimulator`]). The linear part is stepped
 //! in modal coordinates where its basis is well conditioned (dense otherwise), and an
-//! output is computed only when it is read ([`CoSimulation::write_output`]: one row).
+//! output is computed only when it is read ([`CoSimulation::write_requested_outputs`]: one
+//! row each).
 //! Reading and writing variables allocates nothing.
 
+use super::values::RealSlot;
 use super::{CoSimulation, InputDerivatives, ModelContext, ModelError, Value, Values};
 use crate::numerics::discretisation::DiscretisationError;
 use crate::numerics::feedback::{Feedback, FeedbackSimulator};
@@ -44,6 +46,17 @@ pub struct LinearFmu {
     builder: LinearBuilder,
     definition: LinearDefinition,
     simulator: FeedbackSimulator,
+    /// Where the inputs and outputs are held in the values (looked up once).
+    input_slots: Vec<RealSlot>,
+    output_slots: Vec<RealSlot>,
+}
+
+/// The slots of Real variables `references` in `values`.
+fn real_slots(values: &Values, references: &[u32]) -> Result<Vec<RealSlot>, ModelError> {
+    references
+        .iter()
+        .map(|&r| values.real_slot(r).ok_or_else(|| ModelError::Failed(format!("value reference {r} is not a Real variable of this model"))))
+        .collect()
 }
 
 fn check(definition: &LinearDefinition) -> Result<(), ModelError> {
@@ -67,7 +80,8 @@ pub fn create(builder: LinearBuilder, values: &Values, context: &ModelContext) -
     let definition = builder(values, context)?;
     check(&definition)?;
     let simulator = FeedbackSimulator::new(definition.state_space.clone(), definition.feedback.clone()).map_err(|e| ModelError::Failed(e.to_string()))?;
-    Ok(Box::new(LinearFmu { builder, definition, simulator }))
+    let (input_slots, output_slots) = (real_slots(values, definition.input_vrs)?, real_slots(values, definition.output_vrs)?);
+    Ok(Box::new(LinearFmu { builder, definition, simulator, input_slots, output_slots }))
 }
 
 impl LinearFmu {
@@ -88,16 +102,17 @@ impl CoSimulation for LinearFmu {
         Ok(())
     }
 
-    fn write_output(&self, values: &mut Values, value_reference: u32) -> bool {
-        let Some(row) = self.definition.output_vrs.iter().position(|&r| r == value_reference) else {
-            return false;
-        };
+    fn write_requested_outputs(&self, values: &mut Values, value_references: &[u32]) -> bool {
         let nu = self.input_count();
         let mut u = [0.0; MAX_INPUTS];
-        for (i, r) in self.definition.input_vrs.iter().enumerate() {
-            u[i] = values.real(*r);
+        for (i, &slot) in self.input_slots.iter().enumerate() {
+            u[i] = values.real_in_slot(slot);
         }
-        values.set_real(value_reference, self.simulator.output_row(row, &u[..nu]));
+        for &vr in value_references {
+            if let Some(row) = self.definition.output_vrs.iter().position(|&r| r == vr) {
+                values.set_real_in_slot(self.output_slots[row], self.simulator.output_row(row, &u[..nu]));
+            }
+        }
         true
     }
 
@@ -126,10 +141,13 @@ impl CoSimulation for LinearFmu {
     fn do_step(&mut self, _current_time: f64, step_size: f64, values: &Values, derivatives: &InputDerivatives) -> Result<(), ModelError> {
         let nu = self.input_count();
         let mut u = [[0.0; MAX_INPUTS]; 3];
+        let no_derivatives = derivatives.is_empty();
         for (i, r) in self.definition.input_vrs.iter().enumerate() {
-            u[0][i] = values.real(*r);
-            u[1][i] = derivatives.get(*r, 1);
-            u[2][i] = derivatives.get(*r, 2);
+            u[0][i] = values.real_in_slot(self.input_slots[i]);
+            if !no_derivatives {
+                u[1][i] = derivatives.get(*r, 1);
+                u[2][i] = derivatives.get(*r, 2);
+            }
             if !(u[0][i].is_finite() && u[1][i].is_finite() && u[2][i].is_finite()) {
                 let name = self.definition.state_space.inputs[i].name.clone();
                 return Err(ModelError::InvalidValue { variable: name, message: "input or its derivative is not finite".into() });

@@ -75,10 +75,10 @@ pub trait CoSimulation: Send {
     /// (a parameter file), so that reading a parameter gives the value in force.
     fn write_outputs(&self, values: &mut Values);
 
-    /// Write the one output `value_reference` (as [`CoSimulation::write_outputs`] would):
-    /// a master that reads few outputs pays for those. `false`: not an output this model
-    /// writes singly, the caller writes all.
-    fn write_output(&self, _values: &mut Values, _value_reference: u32) -> bool {
+    /// Write the outputs among `value_references` (as [`CoSimulation::write_outputs`]
+    /// would; other references are left alone): a master that reads few outputs pays for
+    /// those. `false`: this model writes only all at once, the caller writes all.
+    fn write_requested_outputs(&self, _values: &mut Values, _value_references: &[u32]) -> bool {
         false
     }
 

@@ -72,6 +72,10 @@ impl std::fmt::Display for ValuesError {
 
 impl std::error::Error for ValuesError {}
 
+/// The position of a Real variable in [`Values`] (see [`Values::real_slot`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RealSlot(usize);
+
 /// Values of every variable, initialised from the start values of the description.
 /// Value references are unique across types (checked by `build.rs`).
 #[derive(Debug, Clone, PartialEq)]
@@ -154,6 +158,27 @@ impl Values {
     }
 
     /// Value of a Real variable; refuses an unknown reference or another type.
+    /// Where the Real variable `value_reference` is held, for a caller that reads or writes
+    /// it every step ([`Values::real_in_slot`], [`Values::set_real_in_slot`]): a look-up
+    /// once instead of per access. `None` for an unknown reference or another type.
+    pub fn real_slot(&self, value_reference: u32) -> Option<RealSlot> {
+        let index = self.description.index_of(value_reference)?;
+        matches!(self.slots[index], Value::Real(_)).then_some(RealSlot(index))
+    }
+
+    /// The value in a slot of [`Values::real_slot`] (of a Values of the same description).
+    pub fn real_in_slot(&self, slot: RealSlot) -> f64 {
+        match self.slots[slot.0] {
+            Value::Real(x) => x,
+            _ => unreachable!("a RealSlot is made for a Real variable"),
+        }
+    }
+
+    /// Sets the value in a slot of [`Values::real_slot`].
+    pub fn set_real_in_slot(&mut self, slot: RealSlot, value: f64) {
+        self.slots[slot.0] = Value::Real(value);
+    }
+
     pub fn try_real(&self, value_reference: u32) -> Result<f64, ValuesError> {
         match self.typed(value_reference, ValueType::Real)? {
             Value::Real(x) => Ok(*x),

@@ -204,18 +204,19 @@ impl Instance {
             return Ok(());
         };
         let description = self.model.description;
+        let is_stale_output = |vr: u32| {
+            description.index_of(vr).is_some_and(|i| description.variables[i].causality == Causality::Output && self.output_written[i] != self.output_generation)
+        };
         let mut all = all;
-        if !all {
-            for &vr in value_references {
-                let Some(index) = description.index_of(vr) else { continue };
-                if description.variables[index].causality != Causality::Output || self.output_written[index] == self.output_generation {
-                    continue;
+        if !all && value_references.iter().any(|&vr| is_stale_output(vr)) {
+            if simulation.write_requested_outputs(&mut self.values, value_references) {
+                for &vr in value_references {
+                    if let Some(i) = description.index_of(vr) {
+                        self.output_written[i] = self.output_generation;
+                    }
                 }
-                if !simulation.write_output(&mut self.values, vr) {
-                    all = true;
-                    break;
-                }
-                self.output_written[index] = self.output_generation;
+            } else {
+                all = true;
             }
         }
         if all {

@@ -12,7 +12,7 @@
 use super::discretisation::{check_input, DiscretisationError, StepSizeCache, Simulator};
 use super::modal_form::{block_step, modal_form, ModalBlock, ModalFormError};
 use super::state_space::StateSpace;
-use nalgebra::{DMatrix, DVector, DVectorView, Matrix2};
+use nalgebra::{DMatrix, DVector, Matrix2};
 
 /// A basis X more ill-conditioned than this is not used: a roundoff of ε in modal
 /// coordinates would show as up to ε·cond(X) in the physical ones (≈ 1e-11 here).
@@ -176,24 +176,31 @@ impl ModalSimulator {
             return Ok(());
         }
         let map = step_map(&mut self.cache, &self.blocks, &self.modal_input, step_s)?;
-        let (z, next) = (&self.state, &mut self.next_state);
+        let (z, next) = (self.state.as_slice(), self.next_state.as_mut_slice());
         for (block, t) in self.blocks.iter().zip(&map.transitions) {
             let o = block.offset;
             if block.size == 1 {
                 next[o] = t[(0, 0)] * z[o];
             } else {
-                next[o] = t[(0, 0)] * z[o] + t[(0, 1)] * z[o + 1];
-                next[o + 1] = t[(1, 0)] * z[o] + t[(1, 1)] * z[o + 1];
+                let (z0, z1) = (z[o], z[o + 1]);
+                next[o] = t[(0, 0)] * z0 + t[(0, 1)] * z1;
+                next[o + 1] = t[(1, 0)] * z0 + t[(1, 1)] * z1;
             }
         }
-        next.gemv(1.0, &map.gammas[0], &DVectorView::from_slice(u0, m), 1.0);
-        if u1.iter().any(|v| *v != 0.0) {
-            next.gemv(1.0, &map.gammas[1], &DVectorView::from_slice(u1, m), 1.0);
+        // Input columns one by one, skipping inputs at zero: a master that drives one input
+        // pays for one column.
+        let n = next.len();
+        for (gamma, u) in map.gammas.iter().zip([u0, u1, u2]) {
+            for (j, &value) in u.iter().enumerate() {
+                if value != 0.0 {
+                    let column = &gamma.as_slice()[j * n..(j + 1) * n];
+                    for (x, g) in next.iter_mut().zip(column) {
+                        *x += g * value;
+                    }
+                }
+            }
         }
-        if u2.iter().any(|v| *v != 0.0) {
-            next.gemv(1.0, &map.gammas[2], &DVectorView::from_slice(u2, m), 1.0);
-        }
-        if next.iter().any(|v| !v.is_finite()) {
+        if !next.iter().all(|v| v.is_finite()) {
             return Err(DiscretisationError::NonFiniteExponential { step_s });
         }
         std::mem::swap(&mut self.state, &mut self.next_state);
