@@ -203,6 +203,29 @@ pub(crate) fn check_input(argument: &'static str, u: &[f64], expected: usize) ->
     Ok(())
 }
 
+/// Checks the arguments of a step (as [`Simulator::step`]); `false`: a zero step, nothing to do.
+pub(crate) fn check_step(u0: &[f64], u1: &[f64], u2: &[f64], inputs: usize, step_s: f64) -> Result<bool, DiscretisationError> {
+    check_input("input", u0, inputs)?;
+    check_input("first input derivative", u1, inputs)?;
+    check_input("second input derivative", u2, inputs)?;
+    if !step_s.is_finite() || step_s < 0.0 {
+        return Err(DiscretisationError::InvalidStepSize(step_s));
+    }
+    Ok(step_s != 0.0)
+}
+
+/// Checks the arguments of a ramp correction (as [`Simulator::add_input_ramp`]); `false`:
+/// nothing to add.
+pub(crate) fn check_ramp(input: usize, slope: f64, inputs: usize, step_s: f64) -> Result<bool, DiscretisationError> {
+    if input >= inputs {
+        return Err(DiscretisationError::InputLength { argument: "ramp input index", expected: inputs, actual: input + 1 });
+    }
+    if !slope.is_finite() {
+        return Err(DiscretisationError::NonFiniteInput { argument: "ramp slope", index: input });
+    }
+    Ok(step_s != 0.0 && slope != 0.0)
+}
+
 impl Simulator {
     /// A simulator at state x = 0 (the static equilibrium for models whose static part is
     /// in the output offset).
@@ -249,13 +272,7 @@ impl Simulator {
     /// zero-order hold). A zero step leaves the state unchanged.
     pub fn step(&mut self, u0: &[f64], u1: &[f64], u2: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
         let m = self.model.input_count();
-        check_input("input", u0, m)?;
-        check_input("first input derivative", u1, m)?;
-        check_input("second input derivative", u2, m)?;
-        if !step_s.is_finite() || step_s < 0.0 {
-            return Err(DiscretisationError::InvalidStepSize(step_s));
-        }
-        if step_s == 0.0 {
+        if !check_step(u0, u1, u2, m, step_s)? {
             return Ok(());
         }
         let d = self.cache.get_or_insert(step_s, || discretise(&self.model.a, &self.model.b, step_s))?;
@@ -297,14 +314,7 @@ impl Simulator {
     /// already taken, as a predictor–corrector on an input that depends on the state
     /// ([`crate::numerics::feedback`]).
     pub fn add_input_ramp(&mut self, input: usize, slope: f64, step_s: f64) -> Result<(), DiscretisationError> {
-        let m = self.model.input_count();
-        if input >= m {
-            return Err(DiscretisationError::InputLength { argument: "ramp input index", expected: m, actual: input + 1 });
-        }
-        if !slope.is_finite() {
-            return Err(DiscretisationError::NonFiniteInput { argument: "ramp slope", index: input });
-        }
-        if step_s == 0.0 || slope == 0.0 {
+        if !check_ramp(input, slope, self.model.input_count(), step_s)? {
             return Ok(());
         }
         let d = self.cache.get_or_insert(step_s, || discretise(&self.model.a, &self.model.b, step_s))?;

@@ -9,7 +9,7 @@
 //! A state handed out is [x; z], so that restoring it is bit-exact; a state of n entries
 //! (physical only, as the dense simulator gives) is accepted too.
 
-use super::discretisation::{check_input, DiscretisationError, StepSizeCache, Simulator};
+use super::discretisation::{check_input, check_ramp, check_step, DiscretisationError, StepSizeCache, Simulator};
 use super::modal_form::{block_step, modal_form, ModalBlock, ModalFormError};
 use super::state_space::StateSpace;
 use nalgebra::{DMatrix, DVector, Matrix2};
@@ -166,13 +166,7 @@ impl ModalSimulator {
     /// Advance by `step_s` with u(τ) = u₀ + u₁τ + u₂τ²/2 (as [`Simulator::step`]).
     pub fn step(&mut self, u0: &[f64], u1: &[f64], u2: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
         let m = self.model.input_count();
-        check_input("input", u0, m)?;
-        check_input("first input derivative", u1, m)?;
-        check_input("second input derivative", u2, m)?;
-        if !step_s.is_finite() || step_s < 0.0 {
-            return Err(DiscretisationError::InvalidStepSize(step_s));
-        }
-        if step_s == 0.0 {
+        if !check_step(u0, u1, u2, m, step_s)? {
             return Ok(());
         }
         let map = step_map(&mut self.cache, &self.blocks, &self.modal_input, step_s)?;
@@ -209,14 +203,7 @@ impl ModalSimulator {
 
     /// x += Γ₁[:, input]·slope over a step of `step_s` (as [`Simulator::add_input_ramp`]).
     pub fn add_input_ramp(&mut self, input: usize, slope: f64, step_s: f64) -> Result<(), DiscretisationError> {
-        let m = self.model.input_count();
-        if input >= m {
-            return Err(DiscretisationError::InputLength { argument: "ramp input index", expected: m, actual: input + 1 });
-        }
-        if !slope.is_finite() {
-            return Err(DiscretisationError::NonFiniteInput { argument: "ramp slope", index: input });
-        }
-        if step_s == 0.0 || slope == 0.0 {
+        if !check_ramp(input, slope, self.model.input_count(), step_s)? {
             return Ok(());
         }
         let map = step_map(&mut self.cache, &self.blocks, &self.modal_input, step_s)?;
