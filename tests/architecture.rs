@@ -295,7 +295,7 @@ fn the_floors_are_written_in_architecture_md() {
 }
 
 /// The crossings the floors removed, as they were written in the code before: each would fail the test.
-mod the_cycles_of_issue_13_fail {
+mod the_removed_cycles_fail {
     use super::violations;
 
     fn fails(path: &str, text: &str, expected: &str) {
