@@ -88,6 +88,15 @@ impl LinearFmu {
     fn input_count(&self) -> usize {
         self.definition.input_vrs.len()
     }
+
+    /// The input values, by slot (the first `input_count()` entries).
+    fn inputs(&self, values: &Values) -> [f64; MAX_INPUTS] {
+        let mut u = [0.0; MAX_INPUTS];
+        for (i, &slot) in self.input_slots.iter().enumerate() {
+            u[i] = values.real_in_slot(slot);
+        }
+        u
+    }
 }
 
 impl CoSimulation for LinearFmu {
@@ -104,29 +113,25 @@ impl CoSimulation for LinearFmu {
 
     fn write_requested_outputs(&self, values: &mut Values, value_references: &[u32]) -> bool {
         let nu = self.input_count();
-        let mut u = [0.0; MAX_INPUTS];
-        for (i, &slot) in self.input_slots.iter().enumerate() {
-            u[i] = values.real_in_slot(slot);
-        }
-        for &vr in value_references {
-            if let Some(row) = self.definition.output_vrs.iter().position(|&r| r == vr) {
-                values.set_real_in_slot(self.output_slots[row], self.simulator.output_row(row, &u[..nu]));
+        let u = self.inputs(values);
+        self.simulator.with_output_rows(&u[..nu], |output_row| {
+            for &vr in value_references {
+                if let Some(row) = self.definition.output_vrs.iter().position(|&r| r == vr) {
+                    values.set_real_in_slot(self.output_slots[row], output_row(row));
+                }
             }
-        }
+        });
         true
     }
 
     fn write_outputs(&self, values: &mut Values) {
         let nu = self.input_count();
         let ny = self.definition.output_vrs.len();
-        let mut u = [0.0; MAX_INPUTS];
-        for (i, r) in self.definition.input_vrs.iter().enumerate() {
-            u[i] = values.real(*r);
-        }
+        let u = self.inputs(values);
         let mut y = [0.0; MAX_OUTPUTS];
         if self.simulator.output_into(&u[..nu], &mut y[..ny]).is_ok() {
-            for (i, r) in self.definition.output_vrs.iter().enumerate() {
-                values.set_real(*r, y[i]);
+            for (i, &slot) in self.output_slots.iter().enumerate() {
+                values.set_real_in_slot(slot, y[i]);
             }
         }
         for &(r, value) in &self.definition.calculated {

@@ -220,14 +220,21 @@ impl FeedbackSimulator {
     /// Output `row` of y = y₀ + C x + D u + d φ at the current state, alone (n + m
     /// multiply-adds in modal coordinates); `u` has the model's input count.
     pub fn output_row(&self, row: usize, u: &[f64]) -> f64 {
+        self.with_output_rows(u, |output_row| output_row(row))
+    }
+
+    /// Hands `read` a function giving output rows (as [`FeedbackSimulator::output_row`]) at
+    /// the current state and inputs `u`: the feedback force φ is evaluated once for all the
+    /// rows read.
+    pub fn with_output_rows<R>(&self, u: &[f64], read: impl FnOnce(&dyn Fn(usize) -> f64) -> R) -> R {
         if self.feedback.is_none() {
-            return self.simulator.output_row(row, u);
+            return read(&|row| self.simulator.output_row(row, u));
         }
         let nu = self.v[0].len() - 1;
         let mut v = [0.0; MAX_OUTPUT_INPUTS];
         v[..nu].copy_from_slice(&u[..nu]);
         v[nu] = self.feedback_value();
-        self.simulator.output_row(row, &v[..nu + 1])
+        read(&|row| self.simulator.output_row(row, &v[..nu + 1]))
     }
 
     /// Outputs y = y₀ + C x + D u + d φ at the current state into `y`.

@@ -101,6 +101,31 @@ impl std::fmt::Display for NoModalForm {
     }
 }
 
+/// The cached step map over `step_s`, made per block when new.
+fn step_map<'a>(cache: &'a mut StepSizeCache<ModalStep>, blocks: &[ModalBlock], modal_input: &DMatrix<f64>, step_s: f64) -> Result<&'a ModalStep, DiscretisationError> {
+    cache.get_or_insert(step_s, || {
+        let (n, m) = modal_input.shape();
+        let mut transitions = Vec::with_capacity(blocks.len());
+        let mut gammas: [DMatrix<f64>; 3] = [DMatrix::zeros(n, m), DMatrix::zeros(n, m), DMatrix::zeros(n, m)];
+        for block in blocks {
+            let step = block_step(block, step_s);
+            transitions.push(step.transition);
+            for (gamma, weight) in gammas.iter_mut().zip(step.input_weights.iter()) {
+                for r in 0..block.size {
+                    for c in 0..m {
+                        gamma[(block.offset + r, c)] = (0..block.size).map(|k| weight[(r, k)] * modal_input[(block.offset + k, c)]).sum();
+                    }
+                }
+            }
+        }
+        let finite = transitions.iter().all(|t| t.iter().all(|v| v.is_finite())) && gammas.iter().all(|g| g.iter().all(|v| v.is_finite()));
+        if !finite {
+            return Err(DiscretisationError::NonFiniteExponential { step_s });
+        }
+        Ok(ModalStep { transitions, gammas })
+    })
+}
+
 impl ModalSimulator {
     /// A simulator at x = 0, if the state matrix has a well-conditioned modal form.
     pub fn new(model: StateSpace) -> Result<Self, NoModalForm> {
@@ -134,34 +159,6 @@ impl ModalSimulator {
         &self.model
     }
 
-}
-
-/// The cached step map over `step_s`, made per block when new.
-fn step_map<'a>(cache: &'a mut StepSizeCache<ModalStep>, blocks: &[ModalBlock], modal_input: &DMatrix<f64>, step_s: f64) -> Result<&'a ModalStep, DiscretisationError> {
-        cache.get_or_insert(step_s, || {
-            let (n, m) = modal_input.shape();
-            let mut transitions = Vec::with_capacity(blocks.len());
-            let mut gammas: [DMatrix<f64>; 3] = [DMatrix::zeros(n, m), DMatrix::zeros(n, m), DMatrix::zeros(n, m)];
-            for block in blocks {
-                let step = block_step(block, step_s);
-                transitions.push(step.transition);
-                for (gamma, weight) in gammas.iter_mut().zip(step.input_weights.iter()) {
-                    for r in 0..block.size {
-                        for c in 0..m {
-                            gamma[(block.offset + r, c)] = (0..block.size).map(|k| weight[(r, k)] * modal_input[(block.offset + k, c)]).sum();
-                        }
-                    }
-                }
-            }
-            let finite = transitions.iter().all(|t| t.iter().all(|v| v.is_finite())) && gammas.iter().all(|g| g.iter().all(|v| v.is_finite()));
-            if !finite {
-                return Err(DiscretisationError::NonFiniteExponential { step_s });
-            }
-            Ok(ModalStep { transitions, gammas })
-        })
-}
-
-impl ModalSimulator {
 
     /// Advance by `step_s` with u(τ) = u₀ + u₁τ + u₂τ²/2 (as [`Simulator::step`]).
     pub fn step(&mut self, u0: &[f64], u1: &[f64], u2: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
@@ -213,9 +210,7 @@ impl ModalSimulator {
 
     /// Output `row`: y₀ + (CX)z + D u for that row only (n + m multiply-adds).
     pub fn output_row(&self, row: usize, u: &[f64]) -> f64 {
-        let d = &self.model.d;
-        let feedthrough: f64 = (0..d.ncols()).map(|j| d[(row, j)] * u[j]).sum();
-        self.model.output_offset[row] + self.modal_output_columns.column(row).dot(&self.state) + feedthrough
+        output_row_value(&self.model, row, self.modal_output_columns.column(row).dot(&self.state), u)
     }
 
     /// All outputs y = y₀ + C x + D u into `y` (no allocation).
@@ -282,6 +277,12 @@ impl ModalSimulator {
     }
 }
 
+/// y₀ + (C x) + D u of one output row, given its state term C x (in either coordinates).
+fn output_row_value(model: &StateSpace, row: usize, state_term: f64, u: &[f64]) -> f64 {
+    let feedthrough: f64 = (0..model.d.ncols()).map(|j| model.d[(row, j)] * u[j]).sum();
+    model.output_offset[row] + state_term + feedthrough
+}
+
 /// How a linear model is stepped: in modal coordinates where its basis is well
 /// conditioned, densely otherwise.
 #[derive(Debug, Clone)]
@@ -341,11 +342,7 @@ impl ExactStepper {
     pub fn output_row(&self, row: usize, u: &[f64]) -> f64 {
         match self {
             ExactStepper::Modal(s) => s.output_row(row, u),
-            ExactStepper::Dense(s) => {
-                let m = s.model();
-                let feedthrough: f64 = (0..m.d.ncols()).map(|j| m.d[(row, j)] * u[j]).sum();
-                m.output_offset[row] + m.c.row(row).transpose().dot(s.state()) + feedthrough
-            }
+            ExactStepper::Dense(s) => output_row_value(s.model(), row, s.model().c.row(row).transpose().dot(s.state()), u),
         }
     }
 
