@@ -809,7 +809,7 @@ fn option_str(s: Option<&str>) -> String {
 
 /// `OUTPUT_VRS`: the value references of the output variables in the order of
 /// `<ModelVariables>` — for a model with an output table, its rows (checked above).
-fn write_output_vrs(w: &mut String, description: &CheckedDescription) {
+fn write_output_vrs(w: &mut String, description: &CheckedDescription, p: &str) {
     let output_vrs: Vec<String> = description
         .variables
         .iter()
@@ -818,7 +818,7 @@ fn write_output_vrs(w: &mut String, description: &CheckedDescription) {
         .collect();
     let _ = writeln!(w, "\n    /// Value references of the outputs, in the order of `<ModelVariables>` (for a model with an");
     let _ = writeln!(w, "    /// output table, its rows: checked by build.rs).");
-    let _ = writeln!(w, "    pub const OUTPUT_VRS: [u32; {}] = [{}];", output_vrs.len(), output_vrs.join(", "));
+    let _ = writeln!(w, "    pub const OUTPUT_VRS: [{p}::ValueReference; {}] = [{}];", output_vrs.len(), output_vrs.join(", "));
 }
 
 /// The Rust module for one checked description; `cosim_path` is how the generated code
@@ -865,7 +865,7 @@ pub fn generate_module(description: &CheckedDescription, source: &str, cosim_pat
         let initial = v.initial.map_or_else(|| "None".to_string(), |i| format!("Some({p}::Initial::{i:?})"));
         let _ = writeln!(
             w,
-            "            {p}::VariableSpec {{ name: {:?}, value_reference: {}, value_type: {p}::ValueType::{:?}, \
+            "            {p}::VariableSpec {{ name: {:?}, value_reference: {p}::ValueReference::new({}), value_type: {p}::ValueType::{:?}, \
              causality: {p}::Causality::{:?}, variability: {p}::Variability::{:?}, initial: {initial}, start: {start}, \
              min: {}, max: {}, unit: {}, description: {:?}, enumeration: {enumeration} }},",
             v.name,
@@ -883,7 +883,7 @@ pub fn generate_module(description: &CheckedDescription, source: &str, cosim_pat
     let mut index: Vec<(u32, usize)> =
         description.variables.iter().enumerate().map(|(i, v)| (v.value_reference, i)).collect();
     index.sort();
-    let index: Vec<String> = index.iter().map(|(vr, i)| format!("({vr}, {i})")).collect();
+    let index: Vec<String> = index.iter().map(|(vr, i)| format!("({p}::ValueReference::new({vr}), {i})")).collect();
     let _ = writeln!(w, "        value_reference_index: &[{}],", index.join(", "));
     let _ = writeln!(w, "        log_categories: &[");
     for (name, category_description) in &description.log_categories {
@@ -896,11 +896,11 @@ pub fn generate_module(description: &CheckedDescription, source: &str, cosim_pat
     for (output, dependencies) in &description.outputs {
         let dependencies = dependencies.as_ref().map_or_else(
             || "None".to_string(),
-            |d| format!("Some(&[{}])", d.iter().map(u32::to_string).collect::<Vec<_>>().join(", ")),
+            |d| format!("Some(&[{}])", d.iter().map(|r| format!("{p}::ValueReference::new({r})")).collect::<Vec<_>>().join(", ")),
         );
         let _ = writeln!(
             w,
-            "            {p}::variables::OutputDependencies {{ output: {output}, depends_on: {dependencies} }},"
+            "            {p}::variables::OutputDependencies {{ output: {p}::ValueReference::new({output}), depends_on: {dependencies} }},"
         );
     }
     let [start_time, stop_time, tolerance, step_size] = description.default_experiment.map(option_f64);
@@ -912,12 +912,12 @@ pub fn generate_module(description: &CheckedDescription, source: &str, cosim_pat
     );
     let _ = writeln!(w, "    }};");
 
-    write_output_vrs(w, description);
+    write_output_vrs(w, description, p);
     let _ = writeln!(w, "\n    /// Value references, one constant per variable (upper-cased name).\n    pub mod vr {{");
     for v in &description.variables {
         let unit = v.unit.as_ref().map(|u| format!(" [{u}]")).unwrap_or_default();
         let _ = writeln!(w, "        /// {}{unit}", v.description.replace('\n', " "));
-        let _ = writeln!(w, "        pub const {}: u32 = {};", constant_name(&v.name), v.value_reference);
+        let _ = writeln!(w, "        pub const {}: {p}::ValueReference = {p}::ValueReference::new({});", constant_name(&v.name), v.value_reference);
     }
     let _ = writeln!(w, "    }}\n}}");
     code

@@ -22,6 +22,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::{DMatrix, DVector};
+use seated_human::cosim::ValueReference;
 use seated_human::analysis::frf::{frequency_responses, log_grid, seated_body_frf_specs};
 use seated_human::cosim::generated::seated_human::{vr, GUID};
 use seated_human::fmi::types::*;
@@ -33,7 +34,7 @@ use seated_human::numerics::frequency_sweep::FrequencySweep;
 use std::ffi::CString;
 use std::hint::black_box;
 
-const OUTPUT_VRS: [u32; 14] = [
+const OUTPUT_VRS: [ValueReference; 14] = [
     vr::L3L4_FC, vr::L3L4_FS, vr::L4L5_FC, vr::L4L5_FS, vr::L5S1_FC, vr::L5S1_FS, vr::SEAT_FX, vr::SEAT_FZ, vr::FEET_FX,
     vr::FEET_FZ, vr::HEAD_AX, vr::HEAD_AZ, vr::PELVIS_AZ, vr::TORSO_AZ,
 ];
@@ -45,7 +46,7 @@ fn instance(tissue_softening: Option<f64>) -> fmi2Component {
     let comp = fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), std::ptr::null(), fmi2False, fmi2False);
     assert!(!comp.is_null());
     if let Some(beta) = tissue_softening {
-        assert_eq!(fmi2SetReal(comp, &vr::PELVIS_TISSUE_SOFTENING, 1, &beta), fmi2Status::fmi2OK);
+        assert_eq!(fmi2SetReal(comp, &vr::PELVIS_TISSUE_SOFTENING.get(), 1, &beta), fmi2Status::fmi2OK);
     }
     assert_eq!(fmi2SetupExperiment(comp, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
     assert_eq!(fmi2EnterInitializationMode(comp), fmi2Status::fmi2OK);
@@ -63,10 +64,10 @@ fn bench_do_step(c: &mut Criterion, id: &str, comp: fmi2Component, k: &mut u64, 
         b.iter(|| {
             *k += 1;
             let u = [0.1 * ((*k % 17) as f64 - 8.0), seat_az(*k)];
-            fmi2SetReal(comp, inputs.as_ptr(), 2, u.as_ptr());
+            fmi2SetReal(comp, inputs.as_ptr().cast(), 2, u.as_ptr());
             fmi2DoStep(comp, t, 1e-3, fmi2True);
             t += 1e-3;
-            fmi2GetReal(comp, OUTPUT_VRS.as_ptr(), 14, y.as_mut_ptr());
+            fmi2GetReal(comp, OUTPUT_VRS.as_ptr().cast(), 14, y.as_mut_ptr());
             black_box(&y);
         })
     });
@@ -75,7 +76,7 @@ fn bench_do_step(c: &mut Criterion, id: &str, comp: fmi2Component, k: &mut u64, 
 
 /// The call triple of a master that exchanges little: fmi2SetReal (`inputs`) + fmi2DoStep
 /// (1 ms) + fmi2GetReal (`outputs`), on `comp`, which is freed afterwards.
-fn bench_call_triple(c: &mut Criterion, id: &str, comp: fmi2Component, inputs: &[u32], outputs: &[u32]) {
+fn bench_call_triple(c: &mut Criterion, id: &str, comp: fmi2Component, inputs: &[ValueReference], outputs: &[ValueReference]) {
     let (mut t, mut k) = (0.0, 0u64);
     let mut u = vec![0.0; inputs.len()];
     let mut y = vec![0.0; outputs.len()];
@@ -85,10 +86,10 @@ fn bench_call_triple(c: &mut Criterion, id: &str, comp: fmi2Component, inputs: &
             for (i, value) in u.iter_mut().enumerate() {
                 *value = 0.05 * (((k + 7 * i as u64) % 23) as f64 - 11.0);
             }
-            fmi2SetReal(comp, inputs.as_ptr(), inputs.len(), u.as_ptr());
+            fmi2SetReal(comp, inputs.as_ptr().cast(), inputs.len(), u.as_ptr());
             fmi2DoStep(comp, t, 1e-3, fmi2True);
             t += 1e-3;
-            fmi2GetReal(comp, outputs.as_ptr(), outputs.len(), y.as_mut_ptr());
+            fmi2GetReal(comp, outputs.as_ptr().cast(), outputs.len(), y.as_mut_ptr());
             black_box(&y);
         })
     });
@@ -100,13 +101,13 @@ fn bench_call_triple(c: &mut Criterion, id: &str, comp: fmi2Component, inputs: &
 fn bench_retune(c: &mut Criterion) {
     let comp = instance(None);
     let mut stiffness = 0.0;
-    fmi2GetReal(comp, &vr::PELVIS_SEAT_AXIAL_STIFFNESS, 1, &mut stiffness);
+    fmi2GetReal(comp, &vr::PELVIS_SEAT_AXIAL_STIFFNESS.get(), 1, &mut stiffness);
     let (mut t, mut k) = (0.0, 0u64);
     c.bench_function("fmi/retune_stiffness", |b| {
         b.iter(|| {
             k += 1;
             let value = stiffness * if k % 2 == 0 { 1.01 } else { 0.99 };
-            assert_eq!(fmi2SetReal(comp, &vr::PELVIS_SEAT_AXIAL_STIFFNESS, 1, &value), fmi2Status::fmi2OK);
+            assert_eq!(fmi2SetReal(comp, &vr::PELVIS_SEAT_AXIAL_STIFFNESS.get(), 1, &value), fmi2Status::fmi2OK);
             fmi2DoStep(comp, t, 1e-3, fmi2True);
             t += 1e-3;
         })

@@ -16,6 +16,7 @@
 mod common;
 
 use common::{callbacks, Log};
+use seated_human::cosim::ValueReference;
 use seated_human::cosim::generated::seated_human::{vr, GUID};
 use seated_human::fmi::types::*;
 use seated_human::fmi::*;
@@ -25,11 +26,11 @@ use std::ptr::{null, null_mut};
 
 use fmi2Status::*;
 
-const OUTPUT_VRS: [u32; 14] = [
+const OUTPUT_VRS: [ValueReference; 14] = [
     vr::L3L4_FC, vr::L3L4_FS, vr::L4L5_FC, vr::L4L5_FS, vr::L5S1_FC, vr::L5S1_FS, vr::SEAT_FX, vr::SEAT_FZ, vr::FEET_FX,
     vr::FEET_FZ, vr::HEAD_AX, vr::HEAD_AZ, vr::PELVIS_AZ, vr::TORSO_AZ,
 ];
-const INPUT_VRS: [u32; 4] = [vr::SEAT_AX, vr::SEAT_AZ, vr::FLOOR_AX, vr::FLOOR_AZ];
+const INPUT_VRS: [ValueReference; 4] = [vr::SEAT_AX, vr::SEAT_AZ, vr::FLOOR_AX, vr::FLOOR_AZ];
 const UNKNOWN_VRS: [u32; 4] = [0, 99_999, u32::MAX, 4242];
 const STEP: f64 = 1e-3;
 
@@ -301,7 +302,7 @@ impl Harness {
     fn set_input(&mut self, rng: &mut Rng) {
         let r = rng.pick(&INPUT_VRS);
         let value = rng.pick(&[0.0, 1.5, -9.81, 5e-324, -2.2e-308, 1e300, -1e300, f64::MAX, f64::NAN, f64::INFINITY, f64::NEG_INFINITY]);
-        let status = fmi2SetReal(self.c, &r, 1, &value);
+        let status = fmi2SetReal(self.c, &r.get(), 1, &value);
         let expect = if value.is_finite() { Expect::Ok } else { Expect::Refused(fmi2Error) };
         let allowed = self.may_set();
         self.check("fmi2SetReal", status, self.gate(allowed, expect));
@@ -319,12 +320,12 @@ impl Harness {
             3 => (0, 1.0, false),
             _ => (1, f64::NAN, false),
         };
-        let status = fmi2SetRealInputDerivatives(self.c, &r, 1, &order, &value);
+        let status = fmi2SetRealInputDerivatives(self.c, &r.get(), 1, &order, &value);
         let expect = if fine { Expect::Ok } else { Expect::Refused(fmi2Error) };
         let allowed = self.may_set();
         self.check("fmi2SetRealInputDerivatives", status, self.gate(allowed, expect));
         // A derivative on an output is refused too.
-        let status = fmi2SetRealInputDerivatives(self.c, &vr::L5S1_FC, 1, &1, &1.0);
+        let status = fmi2SetRealInputDerivatives(self.c, &vr::L5S1_FC.get(), 1, &1, &1.0);
         self.check("fmi2SetRealInputDerivatives", status, Expect::Refused(fmi2Error));
     }
 
@@ -333,7 +334,7 @@ impl Harness {
             0 => {
                 // Fixed, bounded parameter: only before initialization is done, only in range.
                 let value = rng.pick(&[82.0, 30.0, 250.0, 29.999, 1e300, -1.0, 0.0, 5e-324, f64::NAN, f64::INFINITY]);
-                let status = fmi2SetReal(self.c, &vr::BODY_MASS, 1, &value);
+                let status = fmi2SetReal(self.c, &vr::BODY_MASS.get(), 1, &value);
                 let in_range = (30.0..=250.0).contains(&value);
                 let allowed = matches!(self.s, S::Instantiated | S::Init);
                 self.check("fmi2SetReal", status, self.gate(allowed, if in_range { Expect::Ok } else { Expect::Refused(fmi2Error) }));
@@ -346,7 +347,7 @@ impl Harness {
             1 => {
                 // Enumeration: items 1..3 only.
                 let value = rng.pick(&[1, 2, 3, 0, 4, -1, i32::MAX, i32::MIN]);
-                let status = fmi2SetInteger(self.c, &vr::POSTURE, 1, &value);
+                let status = fmi2SetInteger(self.c, &vr::POSTURE.get(), 1, &value);
                 let allowed = matches!(self.s, S::Instantiated | S::Init);
                 let expect = if (1..=3).contains(&value) { Expect::Ok } else { Expect::Refused(fmi2Error) };
                 self.check("fmi2SetInteger", status, self.gate(allowed, expect));
@@ -354,7 +355,7 @@ impl Harness {
             2 => {
                 // Tunable stiffness (min 0, no max): retuned during the simulation.
                 let value = rng.pick(&[4.0e5, 1.2e5, 5e-324, 1e300, -1.0, f64::NAN]);
-                let status = fmi2SetReal(self.c, &vr::LUMBAR_DISC_AXIAL_STIFFNESS, 1, &value);
+                let status = fmi2SetReal(self.c, &vr::LUMBAR_DISC_AXIAL_STIFFNESS.get(), 1, &value);
                 let finite_in_range = value.is_finite() && value >= 0.0;
                 let plain = (1e3..=1e8).contains(&value);
                 let expect = if !finite_in_range {
@@ -373,7 +374,7 @@ impl Harness {
             _ => {
                 // Outputs and calculated parameters cannot be set.
                 let r = rng.pick(&[vr::L5S1_FC, vr::TOTAL_MASS, vr::MODE1_F]);
-                let status = fmi2SetReal(self.c, &r, 1, &1.0);
+                let status = fmi2SetReal(self.c, &r.get(), 1, &1.0);
                 self.check("fmi2SetReal", status, Expect::Refused(fmi2Error));
             }
         }
@@ -387,15 +388,15 @@ impl Harness {
         let (function, status) = match rng.below(8) {
             0 => ("fmi2GetReal", fmi2GetReal(self.c, &rng.pick(&UNKNOWN_VRS), 1, &mut real)),
             1 => ("fmi2SetReal", fmi2SetReal(self.c, &rng.pick(&UNKNOWN_VRS), 1, &1.0)),
-            2 => ("fmi2GetInteger", fmi2GetInteger(self.c, &vr::L5S1_FC, 1, &mut integer)),
-            3 => ("fmi2SetInteger", fmi2SetInteger(self.c, &vr::BODY_MASS, 1, &80)),
-            4 => ("fmi2GetBoolean", fmi2GetBoolean(self.c, &vr::SEAT_AZ, 1, &mut boolean)),
-            5 => ("fmi2SetBoolean", fmi2SetBoolean(self.c, &vr::POSTURE, 1, &fmi2True)),
-            6 => ("fmi2GetString", fmi2GetString(self.c, &vr::FEET_ON_SEAT, 1, &mut string)),
+            2 => ("fmi2GetInteger", fmi2GetInteger(self.c, &vr::L5S1_FC.get(), 1, &mut integer)),
+            3 => ("fmi2SetInteger", fmi2SetInteger(self.c, &vr::BODY_MASS.get(), 1, &80)),
+            4 => ("fmi2GetBoolean", fmi2GetBoolean(self.c, &vr::SEAT_AZ.get(), 1, &mut boolean)),
+            5 => ("fmi2SetBoolean", fmi2SetBoolean(self.c, &vr::POSTURE.get(), 1, &fmi2True)),
+            6 => ("fmi2GetString", fmi2GetString(self.c, &vr::FEET_ON_SEAT.get(), 1, &mut string)),
             _ => {
                 let text = cstr("seventy");
                 let p = text.as_ptr();
-                ("fmi2SetString", fmi2SetString(self.c, &vr::BODY_MASS, 1, &p))
+                ("fmi2SetString", fmi2SetString(self.c, &vr::BODY_MASS.get(), 1, &p))
             }
         };
         self.check(function, status, Expect::Refused(fmi2Error));
@@ -405,12 +406,12 @@ impl Harness {
         let mut y = [0.0; 14];
         let (function, status) = match rng.below(5) {
             0 => ("fmi2GetReal", fmi2GetReal(self.c, null(), 3, y.as_mut_ptr())),
-            1 => ("fmi2GetReal", fmi2GetReal(self.c, OUTPUT_VRS.as_ptr(), 14, null_mut())),
-            2 => ("fmi2SetReal", fmi2SetReal(self.c, INPUT_VRS.as_ptr(), 2, null())),
-            3 => ("fmi2SetRealInputDerivatives", fmi2SetRealInputDerivatives(self.c, INPUT_VRS.as_ptr(), 1, null(), null())),
+            1 => ("fmi2GetReal", fmi2GetReal(self.c, OUTPUT_VRS.as_ptr().cast(), 14, null_mut())),
+            2 => ("fmi2SetReal", fmi2SetReal(self.c, INPUT_VRS.as_ptr().cast(), 2, null())),
+            3 => ("fmi2SetRealInputDerivatives", fmi2SetRealInputDerivatives(self.c, INPUT_VRS.as_ptr().cast(), 1, null(), null())),
             _ => {
                 let p: [fmi2String; 1] = [null()];
-                ("fmi2SetString", fmi2SetString(self.c, &vr::BODY_MASS, 1, p.as_ptr()))
+                ("fmi2SetString", fmi2SetString(self.c, &vr::BODY_MASS.get(), 1, p.as_ptr()))
             }
         };
         self.check(function, status, Expect::Refused(fmi2Error));
@@ -418,7 +419,7 @@ impl Harness {
 
     fn get_outputs(&mut self) {
         let mut y = [f64::NAN; 14];
-        let status = fmi2GetReal(self.c, OUTPUT_VRS.as_ptr(), OUTPUT_VRS.len(), y.as_mut_ptr());
+        let status = fmi2GetReal(self.c, OUTPUT_VRS.as_ptr().cast(), OUTPUT_VRS.len(), y.as_mut_ptr());
         let allowed = self.may_get();
         // In initialization mode a read builds the model, which absurd parameters may prevent.
         let expect = if self.s == S::Init && self.extreme { Expect::OkOrError } else { Expect::Ok };
@@ -459,7 +460,7 @@ impl Harness {
         let (function, status) = match rng.below(3) {
             0 => ("fmi2CancelStep", fmi2CancelStep(self.c)),
             1 => return self.directional_derivative(rng),
-            _ => ("fmi2GetRealOutputDerivatives", fmi2GetRealOutputDerivatives(self.c, &vr::L5S1_FC, 1, &1, out.as_mut_ptr())),
+            _ => ("fmi2GetRealOutputDerivatives", fmi2GetRealOutputDerivatives(self.c, &vr::L5S1_FC.get(), 1, &1, out.as_mut_ptr())),
         };
         self.check(function, status, Expect::Refused(fmi2Error));
     }
@@ -471,12 +472,12 @@ impl Harness {
         let unknowns = [vr::L5S1_FC, vr::FEET_FZ];
         let mut out = [f64::NAN; 2];
         if rng.chance(0.3) {
-            let status = fmi2GetDirectionalDerivative(self.c, unknowns.as_ptr(), 2, &vr::L5S1_FC, 1, &1.0, out.as_mut_ptr());
+            let status = fmi2GetDirectionalDerivative(self.c, unknowns.as_ptr().cast(), 2, &vr::L5S1_FC.get(), 1, &1.0, out.as_mut_ptr());
             self.check("fmi2GetDirectionalDerivative", status, Expect::Refused(fmi2Error));
             assert!(out.iter().all(|d| d.is_nan()), "a refused fmi2GetDirectionalDerivative wrote {out:?}");
             return;
         }
-        let status = fmi2GetDirectionalDerivative(self.c, unknowns.as_ptr(), 2, &vr::SEAT_AZ, 1, &1.0, out.as_mut_ptr());
+        let status = fmi2GetDirectionalDerivative(self.c, unknowns.as_ptr().cast(), 2, &vr::SEAT_AZ.get(), 1, &1.0, out.as_mut_ptr());
         let expect = match self.s {
             S::Init if self.extreme => Expect::OkOrError,
             S::Error => Expect::OkOrError,
@@ -586,7 +587,7 @@ impl Harness {
         let mut y = 0.0;
         match rng.below(6) {
             0 => self.check_no_instance("fmi2DoStep", fmi2DoStep(c, 0.0, STEP, fmi2True)),
-            1 => self.check_no_instance("fmi2GetReal", fmi2GetReal(c, &vr::L5S1_FC, 1, &mut y)),
+            1 => self.check_no_instance("fmi2GetReal", fmi2GetReal(c, &vr::L5S1_FC.get(), 1, &mut y)),
             2 => self.check_no_instance("fmi2Reset", fmi2Reset(c)),
             3 => self.check_no_instance("fmi2SetupExperiment", fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0)),
             4 => self.check_no_instance("fmi2Terminate", fmi2Terminate(c)),
@@ -650,10 +651,10 @@ fn reference_run(h: &mut Harness, n: usize) -> Vec<[f64; 14]> {
     for k in 0..n {
         let t = k as f64 * STEP;
         let u = [0.3 * (7.0 * t).sin(), (2.0 * std::f64::consts::PI * 4.0 * t).sin(), 0.0, 0.0];
-        assert_eq!(fmi2SetReal(h.c, INPUT_VRS.as_ptr(), 4, u.as_ptr()), fmi2OK, "{:?}", h.log.take());
+        assert_eq!(fmi2SetReal(h.c, INPUT_VRS.as_ptr().cast(), 4, u.as_ptr()), fmi2OK, "{:?}", h.log.take());
         assert_eq!(fmi2DoStep(h.c, t, STEP, fmi2True), fmi2OK, "{:?}", h.log.take());
         let mut y = [0.0; 14];
-        assert_eq!(fmi2GetReal(h.c, OUTPUT_VRS.as_ptr(), 14, y.as_mut_ptr()), fmi2OK);
+        assert_eq!(fmi2GetReal(h.c, OUTPUT_VRS.as_ptr().cast(), 14, y.as_mut_ptr()), fmi2OK);
         rows.push(y);
     }
     rows

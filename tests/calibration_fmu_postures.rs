@@ -29,11 +29,11 @@ const STEPS_PER_SAMPLE: usize = 4;
 /// when `feet_on_seat`, else on a still floor).
 fn initialised_subject(log: &Log, posture: i32, feet_on_seat: bool, mass_kg: f64, height_m: f64) -> fmi2Component {
     let c = common::instantiate_fmu(log, GUID);
-    assert_eq!(fmi2SetInteger(c, &vr::POSTURE, 1, &posture), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetInteger(c, &vr::POSTURE.get(), 1, &posture), fmi2Status::fmi2OK);
     let feet = if feet_on_seat { fmi2True } else { fmi2False };
-    assert_eq!(fmi2SetBoolean(c, &vr::FEET_ON_SEAT, 1, &feet), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetBoolean(c, &vr::FEET_ON_SEAT.get(), 1, &feet), fmi2Status::fmi2OK);
     for (r, v) in [(vr::BODY_MASS, mass_kg), (vr::BODY_HEIGHT, height_m)] {
-        assert_eq!(fmi2SetReal(c, &r, 1, &v), fmi2Status::fmi2OK, "{:?}", log.take());
+        assert_eq!(fmi2SetReal(c, &r.get(), 1, &v), fmi2Status::fmi2OK, "{:?}", log.take());
     }
     assert_eq!(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
     assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
@@ -54,16 +54,16 @@ fn fmu_record(posture: i32, feet_on_seat: bool, mass_kg: f64, height_m: f64, sea
     let mut y = [0.0; 2];
     let (mut fz, mut head) = (Vec::with_capacity(seat_az.len()), Vec::with_capacity(seat_az.len()));
     let mut read = |fz: &mut Vec<f64>, head: &mut Vec<f64>| {
-        assert_eq!(fmi2GetReal(c, outputs.as_ptr(), 2, y.as_mut_ptr()), fmi2Status::fmi2OK);
+        assert_eq!(fmi2GetReal(c, outputs.as_ptr().cast(), 2, y.as_mut_ptr()), fmi2Status::fmi2OK);
         fz.push(y[0]);
         head.push(y[1]);
     };
     for k in 0..seat_az.len() {
-        assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ, 1, &seat_az[k]), fmi2Status::fmi2OK);
+        assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ.get(), 1, &seat_az[k]), fmi2Status::fmi2OK);
         if !held {
             read(&mut fz, &mut head);
             let slope = (seat_az.get(k + 1).copied().unwrap_or(seat_az[k]) - seat_az[k]) * fs;
-            assert_eq!(fmi2SetRealInputDerivatives(c, &vr::SEAT_AZ, 1, &1, &slope), fmi2Status::fmi2OK);
+            assert_eq!(fmi2SetRealInputDerivatives(c, &vr::SEAT_AZ.get(), 1, &1, &slope), fmi2Status::fmi2OK);
         }
         assert_eq!(fmi2DoStep(c, k as f64 * h, h, fmi2True), fmi2Status::fmi2OK, "{:?}", log.take());
         if held {

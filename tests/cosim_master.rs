@@ -1,6 +1,7 @@
 //! The co-simulation master (`cosim::master`) against hand-written exchanges of two small
 //! discrete models, its errors, and the connection tables of the repository.
 
+use seated_human::cosim::ValueReference;
 use seated_human::cosim::master::{
     ConnectionTable, Exchange, Master, MasterError, ModelInstance, Participant, Scheme, Signal,
 };
@@ -16,8 +17,8 @@ struct Lag {
     slope: f64,
 }
 
-const U: u32 = 0;
-const Y: u32 = 1;
+const U: ValueReference = ValueReference::new(0);
+const Y: ValueReference = ValueReference::new(1);
 
 impl Lag {
     fn new(time_constant_s: f64, feedthrough: f64, x: f64) -> Lag {
@@ -37,7 +38,7 @@ impl Lag {
 }
 
 impl Participant for Lag {
-    fn value_reference(&self, variable: &str) -> Option<u32> {
+    fn value_reference(&self, variable: &str) -> Option<ValueReference> {
         match variable {
             "u" => Some(U),
             "y" => Some(Y),
@@ -45,7 +46,7 @@ impl Participant for Lag {
         }
     }
 
-    fn set_reals(&mut self, value_references: &[u32], values: &[f64]) -> Result<(), ModelError> {
+    fn set_reals(&mut self, value_references: &[ValueReference], values: &[f64]) -> Result<(), ModelError> {
         for (r, v) in value_references.iter().zip(values) {
             match *r {
                 U => self.u = *v,
@@ -55,7 +56,7 @@ impl Participant for Lag {
         Ok(())
     }
 
-    fn get_reals(&mut self, value_references: &[u32], values: &mut [f64]) -> Result<(), ModelError> {
+    fn get_reals(&mut self, value_references: &[ValueReference], values: &mut [f64]) -> Result<(), ModelError> {
         for (r, v) in value_references.iter().zip(values) {
             *v = if *r == Y { self.output() } else { self.u };
         }
@@ -74,7 +75,7 @@ impl Participant for Lag {
         true
     }
 
-    fn set_first_derivatives(&mut self, _value_references: &[u32], derivatives: &[f64]) -> Result<(), ModelError> {
+    fn set_first_derivatives(&mut self, _value_references: &[ValueReference], derivatives: &[f64]) -> Result<(), ModelError> {
         self.slope = derivatives[0];
         Ok(())
     }

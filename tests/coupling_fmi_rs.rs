@@ -16,7 +16,7 @@ use fmi_rs::fmi2::types::fmi2Status;
 use fmi_rs::fmi2::{CS, FMU2};
 use fmi_rs::model_description::fmi2::ModelDescription;
 use seated_human::cosim::master::{ConnectionTable, Master, Participant, Scheme};
-use seated_human::cosim::ModelError;
+use seated_human::cosim::{ModelError, ValueReference};
 use seated_human::studies::coupled::{cosimulate, monolithic, recorded_signals, relative_rms_error, Trajectory, RECORDED};
 use seated_human::models::seat_vehicle::SeatVehicleParameters;
 use seated_human::models::seated_human::SeatedHumanParameters;
@@ -69,14 +69,14 @@ fn status(status: fmi2Status, call: &str) -> Result<(), ModelError> {
 }
 
 impl Participant for Slave {
-    fn value_reference(&self, variable: &str) -> Option<u32> {
-        self.md.variable_by_name(variable).ok().map(|v| v.valueReference)
+    fn value_reference(&self, variable: &str) -> Option<ValueReference> {
+        self.md.variable_by_name(variable).ok().map(|v| ValueReference::new(v.valueReference))
     }
-    fn set_reals(&mut self, value_references: &[u32], values: &[f64]) -> Result<(), ModelError> {
-        status(self.fmu.setReal(value_references, values), "fmi2SetReal")
+    fn set_reals(&mut self, value_references: &[ValueReference], values: &[f64]) -> Result<(), ModelError> {
+        status(self.fmu.setReal(ValueReference::as_raw_slice(value_references), values), "fmi2SetReal")
     }
-    fn get_reals(&mut self, value_references: &[u32], values: &mut [f64]) -> Result<(), ModelError> {
-        status(self.fmu.getReal(value_references, values), "fmi2GetReal")
+    fn get_reals(&mut self, value_references: &[ValueReference], values: &mut [f64]) -> Result<(), ModelError> {
+        status(self.fmu.getReal(ValueReference::as_raw_slice(value_references), values), "fmi2GetReal")
     }
     fn do_step(&mut self, current_time_s: f64, step_size_s: f64) -> Result<(), ModelError> {
         status(self.fmu.doStep(current_time_s, step_size_s, 1), "fmi2DoStep")

@@ -8,6 +8,7 @@
 mod common;
 
 use common::{initialized_fmu, instantiate_fmu, Log};
+use seated_human::cosim::ValueReference;
 use seated_human::cosim::generated::seated_human::{vr, DESCRIPTION, GUID};
 use seated_human::cosim::linear_derivatives::feedthrough;
 use seated_human::cosim::registry;
@@ -36,20 +37,20 @@ fn declares_directional_derivatives(identifier: &str) -> bool {
     }
 }
 
-fn signals(description: &ModelDescription, causality: Causality) -> Vec<u32> {
+fn signals(description: &ModelDescription, causality: Causality) -> Vec<ValueReference> {
     description.variables.iter().filter(|v| v.causality == causality && v.value_type == ValueType::Real).map(|v| v.value_reference).collect()
 }
 
-fn derivative(c: fmi2Component, unknowns: &[u32], knowns: &[u32], dv_known: &[f64]) -> Vec<f64> {
+fn derivative(c: fmi2Component, unknowns: &[ValueReference], knowns: &[ValueReference], dv_known: &[f64]) -> Vec<f64> {
     let mut out = vec![f64::NAN; unknowns.len()];
-    let status = fmi2GetDirectionalDerivative(c, unknowns.as_ptr(), unknowns.len(), knowns.as_ptr(), knowns.len(), dv_known.as_ptr(), out.as_mut_ptr());
+    let status = fmi2GetDirectionalDerivative(c, unknowns.as_ptr().cast(), unknowns.len(), knowns.as_ptr().cast(), knowns.len(), dv_known.as_ptr(), out.as_mut_ptr());
     assert_eq!(status, fmi2OK);
     out
 }
 
 /// ∂outputs/∂input by a central difference through fmi2SetReal/fmi2GetReal; the input is
 /// restored afterwards.
-fn central_difference(c: fmi2Component, outputs: &[u32], input: u32) -> Vec<f64> {
+fn central_difference(c: fmi2Component, outputs: &[ValueReference], input: ValueReference) -> Vec<f64> {
     let u = common::get_real(c, input);
     let delta = 1e-3 * u.abs().max(1.0);
     assert_eq!(common::set_real(c, input, u + delta), fmi2OK);
@@ -62,7 +63,7 @@ fn central_difference(c: fmi2Component, outputs: &[u32], input: u32) -> Vec<f64>
 
 /// Drives the inputs with distinct non-zero values for `steps` steps of 1 ms, so that the
 /// state (and a nonlinear element's deflection) is away from rest.
-fn drive(c: fmi2Component, inputs: &[u32], amplitude: f64, steps: usize) {
+fn drive(c: fmi2Component, inputs: &[ValueReference], amplitude: f64, steps: usize) {
     for k in 0..steps {
         let t = k as f64 * 1e-3;
         for (i, &r) in inputs.iter().enumerate() {
@@ -126,7 +127,7 @@ fn linear_entries_are_those_of_d_by_value_reference() {
     }
     assert_eq!(feedthrough(&definition, vr::L5S1_FC, vr::BODY_MASS), None);
     assert_eq!(feedthrough(&definition, vr::SEAT_AZ, vr::SEAT_AZ), None);
-    assert_eq!(feedthrough(&definition, 99_999, vr::SEAT_AZ), None);
+    assert_eq!(feedthrough(&definition, ValueReference::new(99_999), vr::SEAT_AZ), None);
 }
 
 #[test]
@@ -148,7 +149,7 @@ fn derivatives_equal_central_differences_for_every_fmu_that_declares_them() {
         } else {
             let outputs = signals(description, Causality::Output);
             let mut out = [UNTOUCHED];
-            let status = fmi2GetDirectionalDerivative(c, &outputs[0], 1, &inputs[0], 1, &1.0, out.as_mut_ptr());
+            let status = fmi2GetDirectionalDerivative(c, &outputs[0].get(), 1, &inputs[0].get(), 1, &1.0, out.as_mut_ptr());
             assert_eq!(status, fmi2Error, "{identifier} declares no directional derivatives but gave one");
             assert!(log.has(fmi2Error, "providesDirectionalDerivative=\"false\""), "{identifier}");
             assert_eq!(out, [UNTOUCHED]);
@@ -218,26 +219,26 @@ fn wrong_arguments_are_refused_and_nothing_is_written() {
     let known = [vr::SEAT_AZ, vr::FLOOR_AZ];
     let outputs = [vr::FEET_FZ, vr::PELVIS_AZ];
     // The first entry is fine, the second is not: the first slot stays untouched too.
-    let cases: [(&[u32], &[u32], String); 7] = [
+    let cases: [(&[ValueReference], &[ValueReference], String); 7] = [
         (&[vr::FEET_FZ, vr::BODY_MASS], &known, format!("value reference {} (body_mass) is not an output", vr::BODY_MASS)),
         (&[vr::FEET_FZ, vr::SEAT_AZ], &known, format!("value reference {} (seat_az) is not an output", vr::SEAT_AZ)),
         (&[vr::TOTAL_MASS], &known, format!("value reference {} (total_mass) is not an output", vr::TOTAL_MASS)),
-        (&[vr::FEET_FZ, 99_999], &known, "unknown value reference 99999 in vUnknown_ref".into()),
+        (&[vr::FEET_FZ, ValueReference::new(99_999)], &known, "unknown value reference 99999 in vUnknown_ref".into()),
         (&outputs, &[vr::SEAT_AZ, vr::L5S1_FC], format!("value reference {} (L5S1_Fc) is not a Real input", vr::L5S1_FC)),
         (&outputs, &[vr::BODY_MASS], format!("value reference {} (body_mass) is not a Real input", vr::BODY_MASS)),
-        (&outputs, &[vr::SEAT_AZ, 4242], "unknown value reference 4242 in vKnown_ref".into()),
+        (&outputs, &[vr::SEAT_AZ, ValueReference::new(4242)], "unknown value reference 4242 in vKnown_ref".into()),
     ];
     for (unknowns, knowns, expected) in &cases {
-        assert_refused(unknowns.as_ptr(), unknowns.len(), knowns.as_ptr(), knowns.len(), dv.as_ptr(), expected);
+        assert_refused(unknowns.as_ptr().cast(), unknowns.len(), knowns.as_ptr().cast(), knowns.len(), dv.as_ptr(), expected);
     }
 
-    assert_refused(null(), 2, known.as_ptr(), 2, dv.as_ptr(), "vUnknown_ref is NULL");
-    assert_refused(outputs.as_ptr(), 2, null(), 2, dv.as_ptr(), "vKnown_ref is NULL");
-    assert_refused(outputs.as_ptr(), 2, known.as_ptr(), 2, null(), "dvKnown is NULL");
+    assert_refused(null(), 2, known.as_ptr().cast(), 2, dv.as_ptr(), "vUnknown_ref is NULL");
+    assert_refused(outputs.as_ptr().cast(), 2, null(), 2, dv.as_ptr(), "vKnown_ref is NULL");
+    assert_refused(outputs.as_ptr().cast(), 2, known.as_ptr().cast(), 2, null(), "dvKnown is NULL");
 
     let log = Log::default();
     let c = initialized_fmu(&log, GUID, &[]);
-    let status = fmi2GetDirectionalDerivative(c, outputs.as_ptr(), 2, known.as_ptr(), 2, dv.as_ptr(), null_mut());
+    let status = fmi2GetDirectionalDerivative(c, outputs.as_ptr().cast(), 2, known.as_ptr().cast(), 2, dv.as_ptr(), null_mut());
     assert_eq!(status, fmi2Error);
     assert!(log.has(fmi2Error, "dvUnknown is NULL"));
     fmi2FreeInstance(c);
@@ -253,7 +254,7 @@ fn a_call_before_initialization_is_refused() {
     let log = Log::default();
     let c = instantiate_fmu(&log, GUID);
     let mut out = [UNTOUCHED];
-    let status = fmi2GetDirectionalDerivative(c, &vr::FEET_FZ, 1, &vr::FLOOR_AZ, 1, &1.0, out.as_mut_ptr());
+    let status = fmi2GetDirectionalDerivative(c, &vr::FEET_FZ.get(), 1, &vr::FLOOR_AZ.get(), 1, &1.0, out.as_mut_ptr());
     assert_eq!(status, fmi2Error);
     assert!(log.has(fmi2Error, "not allowed in state instantiated"));
     assert_eq!(out, [UNTOUCHED]);

@@ -90,11 +90,11 @@ fn unknown_value_reference_and_type_mismatch_name_the_reference() {
 
     let c2 = initialized(&log);
     let mut integer = 0;
-    assert_eq!(fmi2GetInteger(c2, &vr::X, 1, &mut integer), fmi2Error);
+    assert_eq!(fmi2GetInteger(c2, &vr::X.get(), 1, &mut integer), fmi2Error);
     assert!(log.has(fmi2Error, "value reference 300 (x) is Real, not Integer"));
 
     let c3 = initialized(&log);
-    assert_eq!(fmi2SetBoolean(c3, &vr::FORCE, 1, &fmi2True), fmi2Error);
+    assert_eq!(fmi2SetBoolean(c3, &vr::FORCE.get(), 1, &fmi2True), fmi2Error);
     assert!(log.has(fmi2Error, "value reference 200 (force) is Real, not Boolean"));
     for c in [c, c2, c3] {
         fmi2FreeInstance(c);
@@ -106,7 +106,7 @@ fn null_buffers_are_errors_unless_nothing_is_transferred() {
     let log = Log::default();
     let c = initialized(&log);
     assert_eq!(fmi2GetReal(c, std::ptr::null(), 0, std::ptr::null_mut()), fmi2OK);
-    assert_eq!(fmi2GetReal(c, &vr::X, 1, std::ptr::null_mut()), fmi2Error);
+    assert_eq!(fmi2GetReal(c, &vr::X.get(), 1, std::ptr::null_mut()), fmi2Error);
     assert!(log.has(fmi2Error, "argument value is NULL"));
     fmi2FreeInstance(c);
 
@@ -121,13 +121,13 @@ fn null_buffers_are_errors_unless_nothing_is_transferred() {
     fmi2FreeInstance(c);
 
     let c = initialized(&log);
-    assert_eq!(fmi2SetString(c, &vr::LABEL, 1, &std::ptr::null()), fmi2Error);
+    assert_eq!(fmi2SetString(c, &vr::LABEL.get(), 1, &std::ptr::null()), fmi2Error);
     assert!(log.has(fmi2Error, "argument value[i] is NULL"));
     fmi2FreeInstance(c);
 
     // Functions taking a component refuse NULL without crashing.
     let mut x = 0.0;
-    assert_eq!(fmi2GetReal(std::ptr::null_mut(), &vr::X, 1, &mut x), fmi2Error);
+    assert_eq!(fmi2GetReal(std::ptr::null_mut(), &vr::X.get(), 1, &mut x), fmi2Error);
     assert_eq!(fmi2DoStep(std::ptr::null_mut(), 0.0, 0.1, fmi2True), fmi2Error);
 }
 
@@ -154,7 +154,7 @@ fn non_finite_and_out_of_range_values_are_refused_and_not_stored() {
     // All-or-nothing: a bad element leaves the good ones unset.
     let c = initialized(&log);
     let references = [vr::DAMPING, vr::FORCE];
-    assert_eq!(fmi2SetReal(c, references.as_ptr(), 2, [2.0, f64::NAN].as_ptr()), fmi2Error);
+    assert_eq!(fmi2SetReal(c, references.as_ptr().cast(), 2, [2.0, f64::NAN].as_ptr()), fmi2Error);
     assert_eq!(get_real(c, vr::DAMPING), 0.5);
     fmi2FreeInstance(c);
 }
@@ -326,12 +326,12 @@ fn unsupported_functions_return_errors_with_messages() {
     let log = Log::default();
     let c = initialized(&log);
     let mut out = 0.0;
-    assert_eq!(fmi2GetDirectionalDerivative(c, &vr::X, 1, &vr::FORCE, 1, &1.0, &mut out), fmi2Error);
+    assert_eq!(fmi2GetDirectionalDerivative(c, &vr::X.get(), 1, &vr::FORCE.get(), 1, &1.0, &mut out), fmi2Error);
     assert!(log.has(fmi2Error, "not supported"));
     fmi2FreeInstance(c);
 
     let c = initialized(&log);
-    assert_eq!(fmi2GetRealOutputDerivatives(c, &vr::X, 1, &1, &mut out), fmi2Error);
+    assert_eq!(fmi2GetRealOutputDerivatives(c, &vr::X.get(), 1, &1, &mut out), fmi2Error);
     assert!(log.has(fmi2Error, "maxOutputDerivativeOrder"));
     fmi2FreeInstance(c);
 
@@ -369,15 +369,15 @@ fn status_functions() {
 fn input_derivatives_orders_and_targets() {
     let log = Log::default();
     let c = initialized(&log);
-    assert_eq!(fmi2SetRealInputDerivatives(c, &vr::FORCE, 1, &1, &2.0), fmi2OK);
-    assert_eq!(fmi2SetRealInputDerivatives(c, &vr::FORCE, 1, &2, &-1.0), fmi2OK);
+    assert_eq!(fmi2SetRealInputDerivatives(c, &vr::FORCE.get(), 1, &1, &2.0), fmi2OK);
+    assert_eq!(fmi2SetRealInputDerivatives(c, &vr::FORCE.get(), 1, &2, &-1.0), fmi2OK);
     assert_eq!(fmi2DoStep(c, 0.0, 0.1, fmi2True), fmi2OK);
-    assert_eq!(fmi2SetRealInputDerivatives(c, &vr::FORCE, 1, &3, &1.0), fmi2Error);
+    assert_eq!(fmi2SetRealInputDerivatives(c, &vr::FORCE.get(), 1, &3, &1.0), fmi2Error);
     assert!(log.has(fmi2Error, "only orders 1 and 2"));
     fmi2FreeInstance(c);
 
     let c = initialized(&log);
-    assert_eq!(fmi2SetRealInputDerivatives(c, &vr::STIFFNESS, 1, &1, &1.0), fmi2Error);
+    assert_eq!(fmi2SetRealInputDerivatives(c, &vr::STIFFNESS.get(), 1, &1, &1.0), fmi2Error);
     assert!(log.has(fmi2Error, "value reference 2 (stiffness) is not a Real input"));
     fmi2FreeInstance(c);
 
@@ -385,14 +385,14 @@ fn input_derivatives_orders_and_targets() {
     // the end of a longer run of small steps would; without derivatives it does not.
     let with_derivative = initialized(&log);
     let without = initialized(&log);
-    assert_eq!(fmi2SetRealInputDerivatives(with_derivative, &vr::FORCE, 1, &1, &100.0), fmi2OK);
+    assert_eq!(fmi2SetRealInputDerivatives(with_derivative, &vr::FORCE.get(), 1, &1, &100.0), fmi2OK);
     assert_eq!(fmi2DoStep(with_derivative, 0.0, 0.1, fmi2True), fmi2OK);
     assert_eq!(fmi2DoStep(without, 0.0, 0.1, fmi2True), fmi2OK);
     assert_ne!(get_real(with_derivative, vr::X), get_real(without, vr::X));
     // Setting the input's value forgets its derivative.
-    assert_eq!(fmi2SetRealInputDerivatives(with_derivative, &vr::FORCE, 1, &1, &100.0), fmi2OK);
+    assert_eq!(fmi2SetRealInputDerivatives(with_derivative, &vr::FORCE.get(), 1, &1, &100.0), fmi2OK);
     assert_eq!(set_real(with_derivative, vr::FORCE, 0.0), fmi2OK);
-    assert_eq!(fmi2SetRealInputDerivatives(with_derivative, &vr::FORCE, 1, &1, &0.0), fmi2OK);
+    assert_eq!(fmi2SetRealInputDerivatives(with_derivative, &vr::FORCE.get(), 1, &1, &0.0), fmi2OK);
     fmi2FreeInstance(with_derivative);
     fmi2FreeInstance(without);
 }
@@ -402,18 +402,18 @@ fn strings_booleans_and_enumerations_round_trip() {
     let log = Log::default();
     let c = instantiate(&log);
     let text = CString::new("Feder ü").unwrap();
-    assert_eq!(fmi2SetString(c, &vr::LABEL, 1, &text.as_ptr()), fmi2OK);
-    assert_eq!(fmi2SetBoolean(c, &vr::USE_INPUT_DERIVATIVES, 1, &fmi2False), fmi2OK);
+    assert_eq!(fmi2SetString(c, &vr::LABEL.get(), 1, &text.as_ptr()), fmi2OK);
+    assert_eq!(fmi2SetBoolean(c, &vr::USE_INPUT_DERIVATIVES.get(), 1, &fmi2False), fmi2OK);
     assert_eq!(set_integer(c, vr::FAULT, 0), fmi2OK);
     assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
     let mut out: fmi2String = std::ptr::null();
-    assert_eq!(fmi2GetString(c, &vr::LABEL, 1, &mut out), fmi2OK);
+    assert_eq!(fmi2GetString(c, &vr::LABEL.get(), 1, &mut out), fmi2OK);
     assert_eq!(unsafe { CStr::from_ptr(out) }.to_str().unwrap(), "Feder ü");
     let mut flag = fmi2True;
-    assert_eq!(fmi2GetBoolean(c, &vr::USE_INPUT_DERIVATIVES, 1, &mut flag), fmi2OK);
+    assert_eq!(fmi2GetBoolean(c, &vr::USE_INPUT_DERIVATIVES.get(), 1, &mut flag), fmi2OK);
     assert_eq!(flag, fmi2False);
     let mut fault = -1;
-    assert_eq!(fmi2GetInteger(c, &vr::FAULT, 1, &mut fault), fmi2OK);
+    assert_eq!(fmi2GetInteger(c, &vr::FAULT.get(), 1, &mut fault), fmi2OK);
     assert_eq!(fault, 0);
     fmi2FreeInstance(c);
 }

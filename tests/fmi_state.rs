@@ -15,7 +15,7 @@ fn run_steps(c: fmi2Component, from: f64, steps: usize, h: f64) -> f64 {
     let mut t = from;
     for i in 0..steps {
         assert_eq!(set_real(c, vr::FORCE, (i as f64 * 0.37).sin()), fmi2OK);
-        assert_eq!(fmi2SetRealInputDerivatives(c, &vr::FORCE, 1, &1, &0.3), fmi2OK);
+        assert_eq!(fmi2SetRealInputDerivatives(c, &vr::FORCE.get(), 1, &1, &0.3), fmi2OK);
         assert_eq!(fmi2DoStep(c, t, h, fmi2True), fmi2OK);
         t += h;
     }

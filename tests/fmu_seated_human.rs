@@ -4,6 +4,7 @@
 mod common;
 
 use common::{callbacks, Log};
+use seated_human::cosim::ValueReference;
 use seated_human::cosim::generated::seated_human::{vr, DESCRIPTION, GUID};
 use seated_human::fmi::types::*;
 use seated_human::fmi::*;
@@ -19,11 +20,11 @@ fn initialized(log: &Log, mass_kg: f64) -> fmi2Component {
     common::initialized_fmu(log, GUID, &[(vr::BODY_MASS, mass_kg)])
 }
 
-fn get(c: fmi2Component, r: u32) -> f64 {
+fn get(c: fmi2Component, r: ValueReference) -> f64 {
     common::get_real(c, r)
 }
 
-const OUT: [u32; 14] = [
+const OUT: [ValueReference; 14] = [
     vr::L3L4_FC, vr::L3L4_FS, vr::L4L5_FC, vr::L4L5_FS, vr::L5S1_FC, vr::L5S1_FS, vr::SEAT_FX, vr::SEAT_FZ, vr::FEET_FX,
     vr::FEET_FZ, vr::HEAD_AX, vr::HEAD_AZ, vr::PELVIS_AZ, vr::TORSO_AZ,
 ];
@@ -60,7 +61,7 @@ fn state_snapshots_and_serialization_round_trip_bit_exactly() {
     let step = |c, t: &mut f64, n: usize| {
         for k in 0..n {
             let a = (2.0 * std::f64::consts::PI * 4.0 * *t).sin() + 0.1 * k as f64 % 0.3;
-            assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ, 1, &a), fmi2Status::fmi2OK);
+            assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ.get(), 1, &a), fmi2Status::fmi2OK);
             assert_eq!(fmi2DoStep(c, *t, 1e-3, fmi2True), fmi2Status::fmi2OK);
             *t += 1e-3;
         }
@@ -104,7 +105,7 @@ fn two_instances_with_different_parameters_do_not_interfere() {
     for _ in 0..500 {
         let a = (2.0 * std::f64::consts::PI * 3.0 * t).sin();
         for c in [light, heavy, alone] {
-            assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ, 1, &a), fmi2Status::fmi2OK);
+            assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ.get(), 1, &a), fmi2Status::fmi2OK);
         }
         assert_eq!(fmi2DoStep(light, t, 1e-3, fmi2True), fmi2Status::fmi2OK);
         assert_eq!(fmi2DoStep(heavy, t, 1e-3, fmi2True), fmi2Status::fmi2OK);
@@ -129,19 +130,19 @@ fn absurd_parameters_and_illegal_calls_are_refused_with_a_message() {
 
     let c = instantiate(&log);
     let height = 2.5;
-    assert_eq!(fmi2SetReal(c, &vr::BODY_HEIGHT, 1, &height), fmi2Status::fmi2Error);
+    assert_eq!(fmi2SetReal(c, &vr::BODY_HEIGHT.get(), 1, &height), fmi2Status::fmi2Error);
     assert!(log.take().iter().any(|m| m.text.contains("body_height")));
     fmi2FreeInstance(c);
 
     let c = instantiate(&log);
     let mass = -5.0;
-    assert_ne!(fmi2SetReal(c, &vr::BODY_MASS, 1, &mass), fmi2Status::fmi2OK);
+    assert_ne!(fmi2SetReal(c, &vr::BODY_MASS.get(), 1, &mass), fmi2Status::fmi2OK);
     assert!(log.take().iter().any(|m| m.text.contains("body_mass")));
     fmi2FreeInstance(c);
 
     let c = initialized(&log, 82.0);
     let nan = f64::NAN;
-    assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ, 1, &nan), fmi2Status::fmi2Error);
+    assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ.get(), 1, &nan), fmi2Status::fmi2Error);
     assert!(log.take().iter().any(|m| m.status == fmi2Status::fmi2Error));
     fmi2FreeInstance(c);
 }
@@ -167,7 +168,7 @@ fn declared_output_dependencies_match_the_feedthrough_of_the_model() {
         let d = &m.state_space.d;
         for (row, &out_vr) in OUT.iter().enumerate() {
             let declared = DESCRIPTION.outputs.iter().find(|o| o.output == out_vr).expect("output in ModelStructure");
-            let deps: Vec<u32> = declared.depends_on.map(|d| d.to_vec()).unwrap_or_else(|| input_vrs.to_vec());
+            let deps: Vec<ValueReference> = declared.depends_on.map(|d| d.to_vec()).unwrap_or_else(|| input_vrs.to_vec());
             let scale = d.row(row).amax().max(1.0);
             for (col, in_vr) in input_vrs.iter().enumerate() {
                 if d[(row, col)].abs() > 1e-9 * scale {
@@ -204,7 +205,7 @@ fn a_parameter_file_in_the_resources_replaces_the_parameters() {
     let c = instantiate_at(&log, &dir);
     let file = CString::new("calibrated.json").unwrap();
     let files = [file.as_ptr()];
-    assert_eq!(fmi2SetString(c, &vr::PARAMETER_FILE, 1, files.as_ptr()), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetString(c, &vr::PARAMETER_FILE.get(), 1, files.as_ptr()), fmi2Status::fmi2OK);
     assert_eq!(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
     assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
     assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK, "{:?}", log.take());
@@ -216,14 +217,14 @@ fn a_parameter_file_in_the_resources_replaces_the_parameters() {
     assert_eq!(get(c, vr::MODE3_F), expected.modes[i].frequency_hz);
     // With a parameter file, single tunable parameters are refused, not silently ignored.
     let k = 70_000.0;
-    assert_eq!(fmi2SetReal(c, &vr::PELVIS_SEAT_AXIAL_STIFFNESS, 1, &k), fmi2Status::fmi2Error);
+    assert_eq!(fmi2SetReal(c, &vr::PELVIS_SEAT_AXIAL_STIFFNESS.get(), 1, &k), fmi2Status::fmi2Error);
     assert!(log.take().iter().any(|m| m.text.contains("parameter_file")));
     fmi2FreeInstance(c);
 
     let c = instantiate_at(&log, &dir);
     let file = CString::new("broken.json").unwrap();
     let files = [file.as_ptr()];
-    assert_eq!(fmi2SetString(c, &vr::PARAMETER_FILE, 1, files.as_ptr()), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetString(c, &vr::PARAMETER_FILE.get(), 1, files.as_ptr()), fmi2Status::fmi2OK);
     assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
     assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2Error);
     let messages = log.take();
@@ -238,8 +239,8 @@ fn the_seat_cushion_parameters_reach_the_model() {
     let log = Log::default();
     let c = instantiate(&log);
     let (kc, cc) = (1.2e5, 600.0);
-    assert_eq!(fmi2SetReal(c, &vr::CUSHION_STIFFNESS, 1, &kc), fmi2Status::fmi2OK);
-    assert_eq!(fmi2SetReal(c, &vr::CUSHION_DAMPING, 1, &cc), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetReal(c, &vr::CUSHION_STIFFNESS.get(), 1, &kc), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetReal(c, &vr::CUSHION_DAMPING.get(), 1, &cc), fmi2Status::fmi2OK);
     assert_eq!(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
     assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
     assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK, "{:?}", log.take());
@@ -256,7 +257,7 @@ fn the_seat_cushion_parameters_reach_the_model() {
     for i in 0..3000 {
         let t = i as f64 * h;
         a = (2.0 * std::f64::consts::PI * 4.5 * t).sin();
-        assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ, 1, &a), fmi2Status::fmi2OK);
+        assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ.get(), 1, &a), fmi2Status::fmi2OK);
         assert_eq!(fmi2DoStep(c, t, h, fmi2True), fmi2Status::fmi2OK);
         with.step_zero_order_hold(&[0.0, a, 0.0, 0.0], h).unwrap();
         without.step_zero_order_hold(&[0.0, a, 0.0, 0.0], h).unwrap();
@@ -302,7 +303,7 @@ fn the_seat_cushion_mass_reaches_the_model() {
     for i in 0..3000 {
         let t = i as f64 * h;
         u[1] = (2.0 * std::f64::consts::PI * 9.0 * t).sin();
-        assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ, 1, &u[1]), fmi2Status::fmi2OK);
+        assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ.get(), 1, &u[1]), fmi2Status::fmi2OK);
         assert_eq!(fmi2DoStep(c, t, h, fmi2True), fmi2Status::fmi2OK);
         with.step_zero_order_hold(&u, h).unwrap();
         without.step_zero_order_hold(&u, h).unwrap();
@@ -321,13 +322,13 @@ fn the_seat_cushion_mass_reaches_the_model() {
 
     let c = instantiate(&log);
     let negative = -1.0;
-    assert_ne!(fmi2SetReal(c, &vr::CUSHION_MASS, 1, &negative), fmi2Status::fmi2OK);
+    assert_ne!(fmi2SetReal(c, &vr::CUSHION_MASS.get(), 1, &negative), fmi2Status::fmi2OK);
     let messages = log.take();
     assert!(messages.iter().any(|m| m.text.contains("cushion_mass")), "{messages:?}");
     fmi2FreeInstance(c);
     // A mass without the cushion it rides on: refused when the model is built.
     let c = instantiate(&log);
-    assert_eq!(fmi2SetReal(c, &vr::CUSHION_MASS, 1, &mc), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetReal(c, &vr::CUSHION_MASS.get(), 1, &mc), fmi2Status::fmi2OK);
     assert_eq!(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
     assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
     assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2Error);
@@ -365,7 +366,7 @@ fn the_pelvis_tissue_parameter_reaches_the_model() {
     for i in 0..600 {
         let t = i as f64 * h;
         u[1] = 2.0 * std::f64::consts::SQRT_2 * (2.0 * std::f64::consts::PI * 4.0 * t).sin();
-        assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ, 1, &u[1]), fmi2Status::fmi2OK);
+        assert_eq!(fmi2SetReal(c, &vr::SEAT_AZ.get(), 1, &u[1]), fmi2Status::fmi2OK);
         assert_eq!(fmi2DoStep(c, t, h, fmi2True), fmi2Status::fmi2OK);
         with.step(&u, &[0.0; 4], &[0.0; 4], h).unwrap();
         without.step(&u, &[0.0; 4], &[0.0; 4], h).unwrap();
@@ -385,7 +386,7 @@ fn the_pelvis_tissue_parameter_reaches_the_model() {
     let log = Log::default();
     let c = instantiate(&log);
     let absurd = 1.0e6;
-    assert_ne!(fmi2SetReal(c, &vr::PELVIS_TISSUE_SOFTENING, 1, &absurd), fmi2Status::fmi2OK);
+    assert_ne!(fmi2SetReal(c, &vr::PELVIS_TISSUE_SOFTENING.get(), 1, &absurd), fmi2Status::fmi2OK);
     let messages = log.take();
     assert!(messages.iter().any(|m| m.text.contains("pelvis_tissue_softening")), "{messages:?}");
     fmi2FreeInstance(c);

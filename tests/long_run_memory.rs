@@ -51,9 +51,9 @@ fn rss_stays_flat_over_many_steps() {
     let mut run = |from: usize, to: usize| {
         for k in from..to {
             let u = input(3, k);
-            assert_eq!((api().fmi2SetReal)(c, INPUT_VRS.as_ptr(), 2, u.as_ptr()), fmi2OK);
+            assert_eq!((api().fmi2SetReal)(c, INPUT_VRS.as_ptr().cast(), 2, u.as_ptr()), fmi2OK);
             assert_eq!((api().fmi2DoStep)(c, k as f64 * STEP, STEP, fmi2True), fmi2OK);
-            assert_eq!((api().fmi2GetReal)(c, OUTPUT_VRS.as_ptr(), 14, y.as_mut_ptr()), fmi2OK);
+            assert_eq!((api().fmi2GetReal)(c, OUTPUT_VRS.as_ptr().cast(), 14, y.as_mut_ptr()), fmi2OK);
         }
     };
     // Warm up: the discretisation is computed and cached on the first step.

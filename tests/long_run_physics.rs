@@ -19,6 +19,7 @@ mod packaged;
 
 use common::{callbacks, Log};
 use nalgebra::{DMatrix, DVector};
+use seated_human::cosim::ValueReference;
 use seated_human::cosim::generated::seated_human::{vr, GUID};
 use seated_human::fmi::types::*;
 use seated_human::models::seated_human::{SeatedHuman, SeatedHumanParameters, OUTPUTS};
@@ -33,7 +34,7 @@ fn api() -> packaged::Api {
 }
 
 const STEP: f64 = 1e-3;
-const DISC_VRS: [u32; 6] = [vr::L3L4_FC, vr::L3L4_FS, vr::L4L5_FC, vr::L4L5_FS, vr::L5S1_FC, vr::L5S1_FS];
+const DISC_VRS: [ValueReference; 6] = [vr::L3L4_FC, vr::L3L4_FS, vr::L4L5_FC, vr::L4L5_FS, vr::L5S1_FC, vr::L5S1_FS];
 
 fn ride_seconds(full: f64, reduced: f64) -> f64 {
     std::env::var("RIDE_S").ok().and_then(|s| s.parse().ok()).unwrap_or(api().size(full, reduced))
@@ -94,7 +95,7 @@ fn after_a_long_random_ride_the_disc_forces_return_exactly_to_the_static_values(
     assert_eq!((api().fmi2ExitInitializationMode)(c), fmi2OK);
     let read = |c| {
         let mut y = [0.0; 6];
-        assert_eq!((api().fmi2GetReal)(c, DISC_VRS.as_ptr(), 6, y.as_mut_ptr()), fmi2OK);
+        assert_eq!((api().fmi2GetReal)(c, DISC_VRS.as_ptr().cast(), 6, y.as_mut_ptr()), fmi2OK);
         y
     };
     let static_forces = read(c);
@@ -108,7 +109,7 @@ fn after_a_long_random_ride_the_disc_forces_return_exactly_to_the_static_values(
         let u = if k < ride_steps { excitation.next() } else { [0.0; 2] };
         sum_sq[0] += u[0] * u[0];
         sum_sq[1] += u[1] * u[1];
-        assert_eq!((api().fmi2SetReal)(c, inputs.as_ptr(), 2, u.as_ptr()), fmi2OK);
+        assert_eq!((api().fmi2SetReal)(c, inputs.as_ptr().cast(), 2, u.as_ptr()), fmi2OK);
         assert_eq!((api().fmi2DoStep)(c, t, STEP, fmi2True), fmi2OK);
         t += STEP; // the master's accumulated time, as importers do
         if k % 16 == 0 || k + 1 == ride_steps {

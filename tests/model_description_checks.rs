@@ -153,8 +153,8 @@ fn the_generated_tables_match_the_contract() {
     use seated_human::cosim::generated::seated_human::{types, vr, DESCRIPTION, GUID, MODEL_IDENTIFIER};
     assert_eq!(MODEL_IDENTIFIER, "SeatedHuman");
     assert_eq!(DESCRIPTION.guid, GUID);
-    assert_eq!((vr::BODY_HEIGHT, vr::POSTURE, vr::FEET_ON_SEAT), (1, 3, 4));
-    assert_eq!((vr::SEAT_AZ, vr::L5S1_FC, vr::TORSO_AZ, vr::MODE8_F), (201, 304, 313, 118));
+    assert_eq!((vr::BODY_HEIGHT.get(), vr::POSTURE.get(), vr::FEET_ON_SEAT.get()), (1, 3, 4));
+    assert_eq!((vr::SEAT_AZ.get(), vr::L5S1_FC.get(), vr::TORSO_AZ.get(), vr::MODE8_F.get()), (201, 304, 313, 118));
     assert_eq!(types::POSTURE.item(2).unwrap().name, "bent_forward");
     let height = DESCRIPTION.variable(vr::BODY_HEIGHT).unwrap();
     assert_eq!((height.min, height.max, height.unit), (Some(1.4), Some(2.1), Some("m")));

@@ -1,5 +1,6 @@
 //! A step with a cached step size must not allocate (it runs inside fmi2DoStep), nor may
-//! fmi2GetDirectionalDerivative on a built model (a master may call it every step).
+//! fmi2GetDirectionalDerivative on a built model (a master may call it every step), nor the
+//! fmi2SetReal, fmi2DoStep, fmi2GetReal calls of a step after the first.
 
 mod common;
 
@@ -65,11 +66,39 @@ fn directional_derivative_does_not_allocate() {
     let (dv, mut out) = ([1.0, -1.0, 0.5, 2.0], [0.0; 4]);
     COUNTING.with(|c| c.set(true));
     for _ in 0..100 {
-        let status = fmi2GetDirectionalDerivative(c, unknowns.as_ptr(), 4, knowns.as_ptr(), 4, dv.as_ptr(), out.as_mut_ptr());
+        let status = fmi2GetDirectionalDerivative(c, unknowns.as_ptr().cast(), 4, knowns.as_ptr().cast(), 4, dv.as_ptr(), out.as_mut_ptr());
         assert_eq!(status, fmi2Status::fmi2OK);
     }
     COUNTING.with(|c| c.set(false));
     assert_eq!(ALLOCATIONS.with(|a| a.get()), 0);
     assert!(out[1] != 0.0, "{out:?}");
+    fmi2FreeInstance(c);
+}
+
+#[test]
+fn set_step_get_calls_do_not_allocate_after_the_first() {
+    use seated_human::cosim::generated::seated_human::{vr, GUID, OUTPUT_VRS};
+    use seated_human::fmi::{fmi2DoStep, fmi2FreeInstance, fmi2GetReal, fmi2SetReal, types::fmi2Status};
+    let log = common::Log::default();
+    let c = common::initialized_fmu(&log, GUID, &[]);
+    let inputs = [vr::SEAT_AX, vr::SEAT_AZ, vr::FLOOR_AX, vr::FLOOR_AZ].map(|r| r.get());
+    let outputs = OUTPUT_VRS.map(|r| r.get());
+    let (mut y, mut t) = ([0.0; OUTPUT_VRS.len()], 0.0);
+    let mut calls = |k: usize| {
+        let u = [0.1, 0.2 * (k % 5) as f64, 0.0, -0.1];
+        assert_eq!(fmi2SetReal(c, inputs.as_ptr(), inputs.len(), u.as_ptr()), fmi2Status::fmi2OK);
+        assert_eq!(fmi2DoStep(c, t, 1e-3, 1), fmi2Status::fmi2OK);
+        t += 1e-3;
+        assert_eq!(fmi2GetReal(c, &outputs[4], 1, &mut y[4]), fmi2Status::fmi2OK);
+        assert_eq!(fmi2GetReal(c, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()), fmi2Status::fmi2OK);
+    };
+    calls(0);
+    COUNTING.with(|c| c.set(true));
+    for k in 1..100 {
+        calls(k);
+    }
+    COUNTING.with(|c| c.set(false));
+    assert_eq!(ALLOCATIONS.with(|a| a.get()), 0);
+    assert!(y[4] > 100.0, "{y:?}");
     fmi2FreeInstance(c);
 }

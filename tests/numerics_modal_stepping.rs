@@ -4,6 +4,7 @@
 //! within 1e-10 of each output's dynamic range; the modal path is the one taken, except
 //! where the static-gain check sends a model to the dense path (SemiSupineHuman).
 
+use seated_human::cosim::ValueReference;
 use seated_human::cosim::bindings;
 use seated_human::cosim::generated::{seated_human as human, semi_supine_human, standing_human, suspended_driver};
 use seated_human::cosim::linear_fmu::LinearDefinition;
@@ -94,7 +95,7 @@ fn compare(definition: &LinearDefinition, mut modal: FeedbackSimulator, mut dens
         .fold((0.0, String::new()), |a, b| if b.0 > a.0 { b } else { a })
 }
 
-fn human_values(changes: &[(u32, Value)]) -> Values {
+fn human_values(changes: &[(ValueReference, Value)]) -> Values {
     let mut values = Values::new(&human::DESCRIPTION);
     for (vr, value) in changes {
         values.set(*vr, value.clone()).unwrap();
@@ -110,7 +111,7 @@ fn modal_steps_agree_with_dense_steps_on_every_linear_fmu() {
         let values = human_values(&[(human::vr::POSTURE, Value::Integer(posture))]);
         cases.push((format!("SeatedHuman posture {posture}"), bindings::seated_human::definition(&values, &context).unwrap()));
     }
-    let variants: [(&str, Vec<(u32, Value)>); 4] = [
+    let variants: [(&str, Vec<(ValueReference, Value)>); 4] = [
         ("feet on the seat", vec![(human::vr::FEET_ON_SEAT, Value::Boolean(true))]),
         ("cushion 1.2e5 N/m, 600 N·s/m", vec![(human::vr::CUSHION_STIFFNESS, Value::Real(1.2e5)), (human::vr::CUSHION_DAMPING, Value::Real(600.0))]),
         ("disc damping 400 N·s/m", vec![(human::vr::DISC_DAMPING, Value::Real(400.0))]),

@@ -10,6 +10,7 @@
 mod common;
 
 use common::{callbacks, Log};
+use seated_human::cosim::ValueReference;
 use seated_human::cosim::generated::seated_human::{vr, GUID};
 use seated_human::fmi::types::*;
 use seated_human::fmi::*;
@@ -33,12 +34,12 @@ fn instantiate_at(log: &Log, resources: &Path) -> fmi2Component {
 fn set_file(c: fmi2Component, name: &str) -> fmi2Status {
     let file = CString::new(name).unwrap();
     let files = [file.as_ptr()];
-    fmi2SetString(c, &vr::PARAMETER_FILE, 1, files.as_ptr())
+    fmi2SetString(c, &vr::PARAMETER_FILE.get(), 1, files.as_ptr())
 }
 
-fn get_integer(c: fmi2Component, r: u32) -> i32 {
+fn get_integer(c: fmi2Component, r: ValueReference) -> i32 {
     let mut v = 0;
-    assert_eq!(fmi2GetInteger(c, &r, 1, &mut v), fmi2Status::fmi2OK);
+    assert_eq!(fmi2GetInteger(c, &r.get(), 1, &mut v), fmi2Status::fmi2OK);
     v
 }
 

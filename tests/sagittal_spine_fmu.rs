@@ -5,6 +5,7 @@
 mod common;
 
 use common::{callbacks, Log};
+use seated_human::cosim::ValueReference;
 use seated_human::cosim::generated::sagittal_spine::{vr, GUID};
 use seated_human::fmi::types::*;
 use seated_human::fmi::*;
@@ -21,11 +22,11 @@ fn initialized(log: &Log, l3_velocity: f64) -> fmi2Component {
     common::initialized_fmu(log, GUID, &[(vr::L3_INITIAL_ANTERIOR_VELOCITY, l3_velocity)])
 }
 
-fn get(c: fmi2Component, r: u32) -> f64 {
+fn get(c: fmi2Component, r: ValueReference) -> f64 {
     common::get_real(c, r)
 }
 
-const OUT: [u32; 18] = [
+const OUT: [ValueReference; 18] = [
     vr::L3L4_AXIAL_DISPLACEMENT, vr::L3L4_SHEAR_DISPLACEMENT, vr::L3L4_ROTATION, vr::L3L4_AXIAL_FORCE, vr::L3L4_SHEAR_FORCE,
     vr::L3L4_MOMENT, vr::L4L5_AXIAL_FORCE, vr::L4L5_SHEAR_FORCE, vr::L5S1_AXIAL_FORCE, vr::L5S1_SHEAR_FORCE, vr::SEAT_FZ,
     vr::HEAD_X, vr::HEAD_Z, vr::HEAD_PITCH, vr::HEAD_AX, vr::HEAD_AZ, vr::THORAX_PITCH, vr::PELVIS_Z,
@@ -104,8 +105,8 @@ fn heave_with_input_derivatives_equals_the_pure_rust_model_with_the_same_first_o
     for k in 0..500 {
         let t0 = k as f64 * STEP_S;
         let (w0, dw) = heave(t0);
-        assert_eq!(fmi2SetReal(c, &vr::VEHICLE_UPWARD_VELOCITY, 1, &w0), fmi2Status::fmi2OK);
-        assert_eq!(fmi2SetRealInputDerivatives(c, &vr::VEHICLE_UPWARD_VELOCITY, 1, &1, &dw), fmi2Status::fmi2OK);
+        assert_eq!(fmi2SetReal(c, &vr::VEHICLE_UPWARD_VELOCITY.get(), 1, &w0), fmi2Status::fmi2OK);
+        assert_eq!(fmi2SetRealInputDerivatives(c, &vr::VEHICLE_UPWARD_VELOCITY.get(), 1, &1, &dw), fmi2Status::fmi2OK);
         assert_eq!(fmi2DoStep(c, t0, STEP_S, fmi2True), fmi2Status::fmi2OK);
         let input = |t: f64| VehicleMotion { upward_m_per_s: w0 + dw * (t - t0), ..Default::default() };
         integrator.integrate(|t, y, dy| model.derivatives(y, &input(t), dy), t0, t0 + STEP_S, &mut y).unwrap();
@@ -126,7 +127,7 @@ fn state_snapshots_and_serialization_round_trip_bit_exactly() {
     let step = |c, t: &mut f64, n: usize| {
         for _ in 0..n {
             let (w, _) = heave(*t);
-            assert_eq!(fmi2SetReal(c, &vr::VEHICLE_UPWARD_VELOCITY, 1, &w), fmi2Status::fmi2OK);
+            assert_eq!(fmi2SetReal(c, &vr::VEHICLE_UPWARD_VELOCITY.get(), 1, &w), fmi2Status::fmi2OK);
             assert_eq!(fmi2DoStep(c, *t, STEP_S, fmi2True), fmi2Status::fmi2OK);
             *t += STEP_S;
         }
@@ -166,7 +167,7 @@ fn a_stiffness_below_the_declared_minimum_is_refused_with_a_message() {
     let guid = CString::new(GUID).unwrap();
     let c = fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &cb, fmi2False, fmi2False);
     assert!(!c.is_null());
-    assert_eq!(fmi2SetReal(c, &vr::LUMBAR_AXIAL_STIFFNESS, 1, &0.0), fmi2Status::fmi2Error);
+    assert_eq!(fmi2SetReal(c, &vr::LUMBAR_AXIAL_STIFFNESS.get(), 1, &0.0), fmi2Status::fmi2Error);
     assert!(log.has(fmi2Status::fmi2Error, "lumbar_axial_stiffness"));
     fmi2FreeInstance(c);
 }

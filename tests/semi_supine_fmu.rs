@@ -5,6 +5,7 @@
 mod common;
 
 use common::Log;
+use seated_human::cosim::ValueReference;
 use seated_human::analysis::frf;
 use seated_human::cosim::generated::semi_supine_human::{vr, GUID};
 use seated_human::fmi::types::*;
@@ -15,11 +16,11 @@ use seated_human::models::semi_supine::{SemiSupineHuman, SemiSupineParameters, O
 use seated_human::numerics::modal_stepping::ExactStepper;
 use std::f64::consts::PI;
 
-fn initialized(log: &Log, set: &[(u32, f64)]) -> fmi2Component {
+fn initialized(log: &Log, set: &[(ValueReference, f64)]) -> fmi2Component {
     common::initialized_fmu(log, GUID, set)
 }
 
-fn get(c: fmi2Component, r: u32) -> f64 {
+fn get(c: fmi2Component, r: ValueReference) -> f64 {
     common::get_real(c, r)
 }
 
@@ -36,11 +37,11 @@ fn sine(amplitude: f64, frequency_hz: f64, t: f64) -> [f64; 3] {
 /// One step of the FMU with the sine on support_az (value and derivatives at t).
 fn step(c: fmi2Component, t: f64, h: f64, a: [f64; 3]) {
     let r = vr::SUPPORT_AZ;
-    assert_eq!(fmi2SetReal(c, &r, 1, &a[0]), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetReal(c, &r.get(), 1, &a[0]), fmi2Status::fmi2OK);
     let orders = [1, 2];
     let refs = [r, r];
     let values = [a[1], a[2]];
-    assert_eq!(fmi2SetRealInputDerivatives(c, refs.as_ptr(), 2, orders.as_ptr(), values.as_ptr()), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetRealInputDerivatives(c, refs.as_ptr().cast(), 2, orders.as_ptr(), values.as_ptr()), fmi2Status::fmi2OK);
     assert_eq!(fmi2DoStep(c, t, h, fmi2True), fmi2Status::fmi2OK);
 }
 
@@ -109,12 +110,12 @@ fn retuning_the_torso_stiffness_moves_the_peak() {
     let before = get(c, vr::APPARENT_MASS_PEAK_FREQUENCY);
     let kv2 = vr::CONTACT_VERTICAL_STIFFNESS_TORSO;
     let stiffer = get(c, kv2) * 1.1;
-    assert_eq!(fmi2SetReal(c, &kv2, 1, &stiffer), fmi2Status::fmi2OK);
+    assert_eq!(fmi2SetReal(c, &kv2.get(), 1, &stiffer), fmi2Status::fmi2OK);
     let after = get(c, vr::APPARENT_MASS_PEAK_FREQUENCY);
     println!("peak {before:.4} Hz -> {after:.4} Hz with kv2 × 1.1");
     assert!(after / before - 1.0 > 0.02 && after / before - 1.0 < 0.06, "{before} -> {after}");
     let zero = 0.0;
-    assert_ne!(fmi2SetReal(c, &vr::MASS_TORSO, 1, &zero), fmi2Status::fmi2OK);
+    assert_ne!(fmi2SetReal(c, &vr::MASS_TORSO.get(), 1, &zero), fmi2Status::fmi2OK);
     fmi2FreeInstance(c);
 }
 

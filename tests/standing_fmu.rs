@@ -42,10 +42,10 @@ fn fmu_steps_the_pure_rust_model_and_reports_its_modes() {
     let reduced = standing::assembly(&p).reduce().unwrap();
     let modes = seated_human::numerics::modal::undamped_modes(&reduced.mass, &reduced.stiffness).unwrap();
     let mut f1 = 0.0;
-    assert_eq!(fmi2GetReal(c, &vr::NATURAL_FREQUENCY_1, 1, &mut f1), fmi2Status::fmi2OK);
+    assert_eq!(fmi2GetReal(c, &vr::NATURAL_FREQUENCY_1.get(), 1, &mut f1), fmi2Status::fmi2OK);
     assert_eq!(f1, modes.natural_frequencies_hz[0]);
     let mut total = 0.0;
-    assert_eq!(fmi2GetReal(c, &vr::TOTAL_MASS, 1, &mut total), fmi2Status::fmi2OK);
+    assert_eq!(fmi2GetReal(c, &vr::TOTAL_MASS.get(), 1, &mut total), fmi2Status::fmi2OK);
     assert!((total - p.total_mass_kg()).abs() < 1e-12);
 
     let mut sim = Simulator::new(standing::state_space(&p).unwrap()).unwrap();
@@ -54,11 +54,11 @@ fn fmu_steps_the_pure_rust_model_and_reports_its_modes() {
     for n in 0..3000 {
         let t = n as f64 * h;
         let a = 2.0 * (2.0 * std::f64::consts::PI * 5.0 * t).sin() + if n > 1500 { 0.7 } else { 0.0 };
-        assert_eq!(fmi2SetReal(c, &vr::FLOOR_AZ, 1, &a), fmi2Status::fmi2OK);
+        assert_eq!(fmi2SetReal(c, &vr::FLOOR_AZ.get(), 1, &a), fmi2Status::fmi2OK);
         assert_eq!(fmi2DoStep(c, t, h, fmi2True), fmi2Status::fmi2OK);
         sim.step_zero_order_hold(&[a], h).unwrap();
         let mut y = vec![0.0; fmu::OUTPUT_VRS.len()];
-        assert_eq!(fmi2GetReal(c, fmu::OUTPUT_VRS.as_ptr(), y.len(), y.as_mut_ptr()), fmi2Status::fmi2OK);
+        assert_eq!(fmi2GetReal(c, fmu::OUTPUT_VRS.as_ptr().cast(), y.len(), y.as_mut_ptr()), fmi2Status::fmi2OK);
         let expected = sim.output(&[a]).unwrap();
         for (o, (got, want)) in y.iter().zip(expected.iter()).enumerate() {
             worst = worst.max((got - want).abs() / (1.0 + want.abs()));

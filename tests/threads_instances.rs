@@ -32,9 +32,9 @@ fn ride(c: fmi2Component, seed: u64, n: usize) -> Vec<f64> {
     let mut y = [0.0; 14];
     for k in 0..n {
         let u = input(seed, k);
-        assert_eq!((api().fmi2SetReal)(c, INPUT_VRS.as_ptr(), 2, u.as_ptr()), fmi2OK);
+        assert_eq!((api().fmi2SetReal)(c, INPUT_VRS.as_ptr().cast(), 2, u.as_ptr()), fmi2OK);
         assert_eq!((api().fmi2DoStep)(c, k as f64 * STEP, STEP, fmi2True), fmi2OK);
-        assert_eq!((api().fmi2GetReal)(c, OUTPUT_VRS.as_ptr(), 14, y.as_mut_ptr()), fmi2OK);
+        assert_eq!((api().fmi2GetReal)(c, OUTPUT_VRS.as_ptr().cast(), 14, y.as_mut_ptr()), fmi2OK);
         out.extend_from_slice(&y);
     }
     out

@@ -6,10 +6,11 @@
 //! without the element, at every state and input. Looking an entry up allocates nothing.
 
 use super::linear_fmu::LinearDefinition;
+use super::ValueReference;
 
 /// D's entry for the output and input of these value references; `None` when either is not
 /// a signal of the state space.
-pub fn feedthrough(definition: &LinearDefinition, output_vr: u32, input_vr: u32) -> Option<f64> {
+pub fn feedthrough(definition: &LinearDefinition, output_vr: ValueReference, input_vr: ValueReference) -> Option<f64> {
     let row = definition.output_vrs.iter().position(|&r| r == output_vr)?;
     let column = definition.input_vrs.iter().position(|&r| r == input_vr)?;
     Some(definition.state_space.d[(row, column)])

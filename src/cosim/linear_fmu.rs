@@ -12,7 +12,7 @@
 //! Reading and writing variables allocates nothing.
 
 use super::values::RealSlot;
-use super::{CoSimulation, InputDerivatives, ModelContext, ModelError, Value, Values};
+use super::{CoSimulation, InputDerivatives, ModelContext, ModelError, Value, ValueReference, Values};
 use crate::numerics::discretisation::DiscretisationError;
 use crate::numerics::feedback::{Feedback, FeedbackSimulator};
 use crate::numerics::state_space::StateSpace;
@@ -26,16 +26,16 @@ pub const MAX_OUTPUTS: usize = 64;
 pub struct LinearDefinition {
     pub state_space: StateSpace,
     /// Value references of the state-space inputs, in the model's input order.
-    pub input_vrs: &'static [u32],
+    pub input_vrs: &'static [ValueReference],
     /// Value references of the state-space outputs, in the model's output order.
-    pub output_vrs: &'static [u32],
+    pub output_vrs: &'static [ValueReference],
     /// Calculated parameters (value reference, value), fixed until the next retune.
-    pub calculated: Vec<(u32, f64)>,
+    pub calculated: Vec<(ValueReference, f64)>,
     /// A nonlinear element closing the linear model (`None`: purely linear, exact steps).
     pub feedback: Option<Feedback>,
     /// Parameters whose values came from elsewhere than the variables (a parameter file),
     /// (value reference, value in force): written into the variables with the outputs.
-    pub parameters_in_force: Vec<(u32, Value)>,
+    pub parameters_in_force: Vec<(ValueReference, Value)>,
 }
 
 /// Builds the linear model from the variable values (parameters and start inputs).
@@ -49,10 +49,13 @@ pub struct LinearFmu {
     /// Where the inputs and outputs are held in the values (looked up once).
     input_slots: Vec<RealSlot>,
     output_slots: Vec<RealSlot>,
+    /// The output row of each variable of the description (by index), `None` for a
+    /// variable that is not an output of the state space.
+    output_rows: Vec<Option<usize>>,
 }
 
 /// The slots of Real variables `references` in `values`.
-fn real_slots(values: &Values, references: &[u32]) -> Result<Vec<RealSlot>, ModelError> {
+fn real_slots(values: &Values, references: &[ValueReference]) -> Result<Vec<RealSlot>, ModelError> {
     references
         .iter()
         .map(|&r| values.real_slot(r).ok_or_else(|| ModelError::Failed(format!("value reference {r} is not a Real variable of this model"))))
@@ -81,7 +84,11 @@ pub fn create(builder: LinearBuilder, values: &Values, context: &ModelContext) -
     check(&definition)?;
     let simulator = FeedbackSimulator::new(definition.state_space.clone(), definition.feedback.clone()).map_err(|e| ModelError::Failed(e.to_string()))?;
     let (input_slots, output_slots) = (real_slots(values, definition.input_vrs)?, real_slots(values, definition.output_vrs)?);
-    Ok(Box::new(LinearFmu { builder, definition, simulator, input_slots, output_slots }))
+    let mut output_rows = vec![None; values.description().variables.len()];
+    for (row, slot) in output_slots.iter().enumerate() {
+        output_rows[slot.index()] = Some(row);
+    }
+    Ok(Box::new(LinearFmu { builder, definition, simulator, input_slots, output_slots, output_rows }))
 }
 
 impl LinearFmu {
@@ -111,12 +118,12 @@ impl CoSimulation for LinearFmu {
         Ok(())
     }
 
-    fn write_requested_outputs(&self, values: &mut Values, value_references: &[u32]) -> bool {
+    fn write_requested_outputs(&self, values: &mut Values, indices: &[usize]) -> bool {
         let nu = self.input_count();
         let u = self.inputs(values);
         self.simulator.with_output_rows(&u[..nu], |output_row| {
-            for &vr in value_references {
-                if let Some(row) = self.definition.output_vrs.iter().position(|&r| r == vr) {
+            for &index in indices {
+                if let Some(&Some(row)) = self.output_rows.get(index) {
                     values.set_real_in_slot(self.output_slots[row], output_row(row));
                 }
             }
@@ -174,7 +181,7 @@ impl CoSimulation for LinearFmu {
         self.simulator.set_state(state).map_err(|e| ModelError::Failed(e.to_string()))
     }
 
-    fn output_input_derivative(&self, output_vr: u32, input_vr: u32) -> Option<f64> {
+    fn output_input_derivative(&self, output_vr: ValueReference, input_vr: ValueReference) -> Option<f64> {
         super::linear_derivatives::feedthrough(&self.definition, output_vr, input_vr)
     }
 }

@@ -19,7 +19,7 @@
 //! references once, in [`Master::new`]; a step allocates nothing (recording appends to
 //! columns reserved for the whole run).
 
-use super::{CoSimulation, InputDerivatives, ModelError, ValueType, Values};
+use super::{CoSimulation, InputDerivatives, ModelError, Value, ValueReference, ValueType, Values};
 use std::fmt;
 
 /// The connections of SeatedHuman (`human`) on the seat of SeatVehicle (`vehicle`).
@@ -119,17 +119,17 @@ impl ConnectionTable {
 /// The instance is initialized (outputs readable) when handed to the master.
 pub trait Participant {
     /// The value reference of the Real variable `variable`, if it has one.
-    fn value_reference(&self, variable: &str) -> Option<u32>;
-    fn set_reals(&mut self, value_references: &[u32], values: &[f64]) -> Result<(), ModelError>;
+    fn value_reference(&self, variable: &str) -> Option<ValueReference>;
+    fn set_reals(&mut self, value_references: &[ValueReference], values: &[f64]) -> Result<(), ModelError>;
     /// Outputs as of the current state and inputs.
-    fn get_reals(&mut self, value_references: &[u32], values: &mut [f64]) -> Result<(), ModelError>;
+    fn get_reals(&mut self, value_references: &[ValueReference], values: &mut [f64]) -> Result<(), ModelError>;
     fn do_step(&mut self, current_time_s: f64, step_size_s: f64) -> Result<(), ModelError>;
     /// Whether [`Participant::set_first_derivatives`] is taken (FMI's `canInterpolateInputs`).
     fn takes_input_derivatives(&self) -> bool {
         false
     }
     /// First time derivatives of inputs over the next step (`fmi2SetRealInputDerivatives`).
-    fn set_first_derivatives(&mut self, _value_references: &[u32], _derivatives: &[f64]) -> Result<(), ModelError> {
+    fn set_first_derivatives(&mut self, _value_references: &[ValueReference], _derivatives: &[f64]) -> Result<(), ModelError> {
         Err(ModelError::Failed("input derivatives are not taken".into()))
     }
 }
@@ -163,23 +163,25 @@ impl ModelInstance {
 }
 
 impl Participant for ModelInstance {
-    fn value_reference(&self, variable: &str) -> Option<u32> {
+    fn value_reference(&self, variable: &str) -> Option<ValueReference> {
         let spec = self.values.description().variable_by_name(variable)?;
         (spec.value_type == ValueType::Real).then_some(spec.value_reference)
     }
 
-    fn set_reals(&mut self, value_references: &[u32], values: &[f64]) -> Result<(), ModelError> {
+    fn set_reals(&mut self, value_references: &[ValueReference], values: &[f64]) -> Result<(), ModelError> {
+        // Checked: the references come from a caller (resolved by name from a connection
+        // table, in the master), not from generated constants.
         for (r, x) in value_references.iter().zip(values) {
-            self.values.set_real(*r, *x);
+            self.values.set(*r, Value::Real(*x)).map_err(|e| ModelError::Failed(e.to_string()))?;
         }
         self.outputs_written = false;
         Ok(())
     }
 
-    fn get_reals(&mut self, value_references: &[u32], values: &mut [f64]) -> Result<(), ModelError> {
+    fn get_reals(&mut self, value_references: &[ValueReference], values: &mut [f64]) -> Result<(), ModelError> {
         self.write_outputs();
         for (r, x) in value_references.iter().zip(values) {
-            *x = self.values.real(*r);
+            *x = self.values.try_real(*r).map_err(|e| ModelError::Failed(e.to_string()))?;
         }
         Ok(())
     }
@@ -194,7 +196,7 @@ impl Participant for ModelInstance {
         true
     }
 
-    fn set_first_derivatives(&mut self, value_references: &[u32], derivatives: &[f64]) -> Result<(), ModelError> {
+    fn set_first_derivatives(&mut self, value_references: &[ValueReference], derivatives: &[f64]) -> Result<(), ModelError> {
         for (r, d) in value_references.iter().zip(derivatives) {
             self.derivatives.set(*r, 1, *d);
         }
@@ -242,13 +244,13 @@ pub struct Recording {
 /// they belong to, and a buffer for their values.
 #[derive(Default)]
 struct Ports {
-    value_references: Vec<u32>,
+    value_references: Vec<ValueReference>,
     connections: Vec<usize>,
     values: Vec<f64>,
 }
 
 impl Ports {
-    fn push(&mut self, value_reference: u32, connection: usize) {
+    fn push(&mut self, value_reference: ValueReference, connection: usize) {
         self.value_references.push(value_reference);
         self.connections.push(connection);
         self.values.push(0.0);
@@ -279,7 +281,7 @@ pub struct Master<'a> {
     has_previous: bool,
 }
 
-fn resolve(members: &[Member], instance: &str, variable: &str) -> Result<(usize, u32), MasterError> {
+fn resolve(members: &[Member], instance: &str, variable: &str) -> Result<(usize, ValueReference), MasterError> {
     let index = members.iter().position(|m| m.name == instance).ok_or_else(|| MasterError::UnknownInstance { instance: instance.to_string() })?;
     let value_reference = members[index]
         .participant
@@ -391,7 +393,7 @@ impl<'a> Master<'a> {
 /// The recorded signals of each instance, read in one call per instance.
 struct Recorder {
     /// Per instance: value references, their columns, a buffer.
-    reads: Vec<(Vec<u32>, Vec<usize>, Vec<f64>)>,
+    reads: Vec<(Vec<ValueReference>, Vec<usize>, Vec<f64>)>,
     recording: Recording,
 }
 

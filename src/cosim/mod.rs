@@ -14,12 +14,14 @@ pub mod linear_derivatives;
 pub mod linear_fmu;
 pub mod master;
 pub mod registry;
+pub mod value_reference;
 pub mod values;
 pub mod variable_kinds;
 pub mod variables;
 
 pub use values::{InputDerivatives, Values, ValuesError};
 pub use values::Value;
+pub use value_reference::ValueReference;
 pub use variables::{
     Causality, Initial, ModelDescription, StartValue, ValueType, VariableSpec, Variability,
 };
@@ -75,10 +77,12 @@ pub trait CoSimulation: Send {
     /// (a parameter file), so that reading a parameter gives the value in force.
     fn write_outputs(&self, values: &mut Values);
 
-    /// Write the outputs among `value_references` (as [`CoSimulation::write_outputs`]
-    /// would; other references are left alone): a master that reads few outputs pays for
-    /// those. `false`: this model writes only all at once, the caller writes all.
-    fn write_requested_outputs(&self, _values: &mut Values, _value_references: &[u32]) -> bool {
+    /// Write the outputs among the variables at `indices` (positions in the description's
+    /// variables, [`ModelDescription::index_of`]: the FMI layer looks each reference of a
+    /// call up once), as [`CoSimulation::write_outputs`] would; other variables are left
+    /// alone: a master that reads few outputs pays for those. `false`: this model writes
+    /// only all at once, the caller writes all.
+    fn write_requested_outputs(&self, _values: &mut Values, _indices: &[usize]) -> bool {
         false
     }
 
@@ -102,7 +106,7 @@ pub trait CoSimulation: Send {
     /// The exact partial derivative ∂(output)/∂(input) at the current state and inputs, for
     /// `fmi2GetDirectionalDerivative`. `None`: the model gives none for this pair (the
     /// default: a model without an exact Jacobian declares `providesDirectionalDerivative="false"`).
-    fn output_input_derivative(&self, _output_vr: u32, _input_vr: u32) -> Option<f64> {
+    fn output_input_derivative(&self, _output_vr: ValueReference, _input_vr: ValueReference) -> Option<f64> {
         None
     }
 }

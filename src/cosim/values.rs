@@ -1,6 +1,6 @@
 //! Current values of all variables of one instance, addressed by value reference.
 
-use super::variables::{ModelDescription, StartValue, ValueType, VariableSpec};
+use super::variables::{ModelDescription, StartValue, ValueReference, ValueType, VariableSpec};
 
 /// The value of one variable. Enumerations are held as `Integer`.
 #[derive(Debug, Clone, PartialEq)]
@@ -39,11 +39,13 @@ impl Value {
 #[derive(Debug, Clone, PartialEq)]
 pub enum ValuesError {
     /// No variable of the description has this value reference.
-    UnknownReference { value_reference: u32 },
+    UnknownReference { value_reference: ValueReference },
     /// The variable exists but holds another type than the value given or asked for.
-    WrongType { value_reference: u32, name: &'static str, value_type: ValueType, value: Value },
+    WrongType { value_reference: ValueReference, name: &'static str, value_type: ValueType, value: Value },
     /// The variable exists but is of another type than the accessor asked for.
-    NotOfType { value_reference: u32, name: &'static str, value_type: ValueType, requested: ValueType },
+    NotOfType { value_reference: ValueReference, name: &'static str, value_type: ValueType, requested: ValueType },
+    /// No variable at this index of the description ([`Values::set_at`]).
+    UnknownIndex { index: usize, count: usize },
     /// [`Values::from_slots`] got another number of values than the description has
     /// variables.
     WrongCount { given: usize, expected: usize },
@@ -64,6 +66,7 @@ impl std::fmt::Display for ValuesError {
                 value_type.name(),
                 requested.name()
             ),
+            ValuesError::UnknownIndex { index, count } => write!(f, "no variable at index {index} of {count}"),
             ValuesError::WrongCount { given, expected } => write!(f, "{given} values for {expected} variables"),
             ValuesError::SlotType { name, value_type } => write!(f, "value of {name} is not of type {}", value_type.name()),
         }
@@ -75,6 +78,13 @@ impl std::error::Error for ValuesError {}
 /// The position of a Real variable in [`Values`] (see [`Values::real_slot`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct RealSlot(usize);
+
+impl RealSlot {
+    /// The variable's index in the description's variables.
+    pub fn index(self) -> usize {
+        self.0
+    }
+}
 
 /// Values of every variable, initialised from the start values of the description.
 /// Value references are unique across types (checked by `build.rs`).
@@ -129,24 +139,40 @@ impl Values {
     }
 
     /// The value of a variable, `None` for an unknown reference.
-    pub fn get(&self, value_reference: u32) -> Option<&Value> {
+    pub fn get(&self, value_reference: ValueReference) -> Option<&Value> {
         self.description.index_of(value_reference).map(|i| &self.slots[i])
     }
 
     /// Replaces a value and returns the old one; refuses an unknown reference or a value
     /// of another type. Range checks are the FMI layer's business.
-    pub fn set(&mut self, value_reference: u32, value: Value) -> Result<Value, ValuesError> {
+    pub fn set(&mut self, value_reference: ValueReference, value: Value) -> Result<Value, ValuesError> {
         let i = self.description.index_of(value_reference).ok_or(ValuesError::UnknownReference { value_reference })?;
-        let spec = &self.description.variables[i];
+        self.set_at(i, value)
+    }
+
+    /// The value of the variable at `index` of the description's variables (as
+    /// [`ModelDescription::index_of`] gives it: a caller that has looked a reference up
+    /// once reads by index after), `None` beyond the last.
+    pub fn at(&self, index: usize) -> Option<&Value> {
+        self.slots.get(index)
+    }
+
+    /// [`Values::set`] for the variable at `index` of the description's variables;
+    /// refuses an index beyond the last or a value of another type.
+    pub fn set_at(&mut self, index: usize, value: Value) -> Result<Value, ValuesError> {
+        let count = self.description.variables.len();
+        let (Some(spec), Some(slot)) = (self.description.variables.get(index), self.slots.get_mut(index)) else {
+            return Err(ValuesError::UnknownIndex { index, count });
+        };
         if !value.fits(spec.value_type) {
-            return Err(ValuesError::WrongType { value_reference, name: spec.name, value_type: spec.value_type, value });
+            return Err(ValuesError::WrongType { value_reference: spec.value_reference, name: spec.name, value_type: spec.value_type, value });
         }
-        Ok(std::mem::replace(&mut self.slots[i], value))
+        Ok(std::mem::replace(slot, value))
     }
 
     /// The value of a variable of type `requested`; refuses an unknown reference or a
     /// variable of another type.
-    fn typed(&self, value_reference: u32, requested: ValueType) -> Result<&Value, ValuesError> {
+    fn typed(&self, value_reference: ValueReference, requested: ValueType) -> Result<&Value, ValuesError> {
         let i = self.description.index_of(value_reference).ok_or(ValuesError::UnknownReference { value_reference })?;
         let value = &self.slots[i];
         if value.fits(requested) {
@@ -161,7 +187,7 @@ impl Values {
     /// Where the Real variable `value_reference` is held, for a caller that reads or writes
     /// it every step ([`Values::real_in_slot`], [`Values::set_real_in_slot`]): a look-up
     /// once instead of per access. `None` for an unknown reference or another type.
-    pub fn real_slot(&self, value_reference: u32) -> Option<RealSlot> {
+    pub fn real_slot(&self, value_reference: ValueReference) -> Option<RealSlot> {
         let index = self.description.index_of(value_reference)?;
         matches!(self.slots[index], Value::Real(_)).then_some(RealSlot(index))
     }
@@ -179,7 +205,7 @@ impl Values {
         self.slots[slot.0] = Value::Real(value);
     }
 
-    pub fn try_real(&self, value_reference: u32) -> Result<f64, ValuesError> {
+    pub fn try_real(&self, value_reference: ValueReference) -> Result<f64, ValuesError> {
         match self.typed(value_reference, ValueType::Real)? {
             Value::Real(x) => Ok(*x),
             _ => unreachable!("typed() checked the type"),
@@ -188,7 +214,7 @@ impl Values {
 
     /// Value of an Integer or Enumeration variable; refuses an unknown reference or
     /// another type.
-    pub fn try_integer(&self, value_reference: u32) -> Result<i32, ValuesError> {
+    pub fn try_integer(&self, value_reference: ValueReference) -> Result<i32, ValuesError> {
         match self.typed(value_reference, ValueType::Integer)? {
             Value::Integer(i) => Ok(*i),
             _ => unreachable!("typed() checked the type"),
@@ -196,7 +222,7 @@ impl Values {
     }
 
     /// Value of a Boolean variable; refuses an unknown reference or another type.
-    pub fn try_boolean(&self, value_reference: u32) -> Result<bool, ValuesError> {
+    pub fn try_boolean(&self, value_reference: ValueReference) -> Result<bool, ValuesError> {
         match self.typed(value_reference, ValueType::Boolean)? {
             Value::Boolean(b) => Ok(*b),
             _ => unreachable!("typed() checked the type"),
@@ -204,26 +230,28 @@ impl Values {
     }
 
     /// Value of a String variable; refuses an unknown reference or another type.
-    pub fn try_string(&self, value_reference: u32) -> Result<&str, ValuesError> {
+    pub fn try_string(&self, value_reference: ValueReference) -> Result<&str, ValuesError> {
         match self.typed(value_reference, ValueType::String)? {
             Value::String(s) => Ok(s),
             _ => unreachable!("typed() checked the type"),
         }
     }
 
-    // The accessors below are for value references fixed in the code: the generated
-    // `vr::` constants of the same description, which build.rs checks to exist with their
-    // type. References that come from outside (an importer, a file, a lookup by name) go
-    // through `get`/`set` or the `try_` accessors: the FMI layer checks every reference
-    // an importer passes (`Instance::get_values`, `Instance::set_values`) before it
-    // reaches a model.
+    // The accessors below panic on a wrong reference, and are for value references fixed
+    // in the code only: the generated `vr::` constants, which build.rs makes from the same
+    // `modelDescription/<id>.xml` as the description, so each exists with its type by
+    // construction. References that come from outside (an importer through the C API, a
+    // file, a lookup by name, a connection table) go through `get`/`set` or the `try_`
+    // accessors, which return a `ValuesError`: the FMI layer checks every reference an
+    // importer passes (`Instance::get_values`, `Instance::set_values`) before it reaches a
+    // model, and the master's in-process instance reads and writes through `try_real`/`set`.
 
     /// Value of a Real variable.
     ///
     /// # Panics
     /// On a reference that is not a Real variable of this description (a programming
     /// error: see [`Values::try_real`] for references from outside).
-    pub fn real(&self, value_reference: u32) -> f64 {
+    pub fn real(&self, value_reference: ValueReference) -> f64 {
         self.try_real(value_reference).unwrap_or_else(|e| panic!("{e}"))
     }
 
@@ -231,7 +259,7 @@ impl Values {
     ///
     /// # Panics
     /// On a reference that is not an Integer or Enumeration variable of this description.
-    pub fn integer(&self, value_reference: u32) -> i32 {
+    pub fn integer(&self, value_reference: ValueReference) -> i32 {
         self.try_integer(value_reference).unwrap_or_else(|e| panic!("{e}"))
     }
 
@@ -239,7 +267,7 @@ impl Values {
     ///
     /// # Panics
     /// On a reference that is not a Boolean variable of this description.
-    pub fn boolean(&self, value_reference: u32) -> bool {
+    pub fn boolean(&self, value_reference: ValueReference) -> bool {
         self.try_boolean(value_reference).unwrap_or_else(|e| panic!("{e}"))
     }
 
@@ -247,11 +275,11 @@ impl Values {
     ///
     /// # Panics
     /// On a reference that is not a String variable of this description.
-    pub fn string(&self, value_reference: u32) -> &str {
+    pub fn string(&self, value_reference: ValueReference) -> &str {
         self.try_string(value_reference).unwrap_or_else(|e| panic!("{e}"))
     }
 
-    fn set_or_panic(&mut self, value_reference: u32, value: Value) {
+    fn set_or_panic(&mut self, value_reference: ValueReference, value: Value) {
         if let Err(e) = self.set(value_reference, value) {
             panic!("{e}");
         }
@@ -262,25 +290,25 @@ impl Values {
 
     /// # Panics
     /// On a reference that is not a Real variable of this description.
-    pub fn set_real(&mut self, value_reference: u32, value: f64) {
+    pub fn set_real(&mut self, value_reference: ValueReference, value: f64) {
         self.set_or_panic(value_reference, Value::Real(value));
     }
 
     /// # Panics
     /// On a reference that is not an Integer or Enumeration variable of this description.
-    pub fn set_integer(&mut self, value_reference: u32, value: i32) {
+    pub fn set_integer(&mut self, value_reference: ValueReference, value: i32) {
         self.set_or_panic(value_reference, Value::Integer(value));
     }
 
     /// # Panics
     /// On a reference that is not a Boolean variable of this description.
-    pub fn set_boolean(&mut self, value_reference: u32, value: bool) {
+    pub fn set_boolean(&mut self, value_reference: ValueReference, value: bool) {
         self.set_or_panic(value_reference, Value::Boolean(value));
     }
 
     /// # Panics
     /// On a reference that is not a String variable of this description.
-    pub fn set_string(&mut self, value_reference: u32, value: &str) {
+    pub fn set_string(&mut self, value_reference: ValueReference, value: &str) {
         self.set_or_panic(value_reference, Value::String(value.to_string()));
     }
 }
@@ -293,8 +321,8 @@ mod tests {
     #[test]
     fn typed_accessors_refuse_unknown_references_and_other_types() {
         let values = Values::new(&DESCRIPTION);
-        assert_eq!(values.try_real(999_999), Err(ValuesError::UnknownReference { value_reference: 999_999 }));
-        assert_eq!(values.try_integer(999_999).unwrap_err().to_string(), "unknown value reference 999999");
+        assert_eq!(values.try_real(ValueReference::new(999_999)), Err(ValuesError::UnknownReference { value_reference: ValueReference::new(999_999) }));
+        assert_eq!(values.try_integer(ValueReference::new(999_999)).unwrap_err().to_string(), "unknown value reference 999999");
         let error = values.try_integer(vr::SEAT_AZ).unwrap_err();
         assert!(matches!(error, ValuesError::NotOfType { value_reference: vr::SEAT_AZ, .. }), "{error:?}");
         assert!(error.to_string().ends_with("is Real, not Integer"), "{error}");
@@ -304,7 +332,7 @@ mod tests {
     #[test]
     fn set_and_from_slots_refuse_with_the_messages_the_fmi_layer_logs() {
         let mut values = Values::new(&DESCRIPTION);
-        assert_eq!(values.set(999_999, Value::Real(1.0)).unwrap_err().to_string(), "unknown value reference 999999");
+        assert_eq!(values.set(ValueReference::new(999_999), Value::Real(1.0)).unwrap_err().to_string(), "unknown value reference 999999");
         let wrong = values.set(vr::SEAT_AZ, Value::Boolean(true)).unwrap_err();
         assert!(wrong.to_string().starts_with(&format!("value reference {} (", vr::SEAT_AZ)), "{wrong}");
         let count = Values::from_slots(&DESCRIPTION, vec![]).unwrap_err();
@@ -316,12 +344,12 @@ mod tests {
 /// (`fmi2SetRealInputDerivatives`, orders 1 and 2); zero when the master gave none.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct InputDerivatives {
-    entries: Vec<(u32, [f64; 2])>,
+    entries: Vec<(ValueReference, [f64; 2])>,
 }
 
 impl InputDerivatives {
     /// The `order`-th derivative (1 or 2) of the input with this value reference.
-    pub fn get(&self, value_reference: u32, order: usize) -> f64 {
+    pub fn get(&self, value_reference: ValueReference, order: usize) -> f64 {
         assert!((1..=2).contains(&order), "derivative order {order} not held");
         self.entries
             .iter()
@@ -329,7 +357,7 @@ impl InputDerivatives {
             .map_or(0.0, |(_, d)| d[order - 1])
     }
 
-    pub fn set(&mut self, value_reference: u32, order: usize, value: f64) {
+    pub fn set(&mut self, value_reference: ValueReference, order: usize, value: f64) {
         assert!((1..=2).contains(&order), "derivative order {order} not held");
         match self.entries.iter_mut().find(|(vr, _)| *vr == value_reference) {
             Some((_, d)) => d[order - 1] = value,
@@ -342,12 +370,12 @@ impl InputDerivatives {
     }
 
     /// Forgets the derivatives of one input (its value was set anew).
-    pub fn remove(&mut self, value_reference: u32) {
+    pub fn remove(&mut self, value_reference: ValueReference) {
         self.entries.retain(|(vr, _)| *vr != value_reference);
     }
 
     /// `(value_reference, [first, second derivative])` of every input that has any.
-    pub fn iter(&self) -> impl Iterator<Item = (u32, [f64; 2])> + '_ {
+    pub fn iter(&self) -> impl Iterator<Item = (ValueReference, [f64; 2])> + '_ {
         self.entries.iter().copied()
     }
 

@@ -2,6 +2,7 @@
 //! `modelDescription/<modelIdentifier>.xml` (the single source of truth).
 
 pub use super::variable_kinds::{Causality, Initial, ValueType, Variability};
+pub use super::value_reference::ValueReference;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum StartValue {
@@ -36,7 +37,7 @@ impl EnumerationType {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct VariableSpec {
     pub name: &'static str,
-    pub value_reference: u32,
+    pub value_reference: ValueReference,
     pub value_type: ValueType,
     pub causality: Causality,
     pub variability: Variability,
@@ -55,10 +56,10 @@ pub struct VariableSpec {
 /// One `<ModelStructure>/<Outputs>/<Unknown>`: which inputs an output depends on directly.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct OutputDependencies {
-    pub output: u32,
+    pub output: ValueReference,
     /// Value references of the variables the output depends on directly; `None` when the
     /// `dependencies` attribute is absent (which means: may depend on everything).
-    pub depends_on: Option<&'static [u32]>,
+    pub depends_on: Option<&'static [ValueReference]>,
 }
 
 /// `<LogCategories>/<Category>`.
@@ -85,7 +86,7 @@ pub struct ModelDescription {
     /// In `<ModelVariables>` order (index `i` here is ScalarVariable index `i + 1`).
     pub variables: &'static [VariableSpec],
     /// `(value_reference, index into variables)`, sorted by value reference.
-    pub value_reference_index: &'static [(u32, u32)],
+    pub value_reference_index: &'static [(ValueReference, u32)],
     pub log_categories: &'static [LogCategory],
     pub outputs: &'static [OutputDependencies],
     pub default_experiment: DefaultExperiment,
@@ -93,14 +94,14 @@ pub struct ModelDescription {
 
 impl ModelDescription {
     /// Position of a variable in [`ModelDescription::variables`] (binary search).
-    pub fn index_of(&self, value_reference: u32) -> Option<usize> {
+    pub fn index_of(&self, value_reference: ValueReference) -> Option<usize> {
         self.value_reference_index
             .binary_search_by_key(&value_reference, |&(vr, _)| vr)
             .ok()
             .map(|i| self.value_reference_index[i].1 as usize)
     }
 
-    pub fn variable(&self, value_reference: u32) -> Option<&'static VariableSpec> {
+    pub fn variable(&self, value_reference: ValueReference) -> Option<&'static VariableSpec> {
         self.index_of(value_reference).map(|i| &self.variables[i])
     }
 

@@ -9,11 +9,11 @@
 
 use super::instance::{error, FmiResult, Instance};
 use super::types::fmi2Status;
-use crate::cosim::{Causality, ValueType};
+use crate::cosim::{Causality, ValueReference, ValueType};
 
 impl Instance {
     /// `dv_unknown[i] = Σⱼ ∂unknowns[i]/∂knowns[j] · dv_known[j]`.
-    pub fn directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], dv_known: &[f64], dv_unknown: &mut [f64]) -> FmiResult {
+    pub fn directional_derivative(&mut self, unknowns: &[ValueReference], knowns: &[ValueReference], dv_known: &[f64], dv_unknown: &mut [f64]) -> FmiResult {
         let identifier = self.model.description.model_identifier;
         for &r in unknowns {
             let spec = self.model.description.variable(r).ok_or_else(|| error(format!("unknown value reference {r} in vUnknown_ref (model {identifier})")))?;

@@ -13,7 +13,7 @@ use super::snapshot::{BoxedSnapshot, Snapshot, SNAPSHOT_MARKER};
 use super::state_machine::{is_allowed, Call, InstanceState};
 use super::types::*;
 use crate::cosim::registry::{self, RegisteredModel};
-use crate::cosim::{Value, ValueType};
+use crate::cosim::{Value, ValueReference, ValueType};
 use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -91,6 +91,15 @@ unsafe fn input_slice<'a, T>(pointer: *const T, n: usize, name: &str) -> FmiResu
     } else {
         Ok(std::slice::from_raw_parts(pointer, n))
     }
+}
+
+/// The `n` value references at `pointer` (an importer's `fmi2ValueReference` array),
+/// converted in place; NULL is accepted for `n == 0` only.
+///
+/// # Safety
+/// A non-NULL `pointer` points at `n` valid elements.
+unsafe fn value_references<'a>(pointer: *const fmi2ValueReference, n: usize, name: &str) -> FmiResult<&'a [ValueReference]> {
+    Ok(ValueReference::from_raw_slice(input_slice(pointer, n, name)?))
 }
 
 /// # Safety
@@ -398,7 +407,7 @@ fn get_values<T>(
     mut write: impl FnMut(&mut T, &Value),
 ) -> fmi2Status {
     run(c, function, Call::GetValues, || format!("nvr = {nvr}"), |instance| {
-        let references = unsafe { input_slice(vr, nvr, "vr")? };
+        let references = unsafe { value_references(vr, nvr, "vr")? };
         let out = unsafe { output_slice(value, nvr, "value")? };
         instance.get_values(references, value_type, |i, v| write(&mut out[i], v))
     })
@@ -435,7 +444,7 @@ pub extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference
 #[no_mangle]
 pub extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
     run(c, "fmi2GetString", Call::GetValues, || format!("nvr = {nvr}"), |instance| {
-        let references = unsafe { input_slice(vr, nvr, "vr")? };
+        let references = unsafe { value_references(vr, nvr, "vr")? };
         let out = unsafe { output_slice(value, nvr, "value")? };
         let mut strings = Vec::with_capacity(nvr);
         instance.get_values(references, ValueType::String, |_, v| {
@@ -461,7 +470,7 @@ fn set_values<T: Copy>(
     convert: impl Fn(T) -> FmiResult<Value>,
 ) -> fmi2Status {
     run(c, function, Call::SetValues, || format!("nvr = {nvr}"), |instance| {
-        let references = unsafe { input_slice(vr, nvr, "vr")? };
+        let references = unsafe { value_references(vr, nvr, "vr")? };
         let given = unsafe { input_slice(value, nvr, "value")? };
         instance.set_values(references, |i| convert(given[i]))
     })
@@ -603,8 +612,8 @@ pub extern "C" fn fmi2GetDirectionalDerivative(
         Call::GetDirectionalDerivative,
         || format!("nUnknown = {nUnknown}, nKnown = {nKnown}"),
         |instance| {
-            let unknowns = unsafe { input_slice(vUnknown_ref, nUnknown, "vUnknown_ref")? };
-            let knowns = unsafe { input_slice(vKnown_ref, nKnown, "vKnown_ref")? };
+            let unknowns = unsafe { value_references(vUnknown_ref, nUnknown, "vUnknown_ref")? };
+            let knowns = unsafe { value_references(vKnown_ref, nKnown, "vKnown_ref")? };
             let dv_known = unsafe { input_slice(dvKnown, nKnown, "dvKnown")? };
             let dv_unknown = unsafe { output_slice(dvUnknown, nUnknown, "dvUnknown")? };
             instance.directional_derivative(unknowns, knowns, dv_known, dv_unknown)
@@ -621,7 +630,7 @@ pub extern "C" fn fmi2SetRealInputDerivatives(
     value: *const fmi2Real,
 ) -> fmi2Status {
     run(c, "fmi2SetRealInputDerivatives", Call::SetRealInputDerivatives, || format!("nvr = {nvr}"), |instance| {
-        let references = unsafe { input_slice(vr, nvr, "vr")? };
+        let references = unsafe { value_references(vr, nvr, "vr")? };
         let orders = unsafe { input_slice(order, nvr, "order")? };
         let values = unsafe { input_slice(value, nvr, "value")? };
         instance.set_input_derivatives(references, orders, values)

@@ -8,7 +8,7 @@ use super::types::fmi2Status;
 use crate::cosim::ModelContext;
 use crate::cosim::registry::RegisteredModel;
 use crate::cosim::{
-    Causality, CoSimulation, InputDerivatives, ModelError, Value, ValueType, Values, Variability, VariableSpec,
+    Causality, CoSimulation, InputDerivatives, ModelError, Value, ValueReference, ValueType, Values, Variability, VariableSpec,
 };
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -66,6 +66,9 @@ pub struct Instance {
     /// variable index), so a repeated read within a step computes nothing.
     output_generation: u64,
     output_written: Vec<u64>,
+    /// The variable indices of the references of the current get or set call, each looked
+    /// up once; kept between calls so that a call allocates nothing after the first.
+    resolved: Vec<usize>,
     pub(super) time: f64,
     pub(super) start_time: f64,
     pub(super) stop_time: Option<f64>,
@@ -103,6 +106,7 @@ impl Instance {
             outputs_current: false,
             output_generation: 1,
             output_written: vec![0; model.description.variables.len()],
+            resolved: Vec::new(),
             time: start_time,
             start_time,
             stop_time: None,
@@ -190,10 +194,10 @@ impl Instance {
         self.output_generation += 1;
     }
 
-    /// Brings the outputs among `value_references` up to date, one row each, or (`all`, or
-    /// a model that writes only all at once) every output and calculated parameter; builds
-    /// the model on demand in initialization mode.
-    fn refresh_outputs(&mut self, value_references: &[u32], all: bool) -> FmiResult<()> {
+    /// Brings the outputs among the variables at `indices` up to date, one row each, or
+    /// (`all`, or a model that writes only all at once) every output and calculated
+    /// parameter; builds the model on demand in initialization mode.
+    fn refresh_outputs(&mut self, indices: &[usize], all: bool) -> FmiResult<()> {
         if self.state == InstanceState::InitializationMode {
             self.ensure_simulation()?;
         }
@@ -203,17 +207,13 @@ impl Instance {
         let Some(simulation) = &self.simulation else {
             return Ok(());
         };
-        let description = self.model.description;
-        let is_stale_output = |vr: u32| {
-            description.index_of(vr).is_some_and(|i| description.variables[i].causality == Causality::Output && self.output_written[i] != self.output_generation)
-        };
+        let variables = self.model.description.variables;
+        let is_stale_output = |i: usize| variables[i].causality == Causality::Output && self.output_written[i] != self.output_generation;
         let mut all = all;
-        if !all && value_references.iter().any(|&vr| is_stale_output(vr)) {
-            if simulation.write_requested_outputs(&mut self.values, value_references) {
-                for &vr in value_references {
-                    if let Some(i) = description.index_of(vr) {
-                        self.output_written[i] = self.output_generation;
-                    }
+        if !all && indices.iter().any(|&i| is_stale_output(i)) {
+            if simulation.write_requested_outputs(&mut self.values, indices) {
+                for &i in indices {
+                    self.output_written[i] = self.output_generation;
                 }
             } else {
                 all = true;
@@ -226,8 +226,10 @@ impl Instance {
         Ok(())
     }
 
-    fn variable(&self, value_reference: u32) -> FmiResult<&'static VariableSpec> {
-        self.model.description.variable(value_reference).ok_or_else(|| {
+    /// The index of a variable in the description's variables; the error names the
+    /// reference and the model.
+    fn index_of(&self, value_reference: ValueReference) -> FmiResult<usize> {
+        self.model.description.index_of(value_reference).ok_or_else(|| {
             error(format!(
                 "unknown value reference {value_reference} (model {})",
                 self.model.description.model_identifier
@@ -235,24 +237,39 @@ impl Instance {
         })
     }
 
+    fn variable(&self, value_reference: ValueReference) -> FmiResult<&'static VariableSpec> {
+        Ok(&self.model.description.variables[self.index_of(value_reference)?])
+    }
+
     /// Hands the values of the variables `value_references`, which must all be of
     /// `value_type` (`Integer` also reads enumerations), to `write(index, value)`. All are
-    /// checked before any is handed out; nothing is allocated (this is the hot path of a
-    /// master's step).
-    pub fn get_values(&mut self, value_references: &[u32], value_type: ValueType, mut write: impl FnMut(usize, &Value)) -> FmiResult {
+    /// checked before any is handed out; each reference is looked up once, and nothing is
+    /// allocated after the first call (this is the hot path of a master's step).
+    pub fn get_values(&mut self, value_references: &[ValueReference], value_type: ValueType, write: impl FnMut(usize, &Value)) -> FmiResult {
+        let mut indices = std::mem::take(&mut self.resolved);
+        let result = self.get_resolved(value_references, value_type, &mut indices, write);
+        self.resolved = indices;
+        result
+    }
+
+    /// [`Instance::get_values`] with `indices` to hold the variable indices.
+    fn get_resolved(&mut self, value_references: &[ValueReference], value_type: ValueType, indices: &mut Vec<usize>, mut write: impl FnMut(usize, &Value)) -> FmiResult {
+        indices.clear();
         let (mut needs_outputs, mut needs_all) = (false, false);
         for &vr in value_references {
-            let spec = self.variable(vr)?;
+            let index = self.index_of(vr)?;
+            let spec = &self.model.description.variables[index];
             check_type(spec, value_type)?;
             needs_outputs |= spec.causality == Causality::Output;
             needs_all |= spec.causality == Causality::CalculatedParameter || (spec.causality == Causality::Parameter && self.simulation_stale);
+            indices.push(index);
         }
         if needs_outputs || needs_all {
-            self.refresh_outputs(value_references, needs_all)?;
+            self.refresh_outputs(indices, needs_all)?;
         }
-        for (i, &vr) in value_references.iter().enumerate() {
-            // Checked above: the values belong to the description that knows every `vr`.
-            let Some(value) = self.values.get(vr) else {
+        for (i, (&index, vr)) in indices.iter().zip(value_references).enumerate() {
+            // The values belong to the description that gave every index.
+            let Some(value) = self.values.at(index) else {
                 return Err(error(format!(
                     "unknown value reference {vr} (model {})",
                     self.model.description.model_identifier
@@ -266,12 +283,23 @@ impl Instance {
     /// Sets variables, the i-th to `value_at(i)`; all are checked before any is changed,
     /// so a refused call changes nothing. Setting an input forgets the derivatives given for
     /// it: they belonged to the previous value (a master sets value, then derivatives, for
-    /// each step). Nothing is allocated unless a tunable parameter changes in step mode (the
-    /// old values are kept then, to restore them if the model refuses the new ones).
-    pub fn set_values(&mut self, value_references: &[u32], value_at: impl Fn(usize) -> FmiResult<Value>) -> FmiResult {
+    /// each step). Each reference is looked up once; nothing is allocated after the first
+    /// call unless a tunable parameter changes in step mode (the old values are kept then,
+    /// to restore them if the model refuses the new ones).
+    pub fn set_values(&mut self, value_references: &[ValueReference], value_at: impl Fn(usize) -> FmiResult<Value>) -> FmiResult {
+        let mut indices = std::mem::take(&mut self.resolved);
+        let result = self.set_resolved(value_references, value_at, &mut indices);
+        self.resolved = indices;
+        result
+    }
+
+    /// [`Instance::set_values`] with `indices` to hold the variable indices.
+    fn set_resolved(&mut self, value_references: &[ValueReference], value_at: impl Fn(usize) -> FmiResult<Value>, indices: &mut Vec<usize>) -> FmiResult {
+        indices.clear();
         let mut parameters_changed = false;
         for (i, &vr) in value_references.iter().enumerate() {
-            let spec = self.variable(vr)?;
+            let index = self.index_of(vr)?;
+            let spec = &self.model.description.variables[index];
             let value = value_at(i)?;
             let expected = match value {
                 Value::Real(_) => ValueType::Real,
@@ -283,16 +311,17 @@ impl Instance {
             self.check_settable(spec)?;
             check_value(spec, &value)?;
             parameters_changed |= spec.causality == Causality::Parameter;
+            indices.push(index);
         }
 
         let retune = parameters_changed && self.state == InstanceState::StepComplete;
         let mut previous = Vec::new();
-        for (i, &vr) in value_references.iter().enumerate() {
-            let old = self.values.set(vr, value_at(i)?).map_err(|e| error(e.to_string()))?;
+        for (i, (&index, &vr)) in indices.iter().zip(value_references).enumerate() {
+            let old = self.values.set_at(index, value_at(i)?).map_err(|e| error(e.to_string()))?;
             if retune {
-                previous.push((vr, old));
+                previous.push((index, old));
             }
-            if self.model.description.variable(vr).is_some_and(|s| s.causality == Causality::Input) {
+            if self.model.description.variables[index].causality == Causality::Input {
                 self.derivatives.remove(vr);
             }
         }
@@ -304,8 +333,8 @@ impl Instance {
                 let context = ModelContext { resource_dir: self.resource_dir.as_deref(), retuning: true, start_values: Some(&self.start_values) };
                 let simulation = self.simulation.as_mut().expect("a model exists after initialization");
                 if let Err(e) = simulation.retune(&self.values, &context) {
-                    for (vr, old) in previous.into_iter().rev() {
-                        self.values.set(vr, old).expect("restoring a value of the right type");
+                    for (index, old) in previous.into_iter().rev() {
+                        self.values.set_at(index, old).expect("restoring a value of the right type");
                     }
                     return Err(error(format!("the model refused the new parameter values (restored): {e}")));
                 }
@@ -346,7 +375,7 @@ impl Instance {
 
     /// `fmi2SetRealInputDerivatives`: orders 1 and 2 of Real inputs. They hold for the
     /// next `fmi2DoStep` only (cleared after a successful step).
-    pub fn set_input_derivatives(&mut self, value_references: &[u32], orders: &[i32], values: &[f64]) -> FmiResult {
+    pub fn set_input_derivatives(&mut self, value_references: &[ValueReference], orders: &[i32], values: &[f64]) -> FmiResult {
         for ((&vr, &order), &value) in value_references.iter().zip(orders).zip(values) {
             let spec = self.variable(vr)?;
             if spec.causality != Causality::Input || spec.value_type != ValueType::Real {

@@ -16,7 +16,7 @@
 
 use super::state_machine::InstanceState;
 use super::types::fmi2Status;
-use crate::cosim::{InputDerivatives, ModelDescription, Value, Values, ValuesError};
+use crate::cosim::{InputDerivatives, ModelDescription, Value, ValueReference, Values, ValuesError};
 
 const MAGIC: &[u8; 8] = b"SHfmust\0";
 const FORMAT_VERSION: u32 = 1;
@@ -191,10 +191,10 @@ impl Snapshot {
                 }
             }
         }
-        let derivatives: Vec<(u32, [f64; 2])> = self.derivatives.iter().collect();
+        let derivatives: Vec<(ValueReference, [f64; 2])> = self.derivatives.iter().collect();
         put_u32(&mut out, derivatives.len());
         for (vr, [first, second]) in derivatives {
-            out.extend_from_slice(&vr.to_le_bytes());
+            out.extend_from_slice(&vr.get().to_le_bytes());
             put_f64(&mut out, first);
             put_f64(&mut out, second);
         }
@@ -261,7 +261,7 @@ impl Snapshot {
         let values = Values::from_slots(description, slots)?;
         let mut derivatives = InputDerivatives::default();
         for _ in 0..reader.u32()? {
-            let vr = reader.u32()?;
+            let vr = ValueReference::new(reader.u32()?);
             let (first, second) = (reader.f64()?, reader.f64()?);
             derivatives.set(vr, 1, first);
             derivatives.set(vr, 2, second);

@@ -2,6 +2,7 @@
 //! `seated_human::fmi::instantiate_registered`, a capturing logger, and small wrappers.
 #![allow(dead_code)]
 
+use seated_human::cosim::ValueReference;
 use seated_human::cosim::registry::RegisteredModel;
 use seated_human::cosim::{CoSimulation, InputDerivatives, ModelError, Values};
 use seated_human::fmi::types::*;
@@ -211,18 +212,18 @@ pub fn initialized(log: &Log) -> fmi2Component {
     c
 }
 
-pub fn get_real(c: fmi2Component, vr: u32) -> f64 {
+pub fn get_real(c: fmi2Component, vr: ValueReference) -> f64 {
     let mut value = f64::NAN;
-    assert_eq!(fmi2GetReal(c, &vr, 1, &mut value), fmi2Status::fmi2OK);
+    assert_eq!(fmi2GetReal(c, &vr.get(), 1, &mut value), fmi2Status::fmi2OK);
     value
 }
 
-pub fn set_real(c: fmi2Component, vr: u32, value: f64) -> fmi2Status {
-    fmi2SetReal(c, &vr, 1, &value)
+pub fn set_real(c: fmi2Component, vr: ValueReference, value: f64) -> fmi2Status {
+    fmi2SetReal(c, &vr.get(), 1, &value)
 }
 
-pub fn set_integer(c: fmi2Component, vr: u32, value: i32) -> fmi2Status {
-    fmi2SetInteger(c, &vr, 1, &value)
+pub fn set_integer(c: fmi2Component, vr: ValueReference, value: i32) -> fmi2Status {
+    fmi2SetInteger(c, &vr.get(), 1, &value)
 }
 
 /// A registered FMU of this library (chosen by its GUID), instantiated for co-simulation with
@@ -238,10 +239,10 @@ pub fn instantiate_fmu(log: &Log, guid: &str) -> fmi2Component {
 }
 
 /// [`instantiate_fmu`], the real parameters set, set up from t = 0 and initialized.
-pub fn initialized_fmu(log: &Log, guid: &str, parameters: &[(u32, f64)]) -> fmi2Component {
+pub fn initialized_fmu(log: &Log, guid: &str, parameters: &[(ValueReference, f64)]) -> fmi2Component {
     let c = instantiate_fmu(log, guid);
     for (r, v) in parameters {
-        assert_eq!(fmi2SetReal(c, r, 1, v), fmi2Status::fmi2OK, "vr {r}: {:?}", log.take());
+        assert_eq!(fmi2SetReal(c, &r.get(), 1, v), fmi2Status::fmi2OK, "vr {r}: {:?}", log.take());
     }
     assert_eq!(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
     assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);
@@ -250,8 +251,8 @@ pub fn initialized_fmu(log: &Log, guid: &str, parameters: &[(u32, f64)]) -> fmi2
 }
 
 /// The real values of `vrs`, in order.
-pub fn get_reals(c: fmi2Component, vrs: &[u32]) -> Vec<f64> {
+pub fn get_reals(c: fmi2Component, vrs: &[ValueReference]) -> Vec<f64> {
     let mut values = vec![f64::NAN; vrs.len()];
-    assert_eq!(fmi2GetReal(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()), fmi2Status::fmi2OK);
+    assert_eq!(fmi2GetReal(c, vrs.as_ptr().cast(), vrs.len(), values.as_mut_ptr()), fmi2Status::fmi2OK);
     values
 }

@@ -17,7 +17,7 @@ use seated_human::assessment::metrics::{ExposureLevel, A8_ACTION, A8_LIMIT, VDV_
 use seated_human::assessment::report::{assess, Assessment, Exposure};
 use seated_human::assessment::weighting::{weight, Weighting};
 use seated_human::cosim::master::{ConnectionTable, Master, Participant, Scheme, Signal};
-use seated_human::cosim::ModelError;
+use seated_human::cosim::{ModelError, ValueReference};
 use seated_human::studies::coupled::{cosimulate, relative_rms_error};
 use seated_human::models::seat_vehicle::SeatVehicleParameters;
 use seated_human::models::seated_human::SeatedHumanParameters;
@@ -120,14 +120,14 @@ impl Slave {
 
 /// The packaged FMU under the library's master.
 impl Participant for Slave {
-    fn value_reference(&self, variable: &str) -> Option<u32> {
-        self.info.value_reference(variable).ok()
+    fn value_reference(&self, variable: &str) -> Option<ValueReference> {
+        self.info.value_reference(variable).ok().map(ValueReference::new)
     }
-    fn set_reals(&mut self, value_references: &[u32], values: &[f64]) -> Result<(), ModelError> {
-        self.set(value_references, values).map_err(ModelError::Failed)
+    fn set_reals(&mut self, value_references: &[ValueReference], values: &[f64]) -> Result<(), ModelError> {
+        self.set(ValueReference::as_raw_slice(value_references), values).map_err(ModelError::Failed)
     }
-    fn get_reals(&mut self, value_references: &[u32], values: &mut [f64]) -> Result<(), ModelError> {
-        check(self.fmu.getReal(value_references, values), "fmi2GetReal", self.name()).map_err(ModelError::Failed)
+    fn get_reals(&mut self, value_references: &[ValueReference], values: &mut [f64]) -> Result<(), ModelError> {
+        check(self.fmu.getReal(ValueReference::as_raw_slice(value_references), values), "fmi2GetReal", self.name()).map_err(ModelError::Failed)
     }
     fn do_step(&mut self, current_time_s: f64, step_size_s: f64) -> Result<(), ModelError> {
         check(self.fmu.doStep(current_time_s, step_size_s, 1), "fmi2DoStep", self.name()).map_err(ModelError::Failed)

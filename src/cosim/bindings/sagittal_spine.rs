@@ -9,10 +9,10 @@
 use crate::models::sagittal_spine::parameters::{self, JointParameters, SagittalSpineParameters, HEAD, L3, L3L4, L4L5, L5S1, THORAX};
 use crate::models::sagittal_spine::{body_offset, SagittalSpine, VehicleMotion, PELVIS_Z, STATE_SIZE, VEHICLE_X, VEHICLE_Z};
 use crate::cosim::generated::sagittal_spine::vr;
-use crate::cosim::{CoSimulation, InputDerivatives, ModelContext, ModelError, Values};
+use crate::cosim::{CoSimulation, InputDerivatives, ModelContext, ModelError, ValueReference, Values};
 use crate::numerics::dormand_prince::{DormandPrince, Tolerances};
 
-const INPUT_VRS: [u32; 3] = [vr::VEHICLE_FORWARD_VELOCITY, vr::VEHICLE_UPWARD_VELOCITY, vr::VEHICLE_PITCH_RATE];
+const INPUT_VRS: [ValueReference; 3] = [vr::VEHICLE_FORWARD_VELOCITY, vr::VEHICLE_UPWARD_VELOCITY, vr::VEHICLE_PITCH_RATE];
 const INPUT_NAMES: [&str; 3] = ["vehicle_forward_velocity", "vehicle_upward_velocity", "vehicle_pitch_rate"];
 
 /// The model parameters the variable values describe.

@@ -4,9 +4,9 @@
 use crate::models::seat_vehicle::{rk4_step, SeatVehicle, SeatVehicleParameters, VehicleState, DOF, FORCE_INPUTS, Z_C, Z_S};
 use crate::models::seat_vehicle::road::Bump;
 use crate::cosim::generated::seat_vehicle::vr;
-use crate::cosim::{CoSimulation, InputDerivatives, ModelError, Values};
+use crate::cosim::{CoSimulation, InputDerivatives, ModelError, ValueReference, Values};
 
-const FORCE_VRS: [u32; 4] = [vr::SEAT_FX, vr::SEAT_FZ, vr::FEET_FX, vr::FEET_FZ];
+const FORCE_VRS: [ValueReference; 4] = [vr::SEAT_FX, vr::SEAT_FZ, vr::FEET_FX, vr::FEET_FZ];
 
 pub fn parameters_from(values: &Values) -> Result<SeatVehicleParameters, ModelError> {
     let seed = values.integer(vr::ROAD_SEED);

@@ -9,24 +9,24 @@ use crate::models::seated_human::outputs::{Output, DISC_OUTPUTS, OUTPUT_COUNT};
 use crate::models::seated_human::{Posture, SeatedHuman, SeatedHumanParameters, INPUTS, PELVIS_TISSUE_SUBSTEP_S};
 use crate::cosim::generated::seated_human::{vr, OUTPUT_VRS};
 use crate::cosim::linear_fmu::{self, LinearDefinition};
-use crate::cosim::{Causality, CoSimulation, ModelContext, ModelError, Value, Values, VariableSpec};
+use crate::cosim::{Causality, CoSimulation, ModelContext, ModelError, Value, ValueReference, Values, VariableSpec};
 
 /// Value references of the inputs, in the state-space order. Those of the outputs are
 /// generated from the XML ([`OUTPUT_VRS`]), whose output variables build.rs checks against
 /// the model's output table: row i of the state space is the i-th output variable.
-const INPUT_VRS: [u32; INPUTS.len()] = [vr::SEAT_AX, vr::SEAT_AZ, vr::FLOOR_AX, vr::FLOOR_AZ];
+const INPUT_VRS: [ValueReference; INPUTS.len()] = [vr::SEAT_AX, vr::SEAT_AZ, vr::FLOOR_AX, vr::FLOOR_AZ];
 const _: () = assert!(OUTPUT_VRS.len() == OUTPUT_COUNT, "modelDescription/SeatedHuman.xml and the output table differ in length");
 
 /// The value reference of the output variable that carries `output`.
-pub fn output_value_reference(output: Output) -> u32 {
+pub fn output_value_reference(output: Output) -> ValueReference {
     OUTPUT_VRS[output.row()]
 }
 
 /// The calculated parameters holding the static disc forces, per disc output.
-const DISC_STATIC_VRS: [(u32, u32); 3] =
+const DISC_STATIC_VRS: [(ValueReference, ValueReference); 3] =
     [(vr::L3L4_FC_STATIC, vr::L3L4_FS_STATIC), (vr::L4L5_FC_STATIC, vr::L4L5_FS_STATIC), (vr::L5S1_FC_STATIC, vr::L5S1_FS_STATIC)];
-const MODE_VRS: [u32; 8] = [vr::MODE1_F, vr::MODE2_F, vr::MODE3_F, vr::MODE4_F, vr::MODE5_F, vr::MODE6_F, vr::MODE7_F, vr::MODE8_F];
-const DAMPING_VRS: [u32; 8] = [
+const MODE_VRS: [ValueReference; 8] = [vr::MODE1_F, vr::MODE2_F, vr::MODE3_F, vr::MODE4_F, vr::MODE5_F, vr::MODE6_F, vr::MODE7_F, vr::MODE8_F];
+const DAMPING_VRS: [ValueReference; 8] = [
     vr::DAMPING_RATIO_MODE1, vr::DAMPING_RATIO_MODE2, vr::DAMPING_RATIO_MODE3, vr::DAMPING_RATIO_MODE4,
     vr::DAMPING_RATIO_MODE5, vr::DAMPING_RATIO_MODE6, vr::DAMPING_RATIO_MODE7, vr::DAMPING_RATIO_MODE8,
 ];
@@ -135,9 +135,9 @@ pub fn values_from(parameters: &SeatedHumanParameters) -> Values {
 
 /// Every real parameter of the FMU with the model field it sets: one table for both
 /// directions ([`parameters_from`], [`values_from`]).
-fn real_parameters(p: &mut SeatedHumanParameters) -> Vec<(u32, &mut f64)> {
+fn real_parameters(p: &mut SeatedHumanParameters) -> Vec<(ValueReference, &mut f64)> {
     let SeatedHumanParameters { body_height_m, body_mass_kg, stiffness: k, damping, static_loads: l, extensions: e, .. } = p;
-    let mut fields: Vec<(u32, &mut f64)> = vec![
+    let mut fields: Vec<(ValueReference, &mut f64)> = vec![
         (vr::BODY_HEIGHT, body_height_m),
         (vr::BODY_MASS, body_mass_kg),
         (vr::HEAD_NECK_AXIAL_STIFFNESS, &mut k.head_neck_axial_n_per_m),
@@ -186,7 +186,7 @@ fn real_parameters(p: &mut SeatedHumanParameters) -> Vec<(u32, &mut f64)> {
 }
 
 /// Total mass, static disc forces and the Table 3 mode frequencies of a model.
-fn calculated_parameters(model: &SeatedHuman) -> Vec<(u32, f64)> {
+fn calculated_parameters(model: &SeatedHuman) -> Vec<(ValueReference, f64)> {
     let mut calculated = vec![(vr::TOTAL_MASS, model.total_mass_kg)];
     for ((compression, shear), (compression_vr, shear_vr)) in DISC_OUTPUTS.into_iter().zip(DISC_STATIC_VRS) {
         calculated.push((compression_vr, model.static_value(compression)));

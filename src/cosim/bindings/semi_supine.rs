@@ -6,13 +6,13 @@ use crate::models::semi_supine::parameters::{all_parameters, Geometry, GeometryR
 use crate::models::semi_supine::SemiSupineHuman;
 use crate::cosim::generated::semi_supine_human::{vr, DESCRIPTION};
 use crate::cosim::linear_fmu::{self, LinearDefinition};
-use crate::cosim::{CoSimulation, ModelContext, ModelError, Values};
+use crate::cosim::{CoSimulation, ModelContext, ModelError, ValueReference, Values};
 
 /// Value references of the state-space inputs, in the order of [`crate::models::semi_supine::INPUTS`].
-pub const INPUT_VRS: [u32; 2] = [vr::SUPPORT_AX, vr::SUPPORT_AZ];
+pub const INPUT_VRS: [ValueReference; 2] = [vr::SUPPORT_AX, vr::SUPPORT_AZ];
 
 /// Value references of the state-space outputs, in the order of [`crate::models::semi_supine::OUTPUTS`].
-pub const OUTPUT_VRS: [u32; 17] = [
+pub const OUTPUT_VRS: [ValueReference; 17] = [
     vr::SUPPORT_FX,
     vr::SUPPORT_FZ,
     vr::HEAD_CONTACT_FZ,
@@ -33,7 +33,7 @@ pub const OUTPUT_VRS: [u32; 17] = [
 ];
 
 /// Calculated parameters mode1_f … mode10_f.
-const MODE_VRS: [u32; 10] = [
+const MODE_VRS: [ValueReference; 10] = [
     vr::MODE1_F,
     vr::MODE2_F,
     vr::MODE3_F,

@@ -5,25 +5,25 @@
 use crate::models::standing::{state_space, StandingHumanParameters};
 use crate::cosim::generated::standing_human::vr;
 use crate::cosim::linear_fmu::{self, LinearDefinition};
-use crate::cosim::{CoSimulation, ModelContext, ModelError, Values};
+use crate::cosim::{CoSimulation, ModelContext, ModelError, ValueReference, Values};
 use crate::numerics::modal::undamped_modes;
 
-const MASS_VRS: [u32; 6] = [vr::HEAD_MASS, vr::VISCERA_MASS, vr::THORAX_MASS, vr::SCAPULAR_GIRDLE_MASS, vr::HAND_MASS, vr::PELVIS_MASS];
-const STIFFNESS_VRS: [u32; 6] = [
+const MASS_VRS: [ValueReference; 6] = [vr::HEAD_MASS, vr::VISCERA_MASS, vr::THORAX_MASS, vr::SCAPULAR_GIRDLE_MASS, vr::HAND_MASS, vr::PELVIS_MASS];
+const STIFFNESS_VRS: [ValueReference; 6] = [
     vr::HEAD_THORAX_STIFFNESS, vr::VISCERA_THORAX_STIFFNESS, vr::THORAX_GIRDLE_STIFFNESS, vr::GIRDLE_HAND_STIFFNESS,
     vr::PELVIS_THORAX_STIFFNESS, vr::GROUND_PELVIS_STIFFNESS,
 ];
-const DAMPING_VRS: [u32; 6] = [
+const DAMPING_VRS: [ValueReference; 6] = [
     vr::HEAD_THORAX_DAMPING, vr::VISCERA_THORAX_DAMPING, vr::THORAX_GIRDLE_DAMPING, vr::GIRDLE_HAND_DAMPING,
     vr::PELVIS_THORAX_DAMPING, vr::GROUND_PELVIS_DAMPING,
 ];
-const FREQUENCY_VRS: [u32; 6] = [
+const FREQUENCY_VRS: [ValueReference; 6] = [
     vr::NATURAL_FREQUENCY_1, vr::NATURAL_FREQUENCY_2, vr::NATURAL_FREQUENCY_3, vr::NATURAL_FREQUENCY_4, vr::NATURAL_FREQUENCY_5,
     vr::NATURAL_FREQUENCY_6,
 ];
 /// Inputs and outputs in the order of [`crate::models::standing::state_space`] / [`crate::models::standing::output_names`].
-pub const INPUT_VRS: [u32; 1] = [vr::FLOOR_AZ];
-pub const OUTPUT_VRS: [u32; 13] = [
+pub const INPUT_VRS: [ValueReference; 1] = [vr::FLOOR_AZ];
+pub const OUTPUT_VRS: [ValueReference; 13] = [
     vr::FLOOR_FZ, vr::HEAD_AZ, vr::VISCERA_AZ, vr::THORAX_AZ, vr::SCAPULAR_GIRDLE_AZ, vr::HAND_AZ, vr::PELVIS_AZ, vr::HEAD_DZ,
     vr::VISCERA_DZ, vr::THORAX_DZ, vr::SCAPULAR_GIRDLE_DZ, vr::HAND_DZ, vr::PELVIS_DZ,
 ];

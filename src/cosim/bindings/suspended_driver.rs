@@ -5,15 +5,15 @@
 use crate::models::suspended_driver::{state_space, SuspendedDriverParameters};
 use crate::cosim::generated::suspended_driver::vr;
 use crate::cosim::linear_fmu::{self, LinearDefinition};
-use crate::cosim::{CoSimulation, ModelContext, ModelError, Values};
+use crate::cosim::{CoSimulation, ModelContext, ModelError, ValueReference, Values};
 use crate::mechanics::multibody::GRAVITY_M_PER_S2;
 use crate::numerics::modal::undamped_modes;
 
 /// Inputs and outputs in the order of [`crate::models::suspended_driver::state_space`] / [`crate::models::suspended_driver::OUTPUTS`].
-pub const INPUT_VRS: [u32; 1] = [vr::FLOOR_AZ];
-pub const OUTPUT_VRS: [u32; 9] =
+pub const INPUT_VRS: [ValueReference; 1] = [vr::FLOOR_AZ];
+pub const OUTPUT_VRS: [ValueReference; 9] =
     [vr::FLOOR_FZ, vr::CUSHION_FZ, vr::SEAT_DEFLECTION, vr::SEAT_AZ, vr::PELVIS_AZ, vr::L5_AZ, vr::L4_AZ, vr::L3_AZ, vr::HEAD_AZ];
-const FREQUENCY_VRS: [u32; 6] = [
+const FREQUENCY_VRS: [ValueReference; 6] = [
     vr::NATURAL_FREQUENCY_1, vr::NATURAL_FREQUENCY_2, vr::NATURAL_FREQUENCY_3, vr::NATURAL_FREQUENCY_4, vr::NATURAL_FREQUENCY_5,
     vr::NATURAL_FREQUENCY_6,
 ];
