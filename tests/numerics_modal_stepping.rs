@@ -2,7 +2,9 @@
 //! posture, with the cushion, the disc damping, the feet on the seat and the nonlinear
 //! pelvis tissue), a 60 s random ride at 1 ms and at 10 ms steps gives the same outputs
 //! within 1e-10 of each output's dynamic range; the modal path is the one taken, except
-//! where the static-gain check sends a model to the dense path (SemiSupineHuman).
+//! where the static-gain check sends a model to the dense path (SemiSupineHuman). A
+//! classically damped SeatedHuman takes its modal form from its undamped modes (no Schur
+//! decomposition), and the test checks that this form is the one taken.
 
 use seated_human::cosim::bindings;
 use seated_human::cosim::generated::{seated_human as human, semi_supine_human, standing_human, suspended_driver};
@@ -43,10 +45,11 @@ impl RandomRide {
 }
 
 /// Largest difference of each output over the run, relative to the dense output's largest
-/// departure from its static value.
+/// departure from its static value; the modal path as the FMU takes it (in the form of the
+/// undamped modes where the model is classically damped).
 fn largest_relative_difference(definition: &LinearDefinition, step_s: f64) -> (f64, String) {
     let ss = &definition.state_space;
-    let modal = FeedbackSimulator::new(ss.clone(), definition.feedback.clone()).unwrap();
+    let modal = FeedbackSimulator::with_modes(ss.clone(), definition.feedback.clone(), definition.modes.as_ref()).unwrap();
     let dense = FeedbackSimulator::dense(ss.clone(), definition.feedback.clone()).unwrap();
     assert!(modal.is_modal(), "the modal path is taken");
     assert!(!dense.is_modal());
@@ -141,6 +144,11 @@ fn modal_steps_agree_with_dense_steps_on_every_linear_fmu() {
                 }
                 other => panic!("{name}: expected the dense path, got {:?}", other.map(|s| s.condition_number)),
             }
+        }
+        if let Some(modes) = &definition.modes {
+            let taken = ModalSimulator::with_second_order_modes(definition.state_space.clone(), modes);
+            eprintln!("{name}: classically damped, modal form from the undamped modes: {:?}", taken.as_ref().map(|s| s.condition_number));
+            assert!(taken.is_ok(), "{name}: the undamped modes' form is refused: {:?}", taken.err());
         }
         for step_s in [1e-3, 1e-2] {
             let (difference, output) = largest_relative_difference(definition, step_s);

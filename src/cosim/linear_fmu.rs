@@ -15,6 +15,7 @@ use super::values::RealSlot;
 use super::{CoSimulation, InputDerivatives, ModelContext, ModelError, Value, Values};
 use crate::numerics::discretisation::DiscretisationError;
 use crate::numerics::feedback::{Feedback, FeedbackSimulator};
+use crate::numerics::second_order_form::SecondOrderModes;
 use crate::numerics::state_space::StateSpace;
 
 /// Most inputs and outputs a linear FMU may have (per-call buffers live on the stack).
@@ -36,6 +37,9 @@ pub struct LinearDefinition {
     /// Parameters whose values came from elsewhere than the variables (a parameter file),
     /// (value reference, value in force): written into the variables with the outputs.
     pub parameters_in_force: Vec<(u32, Value)>,
+    /// The undamped modes of a classically damped model: its modal form without a Schur
+    /// decomposition, so that a retune costs the modes (`None`: the general modal form).
+    pub modes: Option<SecondOrderModes>,
 }
 
 /// Builds the linear model from the variable values (parameters and start inputs).
@@ -79,7 +83,8 @@ fn check(definition: &LinearDefinition) -> Result<(), ModelError> {
 pub fn create(builder: LinearBuilder, values: &Values, context: &ModelContext) -> Result<Box<dyn CoSimulation>, ModelError> {
     let definition = builder(values, context)?;
     check(&definition)?;
-    let simulator = FeedbackSimulator::new(definition.state_space.clone(), definition.feedback.clone()).map_err(|e| ModelError::Failed(e.to_string()))?;
+    let simulator = FeedbackSimulator::with_modes(definition.state_space.clone(), definition.feedback.clone(), definition.modes.as_ref())
+        .map_err(|e| ModelError::Failed(e.to_string()))?;
     let (input_slots, output_slots) = (real_slots(values, definition.input_vrs)?, real_slots(values, definition.output_vrs)?);
     Ok(Box::new(LinearFmu { builder, definition, simulator, input_slots, output_slots }))
 }
@@ -106,7 +111,9 @@ impl CoSimulation for LinearFmu {
         if definition.state_space.state_count() != self.definition.state_space.state_count() {
             return Err(ModelError::Failed("retuning changed the number of states".into()));
         }
-        self.simulator.set_model(definition.state_space.clone(), definition.feedback.clone()).map_err(|e| ModelError::Failed(e.to_string()))?;
+        self.simulator
+            .set_model(definition.state_space.clone(), definition.feedback.clone(), definition.modes.as_ref())
+            .map_err(|e| ModelError::Failed(e.to_string()))?;
         self.definition = definition;
         Ok(())
     }

@@ -16,6 +16,7 @@
 
 use super::discretisation::DiscretisationError;
 use super::modal_stepping::ExactStepper;
+use super::second_order_form::SecondOrderModes;
 use super::state_space::{Signal, StateSpace};
 use nalgebra::DVector;
 use std::sync::Arc;
@@ -89,12 +90,22 @@ impl FeedbackSimulator {
         Self::with_stepper(model, feedback, ExactStepper::new)
     }
 
+    /// Modal stepping in the form of `modes` where they are the model's classically damped
+    /// modes (no Schur decomposition: a cheap retune), else as [`FeedbackSimulator::new`].
+    pub fn with_modes(model: StateSpace, feedback: Option<Feedback>, modes: Option<&SecondOrderModes>) -> Result<Self, DiscretisationError> {
+        Self::with_stepper(model, feedback, |m| ExactStepper::with_modes(m, modes))
+    }
+
     /// Always the dense path (the reference the modal one is checked against).
     pub fn dense(model: StateSpace, feedback: Option<Feedback>) -> Result<Self, DiscretisationError> {
         Self::with_stepper(model, feedback, ExactStepper::dense)
     }
 
-    fn with_stepper(model: StateSpace, feedback: Option<Feedback>, stepper: fn(StateSpace) -> Result<ExactStepper, DiscretisationError>) -> Result<Self, DiscretisationError> {
+    fn with_stepper(
+        model: StateSpace,
+        feedback: Option<Feedback>,
+        stepper: impl FnOnce(StateSpace) -> Result<ExactStepper, DiscretisationError>,
+    ) -> Result<Self, DiscretisationError> {
         let nu = model.input_count();
         let model = match &feedback {
             Some(f) => {
@@ -114,10 +125,11 @@ impl FeedbackSimulator {
         Ok(FeedbackSimulator { simulator, feedback, sensed_observer, v: [vec![0.0; width], vec![0.0; width], vec![0.0; width]] })
     }
 
-    /// Replace model and feedback (a retune); keeps the state when its size is unchanged.
-    pub fn set_model(&mut self, model: StateSpace, feedback: Option<Feedback>) -> Result<(), DiscretisationError> {
+    /// Replace model and feedback (a retune; `modes` as for [`FeedbackSimulator::with_modes`]);
+    /// keeps the state when its size is unchanged.
+    pub fn set_model(&mut self, model: StateSpace, feedback: Option<Feedback>, modes: Option<&SecondOrderModes>) -> Result<(), DiscretisationError> {
         let state = self.simulator.physical_state();
-        let mut next = if self.simulator.is_modal() { FeedbackSimulator::new(model, feedback)? } else { FeedbackSimulator::dense(model, feedback)? };
+        let mut next = if self.simulator.is_modal() { FeedbackSimulator::with_modes(model, feedback, modes)? } else { FeedbackSimulator::dense(model, feedback)? };
         if next.simulator.model().state_count() == state.len() {
             next.simulator.set_state(state.as_slice())?;
         }

@@ -9,5 +9,6 @@ pub mod frequency_sweep;
 pub mod modal;
 pub mod modal_form;
 pub mod modal_stepping;
+pub mod second_order_form;
 pub mod state_space;
 pub mod dormand_prince;

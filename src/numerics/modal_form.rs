@@ -34,6 +34,8 @@ pub enum ModalFormError {
     SchurNotConverged,
     /// Two diagonal blocks share an eigenvalue (a defective or repeated mode).
     RepeatedEigenvalue { block: usize },
+    /// The given modes are not those of the state matrix (A X v ≠ X J v on a probe v).
+    NotTheseModes { relative_residual: f64 },
 }
 
 impl std::fmt::Display for ModalFormError {
@@ -43,6 +45,9 @@ impl std::fmt::Display for ModalFormError {
             ModalFormError::SchurNotConverged => f.write_str("modal form: the real Schur iteration did not converge"),
             ModalFormError::RepeatedEigenvalue { block } => {
                 write!(f, "modal form: block {block} repeats an eigenvalue of another block (not diagonalisable here)")
+            }
+            ModalFormError::NotTheseModes { relative_residual } => {
+                write!(f, "modal form: the second-order modes do not diagonalise the state matrix (relative residual {relative_residual:.2e})")
             }
         }
     }

@@ -10,7 +10,8 @@
 //! (physical only, as the dense simulator gives) is accepted too.
 
 use super::discretisation::{check_input, check_ramp, check_step, DiscretisationError, StepSizeCache, Simulator};
-use super::modal_form::{block_step, modal_form, ModalBlock, ModalFormError};
+use super::modal_form::{block_step, modal_form, ModalBlock, ModalForm, ModalFormError};
+use super::second_order_form::{second_order_modal_form, SecondOrderModes};
 use super::state_space::StateSpace;
 use nalgebra::{DMatrix, DVector, Matrix2};
 
@@ -19,8 +20,11 @@ use nalgebra::{DMatrix, DVector, Matrix2};
 pub const MODAL_CONDITION_LIMIT: f64 = 1e5;
 
 /// Largest relative difference allowed between the static gains −C A⁻¹ B of the modal and
-/// the physical coordinates.
-pub const STATIC_GAIN_TOLERANCE: f64 = 1e-10;
+/// the physical coordinates. An output whose static gain differs by ε differs over a ride by
+/// about ε of its range or less (SeatedHuman in the form of its undamped modes: 1.2e-10 in
+/// the static gains, ≤ 8e-11 of the range over a 60 s random ride); a model whose outputs
+/// cancel in modal coordinates lies orders above (SemiSupineHuman: 4.6e-8).
+pub const STATIC_GAIN_TOLERANCE: f64 = 1e-9;
 
 /// The static gains (outputs per unit constant input, x at rest) in modal coordinates,
 /// −(CX) J⁻¹ (X⁻¹B), against −C A⁻¹ B by LU in physical ones: the largest difference
@@ -131,12 +135,28 @@ impl ModalSimulator {
     pub fn new(model: StateSpace) -> Result<Self, NoModalForm> {
         model.validate().map_err(|e| NoModalForm::Model(e.into()))?;
         let form = modal_form(&model.a).map_err(NoModalForm::Form)?;
+        Self::with_form(model, form)
+    }
+
+    /// A simulator at x = 0 in the modal form given by the undamped modes of a classically
+    /// damped second-order model ([`second_order_modal_form`]: no Schur decomposition);
+    /// refused when they do not diagonalise the state matrix.
+    pub fn with_second_order_modes(model: StateSpace, modes: &SecondOrderModes) -> Result<Self, NoModalForm> {
+        model.validate().map_err(|e| NoModalForm::Model(e.into()))?;
+        let form = second_order_modal_form(&model.a, modes).map_err(NoModalForm::Form)?;
+        Self::with_form(model, form)
+    }
+
+    /// A simulator at x = 0 in `form`, if its basis is well conditioned and keeps the static
+    /// gains.
+    fn with_form(model: StateSpace, form: ModalForm) -> Result<Self, NoModalForm> {
         if !(form.condition_number <= MODAL_CONDITION_LIMIT) {
             return Err(NoModalForm::IllConditioned { condition_number: form.condition_number });
         }
         let modal_input = &form.inverse_basis * &model.b;
         let modal_output_columns = (&model.c * &form.basis).transpose();
         let static_difference = static_gain_difference(&model, &form.blocks, &modal_input, &modal_output_columns);
+
         if !(static_difference <= STATIC_GAIN_TOLERANCE) {
             return Err(NoModalForm::OutputCancellation { relative_difference: static_difference });
         }
@@ -298,6 +318,17 @@ impl ExactStepper {
             Ok(modal) => Ok(ExactStepper::Modal(Box::new(modal))),
             Err(NoModalForm::Model(e)) => Err(e),
             Err(_) => Ok(ExactStepper::Dense(Simulator::new(model)?)),
+        }
+    }
+
+    /// Modal in the form given by `modes` where they diagonalise the state matrix (see
+    /// [`ModalSimulator::with_second_order_modes`]), else as [`ExactStepper::new`].
+    pub fn with_modes(model: StateSpace, modes: Option<&SecondOrderModes>) -> Result<Self, DiscretisationError> {
+        let Some(modes) = modes else { return Self::new(model) };
+        match ModalSimulator::with_second_order_modes(model.clone(), modes) {
+            Ok(modal) => Ok(ExactStepper::Modal(Box::new(modal))),
+            Err(NoModalForm::Model(e)) => Err(e),
+            Err(_) => Self::new(model),
         }
     }
 

@@ -209,7 +209,7 @@ pub fn definition(values: &Values, context: &ModelContext) -> Result<LinearDefin
     let model = SeatedHuman::new(&parameters)?;
     let calculated = calculated_parameters(&model);
     let feedback = model.pelvis_tissue.feedback(PELVIS_TISSUE_SUBSTEP_S);
-    Ok(LinearDefinition { state_space: model.state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback, parameters_in_force })
+    Ok(LinearDefinition { state_space: model.state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback, parameters_in_force, modes: model.second_order_modes })
 }
 
 /// The registry's factory for SeatedHuman.

@@ -81,7 +81,7 @@ pub fn definition(values: &Values, _context: &ModelContext) -> Result<LinearDefi
         (vr::APPARENT_MASS_PEAK_NORMALISED, peak.modulus / model.total_mass_kg()),
     ];
     calculated.extend(MODE_VRS.iter().zip(&model.modes).map(|(r, m)| (*r, m.frequency_hz)));
-    Ok(LinearDefinition { state_space: model.state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback: None, parameters_in_force: Vec::new() })
+    Ok(LinearDefinition { state_space: model.state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback: None, parameters_in_force: Vec::new(), modes: None })
 }
 
 /// Registry factory.

@@ -30,6 +30,7 @@ use crate::models::PhysicsError;
 use crate::numerics::feedback::ScalarFeedback;
 use crate::numerics::modal::{self, Reduction};
 use crate::numerics::state_space::{Signal, StateSpace};
+use crate::numerics::second_order_form::SecondOrderModes;
 use nalgebra::{DMatrix, DVector, Vector2};
 
 /// Mode characters of Table 3.
@@ -77,7 +78,8 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     let feet_free = !parameters.feet_on_seat;
     let support_motion = if feet_free { SupportMotion::FloorRelativeToSeat } else { SupportMotion::Rigid };
     let mut model = SupportDrivenModel::with_support_motion(assembly, input_map(feet_free), support_motion)?;
-    let ModalDamping { modes, characters, table3_match, matrix: modal_damping } = add_modal_damping(&mut model, &layout, parameters)?;
+    let damped_by_elements = model.damping.amax() > 0.0;
+    let ModalDamping { modes, characters, table3_match, matrix: modal_damping, second_order } = add_modal_damping(&mut model, &layout, parameters)?;
     add_disc_dampers(&mut model, &layout, parameters.extensions.disc_damping_ns_per_m);
 
     let mut rows = OutputBuilder::new(&model, &layout, parameters);
@@ -92,6 +94,10 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     let total_mass_kg = rows.total_mass_kg;
     let coordinate_names = coordinate_names(&model.assembly, &model.reduced.basis, &model.reduced.coordinate_offsets);
     let state_space = rows.into_state_space(&coordinate_names);
+    // Classically damped (modal damping only, the body's states only): the stepper takes
+    // its modal form from these modes instead of a Schur decomposition.
+    let classical = !damped_by_elements && parameters.extensions.disc_damping_ns_per_m <= 0.0 && state_space.state_count() == 2 * model.dof();
+    let second_order_modes = if classical { Some(second_order) } else { None };
 
     let diagnostics = diagnostics(&model, table3_match, characters, layout);
     Ok(SeatedHuman {
@@ -103,6 +109,7 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
         damping: model.damping.clone(),
         modes,
         state_space,
+        second_order_modes,
         pelvis_tissue,
         diagnostics,
     })
@@ -130,6 +137,8 @@ struct ModalDamping {
     characters: Vec<Character>,
     table3_match: [Option<usize>; 8],
     matrix: DMatrix<f64>,
+    /// The modes with their ratios, for a stepper of the classically damped model.
+    second_order: SecondOrderModes,
 }
 
 /// Modal damping C = M Φ diag(2 ζ ω) Φᵀ M (Table 3): each undamped mode gets the ratio of the
@@ -165,7 +174,8 @@ fn add_modal_damping(model: &mut SupportDrivenModel, layout: &Layout, parameters
     let matrix = modal::modal_damping_matrix(&model.reduced.mass, &undamped.shapes, &undamped.angular_frequencies_rad_s, &ratios)
         .map_err(|e| PhysicsError::Failed(e.to_string()))?;
     model.add_damping(&matrix)?;
-    Ok(ModalDamping { modes, characters, table3_match, matrix })
+    let second_order = SecondOrderModes::new(&model.reduced.mass, undamped.shapes, undamped.angular_frequencies_rad_s, ratios).map_err(|e| PhysicsError::Failed(e.to_string()))?;
+    Ok(ModalDamping { modes, characters, table3_match, matrix, second_order })
 }
 
 /// Optional discrete disc dampers (Extensions) on the axial elongation rate of the lumbar

@@ -14,6 +14,7 @@ pub use parameters::{Extensions, ModalDampingRatios, Posture, SeatedHumanParamet
 use crate::models::PhysicsError;
 use crate::numerics::feedback::{Feedback, FeedbackSimulator, ScalarFeedback};
 use crate::numerics::state_space::StateSpace;
+use crate::numerics::second_order_form::SecondOrderModes;
 use std::sync::Arc;
 use nalgebra::DMatrix;
 
@@ -55,6 +56,10 @@ pub struct SeatedHuman {
     /// State-space model from [`INPUTS`] to [`OUTPUTS`]; its output offset is the static
     /// part (gravity, muscle force F, pelvis moment M).
     pub state_space: StateSpace,
+    /// The undamped modes with their damping ratios when the model is classically damped
+    /// (modal damping only, no disc dampers or cushion states): its state matrix is then
+    /// block diagonal in them, which makes a retune cheap.
+    pub second_order_modes: Option<SecondOrderModes>,
     /// The amplitude-dependent pelvis–seat tissue as a feedback on the state space.
     pub pelvis_tissue: PelvisTissue,
     /// Static pitches, the Table 3 match and the reference geometry.
