@@ -258,8 +258,12 @@ impl Assembly {
         let mass_support = basis.transpose() * &full_mass * &support_map;
         let stiffness = t_aug.transpose() * &full_stiffness * &t_aug;
         let stiffness_support = t_aug.transpose() * &full_stiffness * &p_aug;
-        let damping = t_aug.transpose() * &full_damping * &t_aug;
-        let damping_support = t_aug.transpose() * &full_damping * &p_aug;
+        // Without dampers the products are zero: skipped (a model damped modally has none).
+        let (damping, damping_support) = if self.dampers.is_empty() {
+            (DMatrix::zeros(basis.ncols(), basis.ncols()), DMatrix::zeros(basis.ncols(), SUPPORT_COORDINATES))
+        } else {
+            (t_aug.transpose() * &full_damping * &t_aug, t_aug.transpose() * &full_damping * &p_aug)
+        };
         let load = basis.transpose() * load;
         Ok(ReducedSystem {
             coordinate_offsets: offsets,
