@@ -210,7 +210,7 @@ mod tests {
         let context = ModelContext::default();
         let mut adapter = crate::cosim::bindings::seated_human::create(&values, &context).unwrap();
         let model = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap();
-        let mut direct = ExactStepper::new(model.state_space.clone()).unwrap();
+        let mut direct = ExactStepper::with_modes(model.state_space.clone(), model.second_order_modes.as_ref()).unwrap();
         assert!(direct.is_modal());
         let mut derivatives = InputDerivatives::default();
         let w = 2.0 * std::f64::consts::PI * 4.0;
