@@ -36,7 +36,7 @@ fn load_single(name: &str, file: &str, kind: &str, text: &str) -> (PathBuf, Resu
     let d = dir(name);
     std::fs::write(d.join(file), text).unwrap();
     std::fs::write(d.join("dataset.json"), format!(r#"{{"subject": {{"mass_kg": 75, "height_m": 1.75, "posture": "standard"}}, "records": [{{"file": "{file}", "kind": "{kind}"}}]}}"#)).unwrap();
-    let r = data::load(&d, None);
+    let r = data::load(&d, None).map_err(|e| e.to_string());
     (d, r)
 }
 
@@ -123,7 +123,7 @@ fn dataset_error(name: &str, json: &str, with_file: bool, parts: &[&str]) {
         std::fs::write(d.join("a.csv"), series("time,seat_az,seat_Fz")).unwrap();
     }
     std::fs::write(d.join("dataset.json"), json).unwrap();
-    let result = data::load(&d, None);
+    let result = data::load(&d, None).map_err(|e| e.to_string());
     assert_rejected(name, d, result, "dataset.json", parts);
 }
 

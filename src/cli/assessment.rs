@@ -10,6 +10,7 @@ use super::sweep_plot::plot_svg;
 use crate::studies::sweep::{grid, run, to_csv, Settings};
 use crate::models::seat_vehicle::SeatVehicleParameters;
 use crate::models::seated_human::Posture;
+use super::{error, CliError};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -52,7 +53,7 @@ pub struct SweepSubjects {
     pub postures: Vec<Posture>,
 }
 
-pub fn sweep(args: &SweepArgs, subjects: &SweepSubjects, stdout: &mut dyn Write) -> Result<(), String> {
+pub fn sweep(args: &SweepArgs, subjects: &SweepSubjects, stdout: &mut dyn Write) -> Result<(), CliError> {
     let k = args.k.clone().unwrap_or_else(|| (7..=24).map(|i| 1000.0 * i as f64).collect());
     let classes: Vec<i32> = args.road_class.iter().map(|c| c.number()).collect();
     let points = grid(&k, &args.c, &classes, &args.speed, &subjects.mass_kg, &subjects.height_m, &subjects.postures);
@@ -60,11 +61,11 @@ pub fn sweep(args: &SweepArgs, subjects: &SweepSubjects, stdout: &mut dyn Write)
     if let Some(t) = args.threads {
         settings.threads = t;
     }
-    let rows = run(&points, &SeatVehicleParameters::default(), &settings, &|done, total| eprintln!("sweep: {done}/{total} points")).map_err(|e| e.to_string())?;
+    let rows = run(&points, &SeatVehicleParameters::default(), &settings, &|done, total| eprintln!("sweep: {done}/{total} points")).map_err(|e| error(e.to_string()))?;
     let csv = to_csv(&rows);
     match &args.csv {
-        Some(path) => std::fs::write(path, csv).map_err(|e| format!("{}: {e}", path.display()))?,
-        None => stdout.write_all(csv.as_bytes()).map_err(|e| e.to_string())?,
+        Some(path) => std::fs::write(path, csv).map_err(|e| error(format!("{}: {e}", path.display())))?,
+        None => stdout.write_all(csv.as_bytes()).map_err(|e| error(e.to_string()))?,
     }
     if let Some(path) = &args.plot {
         plot_svg(&rows, path)?;
@@ -138,32 +139,32 @@ pub struct SignalTable {
 
 /// Parse `time,<name>,…` CSV text (read by [`crate::tabular`]: BOM, quoting, `,`/`;`/tab);
 /// the time step must be constant within 10⁻⁶ relative.
-pub fn parse_signal_table(source: &str, text: &str) -> Result<SignalTable, String> {
+pub fn parse_signal_table(source: &str, text: &str) -> Result<SignalTable, CliError> {
     use crate::tabular::{self, TabularError};
     let table = tabular::read(source, text, tabular::Options::default()).map_err(|e| match e {
-        TabularError::Empty { .. } => format!("{source}: empty file"),
-        TabularError::Ragged { line, fields, expected, .. } => format!("{source}:{line}: {fields} fields, header has {expected}"),
-        other => other.to_string(),
+        TabularError::Empty { .. } => error(format!("{source}: empty file")),
+        TabularError::Ragged { line, fields, expected, .. } => error(format!("{source}:{line}: {fields} fields, header has {expected}")),
+        other => error(other.to_string()),
     })?;
     let names = table.header.clone();
-    let time_index = names.iter().position(|n| n == "time").ok_or_else(|| format!("{source}:{}: no 'time' column", table.header_line))?;
+    let time_index = names.iter().position(|n| n == "time").ok_or_else(|| error(format!("{source}:{}: no 'time' column", table.header_line)))?;
     let mut values: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
     for (row, r) in table.rows.iter().enumerate() {
         for (column, field) in r.fields.iter().enumerate() {
-            let v = table.number(row, column).map_err(|_| format!("{source}:{}: column {}: not a number: '{field}'", r.line, column + 1))?;
+            let v = table.number(row, column).map_err(|_| error(format!("{source}:{}: column {}: not a number: '{field}'", r.line, column + 1)))?;
             if !v.is_finite() {
-                return Err(format!("{source}:{}: column {}: not finite", r.line, column + 1));
+                return Err(error(format!("{source}:{}: column {}: not finite", r.line, column + 1)));
             }
             values[column].push(v);
         }
     }
     let time = &values[time_index];
     if time.len() < 2 {
-        return Err(format!("{source}: fewer than two samples"));
+        return Err(error(format!("{source}: fewer than two samples")));
     }
     let dt = (time[time.len() - 1] - time[0]) / (time.len() - 1) as f64;
     if !(dt > 0.0) || time.windows(2).any(|w| ((w[1] - w[0]) / dt - 1.0).abs() > 1e-6) {
-        return Err(format!("{source}: time must increase in constant steps"));
+        return Err(error(format!("{source}: time must increase in constant steps")));
     }
     let columns = names.into_iter().zip(values).enumerate().filter(|(i, _)| *i != time_index).map(|(_, c)| c).collect();
     Ok(SignalTable { sample_rate_hz: 1.0 / dt, columns })
@@ -174,12 +175,12 @@ fn summary_json(s: &crate::assessment::metrics::Summary) -> serde_json::Value {
 }
 
 /// The evaluation of `table` as JSON (see [`AssessArgs`]).
-pub fn assessment_json(args: &AssessArgs, table: &SignalTable) -> Result<serde_json::Value, String> {
+pub fn assessment_json(args: &AssessArgs, table: &SignalTable) -> Result<serde_json::Value, CliError> {
     let fs = table.sample_rate_hz;
     let samples = table.columns.first().map_or(0, |c| c.1.len());
     let skip = (args.settle * fs).round() as usize;
     if skip >= samples {
-        return Err(format!("--settle {} s leaves no samples of {}", args.settle, samples));
+        return Err(error(format!("--settle {} s leaves no samples of {}", args.settle, samples)));
     }
     let run = Evaluation { args, table, fs, skip, measured_s: (samples - skip) as f64 / fs, exposure_s: args.exposure_hours * 3600.0 };
     let (bands, moduli) = weighting_moduli_json(&args.weighting, fs);
@@ -217,8 +218,8 @@ struct Evaluation<'a> {
 }
 
 impl Evaluation<'_> {
-    fn column(&self, name: &str) -> Result<&[f64], String> {
-        self.table.columns.iter().find(|(n, _)| n == name).map(|(_, v)| v.as_slice()).ok_or_else(|| format!("no column '{name}' in {}", self.args.input.display()))
+    fn column(&self, name: &str) -> Result<&[f64], CliError> {
+        self.table.columns.iter().find(|(n, _)| n == name).map(|(_, v)| v.as_slice()).ok_or_else(|| error(format!("no column '{name}' in {}", self.args.input.display())))
     }
 
     /// The weighted signal after settling, and its metrics.
@@ -248,7 +249,7 @@ impl Evaluation<'_> {
     }
 
     /// ISO 2631-1 vector sum and daily exposure of the x, y, z columns.
-    fn vector_sum_json(&self) -> Result<serde_json::Value, String> {
+    fn vector_sum_json(&self) -> Result<serde_json::Value, CliError> {
         use crate::assessment::metrics;
         let args = self.args;
         let axes = [(&args.x, Weighting::Wd), (&args.y, Weighting::Wd), (&args.z, Weighting::Wk)];
@@ -284,7 +285,7 @@ impl Evaluation<'_> {
     }
 
     /// ISO 2631-5 dose from a column of L5/S1 compression force.
-    fn l5s1_dose_json(&self, name: &str, static_force: f64) -> Result<serde_json::Value, String> {
+    fn l5s1_dose_json(&self, name: &str, static_force: f64) -> Result<serde_json::Value, CliError> {
         let force = &self.column(name)?[self.skip..];
         let dz = crate::assessment::iso2631_5::dose_from_force(force, static_force);
         let (dzd, risk) = self.daily_risk(dz);
@@ -294,7 +295,7 @@ impl Evaluation<'_> {
     }
 
     /// ISO 2631-5 dose from the seat's vertical acceleration through the lumbar response.
-    fn spine_dose_json(&self, name: &str) -> Result<serde_json::Value, String> {
+    fn spine_dose_json(&self, name: &str) -> Result<serde_json::Value, CliError> {
         use crate::assessment::iso2631_5;
         let response = iso2631_5::lumbar_response(self.column(name)?, self.fs)[self.skip..].to_vec();
         let peaks = iso2631_5::positive_peaks(&response);
@@ -336,9 +337,9 @@ fn weighting_moduli_json(weightings: &[Weighting], fs: f64) -> (Vec<f64>, serde_
     (bands, moduli)
 }
 
-pub fn assess(args: &AssessArgs, stdout: &mut dyn Write) -> Result<(), String> {
-    let text = std::fs::read_to_string(&args.input).map_err(|e| format!("{}: {e}", args.input.display()))?;
+pub fn assess(args: &AssessArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
+    let text = std::fs::read_to_string(&args.input).map_err(|e| error(format!("{}: {e}", args.input.display())))?;
     let table = parse_signal_table(&args.input.display().to_string(), &text)?;
     let json = assessment_json(args, &table)?;
-    writeln!(stdout, "{}", serde_json::to_string(&json).map_err(|e| e.to_string())?).map_err(|e| e.to_string())
+    writeln!(stdout, "{}", serde_json::to_string(&json).map_err(|e| error(e.to_string()))?).map_err(|e| error(e.to_string()))
 }

@@ -87,57 +87,57 @@ pub fn run(args: &BakeArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
     writeln!(stdout, "{} written: {} start values from {}", args.out.display(), starts.len(), args.calibrated.display()).map_err(|e| err(e.to_string()))
 }
 
-fn read_entry<R: Read + std::io::Seek>(archive: &mut zip::ZipArchive<R>, name: &str) -> Result<Vec<u8>, String> {
-    let mut entry = archive.by_name(name).map_err(|e| format!("{name}: {e}"))?;
+fn read_entry<R: Read + std::io::Seek>(archive: &mut zip::ZipArchive<R>, name: &str) -> Result<Vec<u8>, CliError> {
+    let mut entry = archive.by_name(name).map_err(|e| err(format!("{name}: {e}")))?;
     let mut bytes = Vec::new();
-    entry.read_to_end(&mut bytes).map_err(|e| format!("{name}: {e}"))?;
+    entry.read_to_end(&mut bytes).map_err(|e| err(format!("{name}: {e}")))?;
     Ok(bytes)
 }
 
 /// Copies every entry except those in `added` (unchanged, not recompressed), then adds them.
-fn write_archive<R: Read + std::io::Seek>(archive: &mut zip::ZipArchive<R>, added: &[(String, Vec<u8>)], path: &Path) -> Result<(), String> {
-    let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
+fn write_archive<R: Read + std::io::Seek>(archive: &mut zip::ZipArchive<R>, added: &[(String, Vec<u8>)], path: &Path) -> Result<(), CliError> {
+    let file = std::fs::File::create(path).map_err(|e| err(e.to_string()))?;
     let mut out = zip::ZipWriter::new(file);
     for i in 0..archive.len() {
-        let entry = archive.by_index_raw(i).map_err(|e| e.to_string())?;
-        let name = entry.name().map_err(|e| e.to_string())?.to_string();
+        let entry = archive.by_index_raw(i).map_err(|e| err(e.to_string()))?;
+        let name = entry.name().map_err(|e| err(e.to_string()))?.to_string();
         if added.iter().any(|(n, _)| *n == name) {
             continue;
         }
-        out.raw_copy_file(entry).map_err(|e| format!("{name}: {e}"))?;
+        out.raw_copy_file(entry).map_err(|e| err(format!("{name}: {e}")))?;
     }
     let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     for (name, bytes) in added {
-        out.start_file(name.as_str(), options).map_err(|e| format!("{name}: {e}"))?;
-        out.write_all(bytes).map_err(|e| format!("{name}: {e}"))?;
+        out.start_file(name.as_str(), options).map_err(|e| err(format!("{name}: {e}")))?;
+        out.write_all(bytes).map_err(|e| err(format!("{name}: {e}")))?;
     }
-    out.finish().map_err(|e| e.to_string())?;
+    out.finish().map_err(|e| err(e.to_string()))?;
     Ok(())
 }
 
 /// The model description with the start attribute of each named variable replaced and the
 /// provenance appended to the model's description. Refuses a description of another model
 /// (GUID) or one that lacks a parameter.
-pub fn rewrite_start_values(xml: &str, starts: &HashMap<&str, String>, provenance: &str) -> Result<String, String> {
+pub fn rewrite_start_values(xml: &str, starts: &HashMap<&str, String>, provenance: &str) -> Result<String, CliError> {
     let mut reader = quick_xml::Reader::from_str(xml);
     let mut writer = quick_xml::Writer::new(Vec::new());
     let mut variable: Option<String> = None;
     let mut replaced = 0;
-    let attribute = |e: &BytesStart, name: &str| -> Result<Option<String>, String> {
-        let a = e.try_get_attribute(name).map_err(|x| x.to_string())?;
-        a.map(|a| a.normalized_value(quick_xml::XmlVersion::default()).map(|v| v.into_owned()).map_err(|x| x.to_string())).transpose()
+    let attribute = |e: &BytesStart, name: &str| -> Result<Option<String>, CliError> {
+        let a = e.try_get_attribute(name).map_err(|x| err(x.to_string()))?;
+        a.map(|a| a.normalized_value(quick_xml::XmlVersion::default()).map(|v| v.into_owned()).map_err(|x| err(x.to_string()))).transpose()
     };
     loop {
-        let event = reader.read_event().map_err(|e| format!("modelDescription.xml at byte {}: {e}", reader.buffer_position()))?;
+        let event = reader.read_event().map_err(|e| err(format!("modelDescription.xml at byte {}: {e}", reader.buffer_position())))?;
         let event = match event {
             Event::Eof => break,
             Event::Start(e) if e.name().as_ref() == "fmiModelDescription" => {
                 let guid = attribute(&e, "guid")?.unwrap_or_default();
                 if guid != DESCRIPTION.guid {
-                    return Err(format!(
+                    return Err(err(format!(
                         "its model description has GUID {guid}; this tool bakes the SeatedHuman FMU of its own version (GUID {})",
                         DESCRIPTION.guid
-                    ));
+                    )));
                 }
                 let text = format!("{} {provenance}", attribute(&e, "description")?.unwrap_or_default());
                 Event::Start(with_attribute(&e, "description", text.trim())?)
@@ -161,20 +161,20 @@ pub fn rewrite_start_values(xml: &str, starts: &HashMap<&str, String>, provenanc
             }
             other => other,
         };
-        writer.write_event(event).map_err(|e| e.to_string())?;
+        writer.write_event(event).map_err(|e| err(e.to_string()))?;
     }
     if replaced != starts.len() {
-        return Err(format!("{replaced} of the {} parameters found in its model description", starts.len()));
+        return Err(err(format!("{replaced} of the {} parameters found in its model description", starts.len())));
     }
-    String::from_utf8(writer.into_inner()).map_err(|e| e.to_string())
+    String::from_utf8(writer.into_inner()).map_err(|e| err(e.to_string()))
 }
 
 /// `e` with attribute `name` set to `value` (added if absent), the others unchanged.
-fn with_attribute(e: &BytesStart, name: &str, value: &str) -> Result<BytesStart<'static>, String> {
+fn with_attribute(e: &BytesStart, name: &str, value: &str) -> Result<BytesStart<'static>, CliError> {
     let mut changed = BytesStart::new(e.name().as_ref().to_string());
     let mut found = false;
     for a in e.attributes() {
-        let a = a.map_err(|x| x.to_string())?;
+        let a = a.map_err(|x| err(x.to_string()))?;
         if a.key.as_ref() == name {
             changed.push_attribute((name, value));
             found = true;

@@ -170,7 +170,7 @@ pub fn run_calibrate(a: &CalibrateArgs, subject: &SeatedHumanParameters, out: &m
         posture: subject.posture.name().into(),
         feet_on_seat: subject.feet_on_seat,
     };
-    let ds = data::load(&a.data, Some(s)).map_err(err)?;
+    let ds = data::load(&a.data, Some(s))?;
     let mut o = calibration::Options { f_min_hz: a.fmin, f_max_hz: a.fmax, min_coherence: a.min_coherence, ..Default::default() };
     o.effects.retain(|e| (a.effects.is_empty() || a.effects.contains(&e.effect)) && (a.channels.is_empty() || e.channel.map_or(true, |c| a.channels.contains(&c))));
     let bar = if a.quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(1) };

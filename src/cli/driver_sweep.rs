@@ -39,17 +39,17 @@ pub struct DriverSweepArgs {
     pub csv: Option<std::path::PathBuf>,
 }
 
-pub fn run_cli(args: &DriverSweepArgs, stdout: &mut dyn std::io::Write) -> Result<(), String> {
+pub fn run_cli(args: &DriverSweepArgs, stdout: &mut dyn std::io::Write) -> Result<(), super::CliError> {
     let k = args.k.clone().unwrap_or_else(seed_stiffnesses_n_per_m);
     let mut settings = Settings { step_s: args.step, duration_s: args.duration, settle_s: args.settle, ..Settings::default() };
     if let Some(t) = args.threads {
         settings.threads = t;
     }
     let vehicle = SeatVehicleParameters { road_class: args.road_class.number(), speed_m_per_s: args.speed, ..Default::default() };
-    let rows = run(&k, args.c, &SuspendedDriverParameters::default(), &vehicle, &settings).map_err(|e| e.to_string())?;
+    let rows = run(&k, args.c, &SuspendedDriverParameters::default(), &vehicle, &settings).map_err(|e| super::error(e.to_string()))?;
     let csv = to_csv(&rows);
     match &args.csv {
-        Some(path) => std::fs::write(path, csv).map_err(|e| format!("{}: {e}", path.display())),
-        None => stdout.write_all(csv.as_bytes()).map_err(|e| e.to_string()),
+        Some(path) => std::fs::write(path, csv).map_err(|e| super::error(format!("{}: {e}", path.display()))),
+        None => stdout.write_all(csv.as_bytes()).map_err(|e| super::error(e.to_string())),
     }
 }

@@ -38,6 +38,20 @@ impl std::fmt::Display for CliError {
 
 impl std::error::Error for CliError {}
 
+/// A drawing that cannot be made is reported with the pictures' message.
+impl From<crate::pictures::PictureError> for CliError {
+    fn from(e: crate::pictures::PictureError) -> Self {
+        CliError(e.to_string())
+    }
+}
+
+/// A calibration or dataset that fails is reported with the calibration's message.
+impl From<crate::calibration::CalibrationError> for CliError {
+    fn from(e: crate::calibration::CalibrationError) -> Self {
+        CliError(e.to_string())
+    }
+}
+
 fn error(message: impl Into<String>) -> CliError {
     CliError(message.into())
 }
@@ -252,7 +266,7 @@ pub fn run(
         Command::SemiSupine(args) => cli.refuse_subject("semi-supine").and_then(|_| semi_supine::run(args, stdout)),
         Command::Assess(args) => {
             cli.refuse_subject("assess")?;
-            crate::cli::assessment::assess(args, stdout).map_err(CliError)
+            crate::cli::assessment::assess(args, stdout)
         }
         Command::Bake(args) => {
             cli.refuse_subject("bake")?;
@@ -260,7 +274,7 @@ pub fn run(
         }
         Command::DriverSweep(args) => {
             cli.refuse_subject("driver-sweep")?;
-            driver_sweep::run_cli(args, stdout).map_err(CliError)
+            driver_sweep::run_cli(args, stdout)
         }
         Command::Sweep(args) => {
             if let Some(path) = &cli.parameters {
@@ -271,7 +285,7 @@ pub fn run(
                 height_m: cli.height.clone().unwrap_or_else(|| vec![1.76]),
                 postures: cli.posture.clone().unwrap_or_else(|| vec![Posture::Standard]),
             };
-            crate::cli::assessment::sweep(args, &subjects, stdout).map_err(CliError)
+            crate::cli::assessment::sweep(args, &subjects, stdout)
         }
         command => run_on_subject(command, &cli.parameters()?, build, stdout),
     }
@@ -338,14 +352,14 @@ fn run_on_subject(
 /// `modes --plot DIR`: the drawing of the subject and its mode shapes, from the assembly
 /// the model is built from.
 fn write_mode_plots(dir: &Path, parameters: &SeatedHumanParameters) -> Result<(), CliError> {
-    let drawing = crate::pictures::Figure { name: "assembly".into(), caption: String::new(), svg: crate::pictures::seated_human_drawing(parameters).map_err(CliError)? };
-    let lumbar = crate::pictures::Figure { name: "lumbar".into(), caption: String::new(), svg: crate::pictures::seated_human_lumbar_detail(parameters).map_err(CliError)? };
+    let drawing = crate::pictures::Figure { name: "assembly".into(), caption: String::new(), svg: crate::pictures::seated_human_drawing(parameters)? };
+    let lumbar = crate::pictures::Figure { name: "lumbar".into(), caption: String::new(), svg: crate::pictures::seated_human_lumbar_detail(parameters)? };
     let mut figures = vec![drawing, lumbar];
-    for (i, mut f) in crate::pictures::seated_human_mode_figures(parameters).map_err(CliError)?.into_iter().enumerate() {
+    for (i, mut f) in crate::pictures::seated_human_mode_figures(parameters)?.into_iter().enumerate() {
         f.name = format!("mode{}", i + 1);
         figures.push(f);
     }
-    crate::pictures::write_figures(dir, &figures).map_err(CliError)?;
+    crate::pictures::write_figures(dir, &figures)?;
     Ok(())
 }
 

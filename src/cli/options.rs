@@ -7,6 +7,7 @@ use crate::assessment::iso2631_5::Sex;
 use crate::assessment::Weighting;
 use crate::models::seated_human::Posture;
 use clap::builder::PossibleValue;
+use super::CliError;
 use std::path::PathBuf;
 
 impl clap::ValueEnum for Posture {
@@ -87,12 +88,12 @@ impl RoadClass {
 
 /// A plot file: the plots are SVG, so the name must end in `.svg` (a `.png` name would
 /// otherwise get SVG content under the wrong extension).
-pub fn svg_path(name: &str) -> Result<PathBuf, String> {
+pub fn svg_path(name: &str) -> Result<PathBuf, CliError> {
     let path = PathBuf::from(name);
     match path.extension().and_then(|e| e.to_str()) {
         Some(e) if e.eq_ignore_ascii_case("svg") => Ok(path),
-        Some(e) => Err(format!("plots are written as SVG only, not .{e}: give a file name ending in .svg")),
-        None => Err("plots are written as SVG: give a file name ending in .svg".into()),
+        Some(e) => Err(CliError(format!("plots are written as SVG only, not .{e}: give a file name ending in .svg"))),
+        None => Err(CliError("plots are written as SVG: give a file name ending in .svg".into())),
     }
 }
 
@@ -103,7 +104,7 @@ mod tests {
     #[test]
     fn plot_names_must_end_in_svg() {
         assert!(svg_path("a/b.SVG").is_ok());
-        assert!(svg_path("x.png").unwrap_err().contains(".png"));
+        assert!(svg_path("x.png").unwrap_err().0.contains(".png"));
         assert!(svg_path("plot").is_err());
     }
 }

@@ -1,7 +1,8 @@
 //! The models, one folder per paper: parameters, geometry, assembly on
 //! [`crate::mechanics`], and the checks against the paper. Physics only: no FMI variables,
 //! no co-simulation (their bindings are in [`crate::cosim::bindings`]), no files or
-//! command-line types. Failures are [`PhysicsError`]s.
+//! command-line types. Failures are [`PhysicsError`]s (SeatedHuman, SemiSupineHuman) or
+//! the model's own error enum (StandingHuman, SuspendedDriver, SagittalSpine, SeatVehicle).
 
 pub mod sagittal_spine;
 pub mod seat_vehicle;

@@ -6,10 +6,12 @@
 //! The scenes come from the assemblies the FMUs run (`models`), so a drawing cannot drift
 //! from its model; `svg` renders them.
 
+pub mod error;
 pub mod models;
 pub mod scene;
 pub mod svg;
 
+pub use error::PictureError;
 use crate::models::seated_human::{Posture, SeatedHumanParameters};
 use models::{DrawnAssembly, ModeShape};
 use scene::Scene;
@@ -42,7 +44,7 @@ fn subject(mass_kg: f64, height_m: f64, posture: Posture) -> SeatedHumanParamete
 }
 
 /// The labelled drawing of one SeatedHuman subject at [`SEATED_HUMAN_PX_PER_M`].
-pub fn seated_human_drawing(p: &SeatedHumanParameters) -> Result<String, String> {
+pub fn seated_human_drawing(p: &SeatedHumanParameters) -> Result<String, PictureError> {
     let scene = models::seated_human(p)?.scene();
     let title = vec![subject_title(p), "bodies (outline through their joints and spring anchors, ⊕ centre of gravity), springs, joints, seat and footrest".to_string()];
     Ok(svg::render(&Drawing { title, scene: &scene, ghost: None, px_per_m: SEATED_HUMAN_PX_PER_M, labels: true, icon: false }))
@@ -53,9 +55,9 @@ pub const LUMBAR_DETAIL_PX_PER_M: f64 = 2400.0;
 
 /// The lumbar spine enlarged: L3–L5 with discs, posterior elements, viscera and their
 /// springs, which the whole-body drawing shows only a few pixels long.
-pub fn seated_human_lumbar_detail(p: &SeatedHumanParameters) -> Result<String, String> {
+pub fn seated_human_lumbar_detail(p: &SeatedHumanParameters) -> Result<String, PictureError> {
     let scene = models::seated_human(p)?.scene();
-    let l4 = scene.bodies.iter().find(|b| b.name == "L4").ok_or("no L4 in the assembly")?.cog_m;
+    let l4 = scene.bodies.iter().find(|b| b.name == "L4").ok_or(PictureError::MissingBody("L4"))?.cog_m;
     let half = nalgebra::Vector2::new(0.085, 0.075);
     let detail = scene.within(l4 - half, l4 + half);
     let title = vec![format!("{}: lumbar spine and viscera", subject_title(p)), "zero-length bushings drawn along their axis".to_string()];
@@ -63,7 +65,7 @@ pub fn seated_human_lumbar_detail(p: &SeatedHumanParameters) -> Result<String, S
 }
 
 /// The README's drawing: the default subject in the standard posture.
-pub fn readme_drawing() -> Result<String, String> {
+pub fn readme_drawing() -> Result<String, PictureError> {
     seated_human_drawing(&SeatedHumanParameters::default())
 }
 
@@ -85,7 +87,7 @@ fn drawing_figure(name: &str, title: Vec<String>, scene: &Scene, px_per_m: f64) 
 }
 
 /// The undeformed (grey) and deformed assembly of each mode.
-fn mode_figures(model: &str, drawn: &DrawnAssembly, modes: &[ModeShape], px_per_m: f64) -> Result<Vec<Figure>, String> {
+fn mode_figures(model: &str, drawn: &DrawnAssembly, modes: &[ModeShape], px_per_m: f64) -> Result<Vec<Figure>, PictureError> {
     let base = drawn.scene();
     let extent_m = fit_scale(&base, 1.0).recip();
     let mut figures = Vec::new();
@@ -117,7 +119,7 @@ fn snake(model: &str) -> String {
 }
 
 /// SeatedHuman's drawings: three postures for each of the two [`SUBJECTS`].
-pub fn seated_human_drawings() -> Result<Vec<Figure>, String> {
+pub fn seated_human_drawings() -> Result<Vec<Figure>, PictureError> {
     let mut figures = Vec::new();
     for (mass_kg, height_m) in SUBJECTS {
         for posture in Posture::ALL {
@@ -130,13 +132,13 @@ pub fn seated_human_drawings() -> Result<Vec<Figure>, String> {
 }
 
 /// SeatedHuman's first [`SEATED_HUMAN_MODES`] mode shapes for one subject.
-pub fn seated_human_mode_figures(p: &SeatedHumanParameters) -> Result<Vec<Figure>, String> {
+pub fn seated_human_mode_figures(p: &SeatedHumanParameters) -> Result<Vec<Figure>, PictureError> {
     let modes = models::seated_human_modes(p, SEATED_HUMAN_MODES)?;
     mode_figures("SeatedHuman", &models::seated_human(p)?, &modes, SEATED_HUMAN_PX_PER_M)
 }
 
 /// Every figure of a model's documentation page: its drawings, then its mode shapes.
-pub fn figures(model_identifier: &str) -> Result<Vec<Figure>, String> {
+pub fn figures(model_identifier: &str) -> Result<Vec<Figure>, PictureError> {
     let target = 420.0;
     match model_identifier {
         "SeatedHuman" => {
@@ -148,7 +150,7 @@ pub fn figures(model_identifier: &str) -> Result<Vec<Figure>, String> {
         }
         "SemiSupineHuman" => {
             let drawn = models::semi_supine()?;
-            let human = crate::models::semi_supine::SemiSupineHuman::new(&Default::default()).map_err(|e| e.to_string())?;
+            let human = crate::models::semi_supine::SemiSupineHuman::new(&Default::default())?;
             let scene = drawn.scene();
             let s = fit_scale(&scene, 560.0);
             let mut modes = models::lumped_modes(&drawn, &human.model.damping, crate::models::semi_supine::ANALYSIS_RANGE_HZ.1, usize::MAX)?;
@@ -166,7 +168,7 @@ pub fn figures(model_identifier: &str) -> Result<Vec<Figure>, String> {
             let scene = drawn.scene();
             // the chains are tall and narrow: more pixels per metre keep their lanes apart
             let s = fit_scale(&scene, 600.0);
-            let damping = drawn.assembly.reduce().map_err(|e| e.to_string())?.damping;
+            let damping = drawn.assembly.reduce()?.damping;
             let modes = models::lumped_modes(&drawn, &damping, 30.0, 8)?;
             let title = vec![format!("{model_identifier}: lumped masses (heights of the model; masses at one height drawn side by side), springs and dampers")];
             let mut all = vec![drawing_figure(&snake(model_identifier), title, &scene, s)];
@@ -183,12 +185,12 @@ pub fn figures(model_identifier: &str) -> Result<Vec<Figure>, String> {
             let title = vec!["SeatVehicle: half-car, cab on mounts, suspension seat (x positions of the model, heights schematic)".into()];
             Ok(vec![drawing_figure("seat_vehicle", title, &scene, fit_scale(&scene, 520.0))])
         }
-        other => Err(format!("no drawing for model {other}")),
+        other => Err(PictureError::NoDrawing(other.to_string())),
     }
 }
 
 /// The icon's scene of a model (SeatedHuman: the default subject, standard posture).
-fn icon_scene(model_identifier: &str) -> Result<Scene, String> {
+fn icon_scene(model_identifier: &str) -> Result<Scene, PictureError> {
     Ok(match model_identifier {
         "SeatedHuman" => models::seated_human(&SeatedHumanParameters::default())?.scene(),
         "SemiSupineHuman" => models::semi_supine()?.scene(),
@@ -196,7 +198,7 @@ fn icon_scene(model_identifier: &str) -> Result<Scene, String> {
         "SuspendedDriver" => models::suspended_driver().scene(),
         "SagittalSpine" => models::sagittal_spine()?,
         "SeatVehicle" => models::seat_vehicle(),
-        other => return Err(format!("no icon for model {other}")),
+        other => return Err(PictureError::NoIcon(other.to_string())),
     })
 }
 
@@ -204,7 +206,7 @@ fn icon_scene(model_identifier: &str) -> Result<Scene, String> {
 pub const ICON_PX: u32 = 256;
 
 /// The icon as SVG: the drawing without text, square.
-pub fn icon_svg(model_identifier: &str) -> Result<String, String> {
+pub fn icon_svg(model_identifier: &str) -> Result<String, PictureError> {
     let scene = icon_scene(model_identifier)?;
     // drawn as large as a documentation drawing, then shrunk: the symbols stay in proportion
     let s = fit_scale(&scene, 450.0);
@@ -213,23 +215,23 @@ pub fn icon_svg(model_identifier: &str) -> Result<String, String> {
 
 /// The icon `model.png` (FMI 2.0 section 2.3), [`ICON_PX`] square, rasterised from
 /// [`icon_svg`].
-pub fn icon_png(model_identifier: &str) -> Result<Vec<u8>, String> {
+pub fn icon_png(model_identifier: &str) -> Result<Vec<u8>, PictureError> {
     let svg = icon_svg(model_identifier)?;
-    let tree = resvg::usvg::Tree::from_str(&svg, &resvg::usvg::Options::default(), &resvg::usvg::Resolvers::default()).map_err(|e| format!("icon of {model_identifier}: {e}"))?;
-    let mut pixmap = resvg::tiny_skia::Pixmap::new(ICON_PX, ICON_PX).ok_or("icon: no pixmap")?;
+    let tree = resvg::usvg::Tree::from_str(&svg, &resvg::usvg::Options::default(), &resvg::usvg::Resolvers::default()).map_err(|e| PictureError::Icon { model: model_identifier.to_string(), message: e.to_string() })?;
+    let mut pixmap = resvg::tiny_skia::Pixmap::new(ICON_PX, ICON_PX).ok_or(PictureError::NoPixmap)?;
     let size = tree.size();
     let transform = resvg::tiny_skia::Transform::from_scale(ICON_PX as f32 / size.width(), ICON_PX as f32 / size.height());
     resvg::render(&tree, transform, &mut pixmap.as_mut());
-    pixmap.encode_png().map_err(|e| format!("icon of {model_identifier}: {e}"))
+    pixmap.encode_png().map_err(|e| PictureError::Icon { model: model_identifier.to_string(), message: e.to_string() })
 }
 
 /// Write figures as `<dir>/<name>.svg`; returns the paths.
-pub fn write_figures(dir: &std::path::Path, figures: &[Figure]) -> Result<Vec<std::path::PathBuf>, String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+pub fn write_figures(dir: &std::path::Path, figures: &[Figure]) -> Result<Vec<std::path::PathBuf>, PictureError> {
+    std::fs::create_dir_all(dir).map_err(|e| PictureError::Io { path: dir.to_path_buf(), message: e.to_string() })?;
     let mut paths = Vec::new();
     for f in figures {
         let path = dir.join(format!("{}.svg", f.name));
-        std::fs::write(&path, &f.svg).map_err(|e| format!("{}: {e}", path.display()))?;
+        std::fs::write(&path, &f.svg).map_err(|e| PictureError::Io { path: path.clone(), message: e.to_string() })?;
         paths.push(path);
     }
     Ok(paths)

@@ -1,6 +1,7 @@
 //! The scenes of the six models, built from the same assemblies and parameters the FMUs run,
 //! and their undamped mode shapes.
 
+use super::error::PictureError;
 use super::scene::{displaced, largest_point_motion, spread_coincident_masses, BodyShape, Element, ElementKind, Scene, SupportNames};
 use crate::mechanics::multibody::{Assembly, ReducedSystem};
 use crate::models::seated_human::{assembly, geometry::ReconstructedGeometry, SeatedHuman, SeatedHumanParameters};
@@ -25,14 +26,14 @@ impl DrawnAssembly {
 
 /// SeatedHuman's assembly for one subject, exactly as the FMU builds it (default
 /// reconstructed geometry); rejects invalid parameters as the model does.
-pub fn seated_human(parameters: &SeatedHumanParameters) -> Result<DrawnAssembly, String> {
-    parameters.validate().map_err(|e| e.to_string())?;
+pub fn seated_human(parameters: &SeatedHumanParameters) -> Result<DrawnAssembly, PictureError> {
+    parameters.validate()?;
     let (assembly, _) = assembly::build(parameters, &ReconstructedGeometry::default());
     Ok(DrawnAssembly { assembly, supports: SEATED_HUMAN_SUPPORTS })
 }
 
-pub fn semi_supine() -> Result<DrawnAssembly, String> {
-    let human = crate::models::semi_supine::SemiSupineHuman::new(&Default::default()).map_err(|e| e.to_string())?;
+pub fn semi_supine() -> Result<DrawnAssembly, PictureError> {
+    let human = crate::models::semi_supine::SemiSupineHuman::new(&Default::default())?;
     Ok(DrawnAssembly { assembly: human.model.assembly, supports: SupportNames { seat: "support surface", floor: "floor" } })
 }
 
@@ -73,7 +74,7 @@ fn pair(name: &str, index: usize, a: Vector2<f64>, b: Vector2<f64>, support: Opt
 /// between its disc interfaces, one all-DOF compliance (spring and damper) per joint from
 /// the upper interface of the body below to the lower interface of the body above, and the
 /// cushion under the pelvis.
-pub fn sagittal_spine() -> Result<Scene, String> {
+pub fn sagittal_spine() -> Result<Scene, PictureError> {
     use crate::models::sagittal_spine::parameters::{BODIES, BODY_NAMES, JOINT_NAMES};
     let spine = crate::models::sagittal_spine::SagittalSpine::new(Default::default())?;
     let interfaces: Vec<(Vector2<f64>, Vector2<f64>, Vector2<f64>)> = (0..BODIES)
@@ -138,8 +139,8 @@ pub struct ModeShape {
 }
 
 /// Undamped modes of an assembly's reduced system: (ω [rad/s], reduced shape, full shape).
-fn assembly_modes(reduced: &ReducedSystem) -> Result<Vec<(f64, DVector<f64>, DVector<f64>)>, String> {
-    let modes = undamped_modes(&reduced.mass, &reduced.stiffness).map_err(|e| e.to_string())?;
+fn assembly_modes(reduced: &ReducedSystem) -> Result<Vec<(f64, DVector<f64>, DVector<f64>)>, PictureError> {
+    let modes = undamped_modes(&reduced.mass, &reduced.stiffness)?;
     Ok((0..modes.len()).map(|i| (modes.angular_frequencies_rad_s[i], modes.shape(i), &reduced.basis * modes.shape(i))).collect())
 }
 
@@ -158,16 +159,16 @@ fn energy_character(assembly: &Assembly, reduced: &ReducedSystem, full: &DVector
 /// SeatedHuman's first `count` modes with the model's own damping ratios and Table 3
 /// classification; the shapes are recomputed from the same assembly, and their frequencies
 /// must equal the model's.
-pub fn seated_human_modes(parameters: &SeatedHumanParameters, count: usize) -> Result<Vec<ModeShape>, String> {
-    let model = SeatedHuman::new(parameters).map_err(|e| e.to_string())?;
+pub fn seated_human_modes(parameters: &SeatedHumanParameters, count: usize) -> Result<Vec<ModeShape>, PictureError> {
+    let model = SeatedHuman::new(parameters)?;
     let drawn = seated_human(parameters)?;
-    let reduced = drawn.assembly.reduce().map_err(|e| e.to_string())?;
+    let reduced = drawn.assembly.reduce()?;
     let shapes = assembly_modes(&reduced)?;
     let mut result = Vec::new();
     for (mode, (omega, _, full)) in model.modes.iter().zip(shapes).take(count) {
         let f = omega / (2.0 * std::f64::consts::PI);
         if (f - mode.frequency_hz).abs() > 1e-6 * mode.frequency_hz {
-            return Err(format!("mode {}: shape at {f} Hz, model at {} Hz", mode.index, mode.frequency_hz));
+            return Err(PictureError::ModeFrequency { index: mode.index, shape_hz: f, model_hz: mode.frequency_hz });
         }
         result.push(ModeShape { index: mode.index, frequency_hz: mode.frequency_hz, damping_ratio: mode.damping_ratio, character: mode.description.clone(), full_shape: full });
     }
@@ -176,8 +177,8 @@ pub fn seated_human_modes(parameters: &SeatedHumanParameters, count: usize) -> R
 
 /// Modes of a model with discrete dampers: the damping ratio of each undamped mode from the
 /// diagonal of ΦᵀCΦ (ζ = φᵀCφ / 2ω, mass-normalised φ; the off-diagonal coupling is not shown).
-pub fn lumped_modes(drawn: &DrawnAssembly, damping: &DMatrix<f64>, below_hz: f64, count: usize) -> Result<Vec<ModeShape>, String> {
-    let reduced = drawn.assembly.reduce().map_err(|e| e.to_string())?;
+pub fn lumped_modes(drawn: &DrawnAssembly, damping: &DMatrix<f64>, below_hz: f64, count: usize) -> Result<Vec<ModeShape>, PictureError> {
+    let reduced = drawn.assembly.reduce()?;
     let mut result = Vec::new();
     for (i, (omega, shape, full)) in assembly_modes(&reduced)?.into_iter().enumerate() {
         let frequency_hz = omega / (2.0 * std::f64::consts::PI);
@@ -192,8 +193,8 @@ pub fn lumped_modes(drawn: &DrawnAssembly, damping: &DMatrix<f64>, below_hz: f64
 }
 
 /// The undeformed and the deformed scene of a mode, the largest point motion `amplitude_m`.
-pub fn mode_scenes(drawn: &DrawnAssembly, mode: &ModeShape, amplitude_m: f64) -> Result<(Scene, Scene), String> {
-    let reduced = drawn.assembly.reduce().map_err(|e| e.to_string())?;
+pub fn mode_scenes(drawn: &DrawnAssembly, mode: &ModeShape, amplitude_m: f64) -> Result<(Scene, Scene), PictureError> {
+    let reduced = drawn.assembly.reduce()?;
     let largest = largest_point_motion(&drawn.assembly, &reduced.coordinate_offsets, &mode.full_shape);
     let factor = amplitude_m / largest.max(f64::MIN_POSITIVE);
     let moved = displaced(&drawn.assembly, &reduced.coordinate_offsets, &mode.full_shape, factor);

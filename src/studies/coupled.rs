@@ -134,7 +134,7 @@ pub fn monolithic(human: &SeatedHumanParameters, vehicle: &SeatVehicleParameters
     p.seat_static_load = human_model.static_output("seat_Fz").unwrap();
     p.feet_static_load = human_model.static_output("feet_Fz").unwrap();
     p.feet_on_seat = human.feet_on_seat;
-    let v = SeatVehicle::new(p.clone()).map_err(ModelError::Failed)?;
+    let v = SeatVehicle::new(p.clone()).map_err(|e| ModelError::Failed(e.to_string()))?;
     let statics = [0.0, p.seat_static_load, 0.0, p.feet_static_load];
     let out = |name: &str| crate::models::seated_human::OUTPUTS.iter().position(|n| *n == name).unwrap();
     let force_rows = [out("seat_Fx"), out("seat_Fz"), out("feet_Fx"), out("feet_Fz")];

@@ -111,7 +111,7 @@ pub const README_DRAWING: &str = "docs/images/seated_human.svg";
 /// `cargo xtask docs`: (re)write the README's drawing from the model's assembly.
 pub fn write_readme_drawing() -> crate::Result<()> {
     let path = crate::workspace::root().join(README_DRAWING);
-    let svg = seated_human::pictures::readme_drawing()?;
+    let svg = seated_human::pictures::readme_drawing().map_err(|e| e.to_string())?;
     if std::fs::read_to_string(&path).ok().as_deref() == Some(svg.as_str()) {
         eprintln!("xtask: {} is current", path.display());
         return Ok(());

@@ -69,7 +69,7 @@ pub fn build_fmus_with(which: Binaries) -> crate::Result<Vec<Fmu>> {
         }
         // Drawings, mode shapes and icon from the assembly the binary runs.
         let figures = seated_human::pictures::figures(&id).map_err(|e| format!("{id}: drawings: {e}"))?;
-        let icon = seated_human::pictures::icon_png(&id)?;
+        let icon = seated_human::pictures::icon_png(&id).map_err(|e| e.to_string())?;
         let html = crate::docs::index_html(&info, model_md.as_deref(), &folders, &figures);
         let fmu_path = out_dir.join(format!("{id}.fmu"));
         let mut files: Vec<(String, &[u8])> = vec![

@@ -83,7 +83,7 @@ fn motion_values(u: &VehicleMotion) -> [f64; 3] {
 }
 
 pub fn create(values: &Values, _context: &ModelContext) -> Result<Box<dyn CoSimulation>, ModelError> {
-    let model = SagittalSpine::new(parameters_from(values)?).map_err(ModelError::Failed)?;
+    let model = SagittalSpine::new(parameters_from(values)?).map_err(|e| ModelError::Failed(e.to_string()))?;
     let input = motion(INPUT_VRS.map(|r| values.real(r)));
     // At rest under gravity, moving with the seat; then the paper's L3 impulse, if any.
     let mut state = model.with_rigid_motion(&input);
@@ -99,7 +99,7 @@ pub fn create(values: &Values, _context: &ModelContext) -> Result<Box<dyn CoSimu
 impl CoSimulation for SagittalSpineFmu {
     fn retune(&mut self, values: &Values, _context: &ModelContext) -> Result<(), ModelError> {
         // The XML declares no tunable parameter; rebuilding keeps the contract if one is added.
-        self.model = SagittalSpine::new(parameters_from(values)?).map_err(ModelError::Failed)?;
+        self.model = SagittalSpine::new(parameters_from(values)?).map_err(|e| ModelError::Failed(e.to_string()))?;
         self.integrator.tolerances = tolerances_from(values)?;
         Ok(())
     }

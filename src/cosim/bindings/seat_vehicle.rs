@@ -58,7 +58,7 @@ pub struct SeatVehicleFmu {
 }
 
 pub fn create(values: &Values, _context: &crate::cosim::ModelContext) -> Result<Box<dyn CoSimulation>, ModelError> {
-    let vehicle = SeatVehicle::new(parameters_from(values)?).map_err(ModelError::Failed)?;
+    let vehicle = SeatVehicle::new(parameters_from(values)?).map_err(|e| ModelError::Failed(e.to_string()))?;
     // At rest, before the first step, the outputs are those of the static equilibrium.
     let force = [0.0, vehicle.p.seat_static_load, 0.0, vehicle.p.feet_static_load];
     Ok(Box::new(SeatVehicleFmu { vehicle, x: [0.0; 2 * DOF], force, time: 0.0 }))
@@ -74,7 +74,7 @@ impl SeatVehicleFmu {
 
 impl CoSimulation for SeatVehicleFmu {
     fn retune(&mut self, values: &Values, _context: &crate::cosim::ModelContext) -> Result<(), ModelError> {
-        self.vehicle = SeatVehicle::new(parameters_from(values)?).map_err(ModelError::Failed)?;
+        self.vehicle = SeatVehicle::new(parameters_from(values)?).map_err(|e| ModelError::Failed(e.to_string()))?;
         Ok(())
     }
 

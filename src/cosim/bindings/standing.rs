@@ -38,7 +38,7 @@ pub fn parameters_from(values: &Values) -> StandingHumanParameters {
 
 pub fn definition(values: &Values, _context: &ModelContext) -> Result<LinearDefinition, ModelError> {
     let p = parameters_from(values);
-    let state_space = state_space(&p).map_err(ModelError::Failed)?;
+    let state_space = state_space(&p).map_err(|e| ModelError::Failed(e.to_string()))?;
     let reduced = crate::models::standing::assembly(&p).reduce().map_err(|e| ModelError::Failed(e.to_string()))?;
     let modes = undamped_modes(&reduced.mass, &reduced.stiffness).map_err(|e| ModelError::Failed(e.to_string()))?;
     let mut calculated = vec![(vr::TOTAL_MASS, p.total_mass_kg())];

@@ -30,8 +30,8 @@ pub fn parameters_from(values: &Values) -> SuspendedDriverParameters {
 
 pub fn definition(values: &Values, _context: &ModelContext) -> Result<LinearDefinition, ModelError> {
     let p = parameters_from(values);
-    p.validate().map_err(|message| ModelError::InvalidValue { variable: "seat or cushion parameter".into(), message })?;
-    let state_space = state_space(&p).map_err(ModelError::Failed)?;
+    p.validate().map_err(|e| ModelError::InvalidValue { variable: "seat or cushion parameter".into(), message: e.to_string() })?;
+    let state_space = state_space(&p).map_err(|e| ModelError::Failed(e.to_string()))?;
     let reduced = crate::models::suspended_driver::assembly(&p).reduce().map_err(|e| ModelError::Failed(e.to_string()))?;
     let modes = undamped_modes(&reduced.mass, &reduced.stiffness).map_err(|e| ModelError::Failed(e.to_string()))?;
     let mut calculated = vec![

@@ -55,6 +55,7 @@ pub mod parameters;
 
 use nalgebra::{DMatrix, DVector};
 use parameters::{SagittalSpineParameters, BODIES, JOINTS, PELVIS};
+pub use parameters::SagittalSpineError;
 
 /// Upper bodies with three DOF each (L5 … head).
 pub const UPPER_BODIES: usize = BODIES - 1;
@@ -127,7 +128,7 @@ impl SagittalSpine {
     /// Builds the rest posture from the tangent angles, half-thicknesses and disc height
     /// (each disc runs from one interface to the next along the mean of the two tangents),
     /// and solves the static equilibrium.
-    pub fn new(p: SagittalSpineParameters) -> Result<SagittalSpine, String> {
+    pub fn new(p: SagittalSpineParameters) -> Result<SagittalSpine, SagittalSpineError> {
         p.validate()?;
         let mut rest_x_m = [0.0; BODIES];
         let mut rest_z_m = [0.0; BODIES];
@@ -178,7 +179,7 @@ impl SagittalSpine {
     }
 
     /// Static compliance displacements: zero accelerations at rest (section 2.6 of the bond-graph spine paper).
-    fn solve_equilibrium(&self) -> Result<[f64; STATE_SIZE], String> {
+    fn solve_equilibrium(&self) -> Result<[f64; STATE_SIZE], SagittalSpineError> {
         let base = self.rest_state();
         let r0 = self.accelerations(&base);
         let unknowns: Vec<usize> = (JOINT_Q..JOINT_Q + 3 * JOINTS).chain([CUSHION_Q]).collect();
@@ -192,7 +193,7 @@ impl SagittalSpine {
             }
         }
         let rhs = -DVector::from_row_slice(&r0);
-        let solution = a.lu().solve(&rhs).ok_or("the static equilibrium equations are singular")?;
+        let solution = a.lu().solve(&rhs).ok_or(SagittalSpineError::SingularEquilibrium)?;
         let mut s = base;
         for (c, &i) in unknowns.iter().enumerate() {
             s[i] = solution[c];
@@ -416,7 +417,7 @@ pub fn simulate(
     sample_step_s: f64,
     tolerances: crate::numerics::dormand_prince::Tolerances,
     input: impl Fn(f64) -> VehicleMotion,
-) -> Result<(Vec<[f64; STATE_SIZE]>, crate::numerics::dormand_prince::Statistics), String> {
+) -> Result<(Vec<[f64; STATE_SIZE]>, crate::numerics::dormand_prince::Statistics), SagittalSpineError> {
     let mut integrator = crate::numerics::dormand_prince::DormandPrince::new(STATE_SIZE, tolerances);
     let samples = (duration_s / sample_step_s).round() as usize;
     let mut y = *start;
@@ -426,7 +427,7 @@ pub fn simulate(
         let (t0, t1) = (k as f64 * sample_step_s, (k + 1) as f64 * sample_step_s);
         integrator
             .integrate(|t, y, dy| model.derivatives(y, &input(t), dy), t0, t1, &mut y)
-            .map_err(|e| e.to_string())?;
+            .map_err(SagittalSpineError::Integration)?;
         out.push(y);
     }
     Ok((out, integrator.statistics))

@@ -285,13 +285,13 @@ impl SagittalSpineParameters {
 
     /// Checks what the equations need: positive masses and inertias of the free bodies,
     /// non-negative stiffness and damping.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), SagittalSpineError> {
         for (i, b) in self.bodies.iter().enumerate() {
             if !(b.mass_kg.is_finite() && b.mass_kg > 0.0) {
-                return Err(format!("{} mass {} kg must be positive", BODY_NAMES[i], b.mass_kg));
+                return Err(SagittalSpineError::parameter(format!("{} mass", BODY_NAMES[i]), b.mass_kg, " kg", Limit::Positive));
             }
             if i != PELVIS && !(b.inertia_kg_m2.is_finite() && b.inertia_kg_m2 > 0.0) {
-                return Err(format!("{} inertia {} kg·m² must be positive", BODY_NAMES[i], b.inertia_kg_m2));
+                return Err(SagittalSpineError::parameter(format!("{} inertia", BODY_NAMES[i]), b.inertia_kg_m2, " kg·m²", Limit::Positive));
             }
             for (what, v) in [
                 ("soft-tissue stiffness", b.soft_tissue_stiffness_nm_per_rad),
@@ -300,7 +300,7 @@ impl SagittalSpineParameters {
                 ("half-thickness", b.half_thickness_above_m),
             ] {
                 if !(v.is_finite() && v >= 0.0) {
-                    return Err(format!("{} {what} {v} must not be negative", BODY_NAMES[i]));
+                    return Err(SagittalSpineError::parameter(format!("{} {what}", BODY_NAMES[i]), v, "", Limit::NotNegative));
                 }
             }
         }
@@ -311,7 +311,7 @@ impl SagittalSpineParameters {
                 ("rotary stiffness", p.rotary_stiffness_nm_per_rad),
             ] {
                 if !(v.is_finite() && v > 0.0) {
-                    return Err(format!("{} {what} {v} must be positive", JOINT_NAMES[j]));
+                    return Err(SagittalSpineError::parameter(format!("{} {what}", JOINT_NAMES[j]), v, "", Limit::Positive));
                 }
             }
             for (what, v) in [
@@ -320,26 +320,86 @@ impl SagittalSpineParameters {
                 ("rotary damping", p.rotary_damping_nms_per_rad),
             ] {
                 if !(v.is_finite() && v >= 0.0) {
-                    return Err(format!("{} {what} {v} must not be negative", JOINT_NAMES[j]));
+                    return Err(SagittalSpineError::parameter(format!("{} {what}", JOINT_NAMES[j]), v, "", Limit::NotNegative));
                 }
             }
         }
         if !(self.cushion_stiffness_n_per_m.is_finite() && self.cushion_stiffness_n_per_m > 0.0) {
-            return Err(format!("cushion stiffness {} N/m must be positive", self.cushion_stiffness_n_per_m));
+            return Err(SagittalSpineError::parameter("cushion stiffness", self.cushion_stiffness_n_per_m, " N/m", Limit::Positive));
         }
         if !(self.cushion_damping_ns_per_m.is_finite() && self.cushion_damping_ns_per_m >= 0.0) {
-            return Err(format!("cushion damping {} N·s/m must not be negative", self.cushion_damping_ns_per_m));
+            return Err(SagittalSpineError::parameter("cushion damping", self.cushion_damping_ns_per_m, " N·s/m", Limit::NotNegative));
         }
         if !(self.disc_height_m.is_finite() && self.disc_height_m >= 0.0) {
-            return Err(format!("disc height {} m must not be negative", self.disc_height_m));
+            return Err(SagittalSpineError::parameter("disc height", self.disc_height_m, " m", Limit::NotNegative));
         }
         Ok(())
     }
 }
 
+/// The bound a parameter breaks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Limit {
+    /// The value must be a positive finite number.
+    Positive,
+    /// The value must be a finite number, zero or above.
+    NotNegative,
+}
+
+/// Why the spine model cannot be built or integrated.
+#[derive(Debug, Clone)]
+pub enum SagittalSpineError {
+    /// A parameter (its name, e.g. "L3 mass") breaks its limit; `unit` is printed after
+    /// the value (with its leading space, or empty).
+    Parameter { name: String, value: f64, unit: &'static str, limit: Limit },
+    /// The linearised static equilibrium equations have no solution.
+    SingularEquilibrium,
+    /// The integrator stopped (the numerics' error).
+    Integration(crate::numerics::dormand_prince::IntegrationError),
+}
+
+impl SagittalSpineError {
+    fn parameter(name: impl Into<String>, value: f64, unit: &'static str, limit: Limit) -> Self {
+        SagittalSpineError::Parameter { name: name.into(), value, unit, limit }
+    }
+}
+
+impl std::fmt::Display for SagittalSpineError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SagittalSpineError::Parameter { name, value, unit, limit } => {
+                let bound = match limit {
+                    Limit::Positive => "be positive",
+                    Limit::NotNegative => "not be negative",
+                };
+                write!(f, "{name} {value}{unit} must {bound}")
+            }
+            SagittalSpineError::SingularEquilibrium => f.write_str("the static equilibrium equations are singular"),
+            SagittalSpineError::Integration(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for SagittalSpineError {}
+
 impl Default for SagittalSpineParameters {
     /// De Leva's 73 kg reference male.
     fn default() -> Self {
         SagittalSpineParameters::for_body_mass(de_leva_male::BODY_MASS_KG)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_bad_parameter_keeps_its_message() {
+        let p = SagittalSpineParameters { cushion_stiffness_n_per_m: 0.0, ..Default::default() };
+        assert_eq!(p.validate().unwrap_err().to_string(), "cushion stiffness 0 N/m must be positive");
+        let p = SagittalSpineParameters { disc_height_m: -0.5, ..Default::default() };
+        let e = p.validate().unwrap_err();
+        assert!(matches!(e, SagittalSpineError::Parameter { limit: Limit::NotNegative, .. }), "{e:?}");
+        assert_eq!(e.to_string(), "disc height -0.5 m must not be negative");
     }
 }

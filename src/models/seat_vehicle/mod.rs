@@ -131,6 +131,26 @@ pub struct RoadInput {
     pub rear_rate: f64,
 }
 
+/// Why the vehicle cannot be built from its parameters.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SeatVehicleError {
+    /// The road class is not one of 0 (smooth) … 5 (E).
+    RoadClass(i32),
+    /// A parameter (by its variable name) is not a positive finite number.
+    NotPositive { name: &'static str, value: f64 },
+}
+
+impl std::fmt::Display for SeatVehicleError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SeatVehicleError::RoadClass(class) => write!(f, "road class {class} is not 0 (smooth) … 5 (E)"),
+            SeatVehicleError::NotPositive { name, value } => write!(f, "{name} = {value} must be positive"),
+        }
+    }
+}
+
+impl std::error::Error for SeatVehicleError {}
+
 /// The vehicle: parameters and road; the equations of motion.
 #[derive(Debug, Clone)]
 pub struct SeatVehicle {
@@ -139,9 +159,8 @@ pub struct SeatVehicle {
 }
 
 impl SeatVehicle {
-    pub fn new(p: SeatVehicleParameters) -> Result<SeatVehicle, String> {
-        let road = Road::new(p.road_class, p.road_seed, Some(p.bump))
-            .ok_or_else(|| format!("road class {} is not 0 (smooth) … 5 (E)", p.road_class))?;
+    pub fn new(p: SeatVehicleParameters) -> Result<SeatVehicle, SeatVehicleError> {
+        let road = Road::new(p.road_class, p.road_seed, Some(p.bump)).ok_or(SeatVehicleError::RoadClass(p.road_class))?;
         for (name, value) in [
             ("speed", p.speed_m_per_s),
             ("seat_mass", p.seat_mass),
@@ -153,11 +172,11 @@ impl SeatVehicle {
             ("integration_step", p.integration_step),
         ] {
             if !(value.is_finite() && value > 0.0) {
-                return Err(format!("{name} = {value} must be positive"));
+                return Err(SeatVehicleError::NotPositive { name, value });
             }
         }
         if !p.bump.length_m.is_finite() || p.bump.length_m <= 0.0 {
-            return Err(format!("bump_length = {} must be positive", p.bump.length_m));
+            return Err(SeatVehicleError::NotPositive { name: "bump_length", value: p.bump.length_m });
         }
         Ok(SeatVehicle { p, road })
     }
@@ -255,5 +274,19 @@ pub fn rk4_step(vehicle: &SeatVehicle, x: &mut VehicleState, t: f64, h: f64, for
     let k4 = f(t + h, &add(x, &k3, h));
     for i in 0..2 * DOF {
         x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bad_parameters_keep_their_messages() {
+        let e = SeatVehicle::new(SeatVehicleParameters { road_class: 9, ..Default::default() }).unwrap_err();
+        assert_eq!(e, SeatVehicleError::RoadClass(9));
+        assert_eq!(e.to_string(), "road class 9 is not 0 (smooth) … 5 (E)");
+        let e = SeatVehicle::new(SeatVehicleParameters { cab_mass: 0.0, ..Default::default() }).unwrap_err();
+        assert_eq!(e.to_string(), "cab_mass = 0 must be positive");
     }
 }

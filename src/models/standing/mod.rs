@@ -30,8 +30,48 @@
 
 
 use crate::mechanics::multibody::{Anchor, Assembly, Body, Damper, Joint, Spring};
+use crate::mechanics::MechanicsError;
+use crate::numerics::modal::ModalError;
 use nalgebra::Vector2;
 use std::f64::consts::PI;
+
+/// Why the standing chain cannot be built or analysed.
+#[derive(Debug, Clone)]
+pub enum StandingError {
+    /// A mass `m<segment>` [kg] or stiffness `k<element>` [N/m] is not a positive finite number.
+    NotPositive { parameter: String, value: f64, unit: &'static str },
+    /// A damping `c<element>` [N·s/m] is negative or not finite.
+    Negative { parameter: String, value: f64, unit: &'static str },
+    /// The assembly cannot be reduced or driven (the mechanics' error).
+    Mechanics(MechanicsError),
+    /// The undamped modes cannot be computed (the numerics' error).
+    Modes(ModalError),
+    /// The reduced stiffness has no inverse (no quasi-static floor response).
+    SingularStiffness,
+    /// K − ω²M + jωC has no inverse at a frequency of the apparent mass.
+    SingularDynamicStiffness,
+}
+
+impl std::fmt::Display for StandingError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StandingError::NotPositive { parameter, value, unit } => write!(f, "{parameter} = {value} {unit} must be positive"),
+            StandingError::Negative { parameter, value, unit } => write!(f, "{parameter} = {value} {unit} must not be negative"),
+            StandingError::Mechanics(e) => e.fmt(f),
+            StandingError::Modes(e) => e.fmt(f),
+            StandingError::SingularStiffness => f.write_str("singular stiffness"),
+            StandingError::SingularDynamicStiffness => f.write_str("singular dynamic stiffness"),
+        }
+    }
+}
+
+impl std::error::Error for StandingError {}
+
+impl From<MechanicsError> for StandingError {
+    fn from(error: MechanicsError) -> Self {
+        StandingError::Mechanics(error)
+    }
+}
 
 /// Segment names, in the order of the paper's indices 1 … 6.
 pub const SEGMENTS: [&str; 6] = ["head", "viscera", "thorax", "scapular_girdle", "hand", "pelvis"];
@@ -133,18 +173,18 @@ impl StandingHumanParameters {
 
     /// Check that masses are positive and stiffnesses/dampings finite and non-negative
     /// (k6 > 0, or the chain floats).
-    pub fn validate(&self) -> Result<(), String> {
-        for (i, m) in self.masses_kg.iter().enumerate() {
-            if !(m.is_finite() && *m > 0.0) {
-                return Err(format!("m{} = {m} kg must be positive", i + 1));
+    pub fn validate(&self) -> Result<(), StandingError> {
+        for (i, &m) in self.masses_kg.iter().enumerate() {
+            if !(m.is_finite() && m > 0.0) {
+                return Err(StandingError::NotPositive { parameter: format!("m{}", i + 1), value: m, unit: "kg" });
             }
         }
-        for (i, (k, c)) in self.stiffnesses_n_per_m.iter().zip(&self.dampings_n_s_per_m).enumerate() {
-            if !(k.is_finite() && *k > 0.0) {
-                return Err(format!("k{} = {k} N/m must be positive", i + 1));
+        for (i, (&k, &c)) in self.stiffnesses_n_per_m.iter().zip(&self.dampings_n_s_per_m).enumerate() {
+            if !(k.is_finite() && k > 0.0) {
+                return Err(StandingError::NotPositive { parameter: format!("k{}", i + 1), value: k, unit: "N/m" });
             }
-            if !(c.is_finite() && *c >= 0.0) {
-                return Err(format!("c{} = {c} N·s/m must not be negative", i + 1));
+            if !(c.is_finite() && c >= 0.0) {
+                return Err(StandingError::Negative { parameter: format!("c{}", i + 1), value: c, unit: "N·s/m" });
             }
         }
         Ok(())
@@ -220,12 +260,12 @@ pub fn assembly(p: &StandingHumanParameters) -> Assembly {
 /// Undamped modes of the chain with their effective modal masses for vertical floor
 /// motion: (frequency [Hz], effective mass [kg]) ascending in frequency. The effective
 /// masses sum to the total mass (the whole chain follows a quasi-static floor motion).
-pub fn modes_with_effective_mass(p: &StandingHumanParameters) -> Result<Vec<(f64, f64)>, String> {
-    let r = assembly(p).reduce().map_err(|e| e.to_string())?;
-    let modes = crate::numerics::modal::undamped_modes(&r.mass, &r.stiffness).map_err(|e| e.to_string())?;
+pub fn modes_with_effective_mass(p: &StandingHumanParameters) -> Result<Vec<(f64, f64)>, StandingError> {
+    let r = assembly(p).reduce()?;
+    let modes = crate::numerics::modal::undamped_modes(&r.mass, &r.stiffness).map_err(StandingError::Modes)?;
     // quasi-static response of the reduced coordinates to a unit floor lift
     let lift = nalgebra::DVector::from_vec(vec![0.0, 0.0, 0.0, 1.0]);
-    let influence = r.stiffness.clone().lu().solve(&(-(&r.stiffness_support * lift))).ok_or("singular stiffness")?;
+    let influence = r.stiffness.clone().lu().solve(&(-(&r.stiffness_support * lift))).ok_or(StandingError::SingularStiffness)?;
     let m_r = &r.mass * influence;
     Ok((0..modes.len()).map(|i| (modes.natural_frequencies_hz[i], modes.shape(i).dot(&m_r).powi(2))).collect())
 }
@@ -234,9 +274,9 @@ pub fn modes_with_effective_mass(p: &StandingHumanParameters) -> Result<Vec<(f64
 /// each frequency: the floor reaction over the floor acceleration, from the assembled M, C,
 /// K directly in the frequency domain ((K − ω²M + jωC) η = −(K_u + jωC_u) u,
 /// F/a = Σ mᵢ zᵢ / u).
-pub fn apparent_mass(p: &StandingHumanParameters, frequencies_hz: &[f64]) -> Result<Vec<nalgebra::Complex<f64>>, String> {
+pub fn apparent_mass(p: &StandingHumanParameters, frequencies_hz: &[f64]) -> Result<Vec<nalgebra::Complex<f64>>, StandingError> {
     use nalgebra::{Complex, DMatrix, DVector};
-    let r = assembly(p).reduce().map_err(|e| e.to_string())?;
+    let r = assembly(p).reduce()?;
     let n = r.mass.nrows();
     let basis = r.basis.map(|v| Complex::new(v, 0.0));
     frequencies_hz
@@ -245,7 +285,7 @@ pub fn apparent_mass(p: &StandingHumanParameters, frequencies_hz: &[f64]) -> Res
             let w = 2.0 * PI * f;
             let dynamic = DMatrix::from_fn(n, n, |i, j| Complex::new(r.stiffness[(i, j)] - w * w * r.mass[(i, j)], w * r.damping[(i, j)]));
             let rhs = DVector::from_fn(n, |i, _| -Complex::new(r.stiffness_support[(i, 3)], w * r.damping_support[(i, 3)]));
-            let eta = dynamic.lu().solve(&rhs).ok_or("singular dynamic stiffness")?;
+            let eta = dynamic.lu().solve(&rhs).ok_or(StandingError::SingularDynamicStiffness)?;
             // full coordinates per unit floor displacement: q = T η + P u
             let q = &basis * eta + r.support_map.column(3).map(|v| Complex::new(v, 0.0));
             // Σ mᵢ zᵢ (z is each body's second coordinate)
@@ -256,8 +296,8 @@ pub fn apparent_mass(p: &StandingHumanParameters, frequencies_hz: &[f64]) -> Res
 
 /// Frequency of the apparent-mass modulus peak [Hz] between 1 and 20 Hz (0.01 Hz grid,
 /// refined to 0.0005 Hz around the maximum).
-pub fn apparent_mass_peak_hz(p: &StandingHumanParameters) -> Result<f64, String> {
-    let argmax = |grid: &[f64]| -> Result<f64, String> {
+pub fn apparent_mass_peak_hz(p: &StandingHumanParameters) -> Result<f64, StandingError> {
+    let argmax = |grid: &[f64]| -> Result<f64, StandingError> {
         let m = apparent_mass(p, grid)?;
         let i = (0..grid.len()).max_by(|&a, &b| m[a].norm().total_cmp(&m[b].norm())).unwrap_or(0);
         Ok(grid[i])
@@ -269,11 +309,11 @@ pub fn apparent_mass_peak_hz(p: &StandingHumanParameters) -> Result<f64, String>
 }
 
 /// The chain as a support-driven model with the floor acceleration as its input.
-pub fn support_driven(p: &StandingHumanParameters) -> Result<crate::mechanics::support_driven::SupportDrivenModel, String> {
+pub fn support_driven(p: &StandingHumanParameters) -> Result<crate::mechanics::support_driven::SupportDrivenModel, StandingError> {
     p.validate()?;
     // input: floor z acceleration (support coordinate 3)
     let input_map = nalgebra::DMatrix::from_fn(4, 1, |i, _| if i == 3 { 1.0 } else { 0.0 });
-    crate::mechanics::support_driven::SupportDrivenModel::new(assembly(p), input_map).map_err(|e| e.to_string())
+    Ok(crate::mechanics::support_driven::SupportDrivenModel::new(assembly(p), input_map)?)
 }
 
 /// Output names of [`state_space`], in order: floor force, six accelerations, six relative
@@ -289,7 +329,7 @@ pub fn output_names() -> Vec<String> {
 /// floor on the subject (z up, weight included), each segment's absolute vertical
 /// acceleration (gravity excluded) and its vertical displacement relative to the floor about
 /// the static position (the y_i of the printed equations when the floor is at rest).
-pub fn state_space(p: &StandingHumanParameters) -> Result<crate::numerics::state_space::StateSpace, String> {
+pub fn state_space(p: &StandingHumanParameters) -> Result<crate::numerics::state_space::StateSpace, StandingError> {
     use crate::numerics::state_space::Signal;
     let model = support_driven(p)?;
     let mut outputs = vec![(Signal::new("floor_Fz", "N", "force from the floor on the subject, z up"), model.support_force_rows(Anchor::Floor).row(1))];
@@ -301,5 +341,20 @@ pub fn state_space(p: &StandingHumanParameters) -> Result<crate::numerics::state
         let at = Vector2::new(0.0, COG_HEIGHTS_M[i]);
         outputs.push((Signal::new(format!("{s}_dz"), "m", "vertical displacement relative to the floor"), model.point_relative_displacement_rows(i, &at).row(1)));
     }
-    model.state_space(vec![Signal::new("floor_az", "m/s2", "floor acceleration, z up")], outputs).map_err(|e| e.to_string())
+    Ok(model.state_space(vec![Signal::new("floor_az", "m/s2", "floor acceleration, z up")], outputs)?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_bad_parameter_keeps_its_message() {
+        let mut p = StandingHumanParameters::default();
+        p.masses_kg[2] = 0.0;
+        assert_eq!(p.validate().unwrap_err().to_string(), "m3 = 0 kg must be positive");
+        let mut p = StandingHumanParameters::default();
+        p.dampings_n_s_per_m[0] = -2.0;
+        assert_eq!(p.validate().unwrap_err().to_string(), "c1 = -2 N·s/m must not be negative");
+    }
 }

@@ -29,6 +29,7 @@
 
 use crate::mechanics::multibody::{Anchor, Assembly, Body, Damper, Joint, Spring, GRAVITY_M_PER_S2};
 use crate::mechanics::support_driven::SupportDrivenModel;
+use crate::mechanics::MechanicsError;
 use crate::numerics::state_space::{Signal, StateSpace};
 use nalgebra::{DMatrix, Vector2};
 
@@ -106,6 +107,35 @@ pub const VERTICAL_CARRIER: [Option<usize>; 14] = [
 const HEIGHTS_M: [f64; 14] = [1.30, 1.05, 1.05, 0.85, 0.75, 0.80, 0.74, 0.68, 0.80, 0.74, 0.68, 0.60, 0.55, 0.25];
 const SEAT_FRAME_HEIGHT_M: f64 = 0.40;
 
+/// Why the driver on the seat cannot be built.
+#[derive(Debug, Clone)]
+pub enum SuspendedDriverError {
+    /// A seat or cushion parameter is negative or not finite, or zero where it must be
+    /// positive (`positive`).
+    Parameter { name: &'static str, value: f64, positive: bool },
+    /// The assembly cannot be driven or its state space built (the mechanics' error).
+    Mechanics(MechanicsError),
+}
+
+impl std::fmt::Display for SuspendedDriverError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SuspendedDriverError::Parameter { name, value, positive } => {
+                write!(f, "{name} = {value} must be {}", if *positive { "positive" } else { "non-negative" })
+            }
+            SuspendedDriverError::Mechanics(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for SuspendedDriverError {}
+
+impl From<MechanicsError> for SuspendedDriverError {
+    fn from(error: MechanicsError) -> Self {
+        SuspendedDriverError::Mechanics(error)
+    }
+}
+
 /// The seat and the parameters the paper leaves open.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SuspendedDriverParameters {
@@ -137,7 +167,7 @@ impl Default for SuspendedDriverParameters {
 }
 
 impl SuspendedDriverParameters {
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), SuspendedDriverError> {
         for (name, v, positive) in [
             ("seat_stiffness", self.seat_stiffness_n_per_m, true),
             ("seat_damping", self.seat_damping_n_s_per_m, false),
@@ -146,7 +176,7 @@ impl SuspendedDriverParameters {
             ("cushion_damping", self.cushion_damping_n_s_per_m, false),
         ] {
             if !v.is_finite() || v < 0.0 || (positive && v == 0.0) {
-                return Err(format!("{name} = {v} must be {}", if positive { "positive" } else { "non-negative" }));
+                return Err(SuspendedDriverError::Parameter { name, value: v, positive });
             }
         }
         Ok(())
@@ -171,9 +201,23 @@ fn vertical_damper(name: String, a: Anchor, pa: Vector2<f64>, b: Anchor, pb: Vec
     Damper { name, a, point_a_m: pa, b, point_b_m: pb, axis: Vector2::new(0.0, 1.0), axial_n_s_per_m: c, perpendicular_n_s_per_m: 0.0, torsional_nm_s_per_rad: 0.0 }
 }
 
+/// Indices in the assembly of the elements whose forces are outputs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Layout {
+    /// The cushion spring, in `Assembly::springs`.
+    pub cushion_spring: usize,
+    /// The cushion damper, in `Assembly::dampers`.
+    pub cushion_damper: usize,
+}
+
 /// The driver on the seat on the multibody assembly. Bodies 0 … 13 are Table 1's masses,
 /// body 14 the seat frame; support [`Anchor::Floor`] is the cab floor.
 pub fn assembly(p: &SuspendedDriverParameters) -> Assembly {
+    build(p).0
+}
+
+/// The assembly of [`assembly`] with the indices of its output elements.
+pub fn build(p: &SuspendedDriverParameters) -> (Assembly, Layout) {
     let mut a = Assembly::default();
     let at = |i: usize| Vector2::new(0.0, if i == SEAT_FRAME { SEAT_FRAME_HEIGHT_M } else { HEIGHTS_M[i] });
     let x_axis = Vector2::new(1.0, 0.0);
@@ -203,28 +247,27 @@ pub fn assembly(p: &SuspendedDriverParameters) -> Assembly {
     let frame = Anchor::Body(SEAT_FRAME);
     a.springs.push(vertical_spring("seat suspension k".into(), Anchor::Floor, Vector2::zeros(), frame, at(SEAT_FRAME), p.seat_stiffness_n_per_m));
     a.dampers.push(vertical_damper("seat suspension c".into(), Anchor::Floor, Vector2::zeros(), frame, at(SEAT_FRAME), p.seat_damping_n_s_per_m));
+    let layout = Layout { cushion_spring: a.springs.len(), cushion_damper: a.dampers.len() };
     a.springs.push(vertical_spring("cushion".into(), frame, at(SEAT_FRAME), Anchor::Body(PELVIS), at(PELVIS), p.cushion_stiffness_n_per_m));
     a.dampers.push(vertical_damper("cushion".into(), frame, at(SEAT_FRAME), Anchor::Body(PELVIS), at(PELVIS), p.cushion_damping_n_s_per_m));
-    a
+    (a, layout)
 }
 
 /// The driver and seat as a support-driven model, input: cab floor vertical acceleration.
-pub fn support_driven(p: &SuspendedDriverParameters) -> Result<SupportDrivenModel, String> {
+pub fn support_driven(p: &SuspendedDriverParameters) -> Result<SupportDrivenModel, SuspendedDriverError> {
+    Ok(support_driven_with_layout(p)?.0)
+}
+
+/// [`support_driven`] with the [`Layout`] of its assembly.
+fn support_driven_with_layout(p: &SuspendedDriverParameters) -> Result<(SupportDrivenModel, Layout), SuspendedDriverError> {
     p.validate()?;
     let input_map = DMatrix::from_fn(4, 1, |i, _| if i == 3 { 1.0 } else { 0.0 });
-    SupportDrivenModel::new(assembly(p), input_map).map_err(|e| e.to_string())
+    let (assembly, layout) = build(p);
+    Ok((SupportDrivenModel::new(assembly, input_map)?, layout))
 }
 
 /// Output names of [`state_space`], in order.
 pub const OUTPUTS: [&str; 9] = ["floor_Fz", "cushion_Fz", "seat_deflection", "seat_az", "pelvis_az", "L5_az", "L4_az", "L3_az", "head_az"];
-
-fn spring_index(a: &Assembly, name: &str) -> usize {
-    a.springs.iter().position(|s| s.name == name).expect("element of the assembly")
-}
-
-fn damper_index(a: &Assembly, name: &str) -> usize {
-    a.dampers.iter().position(|d| d.name == name).expect("element of the assembly")
-}
 
 /// The state-space model: input `floor_az` (cab floor, z up, gravity excluded); outputs
 /// [`OUTPUTS`]: force from the cab floor on seat and driver (suspension plus the shins and
@@ -232,8 +275,8 @@ fn damper_index(a: &Assembly, name: &str) -> usize {
 /// (z up, static part included), suspension deflection (seat frame relative to the floor
 /// about its static position, up positive), absolute vertical accelerations of the seat
 /// frame, pelvis, L5, L4, L3 and head.
-pub fn state_space(p: &SuspendedDriverParameters) -> Result<StateSpace, String> {
-    let model = support_driven(p)?;
+pub fn state_space(p: &SuspendedDriverParameters) -> Result<StateSpace, SuspendedDriverError> {
+    let (model, layout) = support_driven_with_layout(p)?;
     let a = &model.assembly;
     let at = |i: usize| a.bodies[i].cog_m;
     // shins and feet are carried by the floor joint: their weight and inertia m14 (g + a)
@@ -243,8 +286,8 @@ pub fn state_space(p: &SuspendedDriverParameters) -> Result<StateSpace, String> 
         rows.static_value[0] += MASSES_KG[SHINS_FEET] * GRAVITY_M_PER_S2;
         rows
     };
-    let cushion_spring = model.spring_force_rows(spring_index(a, "cushion")).row(0);
-    let cushion_damper = model.damper_force_rows(damper_index(a, "cushion")).row(0);
+    let cushion_spring = model.spring_force_rows(layout.cushion_spring).row(0);
+    let cushion_damper = model.damper_force_rows(layout.cushion_damper).row(0);
     // cushion strain is pelvis relative to frame: its tension pulls the pelvis down, so the
     // force on the pelvis, z up, is minus the axial force
     let cushion = crate::mechanics::support_driven::OutputRows {
@@ -263,5 +306,28 @@ pub fn state_space(p: &SuspendedDriverParameters) -> Result<StateSpace, String> 
         (Signal::new("L3_az", "m/s2", "L3 acceleration"), model.point_acceleration_rows(L3, &at(L3)).row(1)),
         (Signal::new("head_az", "m/s2", "head acceleration"), model.point_acceleration_rows(HEAD, &at(HEAD)).row(1)),
     ];
-    model.state_space(vec![Signal::new("floor_az", "m/s2", "cab floor acceleration, z up")], outputs).map_err(|e| e.to_string())
+    Ok(model.state_space(vec![Signal::new("floor_az", "m/s2", "cab floor acceleration, z up")], outputs)?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn layout_names_the_cushion_elements() {
+        let (a, layout) = build(&SuspendedDriverParameters::default());
+        let p = SuspendedDriverParameters::default();
+        assert_eq!(a.springs[layout.cushion_spring].name, "cushion");
+        assert_eq!(a.springs[layout.cushion_spring].axial_n_per_m, p.cushion_stiffness_n_per_m);
+        assert_eq!(a.dampers[layout.cushion_damper].name, "cushion");
+        assert_eq!(a.dampers[layout.cushion_damper].axial_n_s_per_m, p.cushion_damping_n_s_per_m);
+    }
+
+    #[test]
+    fn a_bad_seat_parameter_is_named_with_its_value() {
+        let p = SuspendedDriverParameters { seat_damping_n_s_per_m: -1.0, ..Default::default() };
+        let e = p.validate().unwrap_err();
+        assert!(matches!(e, SuspendedDriverError::Parameter { name: "seat_damping", positive: false, .. }), "{e:?}");
+        assert_eq!(e.to_string(), "seat_damping = -1 must be non-negative");
+    }
 }
