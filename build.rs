@@ -301,92 +301,10 @@ pub fn check_model_description(xml: &str, file_stem: &str) -> Result<CheckedDesc
         quick_xml::de::from_str(xml).map_err(|e| vec![format!("not a valid FMI 2.0 model description: {e}")])?;
     let mut errors = Vec::new();
 
-    if document.fmi_version != "2.0" {
-        errors.push(format!("fmiVersion is \"{}\", expected \"2.0\"", document.fmi_version));
-    }
-    if document.model_exchange.is_some() {
-        errors.push("declares ModelExchange, but this library implements co-simulation only".into());
-    }
-    let model_identifier = match &document.co_simulation {
-        None => {
-            errors.push("no <CoSimulation> element".into());
-            file_stem.to_string()
-        }
-        Some(cs) => {
-            if cs.model_identifier != file_stem {
-                errors.push(format!(
-                    "modelIdentifier \"{}\" differs from the file name \"{file_stem}\": the file stem is the \
-                     name of the packaged library ({file_stem}.so / {file_stem}.dll), which importers load \
-                     by the modelIdentifier",
-                    cs.model_identifier
-                ));
-            }
-            if cs.model_identifier.is_empty()
-                || !cs.model_identifier.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
-                || cs.model_identifier.starts_with(|c: char| c.is_ascii_digit())
-            {
-                errors.push(format!("modelIdentifier \"{}\" is not a C identifier", cs.model_identifier));
-            }
-            cs.model_identifier.clone()
-        }
-    };
-
-    // Units: name → display units.
-    let mut units: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
-    for unit in document.unit_definitions.iter().flat_map(|u| &u.units) {
-        if unit.base_unit.is_none() {
-            errors.push(format!("unit \"{}\" has no <BaseUnit>", unit.name));
-        }
-        let display: BTreeSet<String> = unit.display_units.iter().map(|d| d.name.clone()).collect();
-        if units.insert(unit.name.clone(), display).is_some() {
-            errors.push(format!("unit \"{}\" is declared twice", unit.name));
-        }
-    }
-
-    // Types: name → kind (and the enumeration items).
-    let mut type_kinds: BTreeMap<String, ValueType> = BTreeMap::new();
-    let mut enumerations = Vec::new();
-    for simple_type in document.type_definitions.iter().flat_map(|t| &t.simple_types) {
-        let kinds = [
-            simple_type.real.as_ref().map(|_| ValueType::Real),
-            simple_type.integer.as_ref().map(|_| ValueType::Integer),
-            simple_type.boolean.as_ref().map(|_| ValueType::Boolean),
-            simple_type.string.as_ref().map(|_| ValueType::String),
-            simple_type.enumeration.as_ref().map(|_| ValueType::Enumeration),
-        ];
-        let kinds: Vec<ValueType> = kinds.into_iter().flatten().collect();
-        if kinds.len() != 1 {
-            errors.push(format!("type \"{}\" must have exactly one type element", simple_type.name));
-            continue;
-        }
-        if type_kinds.insert(simple_type.name.clone(), kinds[0]).is_some() {
-            errors.push(format!("type \"{}\" is declared twice", simple_type.name));
-        }
-        if let Some(enumeration) = &simple_type.enumeration {
-            let mut items = Vec::new();
-            for item in &enumeration.items {
-                let what = format!("type \"{}\" item \"{}\"", simple_type.name, item.name);
-                if let Some(value) = parse_i32(&item.value, &what, &mut errors) {
-                    if items.iter().any(|(n, v, _)| n == &item.name || *v == value) {
-                        errors.push(format!("{what}: duplicate item name or value"));
-                    }
-                    items.push((item.name.clone(), value, item.description.clone().unwrap_or_default()));
-                }
-            }
-            if items.is_empty() {
-                errors.push(format!("enumeration type \"{}\" has no items", simple_type.name));
-            }
-            enumerations.push(CheckedEnumeration { name: simple_type.name.clone(), items });
-        }
-    }
-
-    let mut log_categories = Vec::new();
-    for category in document.log_categories.iter().flat_map(|c| &c.categories) {
-        if log_categories.iter().any(|(n, _)| n == &category.name) {
-            errors.push(format!("log category \"{}\" is declared twice", category.name));
-        }
-        log_categories.push((category.name.clone(), category.description.clone().unwrap_or_default()));
-    }
+    let model_identifier = check_header(&document, file_stem, &mut errors);
+    let units = check_units(&document, &mut errors);
+    let (type_kinds, enumerations) = check_types(&document, &mut errors);
+    let log_categories = check_log_categories(&document, &mut errors);
 
     let default_experiment = match &document.default_experiment {
         None => [None; 4],
@@ -412,6 +330,127 @@ pub fn check_model_description(xml: &str, file_stem: &str) -> Result<CheckedDesc
     }
 }
 
+/// The FMI version, the interface kinds and the model identifier; returns the identifier
+/// (the file stem when there is no `<CoSimulation>`).
+fn check_header(document: &XmlModelDescription, file_stem: &str, errors: &mut Vec<String>) -> String {
+    if document.fmi_version != "2.0" {
+        errors.push(format!("fmiVersion is \"{}\", expected \"2.0\"", document.fmi_version));
+    }
+    if document.model_exchange.is_some() {
+        errors.push("declares ModelExchange, but this library implements co-simulation only".into());
+    }
+    match &document.co_simulation {
+        None => {
+            errors.push("no <CoSimulation> element".into());
+            file_stem.to_string()
+        }
+        Some(cs) => {
+            if cs.model_identifier != file_stem {
+                errors.push(format!(
+                    "modelIdentifier \"{}\" differs from the file name \"{file_stem}\": the file stem is the \
+                     name of the packaged library ({file_stem}.so / {file_stem}.dll), which importers load \
+                     by the modelIdentifier",
+                    cs.model_identifier
+                ));
+            }
+            if cs.model_identifier.is_empty()
+                || !cs.model_identifier.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+                || cs.model_identifier.starts_with(|c: char| c.is_ascii_digit())
+            {
+                errors.push(format!("modelIdentifier \"{}\" is not a C identifier", cs.model_identifier));
+            }
+            cs.model_identifier.clone()
+        }
+    }
+}
+
+/// Units: name → display units.
+fn check_units(document: &XmlModelDescription, errors: &mut Vec<String>) -> BTreeMap<String, BTreeSet<String>> {
+    let mut units: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for unit in document.unit_definitions.iter().flat_map(|u| &u.units) {
+        if unit.base_unit.is_none() {
+            errors.push(format!("unit \"{}\" has no <BaseUnit>", unit.name));
+        }
+        let display: BTreeSet<String> = unit.display_units.iter().map(|d| d.name.clone()).collect();
+        if units.insert(unit.name.clone(), display).is_some() {
+            errors.push(format!("unit \"{}\" is declared twice", unit.name));
+        }
+    }
+    units
+}
+
+/// Types: name → kind, and the enumeration types with their items.
+fn check_types(document: &XmlModelDescription, errors: &mut Vec<String>) -> (BTreeMap<String, ValueType>, Vec<CheckedEnumeration>) {
+    let mut type_kinds: BTreeMap<String, ValueType> = BTreeMap::new();
+    let mut enumerations = Vec::new();
+    for simple_type in document.type_definitions.iter().flat_map(|t| &t.simple_types) {
+        let kinds = [
+            simple_type.real.as_ref().map(|_| ValueType::Real),
+            simple_type.integer.as_ref().map(|_| ValueType::Integer),
+            simple_type.boolean.as_ref().map(|_| ValueType::Boolean),
+            simple_type.string.as_ref().map(|_| ValueType::String),
+            simple_type.enumeration.as_ref().map(|_| ValueType::Enumeration),
+        ];
+        let kinds: Vec<ValueType> = kinds.into_iter().flatten().collect();
+        if kinds.len() != 1 {
+            errors.push(format!("type \"{}\" must have exactly one type element", simple_type.name));
+            continue;
+        }
+        if type_kinds.insert(simple_type.name.clone(), kinds[0]).is_some() {
+            errors.push(format!("type \"{}\" is declared twice", simple_type.name));
+        }
+        if let Some(enumeration) = &simple_type.enumeration {
+            enumerations.push(check_enumeration(&simple_type.name, enumeration, errors));
+        }
+    }
+    (type_kinds, enumerations)
+}
+
+/// The items of enumeration type `name`: unique names and values, at least one.
+fn check_enumeration(name: &str, enumeration: &XmlEnumerationType, errors: &mut Vec<String>) -> CheckedEnumeration {
+    let mut items = Vec::new();
+    for item in &enumeration.items {
+        let what = format!("type \"{name}\" item \"{}\"", item.name);
+        if let Some(value) = parse_i32(&item.value, &what, errors) {
+            if items.iter().any(|(n, v, _)| n == &item.name || *v == value) {
+                errors.push(format!("{what}: duplicate item name or value"));
+            }
+            items.push((item.name.clone(), value, item.description.clone().unwrap_or_default()));
+        }
+    }
+    if items.is_empty() {
+        errors.push(format!("enumeration type \"{name}\" has no items"));
+    }
+    CheckedEnumeration { name: name.to_string(), items }
+}
+
+/// Log categories: (name, description), each name once.
+fn check_log_categories(document: &XmlModelDescription, errors: &mut Vec<String>) -> Vec<(String, String)> {
+    let mut log_categories: Vec<(String, String)> = Vec::new();
+    for category in document.log_categories.iter().flat_map(|c| &c.categories) {
+        if log_categories.iter().any(|(n, _)| n == &category.name) {
+            errors.push(format!("log category \"{}\" is declared twice", category.name));
+        }
+        log_categories.push((category.name.clone(), category.description.clone().unwrap_or_default()));
+    }
+    log_categories
+}
+
+/// What the variables are checked against: the declared units and types.
+struct Declarations<'a> {
+    units: &'a BTreeMap<String, BTreeSet<String>>,
+    type_kinds: &'a BTreeMap<String, ValueType>,
+    enumerations: &'a [CheckedEnumeration],
+}
+
+/// The names, constant names and value references of the variables checked so far.
+#[derive(Default)]
+struct SeenVariables<'a> {
+    names: BTreeMap<String, usize>,
+    constants: BTreeMap<String, &'a String>,
+    value_references: BTreeMap<u32, String>,
+}
+
 fn check_variables(
     xml_variables: &[XmlScalarVariable],
     units: &BTreeMap<String, BTreeSet<String>>,
@@ -419,210 +458,282 @@ fn check_variables(
     enumerations: &[CheckedEnumeration],
     errors: &mut Vec<String>,
 ) -> Vec<CheckedVariable> {
-    let mut variables = Vec::new();
-    let mut names = BTreeMap::new();
-    let mut constants = BTreeMap::new();
-    let mut value_references = BTreeMap::new();
-
-    for (position, v) in xml_variables.iter().enumerate() {
-        let index = position + 1;
-        let what = format!("variable {index} \"{}\"", v.name);
-        if v.name.is_empty() {
-            errors.push(format!("{what}: empty name"));
-        }
-        if let Some(first) = names.insert(v.name.clone(), index) {
-            errors.push(format!("{what}: duplicate name (also variable {first})"));
-        } else if let Some(first) = constants.insert(constant_name(&v.name), &v.name) {
-            errors.push(format!(
-                "{what}: its constant vr::{} clashes with that of \"{first}\"",
-                constant_name(&v.name)
-            ));
-        }
-        let value_reference = match v.value_reference.trim().parse::<u32>() {
-            Ok(vr) => vr,
-            Err(_) => {
-                errors.push(format!("{what}: valueReference \"{}\" is not an unsigned integer", v.value_reference));
-                continue;
-            }
-        };
-        if let Some(first) = value_references.insert(value_reference, v.name.clone()) {
-            errors.push(format!("{what}: duplicate valueReference {value_reference} (also \"{first}\")"));
-        }
-
-        let typed = [
-            (ValueType::Real, &v.real),
-            (ValueType::Integer, &v.integer),
-            (ValueType::Boolean, &v.boolean),
-            (ValueType::String, &v.string),
-            (ValueType::Enumeration, &v.enumeration),
-        ];
-        let present: Vec<(ValueType, &XmlTypeAttributes)> =
-            typed.iter().filter_map(|(t, a)| a.as_ref().map(|a| (*t, a))).collect();
-        let (value_type, attributes) = match present.as_slice() {
-            [one] => *one,
-            _ => {
-                errors.push(format!("{what}: needs exactly one of <Real>, <Integer>, <Boolean>, <String>, <Enumeration>"));
-                continue;
-            }
-        };
-
-        let causality = match v.causality.as_deref().map_or(Some(Causality::Local), parse_causality) {
-            Some(c) => c,
-            None => {
-                errors.push(format!("{what}: unknown causality \"{}\"", v.causality.as_deref().unwrap_or("")));
-                continue;
-            }
-        };
-        let variability = match v.variability.as_deref().map_or(Some(Variability::Continuous), parse_variability) {
-            Some(c) => c,
-            None => {
-                errors.push(format!("{what}: unknown variability \"{}\"", v.variability.as_deref().unwrap_or("")));
-                continue;
-            }
-        };
-        let declared_initial = match v.initial.as_deref().map(parse_initial) {
-            Some(None) => {
-                errors.push(format!("{what}: unknown initial \"{}\"", v.initial.as_deref().unwrap_or("")));
-                continue;
-            }
-            Some(Some(i)) => Some(i),
-            None => None,
-        };
-        let Some((allowed, default_initial)) = allowed_initial(causality, variability) else {
-            errors.push(format!(
-                "{what}: causality {causality:?} with variability {variability:?} is not allowed (FMI 2.0, section 2.2.7)"
-            ));
-            continue;
-        };
-        if variability == Variability::Continuous && value_type != ValueType::Real {
-            errors.push(format!("{what}: only Real variables can be continuous"));
-        }
-        let initial = match declared_initial {
-            Some(i) if !allowed.contains(&i) => {
-                errors.push(format!(
-                    "{what}: initial {i:?} is not allowed for causality {causality:?} and variability {variability:?} \
-                     (allowed: {allowed:?})"
-                ));
-                continue;
-            }
-            Some(i) => Some(i),
-            None => default_initial,
-        };
-
-        // Start: required for initial exact/approx and for inputs, forbidden for calculated
-        // and for the independent variable.
-        let start_required = matches!(initial, Some(Initial::Exact | Initial::Approx)) || causality == Causality::Input;
-        let start_forbidden = initial == Some(Initial::Calculated) || causality == Causality::Independent;
-        match (&attributes.start, start_required, start_forbidden) {
-            (None, true, _) => errors.push(format!("{what}: start value required (initial {initial:?}, causality {causality:?})")),
-            (Some(_), _, true) => errors.push(format!("{what}: start value not allowed (initial {initial:?}, causality {causality:?})")),
-            _ => {}
-        }
-
-        let mut enumeration = None;
-        if let Some(declared) = &attributes.declared_type {
-            match type_kinds.get(declared) {
-                None => errors.push(format!("{what}: declaredType \"{declared}\" is not declared in <TypeDefinitions>")),
-                Some(kind) if *kind != value_type => errors.push(format!(
-                    "{what}: declaredType \"{declared}\" is a {kind:?} type, the variable is {value_type:?}"
-                )),
-                Some(_) => {}
-            }
-            if value_type == ValueType::Enumeration {
-                enumeration = enumerations.iter().find(|e| &e.name == declared);
-            }
-        } else if value_type == ValueType::Enumeration {
-            errors.push(format!("{what}: an Enumeration variable needs a declaredType"));
-        }
-
-        let bound = |text: &Option<String>, which: &str, errors: &mut Vec<String>| {
-            text.as_ref().and_then(|t| parse_f64(t, &format!("{what} {which}"), errors))
-        };
-        let (mut min, mut max) = (None, None);
-        if matches!(value_type, ValueType::Real | ValueType::Integer | ValueType::Enumeration) {
-            min = bound(&attributes.min, "min", errors);
-            max = bound(&attributes.max, "max", errors);
-        } else if attributes.min.is_some() || attributes.max.is_some() {
-            errors.push(format!("{what}: min/max are not allowed for {value_type:?}"));
-        }
-        if let Some(e) = enumeration {
-            min = min.or(e.items.iter().map(|i| i.1).min().map(f64::from));
-            max = max.or(e.items.iter().map(|i| i.1).max().map(f64::from));
-        }
-        if let (Some(lo), Some(hi)) = (min, max) {
-            if lo > hi {
-                errors.push(format!("{what}: min {lo} is greater than max {hi}"));
-            }
-        }
-
-        let start = attributes.start.as_ref().and_then(|text| {
-            let start_what = format!("{what} start");
-            match value_type {
-                ValueType::Real => parse_f64(text, &start_what, errors).map(Start::Real),
-                ValueType::Integer | ValueType::Enumeration => parse_i32(text, &start_what, errors).map(Start::Integer),
-                ValueType::Boolean => match text.trim() {
-                    "true" | "1" => Some(Start::Boolean(true)),
-                    "false" | "0" => Some(Start::Boolean(false)),
-                    _ => {
-                        errors.push(format!("{start_what}: \"{text}\" is not a boolean"));
-                        None
-                    }
-                },
-                ValueType::String => Some(Start::String(text.clone())),
-            }
-        });
-        let numeric_start = match &start {
-            Some(Start::Real(x)) => Some(*x),
-            Some(Start::Integer(i)) => Some(f64::from(*i)),
-            _ => None,
-        };
-        if let Some(x) = numeric_start {
-            if min.is_some_and(|lo| x < lo) || max.is_some_and(|hi| x > hi) {
-                errors.push(format!("{what}: start {x} is outside [{min:?}, {max:?}]"));
-            }
-        }
-        if let (Some(e), Some(Start::Integer(i))) = (enumeration, &start) {
-            if !e.items.iter().any(|item| item.1 == *i) {
-                errors.push(format!("{what}: start {i} is not an item of enumeration \"{}\"", e.name));
-            }
-        }
-
-        let unit = attributes.unit.clone();
-        if let Some(u) = &unit {
-            if value_type != ValueType::Real {
-                errors.push(format!("{what}: only Real variables have a unit"));
-            } else if !units.contains_key(u) {
-                errors.push(format!("{what}: unit \"{u}\" is not declared in <UnitDefinitions>"));
-            }
-        }
-        if let Some(display) = &attributes.display_unit {
-            let declared = unit.as_ref().and_then(|u| units.get(u)).is_some_and(|d| d.contains(display));
-            if !declared {
-                errors.push(format!("{what}: displayUnit \"{display}\" is not a DisplayUnit of its unit"));
-            }
-        }
-        if attributes.derivative.is_some() {
-            errors.push(format!("{what}: derivative attributes (continuous states) are not supported in a co-simulation-only FMU"));
-        }
-
-        variables.push(CheckedVariable {
-            name: v.name.clone(),
-            value_reference,
-            value_type,
-            causality,
-            variability,
-            initial,
-            start,
-            min,
-            max,
-            unit,
-            description: v.description.clone().unwrap_or_default(),
-            enumeration: enumeration.map(|e| e.name.clone()),
-        });
-    }
+    let declarations = Declarations { units, type_kinds, enumerations };
+    let mut seen = SeenVariables::default();
     // A skipped variable makes the list shorter than the XML's: ModelStructure is then not
     // checked, since its indices would not line up.
-    variables
+    xml_variables
+        .iter()
+        .enumerate()
+        .filter_map(|(position, v)| check_variable(position + 1, v, &declarations, &mut seen, errors))
+        .collect()
+}
+
+/// Checks variable `index` (1-based); `None` when a problem leaves nothing to generate.
+fn check_variable<'a>(
+    index: usize,
+    v: &'a XmlScalarVariable,
+    declarations: &Declarations,
+    seen: &mut SeenVariables<'a>,
+    errors: &mut Vec<String>,
+) -> Option<CheckedVariable> {
+    let what = format!("variable {index} \"{}\"", v.name);
+    let value_reference = check_identity(&what, index, v, seen, errors)?;
+    let (value_type, attributes) = typed_attributes(&what, v, errors)?;
+    let (causality, variability, initial) = check_kind(&what, v, value_type, errors)?;
+
+    // Start: required for initial exact/approx and for inputs, forbidden for calculated
+    // and for the independent variable.
+    let start_required = matches!(initial, Some(Initial::Exact | Initial::Approx)) || causality == Causality::Input;
+    let start_forbidden = initial == Some(Initial::Calculated) || causality == Causality::Independent;
+    match (&attributes.start, start_required, start_forbidden) {
+        (None, true, _) => errors.push(format!("{what}: start value required (initial {initial:?}, causality {causality:?})")),
+        (Some(_), _, true) => errors.push(format!("{what}: start value not allowed (initial {initial:?}, causality {causality:?})")),
+        _ => {}
+    }
+
+    let enumeration = check_declared_type(&what, attributes, value_type, declarations, errors);
+    let (min, max) = check_bounds(&what, attributes, value_type, enumeration, errors);
+    let start = check_start(&what, attributes, value_type, (min, max), enumeration, errors);
+    let unit = check_unit(&what, attributes, value_type, declarations.units, errors);
+
+    Some(CheckedVariable {
+        name: v.name.clone(),
+        value_reference,
+        value_type,
+        causality,
+        variability,
+        initial,
+        start,
+        min,
+        max,
+        unit,
+        description: v.description.clone().unwrap_or_default(),
+        enumeration: enumeration.map(|e| e.name.clone()),
+    })
+}
+
+/// The name (not empty, unique, a unique constant) and the value reference (an unsigned
+/// integer, unique); `None` when the value reference is not a number.
+fn check_identity<'a>(what: &str, index: usize, v: &'a XmlScalarVariable, seen: &mut SeenVariables<'a>, errors: &mut Vec<String>) -> Option<u32> {
+    if v.name.is_empty() {
+        errors.push(format!("{what}: empty name"));
+    }
+    if let Some(first) = seen.names.insert(v.name.clone(), index) {
+        errors.push(format!("{what}: duplicate name (also variable {first})"));
+    } else if let Some(first) = seen.constants.insert(constant_name(&v.name), &v.name) {
+        errors.push(format!(
+            "{what}: its constant vr::{} clashes with that of \"{first}\"",
+            constant_name(&v.name)
+        ));
+    }
+    let value_reference = match v.value_reference.trim().parse::<u32>() {
+        Ok(vr) => vr,
+        Err(_) => {
+            errors.push(format!("{what}: valueReference \"{}\" is not an unsigned integer", v.value_reference));
+            return None;
+        }
+    };
+    if let Some(first) = seen.value_references.insert(value_reference, v.name.clone()) {
+        errors.push(format!("{what}: duplicate valueReference {value_reference} (also \"{first}\")"));
+    }
+    Some(value_reference)
+}
+
+/// The one type element of the variable and its attributes.
+fn typed_attributes<'a>(what: &str, v: &'a XmlScalarVariable, errors: &mut Vec<String>) -> Option<(ValueType, &'a XmlTypeAttributes)> {
+    let typed = [
+        (ValueType::Real, &v.real),
+        (ValueType::Integer, &v.integer),
+        (ValueType::Boolean, &v.boolean),
+        (ValueType::String, &v.string),
+        (ValueType::Enumeration, &v.enumeration),
+    ];
+    let present: Vec<(ValueType, &XmlTypeAttributes)> =
+        typed.iter().filter_map(|(t, a)| a.as_ref().map(|a| (*t, a))).collect();
+    match present.as_slice() {
+        [one] => Some(*one),
+        _ => {
+            errors.push(format!("{what}: needs exactly one of <Real>, <Integer>, <Boolean>, <String>, <Enumeration>"));
+            None
+        }
+    }
+}
+
+/// Causality, variability and initial (declared or the default), as FMI 2.0 allows them.
+fn check_kind(what: &str, v: &XmlScalarVariable, value_type: ValueType, errors: &mut Vec<String>) -> Option<(Causality, Variability, Option<Initial>)> {
+    let causality = match v.causality.as_deref().map_or(Some(Causality::Local), parse_causality) {
+        Some(c) => c,
+        None => {
+            errors.push(format!("{what}: unknown causality \"{}\"", v.causality.as_deref().unwrap_or("")));
+            return None;
+        }
+    };
+    let variability = match v.variability.as_deref().map_or(Some(Variability::Continuous), parse_variability) {
+        Some(c) => c,
+        None => {
+            errors.push(format!("{what}: unknown variability \"{}\"", v.variability.as_deref().unwrap_or("")));
+            return None;
+        }
+    };
+    let declared_initial = match v.initial.as_deref().map(parse_initial) {
+        Some(None) => {
+            errors.push(format!("{what}: unknown initial \"{}\"", v.initial.as_deref().unwrap_or("")));
+            return None;
+        }
+        Some(Some(i)) => Some(i),
+        None => None,
+    };
+    let Some((allowed, default_initial)) = allowed_initial(causality, variability) else {
+        errors.push(format!(
+            "{what}: causality {causality:?} with variability {variability:?} is not allowed (FMI 2.0, section 2.2.7)"
+        ));
+        return None;
+    };
+    if variability == Variability::Continuous && value_type != ValueType::Real {
+        errors.push(format!("{what}: only Real variables can be continuous"));
+    }
+    let initial = match declared_initial {
+        Some(i) if !allowed.contains(&i) => {
+            errors.push(format!(
+                "{what}: initial {i:?} is not allowed for causality {causality:?} and variability {variability:?} \
+                 (allowed: {allowed:?})"
+            ));
+            return None;
+        }
+        Some(i) => Some(i),
+        None => default_initial,
+    };
+    Some((causality, variability, initial))
+}
+
+/// The declared type (declared, of the variable's kind); returns the enumeration of an
+/// Enumeration variable.
+fn check_declared_type<'d>(
+    what: &str,
+    attributes: &XmlTypeAttributes,
+    value_type: ValueType,
+    declarations: &Declarations<'d>,
+    errors: &mut Vec<String>,
+) -> Option<&'d CheckedEnumeration> {
+    let mut enumeration = None;
+    if let Some(declared) = &attributes.declared_type {
+        match declarations.type_kinds.get(declared) {
+            None => errors.push(format!("{what}: declaredType \"{declared}\" is not declared in <TypeDefinitions>")),
+            Some(kind) if *kind != value_type => errors.push(format!(
+                "{what}: declaredType \"{declared}\" is a {kind:?} type, the variable is {value_type:?}"
+            )),
+            Some(_) => {}
+        }
+        if value_type == ValueType::Enumeration {
+            enumeration = declarations.enumerations.iter().find(|e| &e.name == declared);
+        }
+    } else if value_type == ValueType::Enumeration {
+        errors.push(format!("{what}: an Enumeration variable needs a declaredType"));
+    }
+    enumeration
+}
+
+/// min and max (numeric kinds only; an enumeration's item range by default), min ≤ max.
+fn check_bounds(
+    what: &str,
+    attributes: &XmlTypeAttributes,
+    value_type: ValueType,
+    enumeration: Option<&CheckedEnumeration>,
+    errors: &mut Vec<String>,
+) -> (Option<f64>, Option<f64>) {
+    let bound = |text: &Option<String>, which: &str, errors: &mut Vec<String>| {
+        text.as_ref().and_then(|t| parse_f64(t, &format!("{what} {which}"), errors))
+    };
+    let (mut min, mut max) = (None, None);
+    if matches!(value_type, ValueType::Real | ValueType::Integer | ValueType::Enumeration) {
+        min = bound(&attributes.min, "min", errors);
+        max = bound(&attributes.max, "max", errors);
+    } else if attributes.min.is_some() || attributes.max.is_some() {
+        errors.push(format!("{what}: min/max are not allowed for {value_type:?}"));
+    }
+    if let Some(e) = enumeration {
+        min = min.or(e.items.iter().map(|i| i.1).min().map(f64::from));
+        max = max.or(e.items.iter().map(|i| i.1).max().map(f64::from));
+    }
+    if let (Some(lo), Some(hi)) = (min, max) {
+        if lo > hi {
+            errors.push(format!("{what}: min {lo} is greater than max {hi}"));
+        }
+    }
+    (min, max)
+}
+
+/// The start value, parsed for the variable's kind, within (min, max) and, for an
+/// enumeration, one of its items.
+fn check_start(
+    what: &str,
+    attributes: &XmlTypeAttributes,
+    value_type: ValueType,
+    (min, max): (Option<f64>, Option<f64>),
+    enumeration: Option<&CheckedEnumeration>,
+    errors: &mut Vec<String>,
+) -> Option<Start> {
+    let start = attributes.start.as_ref().and_then(|text| {
+        let start_what = format!("{what} start");
+        match value_type {
+            ValueType::Real => parse_f64(text, &start_what, errors).map(Start::Real),
+            ValueType::Integer | ValueType::Enumeration => parse_i32(text, &start_what, errors).map(Start::Integer),
+            ValueType::Boolean => match text.trim() {
+                "true" | "1" => Some(Start::Boolean(true)),
+                "false" | "0" => Some(Start::Boolean(false)),
+                _ => {
+                    errors.push(format!("{start_what}: \"{text}\" is not a boolean"));
+                    None
+                }
+            },
+            ValueType::String => Some(Start::String(text.clone())),
+        }
+    });
+    let numeric_start = match &start {
+        Some(Start::Real(x)) => Some(*x),
+        Some(Start::Integer(i)) => Some(f64::from(*i)),
+        _ => None,
+    };
+    if let Some(x) = numeric_start {
+        if min.is_some_and(|lo| x < lo) || max.is_some_and(|hi| x > hi) {
+            errors.push(format!("{what}: start {x} is outside [{min:?}, {max:?}]"));
+        }
+    }
+    if let (Some(e), Some(Start::Integer(i))) = (enumeration, &start) {
+        if !e.items.iter().any(|item| item.1 == *i) {
+            errors.push(format!("{what}: start {i} is not an item of enumeration \"{}\"", e.name));
+        }
+    }
+    start
+}
+
+/// The unit (Real only, declared) and display unit (one of the unit's); no derivative.
+fn check_unit(
+    what: &str,
+    attributes: &XmlTypeAttributes,
+    value_type: ValueType,
+    units: &BTreeMap<String, BTreeSet<String>>,
+    errors: &mut Vec<String>,
+) -> Option<String> {
+    let unit = attributes.unit.clone();
+    if let Some(u) = &unit {
+        if value_type != ValueType::Real {
+            errors.push(format!("{what}: only Real variables have a unit"));
+        } else if !units.contains_key(u) {
+            errors.push(format!("{what}: unit \"{u}\" is not declared in <UnitDefinitions>"));
+        }
+    }
+    if let Some(display) = &attributes.display_unit {
+        let declared = unit.as_ref().and_then(|u| units.get(u)).is_some_and(|d| d.contains(display));
+        if !declared {
+            errors.push(format!("{what}: displayUnit \"{display}\" is not a DisplayUnit of its unit"));
+        }
+    }
+    if attributes.derivative.is_some() {
+        errors.push(format!("{what}: derivative attributes (continuous states) are not supported in a co-simulation-only FMU"));
+    }
+    unit
 }
 
 /// Checks `<ModelStructure>` and returns the outputs with their dependencies (as value
