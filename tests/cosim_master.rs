@@ -207,9 +207,13 @@ fn table_files_that_are_not_connection_tables_fail_naming_file_and_line() {
     let error = ConnectionTable::parse("t.csv", "from,to\na,y,b,u\n").unwrap_err();
     assert_eq!(error.to_string(), "t.csv, line 1: expected the header from_instance,from_variable,to_instance,to_variable, found from,to");
     let error = ConnectionTable::parse("t.csv", "# note\nfrom_instance,from_variable,to_instance,to_variable\na,y,b\n").unwrap_err();
-    assert_eq!(error, MasterError::Table { source: "t.csv".into(), line: 3, message: "expected four names, found a,y,b".into() });
+    assert_eq!(error.to_string(), "t.csv: line 3, column 4: 3 fields, the header has 4");
     let error = ConnectionTable::parse("t.csv", "from_instance,from_variable,to_instance,to_variable\na,,b,u\n").unwrap_err();
-    assert!(error.to_string().starts_with("t.csv, line 2:"), "{error}");
+    assert_eq!(error.to_string(), "t.csv, line 2: column 2 (from_variable) is empty");
+    // What a spreadsheet writes: a byte-order mark, `;`, quoted names.
+    let table = ConnectionTable::parse("t.csv", "\u{feff}from_instance;from_variable;to_instance;to_variable\r\n\"a\";\"y\";b;u\r\n").unwrap();
+    assert_eq!(table.connections.len(), 1);
+    assert_eq!((table.connections[0].from_instance.as_str(), table.connections[0].from_variable.as_str()), ("a", "y"));
 }
 
 #[test]

@@ -21,6 +21,7 @@
 
 use super::{CoSimulation, InputDerivatives, ModelError, Value, ValueReference, ValueType, Values};
 use std::fmt;
+use crate::tabular::{self, TabularError};
 
 /// The connections of SeatedHuman (`human`) on the seat of SeatVehicle (`vehicle`).
 pub const SEATED_HUMAN_IN_VEHICLE_CSV: &str = include_str!("../../connections/seated_human_in_vehicle.csv");
@@ -50,6 +51,8 @@ pub struct ConnectionTable {
 pub enum MasterError {
     /// A line of a connection table file that is not a connection.
     Table { source: String, line: usize, message: String },
+    /// The table file is not CSV of the header's width (the reader's error: file, line, column).
+    File(TabularError),
     /// Two instances handed to the master under one name.
     DuplicateInstance { instance: String },
     /// A connection names an instance the master was not given.
@@ -68,6 +71,7 @@ impl fmt::Display for MasterError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             MasterError::Table { source, line, message } => write!(f, "{source}, line {line}: {message}"),
+            MasterError::File(error) => error.fmt(f),
             MasterError::DuplicateInstance { instance } => write!(f, "two instances are named {instance}"),
             MasterError::UnknownInstance { instance } => write!(f, "no instance named {instance}"),
             MasterError::UnknownVariable { instance, variable } => write!(f, "instance {instance} has no Real variable {variable}"),
@@ -81,25 +85,42 @@ impl fmt::Display for MasterError {
 impl std::error::Error for MasterError {}
 
 impl ConnectionTable {
-    /// Reads a table file: `#` comment lines, the header [`TABLE_HEADER`], one connection a
-    /// line (`source` names the file in messages).
+    /// Reads a table file with the one CSV reader ([`crate::tabular`]: `#` comment lines,
+    /// quoted fields, `,`, `;` or tab): the header [`TABLE_HEADER`], one connection a row
+    /// (`source` names the file in messages).
     pub fn parse(source: &str, text: &str) -> Result<ConnectionTable, MasterError> {
-        let error = |line: usize, message: String| MasterError::Table { source: source.to_string(), line, message };
-        let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())).filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-        let fields = |l: &str| l.split(',').map(str::trim).map(str::to_string).collect::<Vec<String>>();
-        match lines.next() {
-            Some((_, header)) if fields(header) == TABLE_HEADER => {}
-            Some((line, header)) => return Err(error(line, format!("expected the header {}, found {header}", TABLE_HEADER.join(",")))),
-            None => return Err(error(0, "no header".into())),
-        }
-        let mut connections = Vec::new();
-        for (line, text) in lines {
-            match <[String; 4]>::try_from(fields(text)) {
-                Ok([from_instance, from_variable, to_instance, to_variable]) if !text.split(',').any(|f| f.trim().is_empty()) => {
-                    connections.push(Connection { from_instance, from_variable, to_instance, to_variable })
-                }
-                _ => return Err(error(line, format!("expected four names, found {text}"))),
+        let options = tabular::Options { comments: true };
+        // The header alone first: a file of another kind fails by its header, not its rows.
+        let mut end = 0;
+        let mut header_text = text;
+        for line in text.split_inclusive('\n') {
+            end += line.len();
+            let l = line.trim_start_matches('\u{feff}').trim();
+            if !l.is_empty() && !l.starts_with('#') {
+                header_text = &text[..end];
+                break;
             }
+        }
+        let header = tabular::read(source, header_text, options).map_err(MasterError::File)?;
+        if header.header != TABLE_HEADER {
+            return Err(MasterError::Table {
+                source: source.to_string(),
+                line: header.header_line,
+                message: format!("expected the header {}, found {}", TABLE_HEADER.join(","), header.header.join(",")),
+            });
+        }
+        let table = tabular::read(source, text, options).map_err(MasterError::File)?;
+        let mut connections = Vec::with_capacity(table.rows.len());
+        for row in table.rows {
+            if let Some(column) = row.fields.iter().position(String::is_empty) {
+                let message = format!("column {} ({}) is empty", column + 1, TABLE_HEADER[column]);
+                return Err(MasterError::Table { source: source.to_string(), line: row.line, message });
+            }
+            let line = row.line;
+            let Ok([from_instance, from_variable, to_instance, to_variable]) = <[String; 4]>::try_from(row.fields) else {
+                return Err(MasterError::Table { source: source.to_string(), line, message: "expected four names".into() });
+            };
+            connections.push(Connection { from_instance, from_variable, to_instance, to_variable });
         }
         Ok(ConnectionTable { connections })
     }
