@@ -35,7 +35,6 @@ pub mod mechanics;
 pub mod models;
 pub mod numerics;
 /// The one CSV reader (BOM, quoting, `,`/`;`/tab), knowing nothing of the rest of the crate.
-#[cfg(feature = "cli")]
 pub mod tabular;
 /// Drawings of the models from their assemblies, mode shapes and the FMUs' icons (a front
 /// end of the model: SVG and PNG, no clap): `cargo xtask fmu` and `seated-human modes --plot`.

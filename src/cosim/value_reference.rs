@@ -40,12 +40,6 @@ impl std::fmt::Display for ValueReference {
     }
 }
 
-impl From<u32> for ValueReference {
-    fn from(value_reference: u32) -> Self {
-        ValueReference(value_reference)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::ValueReference;
