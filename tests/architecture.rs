@@ -262,6 +262,37 @@ fn every_import_looks_down() {
     assert!(all.is_empty(), "imports against the floors (ARCHITECTURE.md):\n{}", all.join("\n"));
 }
 
+/// `unsafe` outside `src/fmi/` (the C API, the only floor that may hold it), as file:line.
+fn unsafe_outside_fmi(path: &str, text: &str) -> Vec<String> {
+    if path.starts_with("src/fmi/") {
+        return Vec::new();
+    }
+    let code = code_only(text);
+    let b = code.as_bytes();
+    code.match_indices("unsafe")
+        .filter(|(at, _)| (*at == 0 || !is_ident(b[at - 1])) && b.get(at + 6).is_none_or(|c| !is_ident(*c)))
+        .map(|(at, _)| format!("{path}:{}: `unsafe` outside src/fmi/", line_of(&code, at)))
+        .collect()
+}
+
+#[test]
+fn unsafe_code_lives_in_the_fmi_floor_only() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    rust_files(&root.join("src"), &mut files);
+    let mut all = Vec::new();
+    for file in &files {
+        let relative = file.strip_prefix(root).unwrap().to_string_lossy().replace('\\', "/");
+        all.extend(unsafe_outside_fmi(&relative, &std::fs::read_to_string(file).unwrap()));
+    }
+    assert!(all.is_empty(), "{}", all.join("\n"));
+    // The check itself: it finds an unsafe block outside the C API, not a word in a comment
+    // or a string, nor one inside src/fmi/.
+    assert_eq!(unsafe_outside_fmi("src/cosim/x.rs", "fn f() {}\nfn g() { unsafe { h() } }\n"), ["src/cosim/x.rs:2: `unsafe` outside src/fmi/"]);
+    assert!(unsafe_outside_fmi("src/cosim/x.rs", "// unsafe\nconst S: &str = \"unsafe\";\nfn unsafe_name() {}\n").is_empty());
+    assert!(unsafe_outside_fmi("src/fmi/x.rs", "fn g() { unsafe { h() } }\n").is_empty());
+}
+
 #[test]
 fn the_pending_crossings_still_exist() {
     // an entry of PENDING that no longer applies must go, so the list stays true

@@ -73,10 +73,10 @@ impl Participant for Slave {
         self.md.variable_by_name(variable).ok().map(|v| ValueReference::new(v.valueReference))
     }
     fn set_reals(&mut self, value_references: &[ValueReference], values: &[f64]) -> Result<(), ModelError> {
-        status(self.fmu.setReal(ValueReference::as_raw_slice(value_references), values), "fmi2SetReal")
+        status(self.fmu.setReal(seated_human::fmi::value_references::as_raw(value_references), values), "fmi2SetReal")
     }
     fn get_reals(&mut self, value_references: &[ValueReference], values: &mut [f64]) -> Result<(), ModelError> {
-        status(self.fmu.getReal(ValueReference::as_raw_slice(value_references), values), "fmi2GetReal")
+        status(self.fmu.getReal(seated_human::fmi::value_references::as_raw(value_references), values), "fmi2GetReal")
     }
     fn do_step(&mut self, current_time_s: f64, step_size_s: f64) -> Result<(), ModelError> {
         status(self.fmu.doStep(current_time_s, step_size_s, 1), "fmi2DoStep")

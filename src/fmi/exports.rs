@@ -99,7 +99,7 @@ unsafe fn input_slice<'a, T>(pointer: *const T, n: usize, name: &str) -> FmiResu
 /// # Safety
 /// A non-NULL `pointer` points at `n` valid elements.
 unsafe fn value_references<'a>(pointer: *const fmi2ValueReference, n: usize, name: &str) -> FmiResult<&'a [ValueReference]> {
-    Ok(ValueReference::from_raw_slice(input_slice(pointer, n, name)?))
+    Ok(super::value_references::from_raw(input_slice(pointer, n, name)?))
 }
 
 /// # Safety

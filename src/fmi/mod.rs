@@ -10,7 +10,8 @@
 //! - [`snapshot`]: FMU states and their serialized form;
 //! - [`logger`]: the importer's logger with the categories of `fmi2SetDebugLogging`;
 //! - [`resource_location`]: `fmuResourceLocation` URI → path;
-//! - [`start_values`]: start values carried in `resources/start_values.json` (baked FMUs).
+//! - [`start_values`]: start values carried in `resources/start_values.json` (baked FMUs);
+//! - [`value_references`]: an importer's value-reference array viewed as `ValueReference`s.
 //!
 //! Instances share nothing: no mutable globals; the component pointer is a boxed
 //! [`instance::Instance`], so instances can live on different threads.
@@ -24,6 +25,7 @@ pub mod snapshot;
 pub mod start_values;
 pub mod state_machine;
 pub mod types;
+pub mod value_references;
 
 pub use exports::*;
 pub use resource_location::{parse_resource_location, ResourceLocationError};

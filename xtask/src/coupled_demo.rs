@@ -124,10 +124,10 @@ impl Participant for Slave {
         self.info.value_reference(variable).ok().map(ValueReference::new)
     }
     fn set_reals(&mut self, value_references: &[ValueReference], values: &[f64]) -> Result<(), ModelError> {
-        self.set(ValueReference::as_raw_slice(value_references), values).map_err(ModelError::Failed)
+        self.set(seated_human::fmi::value_references::as_raw(value_references), values).map_err(ModelError::Failed)
     }
     fn get_reals(&mut self, value_references: &[ValueReference], values: &mut [f64]) -> Result<(), ModelError> {
-        check(self.fmu.getReal(ValueReference::as_raw_slice(value_references), values), "fmi2GetReal", self.name()).map_err(ModelError::Failed)
+        check(self.fmu.getReal(seated_human::fmi::value_references::as_raw(value_references), values), "fmi2GetReal", self.name()).map_err(ModelError::Failed)
     }
     fn do_step(&mut self, current_time_s: f64, step_size_s: f64) -> Result<(), ModelError> {
         check(self.fmu.doStep(current_time_s, step_size_s, 1), "fmi2DoStep", self.name()).map_err(ModelError::Failed)

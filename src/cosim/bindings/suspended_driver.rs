@@ -2,7 +2,7 @@
 //! onto [`SuspendedDriverParameters`] and the driver's state space, stepped by the shared
 //! linear adapter ([`crate::cosim::linear_fmu`]).
 
-use crate::models::suspended_driver::{state_space, SuspendedDriverParameters};
+use crate::models::suspended_driver::{state_space, SuspendedDriverError, SuspendedDriverParameters};
 use crate::cosim::generated::suspended_driver::vr;
 use crate::cosim::linear_fmu::{self, LinearDefinition};
 use crate::cosim::{CoSimulation, ModelContext, ModelError, ValueReference, Values};
@@ -30,7 +30,13 @@ pub fn parameters_from(values: &Values) -> SuspendedDriverParameters {
 
 pub fn definition(values: &Values, _context: &ModelContext) -> Result<LinearDefinition, ModelError> {
     let p = parameters_from(values);
-    p.validate().map_err(|e| ModelError::InvalidValue { variable: "seat or cushion parameter".into(), message: e.to_string() })?;
+    p.validate().map_err(|e| match e {
+        // The model's parameter names are the FMU's variable names.
+        SuspendedDriverError::Parameter { name, value, positive } => {
+            ModelError::InvalidValue { variable: name.into(), message: format!("{value} must be {}", if positive { "positive" } else { "non-negative" }) }
+        }
+        e => ModelError::InvalidValue { variable: "seat or cushion parameter".into(), message: e.to_string() },
+    })?;
     let state_space = state_space(&p).map_err(|e| ModelError::Failed(e.to_string()))?;
     let reduced = crate::models::suspended_driver::assembly(&p).reduce().map_err(|e| ModelError::Failed(e.to_string()))?;
     let modes = undamped_modes(&reduced.mass, &reduced.stiffness).map_err(|e| ModelError::Failed(e.to_string()))?;
@@ -44,4 +50,19 @@ pub fn definition(values: &Values, _context: &ModelContext) -> Result<LinearDefi
 
 pub fn create(values: &Values, context: &ModelContext) -> Result<Box<dyn CoSimulation>, ModelError> {
     linear_fmu::create(definition, values, context)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cosim::generated::suspended_driver::DESCRIPTION;
+
+    /// A refused seat parameter is named by its FMU variable, with the value and the bound.
+    #[test]
+    fn a_negative_seat_stiffness_is_refused_by_its_variable_name() {
+        let mut values = Values::new(&DESCRIPTION);
+        values.set_real(vr::SEAT_STIFFNESS, -1.0);
+        let error = definition(&values, &ModelContext::default()).err().expect("refused");
+        assert_eq!(error.to_string(), "seat_stiffness: -1 must be positive");
+    }
 }
