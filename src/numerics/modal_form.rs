@@ -164,7 +164,8 @@ fn block_eigenvectors(t: &DMatrix<f64>, blocks: &[ModalBlock]) -> Result<DMatrix
     Ok(y)
 }
 
-fn one_norm(m: &DMatrix<f64>) -> f64 {
+/// ‖m‖₁, the largest column sum of magnitudes (the condition numbers of the modal bases).
+pub(crate) fn one_norm(m: &DMatrix<f64>) -> f64 {
     m.column_iter().map(|c| c.iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max)
 }
 

@@ -20,7 +20,7 @@
 //! extra states) is refused, and the caller takes the general modal form.
 
 use super::balancing::balancing_scales;
-use super::modal_form::{ModalBlock, ModalForm, ModalFormError};
+use super::modal_form::{one_norm, ModalBlock, ModalForm, ModalFormError};
 use nalgebra::{DMatrix, DVector, Matrix2};
 
 /// Largest residual of A X v = X J v and X⁻¹ X v = v on the probes, relative to the sizes of
@@ -143,10 +143,6 @@ fn residual(a: &DMatrix<f64>, blocks: &[ModalBlock], basis: &DMatrix<f64>, inver
             eigen.max(inverse)
         })
         .fold(0.0, f64::max)
-}
-
-fn one_norm(m: &DMatrix<f64>) -> f64 {
-    m.column_iter().map(|c| c.iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max)
 }
 
 /// Scale each block column pair of X to unit norm in the balanced coordinates D⁻¹X (D the
