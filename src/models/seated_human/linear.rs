@@ -28,7 +28,7 @@ use crate::mechanics::multibody::GRAVITY_M_PER_S2;
 use crate::mechanics::support_driven::{CoordinateAccelerations, ElementStrain, SupportDrivenModel, SupportMotion, FLOOR_STATE_DESCRIPTION, FLOOR_STATE_SIGNALS};
 use crate::models::PhysicsError;
 use crate::numerics::feedback::ScalarFeedback;
-use crate::numerics::modal::{self, Reduction};
+use crate::numerics::modal::{self, Reduction, UndampedModes};
 use crate::numerics::state_space::{Signal, StateSpace};
 use crate::numerics::second_order_form::SecondOrderModes;
 use nalgebra::{DMatrix, DVector, Vector2};
@@ -79,7 +79,7 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     let support_motion = if feet_free { SupportMotion::FloorRelativeToSeat } else { SupportMotion::Rigid };
     let mut model = SupportDrivenModel::with_support_motion(assembly, input_map(feet_free), support_motion)?;
     let damped_by_elements = model.damping.amax() > 0.0;
-    let ModalDamping { modes, characters, table3_match, matrix: modal_damping, second_order } = add_modal_damping(&mut model, &layout, parameters)?;
+    let ModalDamping { modes, characters, table3_match, matrix: modal_damping, undamped, ratios } = add_modal_damping(&mut model, &layout, parameters)?;
     add_disc_dampers(&mut model, &layout, parameters.extensions.disc_damping_ns_per_m);
 
     let mut rows = OutputBuilder::new(&model, &layout, parameters);
@@ -97,7 +97,12 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     // Classically damped (modal damping only, the body's states only): the stepper takes
     // its modal form from these modes instead of a Schur decomposition.
     let classical = !damped_by_elements && parameters.extensions.disc_damping_ns_per_m <= 0.0 && state_space.state_count() == 2 * model.dof();
-    let second_order_modes = if classical { Some(second_order) } else { None };
+    let second_order_modes = if classical {
+        let modes = SecondOrderModes::new(&model.reduced.mass, undamped.shapes, undamped.angular_frequencies_rad_s, ratios);
+        Some(modes.map_err(|e| PhysicsError::Failed(e.to_string()))?)
+    } else {
+        None
+    };
 
     let diagnostics = diagnostics(&model, table3_match, characters, layout);
     Ok(SeatedHuman {
@@ -137,8 +142,9 @@ struct ModalDamping {
     characters: Vec<Character>,
     table3_match: [Option<usize>; 8],
     matrix: DMatrix<f64>,
-    /// The modes with their ratios, for a stepper of the classically damped model.
-    second_order: SecondOrderModes,
+    /// The undamped modes and their ratios (for a stepper of the classically damped model).
+    undamped: UndampedModes,
+    ratios: Vec<f64>,
 }
 
 /// Modal damping C = M Φ diag(2 ζ ω) Φᵀ M (Table 3): each undamped mode gets the ratio of the
@@ -174,8 +180,7 @@ fn add_modal_damping(model: &mut SupportDrivenModel, layout: &Layout, parameters
     let matrix = modal::modal_damping_matrix(&model.reduced.mass, &undamped.shapes, &undamped.angular_frequencies_rad_s, &ratios)
         .map_err(|e| PhysicsError::Failed(e.to_string()))?;
     model.add_damping(&matrix)?;
-    let second_order = SecondOrderModes::new(&model.reduced.mass, undamped.shapes, undamped.angular_frequencies_rad_s, ratios).map_err(|e| PhysicsError::Failed(e.to_string()))?;
-    Ok(ModalDamping { modes, characters, table3_match, matrix, second_order })
+    Ok(ModalDamping { modes, characters, table3_match, matrix, undamped, ratios })
 }
 
 /// Optional discrete disc dampers (Extensions) on the axial elongation rate of the lumbar
