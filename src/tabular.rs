@@ -132,6 +132,21 @@ pub fn detect_delimiter(header: &str) -> u8 {
     counts.iter().fold((b',', 0), |best, c| if c.1 > best.1 { *c } else { best }).0
 }
 
+/// The header of CSV text alone, as [`read`] finds it (the table it returns has no rows):
+/// a caller that tells the kind of file by its header reports a wrong header before an
+/// error in a row.
+pub fn read_header(source: &str, text: &str, options: Options) -> Result<Table, TabularError> {
+    let body = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let mut end = 0;
+    for piece in body.split_inclusive('\n') {
+        end += piece.len();
+        if !skipped(piece, options) {
+            return read(source, &body[..end], options);
+        }
+    }
+    read(source, body, options)
+}
+
 /// Read CSV text: an optional BOM, blank lines (and `#` lines with
 /// [`Options::comments`]) skipped anywhere, a header line, then rows with exactly as many
 /// fields as the header. Fields are trimmed; header names also lose stray quotes, as the

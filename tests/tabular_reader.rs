@@ -1,7 +1,7 @@
 //! The one CSV reader (`seated_human::tabular`): what a spreadsheet writes is read, and
 //! what cannot be read is named by file, line and column.
 
-use seated_human::tabular::{read, Options, TabularError};
+use seated_human::tabular::{self, read, Options, TabularError};
 
 const PLAIN: Options = Options { comments: false };
 
@@ -143,4 +143,15 @@ fn assess_reads_an_excel_file_as_the_plain_one() {
         v
     };
     assert_eq!(json(&plain), json(&excel));
+}
+
+/// The header alone, as `read` finds it (byte-order mark, comment and blank lines before it),
+/// whatever the rows after it hold.
+#[test]
+fn the_header_reads_alone_before_a_broken_row() {
+    let text = "\u{feff}# rig notes\n\ntime;seat_az\n1;2;3\n";
+    let header = tabular::read_header("t.csv", text, Options { comments: true }).unwrap();
+    assert_eq!((header.header_line, header.header.clone(), header.rows.len()), (3, vec!["time".to_string(), "seat_az".to_string()], 0));
+    assert!(tabular::read("t.csv", text, Options { comments: true }).is_err());
+    assert!(matches!(tabular::read_header("t.csv", "# only a note\n", Options { comments: true }), Err(TabularError::Empty { .. })));
 }

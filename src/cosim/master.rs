@@ -91,17 +91,7 @@ impl ConnectionTable {
     pub fn parse(source: &str, text: &str) -> Result<ConnectionTable, MasterError> {
         let options = tabular::Options { comments: true };
         // The header alone first: a file of another kind fails by its header, not its rows.
-        let mut end = 0;
-        let mut header_text = text;
-        for line in text.split_inclusive('\n') {
-            end += line.len();
-            let l = line.trim_start_matches('\u{feff}').trim();
-            if !l.is_empty() && !l.starts_with('#') {
-                header_text = &text[..end];
-                break;
-            }
-        }
-        let header = tabular::read(source, header_text, options).map_err(MasterError::File)?;
+        let header = tabular::read_header(source, text, options).map_err(MasterError::File)?;
         if header.header != TABLE_HEADER {
             return Err(MasterError::Table {
                 source: source.to_string(),
