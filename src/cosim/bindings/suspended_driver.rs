@@ -2,7 +2,7 @@
 //! onto [`SuspendedDriverParameters`] and the driver's state space, stepped by the shared
 //! linear adapter ([`crate::cosim::linear_fmu`]).
 
-use crate::models::suspended_driver::{state_space, SuspendedDriverError, SuspendedDriverParameters};
+use crate::models::suspended_driver::{requirement, state_space, SuspendedDriverError, SuspendedDriverParameters};
 use crate::cosim::generated::suspended_driver::vr;
 use crate::cosim::linear_fmu::{self, LinearDefinition};
 use crate::cosim::{CoSimulation, ModelContext, ModelError, ValueReference, Values};
@@ -32,9 +32,7 @@ pub fn definition(values: &Values, _context: &ModelContext) -> Result<LinearDefi
     let p = parameters_from(values);
     p.validate().map_err(|e| match e {
         // The model's parameter names are the FMU's variable names.
-        SuspendedDriverError::Parameter { name, value, positive } => {
-            ModelError::InvalidValue { variable: name.into(), message: format!("{value} must be {}", if positive { "positive" } else { "non-negative" }) }
-        }
+        SuspendedDriverError::Parameter { name, value, positive } => ModelError::InvalidValue { variable: name.into(), message: requirement(value, positive) },
         e => ModelError::InvalidValue { variable: "seat or cushion parameter".into(), message: e.to_string() },
     })?;
     let state_space = state_space(&p).map_err(|e| ModelError::Failed(e.to_string()))?;

@@ -120,15 +120,18 @@ pub enum SuspendedDriverError {
 impl std::fmt::Display for SuspendedDriverError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            SuspendedDriverError::Parameter { name, value, positive } => {
-                write!(f, "{name} = {value} must be {}", if *positive { "positive" } else { "non-negative" })
-            }
+            SuspendedDriverError::Parameter { name, value, positive } => write!(f, "{name} = {}", requirement(*value, *positive)),
             SuspendedDriverError::Mechanics(e) => e.fmt(f),
         }
     }
 }
 
 impl std::error::Error for SuspendedDriverError {}
+
+/// What a refused parameter value breaks: "`value` must be positive" (or non-negative).
+pub fn requirement(value: f64, positive: bool) -> String {
+    format!("{value} must be {}", if positive { "positive" } else { "non-negative" })
+}
 
 impl From<MechanicsError> for SuspendedDriverError {
     fn from(error: MechanicsError) -> Self {
