@@ -391,3 +391,34 @@ fn the_pelvis_tissue_parameter_reaches_the_model() {
     assert!(messages.iter().any(|m| m.text.contains("pelvis_tissue_softening")), "{messages:?}");
     fmi2FreeInstance(c);
 }
+
+/// Tunable parameters set in step mode retune the model to the one a fresh instance builds
+/// from them (the retune reuses the geometry's reduction): the same calculated parameters and,
+/// at rest, the same outputs, bit for bit.
+#[test]
+fn a_retune_in_step_mode_gives_the_model_of_a_fresh_instance() {
+    let log = Log::default();
+    let retuned = initialized(&log, 82.0);
+    let stiffness = get(retuned, vr::PELVIS_SEAT_AXIAL_STIFFNESS) * 1.2;
+    let force = get(retuned, vr::STATIC_FORCE_STANDARD) * 0.8;
+    let changes = [(vr::PELVIS_SEAT_AXIAL_STIFFNESS, stiffness), (vr::STATIC_FORCE_STANDARD, force), (vr::DAMPING_RATIO_MODE3, 0.4)];
+    let fresh = common::initialized_fmu(&log, GUID, &[(vr::BODY_MASS, 82.0), changes[0], changes[1], changes[2]]);
+    let calculated = [vr::L3L4_FC_STATIC, vr::L4L5_FS_STATIC, vr::L5S1_FC_STATIC, vr::MODE1_F, vr::MODE3_F, vr::MODE8_F];
+    let before = common::get_reals(retuned, &calculated);
+    let mut t = 0.0;
+    for _ in 0..10 {
+        assert_eq!(fmi2DoStep(retuned, t, 1e-3, fmi2True), fmi2Status::fmi2OK);
+        t += 1e-3;
+    }
+    for (r, value) in changes {
+        assert_eq!(fmi2SetReal(retuned, &r.get(), 1, &value), fmi2Status::fmi2OK, "{:?}", log.take());
+    }
+    let after = common::get_reals(retuned, &calculated);
+    assert_ne!(after, before, "the retune changed nothing");
+    assert_eq!(after, common::get_reals(fresh, &calculated));
+    assert_eq!(fmi2DoStep(retuned, t, 1e-3, fmi2True), fmi2Status::fmi2OK);
+    assert_eq!(fmi2DoStep(fresh, 0.0, 1e-3, fmi2True), fmi2Status::fmi2OK);
+    assert_eq!(outputs(retuned), outputs(fresh));
+    fmi2FreeInstance(retuned);
+    fmi2FreeInstance(fresh);
+}

@@ -13,7 +13,9 @@
 
 use super::values::RealSlot;
 use super::{CoSimulation, InputDerivatives, ModelContext, ModelError, Value, ValueReference, Values};
+use crate::mechanics::kinematics::Kinematics;
 use crate::numerics::discretisation::DiscretisationError;
+use std::sync::Arc;
 use crate::numerics::feedback::{Feedback, FeedbackSimulator};
 use crate::numerics::second_order_form::SecondOrderModes;
 use crate::numerics::state_space::StateSpace;
@@ -40,10 +42,15 @@ pub struct LinearDefinition {
     /// The undamped modes of a classically damped model: its modal form without a Schur
     /// decomposition, so that a retune costs the modes (`None`: the general modal form).
     pub modes: Option<SecondOrderModes>,
+    /// What the model's geometry fixes (its reduction), handed back to the builder on a
+    /// retune so that a change of coefficients does not eliminate the joints again.
+    pub kinematics: Option<Arc<Kinematics>>,
 }
 
-/// Builds the linear model from the variable values (parameters and start inputs).
-pub type LinearBuilder = fn(&Values, &ModelContext) -> Result<LinearDefinition, ModelError>;
+/// Builds the linear model from the variable values (parameters and start inputs); on a
+/// retune it is given the definition in force, whose [`LinearDefinition::kinematics`] it may
+/// reuse.
+pub type LinearBuilder = fn(&Values, &ModelContext, Option<&LinearDefinition>) -> Result<LinearDefinition, ModelError>;
 
 /// One instance of a linear FMU.
 pub struct LinearFmu {
@@ -84,7 +91,7 @@ fn check(definition: &LinearDefinition) -> Result<(), ModelError> {
 
 /// The registry factory of a linear FMU: `create(build, values, context)`.
 pub fn create(builder: LinearBuilder, values: &Values, context: &ModelContext) -> Result<Box<dyn CoSimulation>, ModelError> {
-    let definition = builder(values, context)?;
+    let definition = builder(values, context, None)?;
     check(&definition)?;
     let simulator = FeedbackSimulator::with_modes(definition.state_space.clone(), definition.feedback.clone(), definition.modes.as_ref())
         .map_err(|e| ModelError::Failed(e.to_string()))?;
@@ -113,7 +120,7 @@ impl LinearFmu {
 
 impl CoSimulation for LinearFmu {
     fn retune(&mut self, values: &Values, context: &ModelContext) -> Result<(), ModelError> {
-        let definition = (self.builder)(values, &ModelContext { retuning: true, ..*context })?;
+        let definition = (self.builder)(values, &ModelContext { retuning: true, ..*context }, Some(&self.definition))?;
         check(&definition)?;
         if definition.state_space.state_count() != self.definition.state_space.state_count() {
             return Err(ModelError::Failed("retuning changed the number of states".into()));

@@ -3,6 +3,7 @@
 //! configuration ([`multibody`]), and the state space of an assembly driven through its
 //! supports ([`support_driven`]).
 
+pub mod kinematics;
 pub mod multibody;
 pub mod support_driven;
 

@@ -9,7 +9,9 @@
 //! floor z). Rigid joints are exact linear constraints G·[q; u] = 0, eliminated by a null-space
 //! basis (reduced coordinates), never by penalty springs.
 
+use super::kinematics::Kinematics;
 use super::MechanicsError;
+use std::sync::Arc;
 use nalgebra::{DMatrix, DVector, Vector2};
 
 /// Standard gravity [m/s²].
@@ -27,7 +29,7 @@ pub enum Anchor {
 pub const SUPPORT_COORDINATES: usize = 4;
 
 /// A rigid body or point mass, at its reference position.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Body {
     pub name: String,
     pub mass_kg: f64,
@@ -74,7 +76,7 @@ pub struct Damper {
 
 /// A rigid joint: relative displacement of a common point along given directions is zero,
 /// and optionally the relative rotation.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Joint {
     pub name: String,
     pub a: Anchor,
@@ -138,8 +140,8 @@ pub struct ReducedSystem {
     pub load: DVector<f64>,
     /// Full mass matrix (diagonal) of q.
     pub full_mass: DMatrix<f64>,
-    /// Full stiffness of [q; u].
-    pub full_stiffness: DMatrix<f64>,
+    /// What the geometry fixes, for a retune to reuse ([`Assembly::reduce_reusing`]).
+    pub kinematics: Arc<Kinematics>,
 }
 
 /// Strain of a spring: rows (axial, perpendicular, torsional) acting on [q; u].
@@ -153,7 +155,7 @@ impl Assembly {
         self.bodies.len() - 1
     }
 
-    fn coordinate_offsets(&self) -> (Vec<usize>, usize) {
+    pub(super) fn coordinate_offsets(&self) -> (Vec<usize>, usize) {
         let mut offsets = Vec::with_capacity(self.bodies.len());
         let mut n = 0;
         for b in &self.bodies {
@@ -231,70 +233,66 @@ impl Assembly {
 
     /// Eliminate the rigid joints and linearise: reduced mass, stiffness, load.
     pub fn reduce(&self) -> Result<ReducedSystem, MechanicsError> {
-        let (offsets, n) = self.coordinate_offsets();
-        let width = n + SUPPORT_COORDINATES;
-        let (full_mass, load) = self.full_mass_and_load(&offsets, n);
-        let (full_stiffness, full_damping) = self.full_stiffness_and_damping(width);
-        let g = self.constraint_matrix(width);
-        let nc = g.nrows();
-        let g_q = g.columns(0, n).into_owned();
-        let g_u = g.columns(n, SUPPORT_COORDINATES).into_owned();
-        let (basis, support_map) = constraint_null_space(&g_q, &g_u, n, nc)?;
+        self.reduce_reusing(None)
+    }
 
-        let t_aug = {
-            let mut m = DMatrix::zeros(width, basis.ncols());
-            m.view_mut((0, 0), (n, basis.ncols())).copy_from(&basis);
-            m
+    /// [`Assembly::reduce`] with the kinematics of an earlier reduction when they fit this
+    /// assembly (same bodies, joints and element geometry): then only the coefficients'
+    /// sums K = Σ (G T)ᵀ k (G T) (and C, K_u, C_u) and the load are formed anew.
+    pub fn reduce_reusing(&self, previous: Option<&Arc<Kinematics>>) -> Result<ReducedSystem, MechanicsError> {
+        let kinematics = match previous {
+            Some(k) if k.fits(self) => Arc::clone(k),
+            _ => Arc::new(Kinematics::new(self)?),
         };
-        let p_aug = {
-            let mut m = DMatrix::zeros(width, SUPPORT_COORDINATES);
-            m.view_mut((0, 0), (n, SUPPORT_COORDINATES)).copy_from(&support_map);
-            for i in 0..SUPPORT_COORDINATES {
-                m[(n + i, i)] = 1.0;
-            }
-            m
-        };
-        let mass = basis.transpose() * &full_mass * &basis;
-        let mass_support = basis.transpose() * &full_mass * &support_map;
-        let stiffness = t_aug.transpose() * &full_stiffness * &t_aug;
-        let stiffness_support = t_aug.transpose() * &full_stiffness * &p_aug;
-        // Without dampers the products are zero: skipped (a model damped modally has none).
+        let k = &*kinematics;
+        let spring_weights: Vec<f64> = self.springs.iter().flat_map(|s| [s.axial_n_per_m, s.perpendicular_n_per_m, s.torsional_nm_per_rad]).collect();
+        let stiffness = Kinematics::weighted_product(&k.spring_rows, &spring_weights, &k.spring_rows);
+        let stiffness_support = Kinematics::weighted_product(&k.spring_rows, &spring_weights, &k.spring_support_rows);
+        let reduced = k.basis.ncols();
+        // Without dampers the sums are zero: skipped (a model damped modally has none).
         let (damping, damping_support) = if self.dampers.is_empty() {
-            (DMatrix::zeros(basis.ncols(), basis.ncols()), DMatrix::zeros(basis.ncols(), SUPPORT_COORDINATES))
+            (DMatrix::zeros(reduced, reduced), DMatrix::zeros(reduced, SUPPORT_COORDINATES))
         } else {
-            (t_aug.transpose() * &full_damping * &t_aug, t_aug.transpose() * &full_damping * &p_aug)
+            let weights: Vec<f64> = self.dampers.iter().flat_map(|d| [d.axial_n_s_per_m, d.perpendicular_n_s_per_m, d.torsional_nm_s_per_rad]).collect();
+            (Kinematics::weighted_product(&k.damper_rows, &weights, &k.damper_rows), Kinematics::weighted_product(&k.damper_rows, &weights, &k.damper_support_rows))
         };
-        let load = basis.transpose() * load;
+        let load = k.basis.transpose() * self.full_load(&k.coordinate_offsets, k.full_size);
         Ok(ReducedSystem {
-            coordinate_offsets: offsets,
-            full_size: n,
-            basis,
-            support_map,
-            mass: symmetrize(mass),
-            mass_support,
+            coordinate_offsets: k.coordinate_offsets.clone(),
+            full_size: k.full_size,
+            basis: k.basis.clone(),
+            support_map: k.support_map.clone(),
+            mass: k.mass.clone(),
+            mass_support: k.mass_support.clone(),
             stiffness: symmetrize(stiffness),
             stiffness_support,
             damping: symmetrize(damping),
             damping_support,
             load,
-            full_mass,
-            full_stiffness,
+            full_mass: k.full_mass.clone(),
+            kinematics,
         })
     }
 
-    /// The unreduced mass matrix and load vector (gravity, applied loads) of the bodies'
-    /// coordinates.
-    fn full_mass_and_load(&self, offsets: &[usize], n: usize) -> (DMatrix<f64>, DVector<f64>) {
+    /// The unreduced (diagonal) mass matrix of the bodies' coordinates.
+    pub(super) fn full_mass(&self, offsets: &[usize], n: usize) -> DMatrix<f64> {
         let mut full_mass = DMatrix::zeros(n, n);
-        let mut load = DVector::zeros(n);
         for (i, b) in self.bodies.iter().enumerate() {
             let o = offsets[i];
             full_mass[(o, o)] = b.mass_kg;
             full_mass[(o + 1, o + 1)] = b.mass_kg;
-            load[o + 1] -= b.mass_kg * GRAVITY_M_PER_S2;
             if let Some(j) = b.inertia_kg_m2 {
                 full_mass[(o + 2, o + 2)] = j;
             }
+        }
+        full_mass
+    }
+
+    /// The unreduced load vector (gravity, applied loads) of the bodies' coordinates.
+    fn full_load(&self, offsets: &[usize], n: usize) -> DVector<f64> {
+        let mut load = DVector::zeros(n);
+        for (i, b) in self.bodies.iter().enumerate() {
+            load[offsets[i] + 1] -= b.mass_kg * GRAVITY_M_PER_S2;
         }
         for l in &self.loads {
             let d = self.point_displacement(Anchor::Body(l.body), &l.point_m);
@@ -303,36 +301,11 @@ impl Assembly {
             let r = self.rotation(Anchor::Body(l.body));
             load += r.columns(0, n).transpose() * DVector::from_element(1, l.moment_nm);
         }
-        (full_mass, load)
-    }
-
-    /// The unreduced stiffness and damping matrices over the bodies' and supports' coordinates.
-    fn full_stiffness_and_damping(&self, width: usize) -> (DMatrix<f64>, DMatrix<f64>) {
-        let mut full_stiffness = DMatrix::zeros(width, width);
-        for s in &self.springs {
-            let g = self.spring_strain(s).rows;
-            let k = DMatrix::from_diagonal(&DVector::from_vec(vec![
-                s.axial_n_per_m,
-                s.perpendicular_n_per_m,
-                s.torsional_nm_per_rad,
-            ]));
-            full_stiffness += g.transpose() * k * &g;
-        }
-        let mut full_damping = DMatrix::zeros(width, width);
-        for d in &self.dampers {
-            let g = self.damper_strain(d).rows;
-            let c = DMatrix::from_diagonal(&DVector::from_vec(vec![
-                d.axial_n_s_per_m,
-                d.perpendicular_n_s_per_m,
-                d.torsional_nm_s_per_rad,
-            ]));
-            full_damping += g.transpose() * c * &g;
-        }
-        (full_stiffness, full_damping)
+        load
     }
 
     /// The joints' constraint rows G over the bodies' and supports' coordinates.
-    fn constraint_matrix(&self, width: usize) -> DMatrix<f64> {
+    pub(super) fn constraint_matrix(&self, width: usize) -> DMatrix<f64> {
         // Constraint rows G [q; u] = 0.
         let mut constraint_rows: Vec<DMatrix<f64>> = Vec::new();
         for j in &self.joints {
@@ -356,7 +329,7 @@ impl Assembly {
 
 /// The null space T of G_q (coordinates that keep the joints closed) and the least-norm
 /// particular solution P of G_q q = −G_u u (how the supports move the bodies).
-fn constraint_null_space(g_q: &DMatrix<f64>, g_u: &DMatrix<f64>, n: usize, nc: usize) -> Result<(DMatrix<f64>, DMatrix<f64>), MechanicsError> {
+pub(super) fn constraint_null_space(g_q: &DMatrix<f64>, g_u: &DMatrix<f64>, n: usize, nc: usize) -> Result<(DMatrix<f64>, DMatrix<f64>), MechanicsError> {
     // Null space of G_q by SVD (full V from the eigen-decomposition of G_qᵀG_q).
     if nc == 0 {
         Ok((DMatrix::identity(n, n), DMatrix::zeros(n, SUPPORT_COORDINATES)))

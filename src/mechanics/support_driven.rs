@@ -24,7 +24,9 @@
 //! value), to be stacked into the model's [`StateSpace`].
 
 use super::multibody::{Anchor, Assembly, ReducedSystem, SUPPORT_COORDINATES};
+use super::kinematics::Kinematics;
 use super::MechanicsError;
+use std::sync::Arc;
 use crate::numerics::state_space::{Signal, StateSpace};
 use nalgebra::{DMatrix, DVector, Dyn, Vector2, LU};
 
@@ -93,6 +95,9 @@ impl OutputRows {
     }
 }
 
+/// Three strain rows of one element, a view into the [`Kinematics`].
+type StrainRows<'a> = nalgebra::DMatrixView<'a, f64>;
+
 /// A linear, support-driven model of an assembly.
 #[derive(Debug, Clone)]
 pub struct SupportDrivenModel {
@@ -133,10 +138,17 @@ impl SupportDrivenModel {
     /// [`SupportMotion::FloorRelativeToSeat`] only the dampers must not be strained by the
     /// inputs, and no element by a common translation of the supports.
     pub fn with_support_motion(assembly: Assembly, input_map: DMatrix<f64>, support_motion: SupportMotion) -> Result<Self, MechanicsError> {
+        Self::reusing(assembly, input_map, support_motion, None)
+    }
+
+    /// [`SupportDrivenModel::with_support_motion`] with the kinematics of an earlier model
+    /// where they fit the assembly (a retune of coefficients or loads): the joints are not
+    /// eliminated again ([`Assembly::reduce_reusing`]).
+    pub fn reusing(assembly: Assembly, input_map: DMatrix<f64>, support_motion: SupportMotion, previous: Option<&Arc<Kinematics>>) -> Result<Self, MechanicsError> {
         if input_map.nrows() != SUPPORT_COORDINATES {
             return Err(MechanicsError::InputMapRows { rows: input_map.nrows() });
         }
-        let reduced = assembly.reduce()?;
+        let reduced = assembly.reduce_reusing(previous)?;
         let n = reduced.mass.nrows();
         if n == 0 {
             return Err(MechanicsError::NoDegreeOfFreedom);
@@ -146,7 +158,7 @@ impl SupportDrivenModel {
             .solve(&reduced.load)
             .ok_or(MechanicsError::SingularStiffness { free_body: true })?;
         let influence = -stiffness_lu.solve(&reduced.stiffness_support).ok_or(MechanicsError::SingularStiffness { free_body: false })?;
-        let mass_inverse = reduced.mass.clone().cholesky().ok_or(MechanicsError::MassNotPositiveDefinite)?.inverse();
+        let mass_inverse = reduced.kinematics.mass_inverse.clone();
 
         let model = SupportDrivenModel {
             damping: reduced.damping.clone(),
@@ -168,16 +180,18 @@ impl SupportDrivenModel {
     /// velocity. Floor relative to the seat: the dampers alone must satisfy this, and a common
     /// translation of seat and floor must strain no element (so the strain depends on d only).
     fn check_support_motion(&self) -> Result<(), MechanicsError> {
-        let motion = self.quasi_static_motion();
+        let k = &*self.reduced.kinematics;
         let scale = self.input_map.amax().max(f64::MIN_POSITIVE);
-        let springs = self.assembly.springs.iter().map(|s| (s.name.as_str(), self.assembly.spring_strain(s).rows));
-        let dampers = self.assembly.dampers.iter().map(|d| (d.name.as_str(), self.assembly.damper_strain(d).rows));
-        let rigid_motion = &motion * &self.input_map; // [q; u] per input
+        // Strain per unit support displacement with the body quasi-static: (G T) S + G P̃.
+        let spring_motion = &k.spring_rows * &self.influence + &k.spring_support_rows;
+        let damper_motion = &k.damper_rows * &self.influence + &k.damper_support_rows;
+        let common = DMatrix::from_row_slice(SUPPORT_COORDINATES, 2, &[1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0]);
+        let springs = self.assembly.springs.iter().enumerate().map(|(i, s)| (s.name.as_str(), spring_motion.rows(3 * i, 3).into_owned()));
+        let dampers = self.assembly.dampers.iter().enumerate().map(|(i, d)| (d.name.as_str(), damper_motion.rows(3 * i, 3).into_owned()));
         let checked: Vec<(&str, DMatrix<f64>)> = match self.support_motion {
-            SupportMotion::Rigid => springs.chain(dampers).map(|(name, g)| (name, &g * &rigid_motion)).collect(),
+            SupportMotion::Rigid => springs.chain(dampers).map(|(name, g)| (name, &g * &self.input_map)).collect(),
             SupportMotion::FloorRelativeToSeat => {
-                let common = &motion * DMatrix::from_row_slice(SUPPORT_COORDINATES, 2, &[1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0]);
-                let by_inputs = dampers.clone().map(|(name, g)| (name, &g * &rigid_motion));
+                let by_inputs = dampers.clone().map(|(name, g)| (name, &g * &self.input_map));
                 springs.chain(dampers).map(|(name, g)| (name, &g * &common)).chain(by_inputs).collect()
             }
         };
@@ -187,18 +201,6 @@ impl SupportDrivenModel {
             }
         }
         Ok(())
-    }
-
-    /// Full coordinates [q; u] per unit support displacement, quasi-static: (T S + P; I).
-    fn quasi_static_motion(&self) -> DMatrix<f64> {
-        let nq = self.reduced.full_size;
-        let mut x = DMatrix::zeros(nq + SUPPORT_COORDINATES, SUPPORT_COORDINATES);
-        x.view_mut((0, 0), (nq, SUPPORT_COORDINATES))
-            .copy_from(&(&self.reduced.basis * &self.influence + &self.reduced.support_map));
-        for i in 0..SUPPORT_COORDINATES {
-            x[(nq + i, i)] = 1.0;
-        }
-        x
     }
 
     /// [q; u] per reduced coordinate: (T; 0).
@@ -298,10 +300,11 @@ impl SupportDrivenModel {
 
     /// The strain of a spring (see [`ElementStrain`]).
     pub fn spring_strain(&self, spring: usize) -> ElementStrain {
-        let g = self.assembly.spring_strain(&self.assembly.springs[spring]).rows;
-        let basis = self.basis_augmented();
-        let eta_static = &basis * &self.eta_static;
-        ElementStrain { per_coordinate: &g * &basis, per_support: &g * self.quasi_static_motion(), static_value: &g * &eta_static }
+        let k = &*self.reduced.kinematics;
+        let per_coordinate = k.spring_rows.rows(3 * spring, 3).into_owned();
+        let per_support = &per_coordinate * &self.influence + k.spring_support_rows.rows(3 * spring, 3);
+        let static_value = &per_coordinate * &self.eta_static;
+        ElementStrain { per_coordinate, per_support, static_value }
     }
 
     /// The generalized force on the reduced coordinates per unit displacement of the given
@@ -356,21 +359,23 @@ impl SupportDrivenModel {
     /// static preload included.
     pub fn spring_force_rows(&self, spring: usize) -> OutputRows {
         let s = &self.assembly.springs[spring];
-        let g = self.assembly.spring_strain(s).rows;
-        self.bushing_force_rows(&g, [s.axial_n_per_m, s.perpendicular_n_per_m, s.torsional_nm_per_rad], false)
+        let k = &*self.reduced.kinematics;
+        let rows = (k.spring_rows.rows(3 * spring, 3), k.spring_support_rows.rows(3 * spring, 3));
+        self.bushing_force_rows(rows, [s.axial_n_per_m, s.perpendicular_n_per_m, s.torsional_nm_per_rad], false)
     }
 
     /// Forces of a damper (axial, perpendicular, torsional: c × strain rate), zero at rest.
     pub fn damper_force_rows(&self, damper: usize) -> OutputRows {
         let d = &self.assembly.dampers[damper];
-        let g = self.assembly.damper_strain(d).rows;
-        self.bushing_force_rows(&g, [d.axial_n_s_per_m, d.perpendicular_n_s_per_m, d.torsional_nm_s_per_rad], true)
+        let k = &*self.reduced.kinematics;
+        let rows = (k.damper_rows.rows(3 * damper, 3), k.damper_support_rows.rows(3 * damper, 3));
+        self.bushing_force_rows(rows, [d.axial_n_s_per_m, d.perpendicular_n_s_per_m, d.torsional_nm_s_per_rad], true)
     }
 
-    /// `coefficients[r]` × row r of the strain `g` per reduced coordinate: on the
-    /// displacements with the static preload (a spring), or on the rates (a damper).
-    fn bushing_force_rows(&self, g: &DMatrix<f64>, coefficients: [f64; 3], on_rates: bool) -> OutputRows {
-        let per_y = g * self.basis_augmented();
+    /// `coefficients[r]` × row r of an element's strain (rows on η and on u, from the
+    /// kinematics): on the displacements with the static preload (a spring), or on the rates
+    /// (a damper).
+    fn bushing_force_rows(&self, (per_y, per_support): (StrainRows<'_>, StrainRows<'_>), coefficients: [f64; 3], on_rates: bool) -> OutputRows {
         let n = self.dof();
         let mut rows = OutputRows::zeros(3, self.state_count(), self.input_count());
         let first = if on_rates { n } else { 0 };
@@ -381,7 +386,7 @@ impl SupportDrivenModel {
         }
         if self.floor_state_count() > 0 && !on_rates {
             // the strain of the relative floor displacement d (its rate strains no damper)
-            let per_u = g * self.quasi_static_motion();
+            let per_u = &per_y * &self.influence + per_support;
             for r in 0..3 {
                 for i in 0..2 {
                     rows.state[(r, 2 * n + i)] = coefficients[r] * per_u[(r, 2 + i)];

@@ -14,8 +14,7 @@ pub fn balancing_scales(a: &DMatrix<f64>) -> Vec<f64> {
     for _ in 0..100 {
         let mut converged = true;
         for i in 0..n {
-            let column: f64 = (0..n).filter(|&k| k != i).map(|k| b[(k, i)].abs()).sum();
-            let row: f64 = (0..n).filter(|&k| k != i).map(|k| b[(i, k)].abs()).sum();
+            let (column, row) = off_diagonal_sums(&b, i);
             if column == 0.0 || row == 0.0 {
                 continue;
             }
@@ -44,6 +43,22 @@ pub fn balancing_scales(a: &DMatrix<f64>) -> Vec<f64> {
         }
     }
     d
+}
+
+/// Σ_{k≠i} |b_ki| and Σ_{k≠i} |b_ik|, each summed in the order k = 0, 1, … (the matrix is
+/// stored by columns: the column is one slice, the row a stride through them).
+fn off_diagonal_sums(b: &DMatrix<f64>, i: usize) -> (f64, f64) {
+    let n = b.nrows();
+    let entries = b.as_slice();
+    let column = &entries[i * n..(i + 1) * n];
+    let (mut column_sum, mut row_sum) = (0.0, 0.0);
+    for k in 0..n {
+        if k != i {
+            column_sum += column[k].abs();
+            row_sum += entries[k * n + i].abs();
+        }
+    }
+    (column_sum, row_sum)
 }
 
 /// D⁻¹AD for the scales d of [`balancing_scales`].

@@ -131,10 +131,41 @@ pub fn undamped_modes_by(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>, reductio
     }
     let (reduced, to_shape) = match reduction {
         Reduction::TriangularSolves => reduce_by_triangular_solves(mass, stiffness)?,
-        Reduction::ExplicitInverseFactor => reduce_by_explicit_inverse(mass, stiffness)?,
+        Reduction::ExplicitInverseFactor => reduce_by_explicit_inverse(&inverse_mass_factor(mass)?, stiffness),
     };
+    modes_of_reduced(reduced, &to_shape)
+}
+
+/// L⁻¹ for the Cholesky factor L of `mass` (M = L Lᵀ): what
+/// [`undamped_modes_with_inverse_factor`] takes, formed once for a mass that several
+/// stiffnesses share (a retune).
+pub fn inverse_mass_factor(mass: &DMatrix<f64>) -> Result<DMatrix<f64>, ModalError> {
+    let cholesky = mass.clone().cholesky().ok_or(ModalError::MassNotPositiveDefinite)?;
+    cholesky.l().try_inverse().ok_or(ModalError::MassNotPositiveDefinite)
+}
+
+/// [`undamped_modes_by`] with [`Reduction::ExplicitInverseFactor`] for the factor L⁻¹ of
+/// [`inverse_mass_factor`]: the same modes, bit for bit, without factoring M again.
+pub fn undamped_modes_with_inverse_factor(inverse_factor: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<UndampedModes, ModalError> {
+    check_square("stiffness", stiffness)?;
+    if inverse_factor.shape() != stiffness.shape() {
+        return Err(ModalError::Shape(format!(
+            "the mass factor is {}×{} but stiffness is {}×{}",
+            inverse_factor.nrows(),
+            inverse_factor.ncols(),
+            stiffness.nrows(),
+            stiffness.ncols()
+        )));
+    }
+    let (reduced, to_shape) = reduce_by_explicit_inverse(inverse_factor, stiffness);
+    modes_of_reduced(reduced, &to_shape)
+}
+
+/// The modes from the eigenproblem of the reduced matrix L⁻¹ K L⁻ᵀ, ascending, each shape
+/// with its largest entry positive.
+fn modes_of_reduced(reduced: DMatrix<f64>, to_shape: &BackTransform) -> Result<UndampedModes, ModalError> {
+    let n = reduced.nrows();
     let eigen = SymmetricEigen::new(reduced);
-    let n = mass.nrows();
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
     let largest = eigen.eigenvalues.amax();
@@ -188,11 +219,9 @@ fn reduce_by_triangular_solves(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) ->
 }
 
 /// L⁻¹ K L⁻ᵀ (symmetrised) with L⁻¹ formed explicitly, on M and K as given.
-fn reduce_by_explicit_inverse(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<(DMatrix<f64>, BackTransform), ModalError> {
-    let cholesky = mass.clone().cholesky().ok_or(ModalError::MassNotPositiveDefinite)?;
-    let l_inv = cholesky.l().try_inverse().ok_or(ModalError::MassNotPositiveDefinite)?;
-    let reduced = &l_inv * stiffness * l_inv.transpose();
-    Ok(((&reduced + reduced.transpose()) * 0.5, BackTransform::MultiplyInverse(l_inv.transpose())))
+fn reduce_by_explicit_inverse(l_inv: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> (DMatrix<f64>, BackTransform) {
+    let reduced = l_inv * stiffness * l_inv.transpose();
+    ((&reduced + reduced.transpose()) * 0.5, BackTransform::MultiplyInverse(l_inv.transpose()))
 }
 
 /// Viscous damping matrix with the given modal damping ratios:

@@ -32,7 +32,7 @@ pub const STATIC_GAIN_TOLERANCE: f64 = 1e-9;
 /// modal contributions (a stiff element's force on a quasi-static motion) shows it here;
 /// such a model stays on the dense path. 0 for a singular A (no static state).
 fn static_gain_difference(model: &StateSpace, blocks: &[ModalBlock], modal_input: &DMatrix<f64>, modal_output_columns: &DMatrix<f64>) -> f64 {
-    let Some(physical) = model.a.clone().lu().solve(&model.b) else { return 0.0 };
+    let Some(physical) = static_state(&model.a, &model.b) else { return 0.0 };
     let mut modal = modal_input.clone();
     for block in blocks {
         let (o, s) = (block.offset, block.size);
@@ -52,6 +52,26 @@ fn static_gain_difference(model: &StateSpace, blocks: &[ModalBlock], modal_input
             if scale == 0.0 { 0.0 } else { (gain_modal.row(r) - gain_physical.row(r)).amax() / scale }
         })
         .fold(0.0, f64::max)
+}
+
+/// A⁻¹B by LU; for the state matrix of a second-order system, A = [0 I; A₂₁ A₂₂] (positions
+/// then rates, exactly), by the LU of its lower-left quarter alone: x₂ = B₁ and
+/// x₁ = A₂₁⁻¹ (B₂ − A₂₂ B₁), an eighth of the work. `None` for a singular A.
+fn static_state(a: &DMatrix<f64>, b: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+    let n = a.nrows() / 2;
+    let second_order = a.nrows() % 2 == 0
+        && n > 0
+        && a.view((0, 0), (n, n)).iter().all(|&v| v == 0.0)
+        && (0..n).all(|j| (0..n).all(|i| a[(i, n + j)] == if i == j { 1.0 } else { 0.0 }));
+    if !second_order {
+        return a.clone().lu().solve(b);
+    }
+    let (b1, b2) = (b.rows(0, n), b.rows(n, n));
+    let x1 = a.view((n, 0), (n, n)).into_owned().lu().solve(&(b2 - a.view((n, n), (n, n)) * b1))?;
+    let mut x = DMatrix::zeros(a.nrows(), b.ncols());
+    x.rows_mut(0, n).copy_from(&x1);
+    x.rows_mut(n, n).copy_from(&b1);
+    Some(x)
 }
 
 /// The step map over one step size, in modal coordinates.
@@ -76,6 +96,9 @@ pub struct ModalSimulator {
     state: DVector<f64>,
     next_state: DVector<f64>,
     cache: StepSizeCache<ModalStep>,
+    /// Every block is 2×2 and they follow each other from offset 0 (a model of oscillating
+    /// modes only): the step runs over pairs.
+    pairs_only: bool,
     pub condition_number: f64,
 }
 
@@ -103,6 +126,21 @@ impl std::fmt::Display for NoModalForm {
             NoModalForm::Model(e) => e.fmt(f),
         }
     }
+}
+
+/// Whether every entry is finite: v − v is 0 for a finite v and NaN otherwise, summed in four
+/// lanes (no early exit, so the loop vectorises).
+fn all_finite(values: &[f64]) -> bool {
+    let mut lanes = [0.0f64; 4];
+    let chunks = values.chunks_exact(4);
+    let rest = chunks.remainder();
+    for chunk in chunks {
+        for (lane, &v) in lanes.iter_mut().zip(chunk) {
+            *lane += v - v;
+        }
+    }
+    let tail: f64 = rest.iter().map(|&v| v - v).sum();
+    (lanes[0] + lanes[1] + lanes[2] + lanes[3] + tail) == 0.0
 }
 
 /// The cached step map over `step_s`, made per block when new.
@@ -161,6 +199,7 @@ impl ModalSimulator {
             return Err(NoModalForm::OutputCancellation { relative_difference: static_difference });
         }
         let n = model.state_count();
+        let pairs_only = 2 * form.blocks.len() == n && form.blocks.iter().enumerate().all(|(i, b)| b.size == 2 && b.offset == 2 * i);
         Ok(ModalSimulator {
             model,
             blocks: form.blocks,
@@ -171,6 +210,7 @@ impl ModalSimulator {
             state: DVector::zeros(n),
             next_state: DVector::zeros(n),
             cache: StepSizeCache::default(),
+            pairs_only,
             condition_number: form.condition_number,
         })
     }
@@ -188,14 +228,22 @@ impl ModalSimulator {
         }
         let map = step_map(&mut self.cache, &self.blocks, &self.modal_input, step_s)?;
         let (z, next) = (self.state.as_slice(), self.next_state.as_mut_slice());
-        for (block, t) in self.blocks.iter().zip(&map.transitions) {
-            let o = block.offset;
-            if block.size == 1 {
-                next[o] = t[(0, 0)] * z[o];
-            } else {
-                let (z0, z1) = (z[o], z[o + 1]);
-                next[o] = t[(0, 0)] * z0 + t[(0, 1)] * z1;
-                next[o + 1] = t[(1, 0)] * z0 + t[(1, 1)] * z1;
+        if self.pairs_only {
+            // Every block 2×2, in order: no offsets to look up.
+            for ((out, z), t) in next.chunks_exact_mut(2).zip(z.chunks_exact(2)).zip(&map.transitions) {
+                out[0] = t[(0, 0)] * z[0] + t[(0, 1)] * z[1];
+                out[1] = t[(1, 0)] * z[0] + t[(1, 1)] * z[1];
+            }
+        } else {
+            for (block, t) in self.blocks.iter().zip(&map.transitions) {
+                let o = block.offset;
+                if block.size == 1 {
+                    next[o] = t[(0, 0)] * z[o];
+                } else {
+                    let (z0, z1) = (z[o], z[o + 1]);
+                    next[o] = t[(0, 0)] * z0 + t[(0, 1)] * z1;
+                    next[o + 1] = t[(1, 0)] * z0 + t[(1, 1)] * z1;
+                }
             }
         }
         // Input columns one by one, skipping inputs at zero: a master that drives one input
@@ -211,7 +259,7 @@ impl ModalSimulator {
                 }
             }
         }
-        if !next.iter().all(|v| v.is_finite()) {
+        if !all_finite(next) {
             return Err(DiscretisationError::NonFiniteExponential { step_s });
         }
         std::mem::swap(&mut self.state, &mut self.next_state);

@@ -95,8 +95,19 @@ fn assemble(modes: &SecondOrderModes) -> (DMatrix<f64>, DMatrix<f64>) {
 /// agree with the physical ones as closely as with the general modal form.
 fn projected_blocks(a: &DMatrix<f64>, modes: &SecondOrderModes) -> Vec<ModalBlock> {
     let n = modes.len();
-    // Aₖₗ Φ for the four n × n quarters of A (A₁₁ = 0, A₁₂ = I for the classical form).
-    let quarter = |r: usize, c: usize| a.view((r * n, c * n), (n, n)) * &modes.shapes;
+    // Aₖₗ Φ for the four n × n quarters of A (A₁₁ = 0, A₁₂ = I for the classical form, whose
+    // products are Φ·0 and Φ exactly: not multiplied out).
+    let quarter = |r: usize, c: usize| {
+        let block = a.view((r * n, c * n), (n, n));
+        let identity = |i: usize, j: usize| if i == j { 1.0 } else { 0.0 };
+        if block.iter().all(|&v| v == 0.0) {
+            DMatrix::zeros(n, n)
+        } else if (0..n).all(|j| (0..n).all(|i| block[(i, j)] == identity(i, j))) {
+            modes.shapes.clone()
+        } else {
+            block * &modes.shapes
+        }
+    };
     let products = [quarter(0, 0), quarter(0, 1), quarter(1, 0), quarter(1, 1)];
     (0..n)
         .map(|i| {

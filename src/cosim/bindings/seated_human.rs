@@ -200,21 +200,31 @@ fn calculated_parameters(model: &SeatedHuman) -> Vec<(ValueReference, f64)> {
 
 /// The linear model the variable values describe, for the shared linear-FMU adapter.
 pub fn definition(values: &Values, context: &ModelContext) -> Result<LinearDefinition, ModelError> {
+    definition_after(values, context, None)
+}
+
+/// [`definition`] on a retune: the kinematics of the definition in force are reused where
+/// the geometry is unchanged.
+fn definition_after(values: &Values, context: &ModelContext, previous: Option<&LinearDefinition>) -> Result<LinearDefinition, ModelError> {
     let parameters = parameters_from(values, context)?;
     let parameters_in_force = if values.string(vr::PARAMETER_FILE).is_empty() {
         Vec::new()
     } else {
         parameter_values(&parameters).into_iter().map(|(spec, value)| (spec.value_reference, value)).collect()
     };
-    let model = SeatedHuman::new(&parameters)?;
+    let model = match previous.and_then(|p| p.kinematics.as_ref()) {
+        Some(kinematics) => SeatedHuman::reusing(&parameters, kinematics)?,
+        None => SeatedHuman::new(&parameters)?,
+    };
     let calculated = calculated_parameters(&model);
     let feedback = model.pelvis_tissue.feedback(PELVIS_TISSUE_SUBSTEP_S);
-    Ok(LinearDefinition { state_space: model.state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback, parameters_in_force, modes: model.second_order_modes })
+    let (state_space, modes, kinematics) = (model.state_space, model.second_order_modes, Some(model.kinematics));
+    Ok(LinearDefinition { state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback, parameters_in_force, modes, kinematics })
 }
 
 /// The registry's factory for SeatedHuman.
 pub fn create(values: &Values, context: &ModelContext) -> Result<Box<dyn CoSimulation>, ModelError> {
-    linear_fmu::create(definition, values, context)
+    linear_fmu::create(definition_after, values, context)
 }
 
 #[cfg(test)]

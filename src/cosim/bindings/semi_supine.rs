@@ -81,12 +81,12 @@ pub fn definition(values: &Values, _context: &ModelContext) -> Result<LinearDefi
         (vr::APPARENT_MASS_PEAK_NORMALISED, peak.modulus / model.total_mass_kg()),
     ];
     calculated.extend(MODE_VRS.iter().zip(&model.modes).map(|(r, m)| (*r, m.frequency_hz)));
-    Ok(LinearDefinition { state_space: model.state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback: None, parameters_in_force: Vec::new(), modes: None })
+    Ok(LinearDefinition { state_space: model.state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback: None, parameters_in_force: Vec::new(), modes: None, kinematics: None })
 }
 
 /// Registry factory.
 pub fn create(values: &Values, context: &ModelContext) -> Result<Box<dyn CoSimulation>, ModelError> {
-    linear_fmu::create(definition, values, context)
+    linear_fmu::create(|values, context, _| definition(values, context), values, context)
 }
 
 #[cfg(test)]

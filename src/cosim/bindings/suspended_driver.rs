@@ -43,11 +43,11 @@ pub fn definition(values: &Values, _context: &ModelContext) -> Result<LinearDefi
         (vr::SEAT_STATIC_LOAD, crate::models::suspended_driver::seated_mass_kg() * GRAVITY_M_PER_S2),
     ];
     calculated.extend(FREQUENCY_VRS.iter().zip(&modes.natural_frequencies_hz).map(|(r, f)| (*r, *f)));
-    Ok(LinearDefinition { state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback: None, parameters_in_force: Vec::new(), modes: None })
+    Ok(LinearDefinition { state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback: None, parameters_in_force: Vec::new(), modes: None, kinematics: None })
 }
 
 pub fn create(values: &Values, context: &ModelContext) -> Result<Box<dyn CoSimulation>, ModelError> {
-    linear_fmu::create(definition, values, context)
+    linear_fmu::create(|values, context, _| definition(values, context), values, context)
 }
 
 #[cfg(test)]

@@ -24,14 +24,16 @@ use super::assembly::{self, Layout};
 use super::geometry::ReconstructedGeometry;
 use super::outputs::{Output, DISC_OUTPUTS, OUTPUT_TABLE};
 use super::{Extensions, Mode, SeatedHuman, SeatedHumanParameters, INPUTS};
+use crate::mechanics::kinematics::Kinematics;
 use crate::mechanics::multibody::GRAVITY_M_PER_S2;
 use crate::mechanics::support_driven::{CoordinateAccelerations, ElementStrain, SupportDrivenModel, SupportMotion, FLOOR_STATE_DESCRIPTION, FLOOR_STATE_SIGNALS};
 use crate::models::PhysicsError;
 use crate::numerics::feedback::ScalarFeedback;
-use crate::numerics::modal::{self, Reduction, UndampedModes};
+use crate::numerics::modal::{self, UndampedModes};
 use crate::numerics::state_space::{Signal, StateSpace};
 use crate::numerics::second_order_form::SecondOrderModes;
 use nalgebra::{DMatrix, DVector, Vector2};
+use std::sync::Arc;
 
 /// Mode characters of Table 3.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -73,11 +75,13 @@ pub struct Diagnostics {
     pub layout: Layout,
 }
 
-pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &ReconstructedGeometry) -> Result<SeatedHuman, PhysicsError> {
+/// The model of `parameters`, with the kinematics of `previous` where they still fit (a
+/// retune of stiffnesses, damping ratios or static loads).
+pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &ReconstructedGeometry, previous: Option<&Arc<Kinematics>>) -> Result<SeatedHuman, PhysicsError> {
     let (assembly, layout) = assembly::build(parameters, geometry);
     let feet_free = !parameters.feet_on_seat;
     let support_motion = if feet_free { SupportMotion::FloorRelativeToSeat } else { SupportMotion::Rigid };
-    let mut model = SupportDrivenModel::with_support_motion(assembly, input_map(feet_free), support_motion)?;
+    let mut model = SupportDrivenModel::reusing(assembly, input_map(feet_free), support_motion, previous)?;
     let damped_by_elements = model.damping.amax() > 0.0;
     let ModalDamping { modes, characters, table3_match, matrix: modal_damping, undamped, ratios } = add_modal_damping(&mut model, &layout, parameters)?;
     add_disc_dampers(&mut model, &layout, parameters.extensions.disc_damping_ns_per_m);
@@ -105,6 +109,7 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     };
 
     let diagnostics = diagnostics(&model, table3_match, characters, layout);
+    let kinematics = Arc::clone(&model.reduced.kinematics);
     Ok(SeatedHuman {
         parameters: parameters.clone(),
         total_mass_kg,
@@ -117,6 +122,7 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
         second_order_modes,
         pelvis_tissue,
         diagnostics,
+        kinematics,
     })
 }
 
@@ -152,7 +158,8 @@ struct ModalDamping {
 /// `damping.higher_modes`. The modes are solved with the explicit inverse factor, the form
 /// the reference outputs were computed with.
 fn add_modal_damping(model: &mut SupportDrivenModel, layout: &Layout, parameters: &SeatedHumanParameters) -> Result<ModalDamping, PhysicsError> {
-    let undamped = modal::undamped_modes_by(&model.reduced.mass, &model.reduced.stiffness, Reduction::ExplicitInverseFactor)
+    // Reduction::ExplicitInverseFactor with the factor the kinematics hold.
+    let undamped = modal::undamped_modes_with_inverse_factor(&model.reduced.kinematics.inverse_mass_factor, &model.reduced.stiffness)
         .map_err(|e| PhysicsError::Failed(e.to_string()))?;
     if let Some(i) = undamped.angular_frequencies_rad_s.iter().position(|w| *w <= 0.0) {
         return Err(PhysicsError::Failed(format!("mode {} has a non-positive stiffness eigenvalue 0", i + 1)));

@@ -11,6 +11,7 @@ pub mod verification;
 
 pub use parameters::{Extensions, ModalDampingRatios, Posture, SeatedHumanParameters, Stiffnesses, StaticLoads};
 
+use crate::mechanics::kinematics::Kinematics;
 use crate::models::PhysicsError;
 use crate::numerics::feedback::{Feedback, FeedbackSimulator, ScalarFeedback};
 use crate::numerics::state_space::StateSpace;
@@ -64,6 +65,8 @@ pub struct SeatedHuman {
     pub pelvis_tissue: PelvisTissue,
     /// Static pitches, the Table 3 match and the reference geometry.
     pub diagnostics: linear::Diagnostics,
+    /// The reduction and element rows the geometry fixes, for [`SeatedHuman::reusing`].
+    pub kinematics: Arc<Kinematics>,
 }
 
 /// The pelvis–seat tissue law ([`Extensions::pelvis_tissue_softening_per_m`]) as a feedback
@@ -115,7 +118,16 @@ impl SeatedHuman {
         geometry: &geometry::ReconstructedGeometry,
     ) -> Result<Self, crate::models::PhysicsError> {
         parameters.validate()?;
-        linear::build(parameters, geometry)
+        linear::build(parameters, geometry, None)
+    }
+
+    /// The model of `parameters` with the default geometry (as [`SeatedHuman::new`]), taking
+    /// the kinematics of an earlier model ([`SeatedHuman::kinematics`]) where its bodies,
+    /// joints and element geometry are unchanged (a retune of stiffnesses, damping ratios or
+    /// static loads): the joints are then not eliminated again.
+    pub fn reusing(parameters: &SeatedHumanParameters, kinematics: &Arc<Kinematics>) -> Result<Self, PhysicsError> {
+        parameters.validate()?;
+        linear::build(parameters, &geometry::ReconstructedGeometry::default(), Some(kinematics))
     }
 
     /// Dynamic response (outputs minus their static values, by index of [`OUTPUTS`]) to a
@@ -201,5 +213,31 @@ mod tests {
         }
         assert_eq!(Output::FeetForceZ.spec().name, "feet_Fz");
         assert_eq!(Output::TorsoAccelerationZ.row(), OUTPUT_COUNT - 1);
+    }
+
+    /// A model built on an earlier model's kinematics is the model built afresh, bit for bit:
+    /// after a change of coefficients and loads (the kinematics reused) and of posture (they
+    /// do not fit: formed anew).
+    #[test]
+    fn a_model_on_reused_kinematics_is_the_fresh_model() {
+        use super::Posture;
+        use std::sync::Arc;
+        let first = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap();
+        let mut retuned = SeatedHumanParameters::default();
+        retuned.stiffness.pelvis_seat_axial_n_per_m *= 1.3;
+        retuned.static_loads.force_standard_n *= 0.9;
+        retuned.damping.higher_modes = 0.3;
+        let bent = SeatedHumanParameters { posture: Posture::BentForward, ..Default::default() };
+        let matrices = |m: &SeatedHuman| {
+            let ss = &m.state_space;
+            (ss.a.clone(), ss.b.clone(), ss.c.clone(), ss.d.clone(), ss.output_offset.clone(), m.second_order_modes.clone())
+        };
+        for (parameters, reused) in [(retuned, true), (bent, false)] {
+            let fresh = SeatedHuman::new(&parameters).unwrap();
+            let again = SeatedHuman::reusing(&parameters, &first.kinematics).unwrap();
+            assert_eq!(Arc::ptr_eq(&again.kinematics, &first.kinematics), reused, "{:?}", parameters.posture);
+            assert!(matrices(&again) == matrices(&fresh), "{:?}: the model differs from the fresh one", parameters.posture);
+            assert_ne!(fresh.state_space.a, first.state_space.a);
+        }
     }
 }
