@@ -6,14 +6,16 @@ A missing FMU is a test failure, not a skip.
 """
 
 import os
-import shutil
 import subprocess
+import sys
 import zipfile
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "sweep"))
+from seated_human_sweep import find_cli, target_dirs  # noqa: E402  (the FMU and CLI lookup of the sweep)
 MODEL_IDENTIFIER = "SeatedHuman"
 GRAVITY = 9.81
 
@@ -23,15 +25,6 @@ OUTPUTS = [
     "seat_Fx", "seat_Fz", "feet_Fx", "feet_Fz",
     "head_ax", "head_az", "pelvis_az", "torso_az",
 ]
-
-
-def target_dirs():
-    dirs = []
-    if os.environ.get("CARGO_TARGET_DIR"):
-        d = Path(os.environ["CARGO_TARGET_DIR"])
-        dirs.append(d if d.is_absolute() else ROOT / d)
-    dirs.append(ROOT / "target")
-    return dirs
 
 
 def find_fmu():
@@ -69,18 +62,12 @@ def unzipdir(fmu_path, tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def cli():
-    """The `seated-human` command-line tool (release build preferred)."""
-    if os.environ.get("SEATED_HUMAN_CLI"):
-        return os.environ["SEATED_HUMAN_CLI"]
-    for d in target_dirs():
-        for profile in ("release", "debug"):
-            p = d / profile / "seated-human"
-            if p.is_file():
-                return str(p)
-    found = shutil.which("seated-human")
-    if found:
-        return found
-    pytest.fail("seated-human CLI not found: build it with `cargo build --release --bin seated-human`")
+    """The `seated-human` command-line tool (release build preferred), found as the sweep
+    finds it."""
+    try:
+        return find_cli()
+    except SystemExit:
+        pytest.fail("seated-human CLI not found: build it with `cargo build --release --bin seated-human`")
 
 
 def run_cli(cli, *args):

@@ -65,13 +65,7 @@ def fmpy_master(human_path, vehicle_path, step=STEP, stop=STOP):
     human, vehicle = Slave(human_path, "human"), Slave(vehicle_path, "vehicle")
     human.fmu.setBoolean([human.vr["feet_on_seat"]], [False])
     vehicle.fmu.setBoolean([vehicle.vr["feet_on_seat"]], [False])
-    for s in (human, vehicle):
-        s.fmu.setupExperiment(startTime=0.0, stopTime=stop)
-        s.fmu.enterInitializationMode()
-    # level the seat for this occupant (its static forces, read in initialization mode)
-    vehicle.set(["seat_static_load", "feet_static_load"], human.get(["seat_Fz", "feet_Fz"]))
-    for s in (human, vehicle):
-        s.fmu.exitInitializationMode()
+    cosim_master.initialize_levelled(human, vehicle, stop)
     recorded = [("vehicle" if n in FROM_VEHICLE else "human", n) for n in RECORDED]
     columns = cosim_master.run({"human": human, "vehicle": vehicle}, read_connections(), step, stop, recorded)
     for s in (human, vehicle):

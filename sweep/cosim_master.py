@@ -71,6 +71,18 @@ class Slave:
             raise ValueError(f"{name}: parameters of type {kind} are not swept")
 
 
+def initialize_levelled(human, vehicle, stop):
+    """Takes SeatedHuman (`human`) and SeatVehicle (`vehicle`), their parameters set, through
+    initialization up to `stop` [s], the vehicle's seat levelled for the occupant's static
+    seat and feet forces (read in initialization mode)."""
+    for s in (human, vehicle):
+        s.fmu.setupExperiment(startTime=0.0, stopTime=stop)
+        s.fmu.enterInitializationMode()
+    vehicle.set(["seat_static_load", "feet_static_load"], human.get(["seat_Fz", "feet_Fz"]))
+    for s in (human, vehicle):
+        s.fmu.exitInitializationMode()
+
+
 def _value_reference(instances, instance, variable):
     if instance not in instances:
         raise ValueError(f"no instance named {instance}")

@@ -188,13 +188,7 @@ def cosimulate(case, fmu_dir, step, duration):
         for name, value in case.items():
             side, bare = name.split(".", 1)
             (human if side == "human" else vehicle).set_parameter(bare, value)
-        for s in (human, vehicle):
-            s.fmu.setupExperiment(startTime=0.0, stopTime=duration)
-            s.fmu.enterInitializationMode()
-        # level the seat for this occupant (its static forces, read in initialization mode)
-        vehicle.set(["seat_static_load", "feet_static_load"], human.get(["seat_Fz", "feet_Fz"]))
-        for s in (human, vehicle):
-            s.fmu.exitInitializationMode()
+        cosim_master.initialize_levelled(human, vehicle, duration)
         recorded = [("human", n) for n in HUMAN_RECORDED] + [("vehicle", n) for n in VEHICLE_RECORDED]
         columns = cosim_master.run({"human": human, "vehicle": vehicle}, read_connections(), step, duration, recorded)
         record = dict(zip(HUMAN_RECORDED + VEHICLE_RECORDED, columns))
