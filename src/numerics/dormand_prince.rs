@@ -56,39 +56,18 @@ impl std::fmt::Display for IntegrationError {
 
 impl std::error::Error for IntegrationError {}
 
-// Butcher tableau of DOPRI5.
-const C2: f64 = 1.0 / 5.0;
-const C3: f64 = 3.0 / 10.0;
-const C4: f64 = 4.0 / 5.0;
-const C5: f64 = 8.0 / 9.0;
-const A21: f64 = 1.0 / 5.0;
-const A31: f64 = 3.0 / 40.0;
-const A32: f64 = 9.0 / 40.0;
-const A41: f64 = 44.0 / 45.0;
-const A42: f64 = -56.0 / 15.0;
-const A43: f64 = 32.0 / 9.0;
-const A51: f64 = 19372.0 / 6561.0;
-const A52: f64 = -25360.0 / 2187.0;
-const A53: f64 = 64448.0 / 6561.0;
-const A54: f64 = -212.0 / 729.0;
-const A61: f64 = 9017.0 / 3168.0;
-const A62: f64 = -355.0 / 33.0;
-const A63: f64 = 46732.0 / 5247.0;
-const A64: f64 = 49.0 / 176.0;
-const A65: f64 = -5103.0 / 18656.0;
-// Fifth-order weights (also row 7 of the tableau: FSAL).
-const B1: f64 = 35.0 / 384.0;
-const B3: f64 = 500.0 / 1113.0;
-const B4: f64 = 125.0 / 192.0;
-const B5: f64 = -2187.0 / 6784.0;
-const B6: f64 = 11.0 / 84.0;
-// Fifth minus fourth order weights: the error estimate.
-const E1: f64 = 71.0 / 57600.0;
-const E3: f64 = -71.0 / 16695.0;
-const E4: f64 = 71.0 / 1920.0;
-const E5: f64 = -17253.0 / 339200.0;
-const E6: f64 = 22.0 / 525.0;
-const E7: f64 = -1.0 / 40.0;
+// Butcher tableau of DOPRI5: the nodes c₂…c₆, each with its row a_i1…a_i,i−1.
+const STAGES: [(f64, &[f64]); 5] = [
+    (1.0 / 5.0, &[1.0 / 5.0]),
+    (3.0 / 10.0, &[3.0 / 40.0, 9.0 / 40.0]),
+    (4.0 / 5.0, &[44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0]),
+    (8.0 / 9.0, &[19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0]),
+    (1.0, &[9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0]),
+];
+// Fifth-order weights b₁, b₃, b₄, b₅, b₆ (b₂ = b₇ = 0; also row 7 of the tableau: FSAL).
+const B: [f64; 5] = [35.0 / 384.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0];
+// Fifth minus fourth order weights e₁, e₃, e₄, e₅, e₆, e₇ (e₂ = 0): the error estimate.
+const E: [f64; 6] = [71.0 / 57600.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0];
 
 /// The integrator with its work buffers and the step size it would take next, so that
 /// consecutive calls (communication steps) continue with the step size found so far.
@@ -209,14 +188,7 @@ impl DormandPrince {
     #[allow(clippy::needless_range_loop)] // the stages combine several arrays per component
     fn try_step(&mut self, f: &mut impl FnMut(f64, &[f64], &mut [f64]), t: f64, h: f64, y: &[f64]) -> f64 {
         let n = y.len();
-        let rows: [(f64, &[f64]); 5] = [
-            (C2, &[A21]),
-            (C3, &[A31, A32]),
-            (C4, &[A41, A42, A43]),
-            (C5, &[A51, A52, A53, A54]),
-            (1.0, &[A61, A62, A63, A64, A65]),
-        ];
-        for (s, (c, a)) in rows.iter().enumerate() {
+        for (s, (c, a)) in STAGES.iter().enumerate() {
             for i in 0..n {
                 let mut sum = 0.0;
                 for (j, aj) in a.iter().enumerate() {
@@ -227,17 +199,19 @@ impl DormandPrince {
             let (_, rest) = self.k.split_at_mut(s + 1);
             f(t + c * h, &self.stage, &mut rest[0]);
         }
+        let [b1, b3, b4, b5, b6] = B;
         for i in 0..n {
             self.y_new[i] =
-                y[i] + h * (B1 * self.k[0][i] + B3 * self.k[2][i] + B4 * self.k[3][i] + B5 * self.k[4][i] + B6 * self.k[5][i]);
+                y[i] + h * (b1 * self.k[0][i] + b3 * self.k[2][i] + b4 * self.k[3][i] + b5 * self.k[4][i] + b6 * self.k[5][i]);
         }
         f(t + h, &self.y_new, &mut self.k[6]);
         self.statistics.evaluations += 6;
+        let [e1, e3, e4, e5, e6, e7] = E;
         let mut sum = 0.0;
         for i in 0..n {
             let e = h
-                * (E1 * self.k[0][i] + E3 * self.k[2][i] + E4 * self.k[3][i] + E5 * self.k[4][i] + E6 * self.k[5][i]
-                    + E7 * self.k[6][i]);
+                * (e1 * self.k[0][i] + e3 * self.k[2][i] + e4 * self.k[3][i] + e5 * self.k[4][i] + e6 * self.k[5][i]
+                    + e7 * self.k[6][i]);
             let w = self.weight(y[i], self.y_new[i]);
             sum += (e / w).powi(2);
         }
