@@ -16,6 +16,11 @@ use seated_human::analysis::frf::{self, FrfSpec};
 use seated_human::models::semi_supine::{LeverArmUnit, SemiSupineHuman, SemiSupineParameters};
 use seated_human::numerics::modal;
 
+/// The test of the semi-supine matrices, for its transcription of Appendix A.
+#[path = "../tests/semi_supine_matrices.rs"]
+#[allow(dead_code)]
+mod matrices;
+
 /// Modes [Hz] of the model with the joint lever arms d_J scaled by `s_joint` and the contact
 /// lever arms d_C by `s_contact` (x and z components, relative to the true mm → m values), and
 /// I, kr, cr multiplied by f_i, f_kr, f_cr: the "mixed" readings (e.g. joints in mm numbers,
@@ -28,9 +33,20 @@ fn mixed_modes(
     swap: u8,
 ) -> Vec<f64> {
     let p = SemiSupineParameters::default();
+    let (k, _) = mixed_stiffness(&p, f_kr, s_joint, s_contact, swap);
+    let m = mass_matrix(&p, f_i);
+    match modal::undamped_modes(&m, &k) {
+        Ok(modes) => modes.natural_frequencies_hz,
+        Err(_) => vec![f64::NAN; 15],
+    }
+}
+
+/// The stiffness matrix and f_k of a mixed reading, the rotational stiffnesses multiplied by
+/// `f_kr`.
+fn mixed_stiffness(p: &SemiSupineParameters, f_kr: f64, s_joint: Vector2<f64>, s_contact: Vector2<f64>, swap: u8) -> (DMatrix<f64>, DVector<f64>) {
     let kr: [f64; 4] = std::array::from_fn(|k| p.joint_rotational_stiffness_nm_per_rad[k] * f_kr);
-    let (k, _) = appendix_a(
-        &p,
+    appendix_a(
+        p,
         s_joint,
         s_contact,
         swap,
@@ -38,17 +54,27 @@ fn mixed_modes(
         &p.contact_vertical_stiffness_n_per_m,
         &p.joint_translational_stiffness_n_per_m,
         &kr,
-    );
-    let m = DMatrix::from_diagonal(&nalgebra::DVector::from_fn(15, |i, _| {
+    )
+}
+
+/// The diagonal mass matrix of Appendix A with the inertias multiplied by `f_i`.
+fn mass_matrix(p: &SemiSupineParameters, f_i: f64) -> DMatrix<f64> {
+    DMatrix::from_diagonal(&DVector::from_fn(15, |i, _| {
         if i % 3 == 2 {
             p.segment_inertia_kg_m2[i / 3] * f_i
         } else {
             p.segment_mass_kg[i / 3]
         }
-    }));
-    match modal::undamped_modes(&m, &k) {
-        Ok(modes) => modes.natural_frequencies_hz,
-        Err(_) => vec![f64::NAN; 15],
+    }))
+}
+
+/// A lever arm `d` of a mixed reading: scaled per component by `s`, x and z exchanged first
+/// when `swap`.
+fn arm(d: Vector2<f64>, s: Vector2<f64>, swap: bool) -> Vector2<f64> {
+    if swap {
+        Vector2::new(d.y, d.x).component_mul(&s)
+    } else {
+        d.component_mul(&s)
     }
 }
 
@@ -65,158 +91,9 @@ fn appendix_a(
 ) -> (DMatrix<f64>, DVector<f64>) {
     let g = &p.geometry;
     // d vectors in the appendix unit: dJ(i, k) from G_i to J_k, dC(i) from G_i to C_i (1-based)
-    let arm = |d: Vector2<f64>, s: Vector2<f64>, swap: bool| {
-        if swap {
-            Vector2::new(d.y, d.x).component_mul(&s)
-        } else {
-            d.component_mul(&s)
-        }
-    };
     let dj = |i: usize, k: usize| arm(g.joint_m[k - 1] - g.cog_m[i - 1], s_joint, swap & 1 != 0);
-    let dc = |i: usize| {
-        arm(
-            g.contact_m[i - 1] - g.cog_m[i - 1],
-            s_contact,
-            swap & 2 != 0,
-        )
-    };
-    let (kh, kv, k, kr) = (
-        |i: usize| horizontal[i - 1],
-        |i: usize| vertical[i - 1],
-        |i: usize| joint[i - 1],
-        |i: usize| rotational[i - 1],
-    );
-    let sq = |v: nalgebra::Vector2<f64>| v.x * v.x + v.y * v.y;
-    let dot = |a: nalgebra::Vector2<f64>, b: nalgebra::Vector2<f64>| a.x * b.x + a.y * b.y;
-    let mut m = DMatrix::<f64>::zeros(15, 15);
-    let mut set = |r: usize, c: usize, v: f64| {
-        m[(r - 1, c - 1)] = v;
-        m[(c - 1, r - 1)] = v;
-    };
-    // segment 1: head-neck
-    set(1, 1, k(1) + kh(1));
-    set(1, 3, k(1) * dj(1, 1).y + kh(1) * dc(1).y);
-    set(1, 4, -k(1));
-    set(1, 6, -k(1) * dj(2, 1).y);
-    set(2, 2, k(1) + kv(1));
-    set(2, 3, -k(1) * dj(1, 1).x - kv(1) * dc(1).x);
-    set(2, 5, -k(1));
-    set(2, 6, k(1) * dj(2, 1).x);
-    set(
-        3,
-        3,
-        k(1) * sq(dj(1, 1)) + kv(1) * dc(1).x.powi(2) + kh(1) * dc(1).y.powi(2) + kr(1),
-    );
-    set(3, 4, -k(1) * dj(1, 1).y);
-    set(3, 5, k(1) * dj(1, 1).x);
-    set(3, 6, -k(1) * dot(dj(1, 1), dj(2, 1)) - kr(1));
-    // segment 2: torso-arms
-    set(4, 4, k(1) + k(2) + kh(2));
-    set(
-        4,
-        6,
-        k(1) * dj(2, 1).y + k(2) * dj(2, 2).y + kh(2) * dc(2).y,
-    );
-    set(4, 7, -k(2));
-    set(4, 9, -k(2) * dj(3, 2).y);
-    set(5, 5, k(1) + k(2) + kv(2));
-    set(
-        5,
-        6,
-        -k(1) * dj(2, 1).x - k(2) * dj(2, 2).x - kv(2) * dc(2).x,
-    );
-    set(5, 8, -k(2));
-    set(5, 9, k(2) * dj(3, 2).x);
-    set(
-        6,
-        6,
-        k(1) * sq(dj(2, 1))
-            + k(2) * sq(dj(2, 2))
-            + kv(2) * dc(2).x.powi(2)
-            + kh(2) * dc(2).y.powi(2)
-            + kr(1)
-            + kr(2),
-    );
-    set(6, 7, -k(2) * dj(2, 2).y);
-    set(6, 8, k(2) * dj(2, 2).x);
-    set(6, 9, -k(2) * dot(dj(2, 2), dj(3, 2)) - kr(2));
-    // segment 3: pelvis
-    set(7, 7, k(2) + k(3) + kh(3));
-    set(
-        7,
-        9,
-        k(2) * dj(3, 2).y + k(3) * dj(3, 3).y + kh(3) * dc(3).y,
-    );
-    set(7, 10, -k(3));
-    set(7, 12, -k(3) * dj(4, 3).y);
-    set(8, 8, k(2) + k(3) + kv(3));
-    set(
-        8,
-        9,
-        -k(2) * dj(3, 2).x - k(3) * dj(3, 3).x - kv(3) * dc(3).x,
-    );
-    set(8, 11, -k(3));
-    set(8, 12, k(3) * dj(4, 3).x);
-    set(
-        9,
-        9,
-        k(2) * sq(dj(3, 2))
-            + k(3) * sq(dj(3, 3))
-            + kv(3) * dc(3).x.powi(2)
-            + kh(3) * dc(3).y.powi(2)
-            + kr(2)
-            + kr(3),
-    );
-    set(9, 10, -k(3) * dj(3, 3).y);
-    set(9, 11, k(3) * dj(3, 3).x);
-    set(9, 12, -k(3) * dot(dj(3, 3), dj(4, 3)) - kr(3));
-    // segment 4: thighs
-    set(10, 10, k(3) + k(4) + kh(4));
-    set(
-        10,
-        12,
-        k(3) * dj(4, 3).y + k(4) * dj(4, 4).y + kh(4) * dc(4).y,
-    );
-    set(10, 13, -k(4));
-    set(10, 15, -k(4) * dj(5, 4).y);
-    set(11, 11, k(3) + k(4) + kv(4));
-    set(
-        11,
-        12,
-        -k(3) * dj(4, 3).x - k(4) * dj(4, 4).x - kv(4) * dc(4).x,
-    );
-    set(11, 14, -k(4));
-    set(11, 15, k(4) * dj(5, 4).x);
-    set(
-        12,
-        12,
-        k(3) * sq(dj(4, 3))
-            + k(4) * sq(dj(4, 4))
-            + kv(4) * dc(4).x.powi(2)
-            + kh(4) * dc(4).y.powi(2)
-            + kr(3)
-            + kr(4),
-    );
-    set(12, 13, -k(4) * dj(4, 4).y);
-    set(12, 14, k(4) * dj(4, 4).x);
-    set(12, 15, -k(4) * dot(dj(4, 4), dj(5, 4)) - kr(4));
-    // segment 5: legs
-    set(13, 13, k(4) + kh(5));
-    set(13, 15, k(4) * dj(5, 4).y + kh(5) * dc(5).y);
-    set(14, 14, k(4) + kv(5));
-    set(14, 15, -k(4) * dj(5, 4).x - kv(5) * dc(5).x);
-    set(
-        15,
-        15,
-        k(4) * sq(dj(5, 4)) + kv(5) * dc(5).x.powi(2) + kh(5) * dc(5).y.powi(2) + kr(4),
-    );
-    // A1.4: f = (0, kv_i, −kv_i dC_i x) per segment
-    let mut f = DVector::zeros(15);
-    for i in 1..=5 {
-        f[3 * i - 2] = kv(i);
-        f[3 * i - 1] = -kv(i) * dc(i).x;
-    }
-    (m, f)
+    let dc = |i: usize| arm(g.contact_m[i - 1] - g.cog_m[i - 1], s_contact, swap & 2 != 0);
+    matrices::appendix_a_with(dj, dc, horizontal, vertical, joint, rotational)
 }
 
 /// Apparent-mass maxima (vertical: highest peak; cross-axis: all local maxima) within
@@ -230,18 +107,8 @@ fn mixed_peaks(
 ) -> (f64, Vec<f64>) {
     use nalgebra::Complex;
     let p = SemiSupineParameters::default();
-    let kr: [f64; 4] = std::array::from_fn(|k| p.joint_rotational_stiffness_nm_per_rad[k] * f_kr);
     let cr: [f64; 4] = std::array::from_fn(|k| p.joint_rotational_damping_nm_s_per_rad[k] * f_kr);
-    let (k, fk) = appendix_a(
-        &p,
-        s_joint,
-        s_contact,
-        swap,
-        &p.contact_horizontal_stiffness_n_per_m,
-        &p.contact_vertical_stiffness_n_per_m,
-        &p.joint_translational_stiffness_n_per_m,
-        &kr,
-    );
+    let (k, fk) = mixed_stiffness(&p, f_kr, s_joint, s_contact, swap);
     let (c, fc) = appendix_a(
         &p,
         s_joint,
@@ -252,24 +119,10 @@ fn mixed_peaks(
         &p.joint_translational_damping_n_s_per_m,
         &cr,
     );
-    let m = DMatrix::from_diagonal(&DVector::from_fn(15, |i, _| {
-        if i % 3 == 2 {
-            p.segment_inertia_kg_m2[i / 3] * f_i
-        } else {
-            p.segment_mass_kg[i / 3]
-        }
-    }));
+    let m = mass_matrix(&p, f_i);
     let g = &p.geometry;
     let dc: Vec<Vector2<f64>> = (0..5)
-        .map(|i| {
-            let d = g.contact_m[i] - g.cog_m[i];
-            let d = if swap & 2 != 0 {
-                Vector2::new(d.y, d.x)
-            } else {
-                d
-            };
-            d.component_mul(&s_contact)
-        })
+        .map(|i| arm(g.contact_m[i] - g.cog_m[i], s_contact, swap & 2 != 0))
         .collect();
     let grid = frf::linear_grid(0.5, 20.0, 1951).unwrap();
     let mut am = Vec::new();
@@ -299,18 +152,37 @@ fn mixed_peaks(
         am.push(fv.norm() / (w * w));
         cross.push(fh.norm() / (w * w));
     }
-    let peak = grid[(0..am.len())
-        .max_by(|&x, &y| am[x].total_cmp(&am[y]))
-        .unwrap()];
-    let maxima = (1..cross.len() - 1)
-        .filter(|&i| cross[i] > cross[i - 1] && cross[i] >= cross[i + 1])
+    (highest_peak_hz(&grid, &am), local_maxima_hz(&grid, &cross))
+}
+
+/// The frequency [Hz] of the largest of `values` on `grid`.
+fn highest_peak_hz(grid: &[f64], values: &[f64]) -> f64 {
+    grid[(0..values.len())
+        .max_by(|&x, &y| values[x].total_cmp(&values[y]))
+        .unwrap()]
+}
+
+/// The frequencies [Hz] of the local maxima of `values` on `grid`.
+fn local_maxima_hz(grid: &[f64], values: &[f64]) -> Vec<f64> {
+    (1..values.len() - 1)
+        .filter(|&i| values[i] > values[i - 1] && values[i] >= values[i + 1])
         .map(|i| grid[i])
-        .collect();
-    (peak, maxima)
+        .collect()
 }
 
 fn freq_cost(freqs: &[f64]) -> (f64, Vec<f64>, usize) {
     let n = freqs.iter().filter(|f| (0.1..=20.0).contains(*f)).count();
+    let e = mode_errors_pct(freqs);
+    (
+        e.iter().map(|x| x * x).sum::<f64>() + 100.0 * (n as f64 - 10.0).powi(2),
+        e,
+        n,
+    )
+}
+
+/// Errors [%] of the first three modes against the horizontal ones, and of the nearest mode
+/// against each vertical one and the secondary resonance.
+fn mode_errors_pct(freqs: &[f64]) -> Vec<f64> {
     let mut e: Vec<f64> = HORIZONTAL_HZ
         .iter()
         .enumerate()
@@ -319,11 +191,20 @@ fn freq_cost(freqs: &[f64]) -> (f64, Vec<f64>, usize) {
     for f in VERTICAL_HZ.iter().chain([SECONDARY_HZ].iter()) {
         e.push(rel(nearest(freqs, *f), *f));
     }
-    (
-        e.iter().map(|x| x * x).sum::<f64>() + 100.0 * (n as f64 - 10.0).powi(2),
-        e,
-        n,
-    )
+    e
+}
+
+/// Errors [%] of the nearest of `maxima` against each printed cross-axis peak.
+fn cross_errors_pct(maxima: &[f64]) -> Vec<f64> {
+    CROSS_PEAKS_HZ
+        .iter()
+        .map(|p| rel(nearest(maxima, *p), *p))
+        .collect()
+}
+
+/// `values` rounded to multiples of 1 / `per_unit`, for printing.
+fn rounded(values: &[f64], per_unit: f64) -> Vec<f64> {
+    values.iter().map(|x| (x * per_unit).round() / per_unit).collect()
 }
 
 /// Paper modes (section 5) that are printed as numbers: horizontal 1–3, vertical 1–2 and the
@@ -373,14 +254,7 @@ fn modal_score(m: &SemiSupineHuman) -> (usize, Vec<f64>, Vec<f64>) {
     let freqs: Vec<f64> = m.modes.iter().map(|m| m.frequency_hz).collect();
     let n = m.modes_in_analysis_range().count();
     // first three modes against the horizontal ones, nearest mode for the others
-    let mut e: Vec<f64> = HORIZONTAL_HZ
-        .iter()
-        .enumerate()
-        .map(|(i, f)| rel(freqs[i], *f))
-        .collect();
-    for f in VERTICAL_HZ.iter().chain([SECONDARY_HZ].iter()) {
-        e.push(rel(nearest(&freqs, *f), *f));
-    }
+    let e = mode_errors_pct(&freqs);
     (n, freqs, e)
 }
 
@@ -392,34 +266,33 @@ fn score(m: &SemiSupineHuman) -> Score {
         SemiSupineHuman::cross_axis_apparent_mass_spec(),
     ];
     let r = frf::frequency_responses(&m.state_space, &specs, &grid).unwrap();
-    let am = r[0].modulus();
-    let am_peak_hz = grid[(0..am.len())
-        .max_by(|&a, &b| am[a].total_cmp(&am[b]))
-        .unwrap()];
-    let c = r[1].modulus();
-    let cross_maxima = (1..c.len() - 1)
-        .filter(|&i| c[i] > c[i - 1] && c[i] >= c[i + 1])
-        .map(|i| grid[i])
-        .collect();
     Score {
         modes_in_range,
         freqs,
         mode_errors_pct,
-        am_peak_hz,
-        cross_maxima,
+        am_peak_hz: highest_peak_hz(&grid, &r[0].modulus()),
+        cross_maxima: local_maxima_hz(&grid, &r[1].modulus()),
     }
 }
 
 fn print_row(label: &str, f: (f64, f64, f64), s: &Score) {
-    let ce: Vec<f64> = CROSS_PEAKS_HZ
-        .iter()
-        .map(|p| rel(nearest(&s.cross_maxima, *p), *p))
-        .collect();
+    let ce = cross_errors_pct(&s.cross_maxima);
     let e = &s.mode_errors_pct;
     let worst_h = e[..3].iter().fold(0.0f64, |a, b| a.max(b.abs()));
     println!(
         "{label:<34} fI={:8.1e} fkr={:8.1e} fcr={:8.1e} | n={:2} | h {:+6.1} {:+6.1} {:+6.1} | v {:+5.1} {:+5.1} | 12.99 {:+5.1} | AM {:5.2} Hz {:+5.1} | cross {:+5.1} {:+5.1} | worst h {:5.1}",
         f.0, f.1, f.2, s.modes_in_range, e[0], e[1], e[2], e[3], e[4], e[5], s.am_peak_hz, rel(s.am_peak_hz, AM_PEAK_HZ), ce[0], ce[1], worst_h
+    );
+}
+
+/// One row of the continuous scan: log10 f_I, log10 f_kr, the cost when given, the modal
+/// errors [%] and the first eleven modes [Hz].
+fn print_scan_row(a: f64, b: f64, cost: Option<f64>, e: &[f64], n: usize, freqs: &[f64]) {
+    let cost = cost.map(|c| format!(" cost {c:8.1}")).unwrap_or_default();
+    println!(
+        "log fI {a:+5.2} log fkr {b:+5.2}{cost} n={n:2} errors {:?} modes {:?}",
+        rounded(e, 10.0),
+        rounded(&freqs[..freqs.len().min(11)], 100.0)
     );
 }
 
@@ -454,10 +327,7 @@ fn main() {
                     let f = (iu / (l * l), ru / (l * l), cu / (l * l));
                     let s = score(&model(f.0, f.1, f.2));
                     let e = &s.mode_errors_pct;
-                    let ce: Vec<f64> = CROSS_PEAKS_HZ
-                        .iter()
-                        .map(|p| rel(nearest(&s.cross_maxima, *p), *p))
-                        .collect();
+                    let ce = cross_errors_pct(&s.cross_maxima);
                     let cost = e.iter().map(|x| x * x).sum::<f64>()
                         + rel(s.am_peak_hz, AM_PEAK_HZ).powi(2)
                         + ce.iter().map(|x| x * x).sum::<f64>()
@@ -481,14 +351,7 @@ fn main() {
         .take(2)
     {
         print_row(&format!("reference {label}"), *f, s);
-        println!(
-            "   modes {:?}",
-            s.freqs
-                .iter()
-                .take(12)
-                .map(|f| (f * 1000.0).round() / 1000.0)
-                .collect::<Vec<_>>()
-        );
+        println!("   modes {:?}", rounded(&s.freqs[..s.freqs.len().min(12)], 1000.0));
     }
 
     if scan {
@@ -508,17 +371,7 @@ fn main() {
         }
         best.sort_by(|x, y| x.2.total_cmp(&y.2));
         for (a, b, cost, e, n, freqs) in best.iter().take(15) {
-            println!(
-                "log fI {a:+5.2} log fkr {b:+5.2} cost {cost:8.1} n={n:2} errors {:?} modes {:?}",
-                e.iter()
-                    .map(|x| (x * 10.0).round() / 10.0)
-                    .collect::<Vec<_>>(),
-                freqs
-                    .iter()
-                    .take(11)
-                    .map(|f| (f * 100.0).round() / 100.0)
-                    .collect::<Vec<_>>()
-            );
+            print_scan_row(*a, *b, Some(*cost), e, *n, freqs);
         }
         // and horizontal-only: how close can the first three modes get at all?
         best.sort_by(|x, y| {
@@ -527,17 +380,7 @@ fn main() {
         });
         println!("best by the three horizontal modes alone:");
         for (a, b, _, e, n, freqs) in best.iter().take(8) {
-            println!(
-                "log fI {a:+5.2} log fkr {b:+5.2} n={n:2} errors {:?} modes {:?}",
-                e.iter()
-                    .map(|x| (x * 10.0).round() / 10.0)
-                    .collect::<Vec<_>>(),
-                freqs
-                    .iter()
-                    .take(11)
-                    .map(|f| (f * 100.0).round() / 100.0)
-                    .collect::<Vec<_>>()
-            );
+            print_scan_row(*a, *b, None, e, *n, freqs);
         }
     }
 }
@@ -649,10 +492,7 @@ fn mixed() {
                 Vector2::new(r.4, r.5),
                 r.1,
             );
-            let ce: f64 = CROSS_PEAKS_HZ
-                .iter()
-                .map(|p| rel(nearest(&cross, *p), *p).powi(2))
-                .sum();
+            let ce: f64 = cross_errors_pct(&cross).iter().map(|e| e.powi(2)).sum();
             (r.0 + rel(am, AM_PEAK_HZ).powi(2) + ce, r, am, cross)
         })
         .collect();
@@ -662,9 +502,9 @@ fn mixed() {
         println!(
             "full cost {cost:7.1} swap={} joint x{:.2e} z{:.2e} contact x{:.2e} z{:.2e} log fI {:+} log fkr {:+} e {:?} AM {am:.2} Hz ({:+.1} %) cross {:?}",
             r.1, r.2, r.3, r.4, r.5, r.6, r.7,
-            r.8.iter().map(|x| (x * 10.0).round() / 10.0).collect::<Vec<_>>(),
+            rounded(&r.8, 10.0),
             rel(*am, AM_PEAK_HZ),
-            cross.iter().map(|f| (f * 100.0).round() / 100.0).collect::<Vec<_>>()
+            rounded(cross, 100.0)
         );
     }
     println!("{} mixed readings; best 30 (errors: modes 1-3 vs 1.586/3.347/5.327, nearest to 8.611/8.822/12.99, %)", rows.len());
@@ -685,16 +525,13 @@ fn mixed() {
         );
         println!(
             "cost {cost:7.1} swap={swap} joint x{jx:.2e} z{jz:.2e} contact x{cx:.2e} z{cz:.2e} log fI {a:+} log fkr {b:+} n={n} e {:?} modes {:?}",
-            e.iter().map(|x| (x * 10.0).round() / 10.0).collect::<Vec<_>>(),
-            freqs.iter().take(11).map(|f| (f * 100.0).round() / 100.0).collect::<Vec<_>>()
+            rounded(e, 10.0),
+            rounded(&freqs[..freqs.len().min(11)], 100.0)
         );
         println!(
             "    AM peak {am:.2} Hz ({:+.1} %), cross-axis maxima {:?}",
             rel(am, AM_PEAK_HZ),
-            cross
-                .iter()
-                .map(|f| (f * 100.0).round() / 100.0)
-                .collect::<Vec<_>>()
+            rounded(&cross, 100.0)
         );
     }
 }

@@ -15,17 +15,25 @@
 //! the true rotation ψ, the paper's θ = ψ · (length unit / m), so the model's matrices are
 //! compared after the congruence Tᵀ K T with T = diag(1, 1, m / length unit, …).
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, Vector2};
 use seated_human::models::semi_supine::{Geometry, GeometryReading, LeverArmUnit, SemiSupineHuman, SemiSupineParameters};
 
-/// Appendix A, A1.1–A1.4 for one set of coefficients: `stiff` stands for (kh, kv, k, kr) of
-/// the stiffness matrix or (ch, cv, c, cr) of the damping matrix. Returns the 15 × 15 matrix
-/// and the support vector (f_k or f_c).
+/// Appendix A, A1.1–A1.4 for one set of coefficients with the lever arms in the appendix unit
+/// `unit_m` [m] (see [`appendix_a_with`]).
 fn appendix_a(p: &SemiSupineParameters, unit_m: f64, horizontal: &[f64; 5], vertical: &[f64; 5], joint: &[f64; 4], rotational: &[f64; 4]) -> (DMatrix<f64>, DVector<f64>) {
     let g = &p.geometry;
     // d vectors in the appendix unit: dJ(i, k) from G_i to J_k, dC(i) from G_i to C_i (1-based)
     let dj = |i: usize, k: usize| (g.joint_m[k - 1] - g.cog_m[i - 1]) / unit_m;
     let dc = |i: usize| (g.contact_m[i - 1] - g.cog_m[i - 1]) / unit_m;
+    appendix_a_with(dj, dc, horizontal, vertical, joint, rotational)
+}
+
+/// Appendix A, A1.1–A1.4 for one set of coefficients: (horizontal, vertical, joint,
+/// rotational) stand for (kh, kv, k, kr) of the stiffness matrix or (ch, cv, c, cr) of the
+/// damping matrix; `dj(i, k)` is the lever arm from G_i to J_k, `dc(i)` from G_i to C_i
+/// (1-based, in the appendix unit). Returns the 15 × 15 matrix and the support vector (f_k
+/// or f_c). The example `semi_supine_unit_readings` evaluates it with its own lever arms.
+pub fn appendix_a_with(dj: impl Fn(usize, usize) -> Vector2<f64>, dc: impl Fn(usize) -> Vector2<f64>, horizontal: &[f64; 5], vertical: &[f64; 5], joint: &[f64; 4], rotational: &[f64; 4]) -> (DMatrix<f64>, DVector<f64>) {
     let (kh, kv, k, kr) = (|i: usize| horizontal[i - 1], |i: usize| vertical[i - 1], |i: usize| joint[i - 1], |i: usize| rotational[i - 1]);
     let sq = |v: nalgebra::Vector2<f64>| v.x * v.x + v.y * v.y;
     let dot = |a: nalgebra::Vector2<f64>, b: nalgebra::Vector2<f64>| a.x * b.x + a.y * b.y;
