@@ -50,8 +50,8 @@ fn every_body_spring_and_joint_of_seated_human_is_drawn_with_its_name() {
             assert!(texts.contains(&b.name), "{posture:?}: no label {}", b.name);
         }
         for (i, s) in assembly.springs.iter().enumerate() {
-            assert!(svg.contains(&format!("data-spring=\"{i}\" data-name=\"{}\"", s.name)), "{posture:?}: spring {} not drawn", s.name);
-            assert!(texts.contains(&format!("{} (spring)", s.name)), "{posture:?}: no label for spring {}", s.name);
+            assert!(svg.contains(&format!("data-spring=\"{i}\" data-name=\"{}\"", s.geometry.name)), "{posture:?}: spring {} not drawn", s.geometry.name);
+            assert!(texts.contains(&format!("{} (spring)", s.geometry.name)), "{posture:?}: no label for spring {}", s.geometry.name);
         }
         for j in &assembly.joints {
             assert!(texts.contains(&format!("{} (joint)", j.name)), "{posture:?}: no label for joint {}", j.name);

@@ -47,8 +47,8 @@ fn tables_3_to_8_elements_are_in_the_assembly() {
         let s = &a.springs[i - 1];
         let d = &a.dampers[i - 1];
         assert_eq!((s.axial_n_per_m, d.axial_n_s_per_m), (k, c), "k{i}/c{i}");
-        assert_eq!((name(s.a), name(s.b)), (lower.to_string(), upper.to_string()), "k{i} ends");
-        assert_eq!((name(d.a), name(d.b)), (lower.to_string(), upper.to_string()), "c{i} ends");
+        assert_eq!((name(s.geometry.a), name(s.geometry.b)), (lower.to_string(), upper.to_string()), "k{i} ends");
+        assert_eq!((name(d.geometry.a), name(d.geometry.b)), (lower.to_string(), upper.to_string()), "c{i} ends");
     }
     // the summed vertical stiffness across each level equals the table sums
     let level = |lower: usize, upper: usize| -> f64 {

@@ -37,11 +37,11 @@ pub struct Body {
     pub cog_m: Vector2<f64>,
 }
 
-/// A linear bushing between two anchors: translational stiffness along an axis and across
-/// it, and a torsional stiffness on the relative rotation. Attachment points may differ (a
-/// spring of finite length); the axis is fixed in the reference configuration.
+/// Where a spring or damper sits: its two anchors, the attachment point on each [m] (they may
+/// differ: an element of finite length) and the axis its coefficients act along, fixed in the
+/// reference configuration.
 #[derive(Debug, Clone)]
-pub struct Spring {
+pub struct BushingGeometry {
     pub name: String,
     pub a: Anchor,
     pub point_a_m: Vector2<f64>,
@@ -50,23 +50,31 @@ pub struct Spring {
     /// Unit vector of the axial direction; the perpendicular is the axis turned by +90° in
     /// the (x, z) plane: (−n_z, n_x).
     pub axis: Vector2<f64>,
+}
+
+impl BushingGeometry {
+    /// Attached at `point_a_m` on `a` and `point_b_m` on `b` [m], acting along z.
+    pub fn vertical(name: impl Into<String>, a: Anchor, point_a_m: Vector2<f64>, b: Anchor, point_b_m: Vector2<f64>) -> Self {
+        BushingGeometry { name: name.into(), a, point_a_m, b, point_b_m, axis: Vector2::new(0.0, 1.0) }
+    }
+}
+
+/// A linear bushing between two anchors: translational stiffness along an axis and across
+/// it, and a torsional stiffness on the relative rotation.
+#[derive(Debug, Clone)]
+pub struct Spring {
+    pub geometry: BushingGeometry,
     pub axial_n_per_m: f64,
     pub perpendicular_n_per_m: f64,
     pub torsional_nm_per_rad: f64,
 }
 
-/// A linear viscous bushing between two anchors: the geometry of a [`Spring`], with damping
-/// coefficients on the relative velocities instead of stiffnesses (the discrete dampers of
-/// lumped models such as those of Gągorowski, Govindan et al. and Barbu, as opposed to the modal damping of Pankoke et al.).
+/// A linear viscous bushing between two anchors: damping coefficients on the relative
+/// velocities instead of stiffnesses (the discrete dampers of lumped models such as those of
+/// Gągorowski, Govindan et al. and Barbu, as opposed to the modal damping of Pankoke et al.).
 #[derive(Debug, Clone)]
 pub struct Damper {
-    pub name: String,
-    pub a: Anchor,
-    pub point_a_m: Vector2<f64>,
-    pub b: Anchor,
-    pub point_b_m: Vector2<f64>,
-    /// Unit vector of the axial direction (perpendicular as for [`Spring::axis`]).
-    pub axis: Vector2<f64>,
+    pub geometry: BushingGeometry,
     pub axial_n_s_per_m: f64,
     pub perpendicular_n_s_per_m: f64,
     pub torsional_nm_s_per_rad: f64,
@@ -153,6 +161,12 @@ impl Assembly {
         self.bodies.len() - 1
     }
 
+    /// The geometry of every spring, then of every damper, to move their attachment points.
+    pub fn bushings_mut(&mut self) -> impl Iterator<Item = &mut BushingGeometry> {
+        let springs = self.springs.iter_mut().map(|s| &mut s.geometry);
+        springs.chain(self.dampers.iter_mut().map(|d| &mut d.geometry))
+    }
+
     fn coordinate_offsets(&self) -> (Vec<usize>, usize) {
         let mut offsets = Vec::with_capacity(self.bodies.len());
         let mut n = 0;
@@ -205,18 +219,18 @@ impl Assembly {
     /// Strain rows of a spring: (axial elongation, perpendicular displacement of b relative
     /// to a, relative rotation θ_b − θ_a), linear in [q; u].
     pub fn spring_strain(&self, spring: &Spring) -> SpringStrain {
-        self.bushing_strain(spring.a, &spring.point_a_m, spring.b, &spring.point_b_m, &spring.axis)
+        self.bushing_strain(&spring.geometry)
     }
 
     /// Strain rows of a damper, as [`Assembly::spring_strain`]; applied to [q̇; u̇] they give
     /// the relative velocities the damping coefficients act on.
     pub fn damper_strain(&self, damper: &Damper) -> SpringStrain {
-        self.bushing_strain(damper.a, &damper.point_a_m, damper.b, &damper.point_b_m, &damper.axis)
+        self.bushing_strain(&damper.geometry)
     }
 
-    fn bushing_strain(&self, a: Anchor, point_a_m: &Vector2<f64>, b: Anchor, point_b_m: &Vector2<f64>, axis: &Vector2<f64>) -> SpringStrain {
-        let relative = self.point_displacement(b, point_b_m) - self.point_displacement(a, point_a_m);
-        let n = *axis;
+    fn bushing_strain(&self, geometry: &BushingGeometry) -> SpringStrain {
+        let &BushingGeometry { a, point_a_m, b, point_b_m, axis: n, .. } = geometry;
+        let relative = self.point_displacement(b, &point_b_m) - self.point_displacement(a, &point_a_m);
         let perpendicular = Vector2::new(-n.y, n.x);
         let width = relative.ncols();
         let mut rows = DMatrix::zeros(3, width);
@@ -406,12 +420,7 @@ mod tests {
         });
         a.joints.push(Joint::pin("pivot", Anchor::Seat, Anchor::Body(b), Vector2::zeros()));
         a.springs.push(Spring {
-            name: "torsion".into(),
-            a: Anchor::Seat,
-            point_a_m: Vector2::zeros(),
-            b: Anchor::Body(b),
-            point_b_m: Vector2::zeros(),
-            axis: Vector2::new(0.0, 1.0),
+            geometry: BushingGeometry::vertical("torsion", Anchor::Seat, Vector2::zeros(), Anchor::Body(b), Vector2::zeros()),
             axial_n_per_m: 0.0,
             perpendicular_n_per_m: 0.0,
             torsional_nm_per_rad: 30.0,
@@ -429,12 +438,14 @@ mod tests {
         let mut a = Assembly::default();
         let b = a.add_body(Body { name: "m".into(), mass_kg: 1.0, inertia_kg_m2: Some(0.01), cog_m: Vector2::new(0.1, 0.2) });
         a.springs.push(Spring {
-            name: "s".into(),
-            a: Anchor::Seat,
-            point_a_m: Vector2::new(0.0, 0.0),
-            b: Anchor::Body(b),
-            point_b_m: Vector2::new(0.05, 0.1),
-            axis: Vector2::new(0.6, 0.8),
+            geometry: BushingGeometry {
+                name: "s".into(),
+                a: Anchor::Seat,
+                point_a_m: Vector2::new(0.0, 0.0),
+                b: Anchor::Body(b),
+                point_b_m: Vector2::new(0.05, 0.1),
+                axis: Vector2::new(0.6, 0.8),
+            },
             axial_n_per_m: 1000.0,
             perpendicular_n_per_m: 500.0,
             torsional_nm_per_rad: 10.0,
@@ -462,25 +473,15 @@ mod tests {
             locked_directions: vec![Vector2::new(1.0, 0.0)],
             lock_rotation: false,
         });
-        let axis = Vector2::new(0.0, 1.0);
+        let geometry = |name: &str| BushingGeometry::vertical(name, Anchor::Seat, Vector2::zeros(), Anchor::Body(b), Vector2::new(0.0, 0.4));
         a.springs.push(Spring {
-            name: "k".into(),
-            a: Anchor::Seat,
-            point_a_m: Vector2::zeros(),
-            b: Anchor::Body(b),
-            point_b_m: Vector2::new(0.0, 0.4),
-            axis,
+            geometry: geometry("k"),
             axial_n_per_m: 1200.0,
             perpendicular_n_per_m: 0.0,
             torsional_nm_per_rad: 0.0,
         });
         a.dampers.push(Damper {
-            name: "c".into(),
-            a: Anchor::Seat,
-            point_a_m: Vector2::zeros(),
-            b: Anchor::Body(b),
-            point_b_m: Vector2::new(0.0, 0.4),
-            axis,
+            geometry: geometry("c"),
             axial_n_s_per_m: 45.0,
             perpendicular_n_s_per_m: 0.0,
             torsional_nm_s_per_rad: 0.0,

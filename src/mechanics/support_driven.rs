@@ -23,7 +23,7 @@
 //! State x = [y; ẏ] (or [y; ẏ; d; ḋ]). Output rows are returned as [`OutputRows`] (per state, per input, static
 //! value), to be stacked into the model's [`StateSpace`].
 
-use super::multibody::{Anchor, Assembly, ReducedSystem, SUPPORT_COORDINATES};
+use super::multibody::{Anchor, Assembly, BushingGeometry, ReducedSystem, SUPPORT_COORDINATES};
 use super::MechanicsError;
 use crate::numerics::state_space::{Signal, StateSpace};
 use nalgebra::{DMatrix, DVector, Dyn, Vector2, LU};
@@ -170,8 +170,8 @@ impl SupportDrivenModel {
     fn check_support_motion(&self) -> Result<(), MechanicsError> {
         let motion = self.quasi_static_motion();
         let scale = self.input_map.amax().max(f64::MIN_POSITIVE);
-        let springs = self.assembly.springs.iter().map(|s| (s.name.as_str(), self.assembly.spring_strain(s).rows));
-        let dampers = self.assembly.dampers.iter().map(|d| (d.name.as_str(), self.assembly.damper_strain(d).rows));
+        let springs = self.assembly.springs.iter().map(|s| (s.geometry.name.as_str(), self.assembly.spring_strain(s).rows));
+        let dampers = self.assembly.dampers.iter().map(|d| (d.geometry.name.as_str(), self.assembly.damper_strain(d).rows));
         let rigid_motion = &motion * &self.input_map; // [q; u] per input
         let checked: Vec<(&str, DMatrix<f64>)> = match self.support_motion {
             SupportMotion::Rigid => springs.chain(dampers).map(|(name, g)| (name, &g * &rigid_motion)).collect(),
@@ -448,9 +448,9 @@ impl SupportDrivenModel {
         };
         // The strain is that of b relative to a: a tension k·e pulls b back towards a, so
         // the force on b is −k·e along the axis; on a it is +k·e.
-        let springs = self.assembly.springs.iter().enumerate().map(|(i, s)| (s.a, s.b, s.axis, self.spring_force_rows(i)));
-        let dampers = self.assembly.dampers.iter().enumerate().map(|(i, d)| (d.a, d.b, d.axis, self.damper_force_rows(i)));
-        for (a, b, axis, rows) in springs.chain(dampers) {
+        let springs = self.assembly.springs.iter().enumerate().map(|(i, s)| (&s.geometry, self.spring_force_rows(i)));
+        let dampers = self.assembly.dampers.iter().enumerate().map(|(i, d)| (&d.geometry, self.damper_force_rows(i)));
+        for (&BushingGeometry { a, b, axis, .. }, rows) in springs.chain(dampers) {
             if a == support && b != support {
                 add(&axis, -1.0, &rows);
             } else if b == support && a != support {
@@ -470,7 +470,6 @@ mod tests {
     /// floor –k1,c1– m1 –k2,c2– m2.
     fn two_mass_chain(k1: f64, c1: f64, k2: f64, c2: f64) -> (Assembly, [usize; 2]) {
         let mut a = Assembly::default();
-        let z = Vector2::new(0.0, 1.0);
         let m1 = a.add_body(Body { name: "m1".into(), mass_kg: 40.0, inertia_kg_m2: None, cog_m: Vector2::new(0.0, 0.5) });
         let m2 = a.add_body(Body { name: "m2".into(), mass_kg: 10.0, inertia_kg_m2: None, cog_m: Vector2::new(0.0, 1.0) });
         for (b, h) in [(m1, 0.5), (m2, 1.0)] {
@@ -483,31 +482,11 @@ mod tests {
                 lock_rotation: false,
             });
         }
-        let bushing = |name: &str, a_: Anchor, pa: f64, b_: Anchor, pb: f64, k: f64| Spring {
-            name: name.into(),
-            a: a_,
-            point_a_m: Vector2::new(0.0, pa),
-            b: b_,
-            point_b_m: Vector2::new(0.0, pb),
-            axis: z,
-            axial_n_per_m: k,
-            perpendicular_n_per_m: 0.0,
-            torsional_nm_per_rad: 0.0,
-        };
-        a.springs.push(bushing("k1", Anchor::Floor, 0.0, Anchor::Body(m1), 0.5, k1));
-        a.springs.push(bushing("k2", Anchor::Body(m1), 0.5, Anchor::Body(m2), 1.0, k2));
-        for (name, a_, pa, b_, pb, c) in [("c1", Anchor::Floor, 0.0, Anchor::Body(m1), 0.5, c1), ("c2", Anchor::Body(m1), 0.5, Anchor::Body(m2), 1.0, c2)] {
-            a.dampers.push(Damper {
-                name: name.into(),
-                a: a_,
-                point_a_m: Vector2::new(0.0, pa),
-                b: b_,
-                point_b_m: Vector2::new(0.0, pb),
-                axis: z,
-                axial_n_s_per_m: c,
-                perpendicular_n_s_per_m: 0.0,
-                torsional_nm_s_per_rad: 0.0,
-            });
+        let chain = [(("k1", "c1"), Anchor::Floor, 0.0, Anchor::Body(m1), 0.5, k1, c1), (("k2", "c2"), Anchor::Body(m1), 0.5, Anchor::Body(m2), 1.0, k2, c2)];
+        for ((spring, damper), a_, pa, b_, pb, k, c) in chain {
+            let geometry = BushingGeometry::vertical(spring, a_, Vector2::new(0.0, pa), b_, Vector2::new(0.0, pb));
+            a.springs.push(Spring { geometry: geometry.clone(), axial_n_per_m: k, perpendicular_n_per_m: 0.0, torsional_nm_per_rad: 0.0 });
+            a.dampers.push(Damper { geometry: BushingGeometry { name: damper.into(), ..geometry }, axial_n_s_per_m: c, perpendicular_n_s_per_m: 0.0, torsional_nm_s_per_rad: 0.0 });
         }
         (a, [m1, m2])
     }
@@ -552,12 +531,7 @@ mod tests {
     /// A vertical spring from the seat (above) to body `m2` at 1 m.
     fn spring_to_seat(m2: usize, axial_n_per_m: f64) -> Spring {
         Spring {
-            name: "to seat".into(),
-            a: Anchor::Seat,
-            point_a_m: Vector2::new(0.0, 1.5),
-            b: Anchor::Body(m2),
-            point_b_m: Vector2::new(0.0, 1.0),
-            axis: Vector2::new(0.0, 1.0),
+            geometry: BushingGeometry::vertical("to seat", Anchor::Seat, Vector2::new(0.0, 1.5), Anchor::Body(m2), Vector2::new(0.0, 1.0)),
             axial_n_per_m,
             perpendicular_n_per_m: 0.0,
             torsional_nm_per_rad: 0.0,

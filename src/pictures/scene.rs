@@ -93,15 +93,12 @@ impl Scene {
             }
         };
         let mut elements = Vec::new();
-        for (index, s) in assembly.springs.iter().enumerate() {
-            attach(s.a, s.point_a_m);
-            attach(s.b, s.point_b_m);
-            elements.push(element(&s.name, ElementKind::Spring, index, (s.a, s.point_a_m), (s.b, s.point_b_m), s.axis, names));
-        }
-        for (index, d) in assembly.dampers.iter().enumerate() {
-            attach(d.a, d.point_a_m);
-            attach(d.b, d.point_b_m);
-            elements.push(element(&d.name, ElementKind::Damper, index, (d.a, d.point_a_m), (d.b, d.point_b_m), d.axis, names));
+        let springs = assembly.springs.iter().map(|s| (ElementKind::Spring, &s.geometry)).enumerate();
+        let dampers = assembly.dampers.iter().map(|d| (ElementKind::Damper, &d.geometry)).enumerate();
+        for (index, (kind, g)) in springs.chain(dampers) {
+            attach(g.a, g.point_a_m);
+            attach(g.b, g.point_b_m);
+            elements.push(element(&g.name, kind, index, (g.a, g.point_a_m), (g.b, g.point_b_m), g.axis, names));
         }
         let mut joints = Vec::new();
         for j in &assembly.joints {
@@ -167,13 +164,9 @@ pub fn displaced(assembly: &Assembly, offsets: &[usize], q: &DVector<f64>, facto
     for (i, b) in moved.bodies.iter_mut().enumerate() {
         b.cog_m += motion(Anchor::Body(i), &assembly.bodies[i].cog_m);
     }
-    for s in &mut moved.springs {
-        s.point_a_m += motion(s.a, &s.point_a_m.clone());
-        s.point_b_m += motion(s.b, &s.point_b_m.clone());
-    }
-    for d in &mut moved.dampers {
-        d.point_a_m += motion(d.a, &d.point_a_m.clone());
-        d.point_b_m += motion(d.b, &d.point_b_m.clone());
+    for g in moved.bushings_mut() {
+        g.point_a_m += motion(g.a, &g.point_a_m.clone());
+        g.point_b_m += motion(g.b, &g.point_b_m.clone());
     }
     for j in &mut moved.joints {
         let anchor = if matches!(j.b, Anchor::Body(_)) { j.b } else { j.a };
@@ -190,8 +183,8 @@ pub fn largest_point_motion(assembly: &Assembly, offsets: &[usize], q: &DVector<
         see(Anchor::Body(i), &b.cog_m);
     }
     for s in &assembly.springs {
-        see(s.a, &s.point_a_m);
-        see(s.b, &s.point_b_m);
+        see(s.geometry.a, &s.geometry.point_a_m);
+        see(s.geometry.b, &s.geometry.point_b_m);
     }
     largest
 }
@@ -217,13 +210,9 @@ pub fn spread_coincident_masses(assembly: &Assembly, spacing_m: f64) -> Assembly
     for (i, b) in moved.bodies.iter_mut().enumerate() {
         b.cog_m += shift[i];
     }
-    for s in &mut moved.springs {
-        s.point_a_m = moved_point(s.a, s.point_a_m);
-        s.point_b_m = moved_point(s.b, s.point_b_m);
-    }
-    for d in &mut moved.dampers {
-        d.point_a_m = moved_point(d.a, d.point_a_m);
-        d.point_b_m = moved_point(d.b, d.point_b_m);
+    for g in moved.bushings_mut() {
+        g.point_a_m = moved_point(g.a, g.point_a_m);
+        g.point_b_m = moved_point(g.b, g.point_b_m);
     }
     for j in &mut moved.joints {
         let anchor = if matches!(j.b, Anchor::Body(_)) { j.b } else { j.a };

@@ -8,7 +8,7 @@ use super::geometry::{
     VISCERA_MASS_KG,
 };
 use super::parameters::{Posture, SeatedHumanParameters, Stiffnesses};
-use crate::mechanics::multibody::{Anchor, Assembly, Body, Joint, Load, Spring};
+use crate::mechanics::multibody::{Anchor, Assembly, Body, BushingGeometry, Joint, Load, Spring};
 use nalgebra::Vector2;
 
 /// Equations (1)–(2) of Pankoke et al.: the model parameters BH and BM [%] of a subject.
@@ -201,7 +201,8 @@ pub fn build(parameters: &SeatedHumanParameters, geometry: &ReconstructedGeometr
 /// A spring of the assembly (the axis is normalised here).
 #[allow(clippy::too_many_arguments)]
 fn spring(name: &str, a: Anchor, point_a_m: Vector2<f64>, b: Anchor, point_b_m: Vector2<f64>, axis: Vector2<f64>, ka: f64, kp: f64, kt: f64) -> Spring {
-    Spring { name: name.to_string(), a, point_a_m, b, point_b_m, axis: axis.normalize(), axial_n_per_m: ka, perpendicular_n_per_m: kp, torsional_nm_per_rad: kt }
+    let geometry = BushingGeometry { name: name.to_string(), a, point_a_m, b, point_b_m, axis: axis.normalize() };
+    Spring { geometry, axial_n_per_m: ka, perpendicular_n_per_m: kp, torsional_nm_per_rad: kt }
 }
 
 /// Unit vector from `pa` to `pb`.

@@ -341,7 +341,7 @@ impl<'a> OutputBuilder<'a> {
         let n = self.dof;
         let spring = &self.model.assembly.springs[self.layout.seat_spring];
         let strain = self.model.spring_strain(self.layout.seat_spring);
-        let (axis, k_a, k_p) = (spring.axis, spring.axial_n_per_m, spring.perpendicular_n_per_m);
+        let (axis, k_a, k_p) = (spring.geometry.axis, spring.axial_n_per_m, spring.perpendicular_n_per_m);
         let perpendicular = Vector2::new(-axis.y, axis.x);
         let damping_reaction = self.seat_damping_reaction(modal_damping)?;
         if self.cushion.present {

@@ -54,18 +54,18 @@ pub fn segment_response(case: LoadCase, parameters: &SeatedHumanParameters, geom
     let mut segment = Assembly::default();
     let upper = segment.add_body(Body { ..full.bodies[l4].clone() });
     for s in &full.springs {
-        if s.b == Anchor::Body(l4) && s.a == Anchor::Body(l5) {
+        if s.geometry.b == Anchor::Body(l4) && s.geometry.a == Anchor::Body(l5) {
             let mut s = s.clone();
-            s.a = Anchor::Seat;
-            s.b = Anchor::Body(upper);
+            s.geometry.a = Anchor::Seat;
+            s.geometry.b = Anchor::Body(upper);
             segment.springs.push(s);
         }
     }
     assert_eq!(segment.springs.len(), 2, "L4/L5 has a disc and a posterior spring");
     let disc = segment.springs.iter().find(|s| s.perpendicular_n_per_m > 0.0).expect("disc spring").clone();
-    let axis = disc.axis;
+    let axis = disc.geometry.axis;
     let anterior = Vector2::new(axis.y, -axis.x);
-    let disc_centre = (disc.point_a_m + disc.point_b_m) / 2.0;
+    let disc_centre = (disc.geometry.point_a_m + disc.geometry.point_b_m) / 2.0;
     let load = match case {
         LoadCase::Compression => Load { body: upper, point_m: disc_centre, force_n: -axis * COMPRESSION_N, moment_nm: 0.0 },
         LoadCase::AnteriorShear => Load { body: upper, point_m: disc_centre, force_n: anterior * ANTERIOR_SHEAR_N, moment_nm: 0.0 },

@@ -16,7 +16,7 @@
 //! [`super::parameters::LeverArmUnit::rotational_factor`] (10⁻⁶ for the paper's millimetre lever arms).
 
 use super::parameters::{SemiSupineParameters, JOINTS, JOINT_NAMES, SEGMENTS, SEGMENT_NAMES};
-use crate::mechanics::multibody::{Anchor, Assembly, Body, Damper, Spring};
+use crate::mechanics::multibody::{Anchor, Assembly, Body, BushingGeometry, Damper, Spring};
 use nalgebra::Vector2;
 
 /// Indices of the springs and dampers of the assembly (the same index for a spring and the
@@ -65,8 +65,9 @@ pub fn build(p: &SemiSupineParameters) -> (Assembly, Layout) {
 /// axial, perpendicular and torsional (equations 7–9, 12–13); returns their common index.
 fn add_bushing(assembly: &mut Assembly, name: String, a: Anchor, b: Anchor, point: Vector2<f64>, axis: Vector2<f64>, kc: [(f64, f64); 3]) -> usize {
     let (k, c) = (kc.map(|(k, _)| k), kc.map(|(_, c)| c));
-    assembly.springs.push(Spring { name: name.clone(), a, point_a_m: point, b, point_b_m: point, axis, axial_n_per_m: k[0], perpendicular_n_per_m: k[1], torsional_nm_per_rad: k[2] });
-    assembly.dampers.push(Damper { name, a, point_a_m: point, b, point_b_m: point, axis, axial_n_s_per_m: c[0], perpendicular_n_s_per_m: c[1], torsional_nm_s_per_rad: c[2] });
+    let geometry = BushingGeometry { name, a, point_a_m: point, b, point_b_m: point, axis };
+    assembly.springs.push(Spring { geometry: geometry.clone(), axial_n_per_m: k[0], perpendicular_n_per_m: k[1], torsional_nm_per_rad: k[2] });
+    assembly.dampers.push(Damper { geometry, axial_n_s_per_m: c[0], perpendicular_n_s_per_m: c[1], torsional_nm_s_per_rad: c[2] });
     assembly.springs.len() - 1
 }
 

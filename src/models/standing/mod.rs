@@ -29,7 +29,7 @@
 //! response), see `tests/standing_model.rs` and `docs/models/standing.md`.
 
 
-use crate::mechanics::multibody::{Anchor, Assembly, Body, Damper, Joint, Spring};
+use crate::mechanics::multibody::{Anchor, Assembly, Body, BushingGeometry, Damper, Joint, Spring};
 use crate::mechanics::MechanicsError;
 use crate::numerics::modal::ModalError;
 use nalgebra::Vector2;
@@ -218,11 +218,11 @@ impl Default for StandingHumanParameters {
 }
 
 fn vertical_spring(name: &str, a: Anchor, pa: Vector2<f64>, b: Anchor, pb: Vector2<f64>, k: f64) -> Spring {
-    Spring { name: name.into(), a, point_a_m: pa, b, point_b_m: pb, axis: Vector2::new(0.0, 1.0), axial_n_per_m: k, perpendicular_n_per_m: 0.0, torsional_nm_per_rad: 0.0 }
+    Spring { geometry: BushingGeometry::vertical(name, a, pa, b, pb), axial_n_per_m: k, perpendicular_n_per_m: 0.0, torsional_nm_per_rad: 0.0 }
 }
 
 fn vertical_damper(name: &str, a: Anchor, pa: Vector2<f64>, b: Anchor, pb: Vector2<f64>, c: f64) -> Damper {
-    Damper { name: name.into(), a, point_a_m: pa, b, point_b_m: pb, axis: Vector2::new(0.0, 1.0), axial_n_s_per_m: c, perpendicular_n_s_per_m: 0.0, torsional_nm_s_per_rad: 0.0 }
+    Damper { geometry: BushingGeometry::vertical(name, a, pa, b, pb), axial_n_s_per_m: c, perpendicular_n_s_per_m: 0.0, torsional_nm_s_per_rad: 0.0 }
 }
 
 /// The chain on the multibody assembly: six point masses kept vertical by sliders on the

@@ -27,7 +27,7 @@
 //! The backrest (M2) acts fore-aft and is left out with the x direction.
 
 
-use crate::mechanics::multibody::{Anchor, Assembly, Body, Damper, Joint, Spring, GRAVITY_M_PER_S2};
+use crate::mechanics::multibody::{Anchor, Assembly, Body, BushingGeometry, Damper, Joint, Spring, GRAVITY_M_PER_S2};
 use crate::mechanics::support_driven::SupportDrivenModel;
 use crate::mechanics::MechanicsError;
 use crate::numerics::state_space::{Signal, StateSpace};
@@ -197,11 +197,11 @@ pub fn seated_mass_kg() -> f64 {
 }
 
 fn vertical_spring(name: String, a: Anchor, pa: Vector2<f64>, b: Anchor, pb: Vector2<f64>, k: f64) -> Spring {
-    Spring { name, a, point_a_m: pa, b, point_b_m: pb, axis: Vector2::new(0.0, 1.0), axial_n_per_m: k, perpendicular_n_per_m: 0.0, torsional_nm_per_rad: 0.0 }
+    Spring { geometry: BushingGeometry::vertical(name, a, pa, b, pb), axial_n_per_m: k, perpendicular_n_per_m: 0.0, torsional_nm_per_rad: 0.0 }
 }
 
 fn vertical_damper(name: String, a: Anchor, pa: Vector2<f64>, b: Anchor, pb: Vector2<f64>, c: f64) -> Damper {
-    Damper { name, a, point_a_m: pa, b, point_b_m: pb, axis: Vector2::new(0.0, 1.0), axial_n_s_per_m: c, perpendicular_n_s_per_m: 0.0, torsional_nm_s_per_rad: 0.0 }
+    Damper { geometry: BushingGeometry::vertical(name, a, pa, b, pb), axial_n_s_per_m: c, perpendicular_n_s_per_m: 0.0, torsional_nm_s_per_rad: 0.0 }
 }
 
 /// Indices in the assembly of the elements whose forces are outputs.
@@ -320,9 +320,9 @@ mod tests {
     fn layout_names_the_cushion_elements() {
         let (a, layout) = build(&SuspendedDriverParameters::default());
         let p = SuspendedDriverParameters::default();
-        assert_eq!(a.springs[layout.cushion_spring].name, "cushion");
+        assert_eq!(a.springs[layout.cushion_spring].geometry.name, "cushion");
         assert_eq!(a.springs[layout.cushion_spring].axial_n_per_m, p.cushion_stiffness_n_per_m);
-        assert_eq!(a.dampers[layout.cushion_damper].name, "cushion");
+        assert_eq!(a.dampers[layout.cushion_damper].geometry.name, "cushion");
         assert_eq!(a.dampers[layout.cushion_damper].axial_n_s_per_m, p.cushion_damping_n_s_per_m);
     }
 
