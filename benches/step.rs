@@ -129,7 +129,7 @@ fn bench(c: &mut Criterion) {
     bench_do_step(c, "fmi/doStep_1ms_tissue_law", instance(Some(150.0)), &mut k, |k| 2.0 * ((k % 23) as f64 - 11.0) / 11.0);
 
     let model = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap();
-    let ss = model.state_space.clone();
+    let ss = model.linear.state_space.clone();
     let mut simulator = Simulator::new(ss.clone()).unwrap();
     let mut out = [0.0; 14];
     let mut j = 0u64;

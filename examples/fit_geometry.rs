@@ -68,11 +68,11 @@ fn cost(x: &[f64], verbose: bool) -> f64 {
     for (t, f) in TABLE3_FREQUENCIES_HZ.iter().enumerate() {
         match m.diagnostics.table3_match[t] {
             Some(i) => {
-                let e = (m.modes[i].frequency_hz / f).ln();
+                let e = (m.linear.modes[i].frequency_hz / f).ln();
                 // Least squares, plus a steep hinge beyond ±5 % so that no mode is left far off.
                 c += e * e + 10.0 * (e.abs() - 0.05).max(0.0).powi(2);
                 if verbose {
-                    println!("mode {}: {:.3} Hz vs {f} ({:+.1} %) {}", t + 1, m.modes[i].frequency_hz, (m.modes[i].frequency_hz / f - 1.0) * 100.0, m.modes[i].description);
+                    println!("mode {}: {:.3} Hz vs {f} ({:+.1} %) {}", t + 1, m.linear.modes[i].frequency_hz, (m.linear.modes[i].frequency_hz / f - 1.0) * 100.0, m.linear.modes[i].description);
                 }
             }
             None => c += 1.0,

@@ -11,7 +11,7 @@ fn main() {
         (v[0], v[1], v[2])
     }).collect();
     let m = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap();
-    let ss = &m.state_space;
+    let ss = &m.linear.state_space;
     let (o, i) = (ss.output_index("L5S1_Fc").unwrap(), ss.input_index("seat_az").unwrap());
     let h0 = ss.frequency_response(0.01).unwrap()[(o, i)];
     let (mut num, mut den) = (0.0, 0.0);

@@ -9,12 +9,12 @@ fn main() {
     }
     let p = SeatedHumanParameters { body_height_m: 1.76, body_mass_kg: 82.0, posture: Posture::Standard, ..Default::default() };
     let m = SeatedHuman::new(&p).unwrap();
-    for mode in m.modes.iter().take(14) {
+    for mode in m.linear.modes.iter().take(14) {
         println!("{:2} {:8.3} Hz  ζ={:.2}  {}", mode.index, mode.frequency_hz, mode.damping_ratio, mode.description);
     }
     for (t, f) in TABLE3_FREQUENCIES_HZ.iter().enumerate() {
         match m.diagnostics.table3_match[t] {
-            Some(i) => println!("T3 mode {}: {:.3} Hz vs {:.3} ({:+.1} %)", t + 1, m.modes[i].frequency_hz, f, (m.modes[i].frequency_hz / f - 1.0) * 100.0),
+            Some(i) => println!("T3 mode {}: {:.3} Hz vs {:.3} ({:+.1} %)", t + 1, m.linear.modes[i].frequency_hz, f, (m.linear.modes[i].frequency_hz / f - 1.0) * 100.0),
             None => println!("T3 mode {}: no match", t + 1),
         }
     }
@@ -22,7 +22,7 @@ fn main() {
     for n in ["L5S1_Fc", "L5S1_Fs", "L4L5_Fc", "L3L4_Fc", "seat_Fz", "feet_Fz", "seat_Fx", "feet_Fx"] {
         println!("{n} = {:.1}", m.static_output(n).unwrap());
     }
-    println!("total mass {:.2}, weight {:.1}", m.total_mass_kg, m.total_mass_kg * 9.80665);
+    println!("total mass {:.2}, weight {:.1}", m.linear.total_mass_kg, m.linear.total_mass_kg * 9.80665);
     use seated_human::models::seated_human::verification::{segment_response, TABLE5};
     for row in TABLE5 {
         let r = segment_response(row.case, &SeatedHumanParameters::default(), &Default::default());

@@ -8,7 +8,7 @@ fn peak(m: &SeatedHuman) -> (f64, f64) {
     let mut best = (0.0, 0.0);
     let mut f = 1.0;
     while f < 15.0 {
-        let h = m.state_space.frequency_response(f).unwrap();
+        let h = m.linear.state_space.frequency_response(f).unwrap();
         let z = h[(row, 1)].norm() * 2.0 * std::f64::consts::PI * f;
         if z > best.1 {
             best = (f, z);

@@ -11,7 +11,7 @@ fn output(name: &str) -> usize {
 }
 
 fn frf(m: &SeatedHuman, f_hz: f64, out: &str) -> Complex<f64> {
-    m.state_space.frequency_response(f_hz).unwrap()[(output(out), 1)]
+    m.linear.state_space.frequency_response(f_hz).unwrap()[(output(out), 1)]
 }
 
 /// A body held almost only by the support contact: the pelvis–seat tissue is made 10⁴ times
@@ -33,7 +33,7 @@ fn support_contact_damping_is_not_in_the_seat_pan_force() {
         assert!(pan.norm() < 0.01 * total.norm(), "{f} Hz: pan {pan}, total {total}");
     }
     // Static: the pan carries nothing beyond the soft tissue's share; seat + feet = weight.
-    let w = m.total_mass_kg * GRAVITY_M_PER_S2;
+    let w = m.linear.total_mass_kg * GRAVITY_M_PER_S2;
     let seat = m.static_output("seat_Fz").unwrap();
     let feet = m.static_output("feet_Fz").unwrap();
     assert!(((seat + feet) - w).abs() < 1e-3 * w, "{seat} + {feet} vs {w}");
@@ -49,8 +49,8 @@ fn support_forces_balance_with_the_contact() {
         p.extensions.support_contact_n_per_m = k;
         let m = SeatedHuman::new(&p).unwrap();
         let total = frf(&m, 0.05, "seat_Fz") + frf(&m, 0.05, "feet_Fz");
-        assert!((total.re - m.total_mass_kg).abs() < 2e-3 * m.total_mass_kg && total.im.abs() < 0.02 * m.total_mass_kg, "k {k}: {total}");
-        let w = m.total_mass_kg * GRAVITY_M_PER_S2;
+        assert!((total.re - m.linear.total_mass_kg).abs() < 2e-3 * m.linear.total_mass_kg && total.im.abs() < 0.02 * m.linear.total_mass_kg, "k {k}: {total}");
+        let w = m.linear.total_mass_kg * GRAVITY_M_PER_S2;
         let sum = m.static_output("seat_Fz").unwrap() + m.static_output("feet_Fz").unwrap();
         assert!((sum - w).abs() < 1e-6 * w, "k {k}: {sum} vs {w}");
     }
@@ -66,14 +66,14 @@ fn with_cushion(kc: f64, cc: f64) -> SeatedHumanParameters {
 /// Cushion off (stiffness 0) is the rigid-seat model, bit for bit, whatever the damping.
 #[test]
 fn cushion_off_is_the_rigid_seat_model() {
-    let rigid = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap().state_space;
-    let off = SeatedHuman::new(&with_cushion(0.0, 600.0)).unwrap().state_space;
+    let rigid = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap().linear.state_space;
+    let off = SeatedHuman::new(&with_cushion(0.0, 600.0)).unwrap().linear.state_space;
     assert_eq!(rigid.a, off.a);
     assert_eq!(rigid.b, off.b);
     assert_eq!(rigid.c, off.c);
     assert_eq!(rigid.d, off.d);
     assert_eq!(rigid.output_offset, off.output_offset);
-    let on = SeatedHuman::new(&with_cushion(1.2e5, 600.0)).unwrap().state_space;
+    let on = SeatedHuman::new(&with_cushion(1.2e5, 600.0)).unwrap().linear.state_space;
     assert_eq!(on.a.nrows(), rigid.a.nrows() + 1);
     // A cushion needs its damper (the top's deflection is a first-order state).
     assert!(SeatedHuman::new(&with_cushion(1.2e5, 0.0)).is_err());
@@ -109,8 +109,8 @@ fn cushion_frf_is_the_series_connection() {
     for f in [0.8, 1.7, 3.3, 5.1, 6.9, 9.3, 13.1, 17.7] {
         let w = 2.0 * std::f64::consts::PI * f;
         let kw = Complex::new(kc, w * cc) / (w * w);
-        let h = split.state_space.frequency_response(f).unwrap();
-        let e = element.state_space.frequency_response(f).unwrap();
+        let h = split.linear.state_space.frequency_response(f).unwrap();
+        let e = element.linear.state_space.frequency_response(f).unwrap();
         let fz = output("seat_Fz");
         let rho = -(kw + h[(fz, 3)]) / (h[(fz, 1)] - kw);
         for name in ["seat_Fz", "feet_Fz", "head_az", "L5S1_Fc", "pelvis_az"] {
@@ -131,7 +131,7 @@ fn fast_frf_handles_the_coupled_cushion_state() {
         p.feet_on_seat = feet_on_seat;
         p.extensions.cushion_mass_kg = top_mass_kg;
         let m = SeatedHuman::new(&p).unwrap();
-        let ss = &m.state_space;
+        let ss = &m.linear.state_space;
         let outs: Vec<usize> = (0..OUTPUTS.len()).collect();
         let freqs = [0.5, 2.0, 4.5, 9.0, 20.0];
         let fast = seated_human::calibration::model::fast_frf(&m, &outs, &[1, 3], &freqs).unwrap();
@@ -161,7 +161,7 @@ fn assert_time_response_matches_frf(p: &SeatedHumanParameters) {
     let m = SeatedHuman::new(p).unwrap();
     for f in [2.0, 4.5, 9.0] {
         let w = 2.0 * std::f64::consts::PI * f;
-        let mut sim = Simulator::new(m.state_space.clone()).unwrap();
+        let mut sim = Simulator::new(m.linear.state_space.clone()).unwrap();
         let h = 1e-3;
         let (t_settle, t_end) = (12.0, 16.0);
         let n = (t_end / h) as usize;
@@ -183,7 +183,7 @@ fn assert_time_response_matches_frf(p: &SeatedHumanParameters) {
             let u2 = [0.0, -w * w * (w * t).sin(), 0.0, 0.0];
             sim.step(&u0, &u1, &u2, h).unwrap();
         }
-        let frf = m.state_space.frequency_response(f).unwrap();
+        let frf = m.linear.state_space.frequency_response(f).unwrap();
         for name in ["seat_Fz", "feet_Fz", "head_az", "L5S1_Fc"] {
             let o = output(name);
             // y = Re(H e^{jωt}) = Re H sin… for a sine input: y = |H| sin(ωt + φ) = H.re sin + H.im cos.
@@ -219,9 +219,9 @@ fn fast_frf_from_the_hessenberg_sweep_equals_the_state_space_frf() {
             with_top_mass.extensions.cushion_mass_kg = 3.0;
             for p in [SeatedHumanParameters { posture, feet_on_seat, ..Default::default() }, p, with_top_mass] {
                 let m = SeatedHuman::new(&p).unwrap();
-                let inputs: Vec<usize> = (0..m.state_space.input_count()).collect();
+                let inputs: Vec<usize> = (0..m.linear.state_space.input_count()).collect();
                 let fast = fast_frf(&m, &outs, &inputs, &freqs).unwrap();
-                let full: Vec<_> = freqs.iter().map(|&f| m.state_space.frequency_response(f).unwrap()).collect();
+                let full: Vec<_> = freqs.iter().map(|&f| m.linear.state_space.frequency_response(f).unwrap()).collect();
                 for o in outs.iter().copied() {
                     let scale = full.iter().flat_map(|h| inputs.iter().map(move |&i| h[(o, i)].norm())).fold(1e-12, f64::max);
                     for ((f, h), reference) in freqs.iter().zip(&fast).zip(&full) {
@@ -266,8 +266,8 @@ fn cushion_mass_frf_is_the_series_connection_with_the_top_mass() {
     for f in [0.8, 1.7, 3.3, 5.1, 6.9, 9.3, 13.1, 17.7, 31.0, 55.0] {
         let w = 2.0 * std::f64::consts::PI * f;
         let kw = Complex::new(kc, w * cc) / (w * w);
-        let h = split.state_space.frequency_response(f).unwrap();
-        let e = element.state_space.frequency_response(f).unwrap();
+        let h = split.linear.state_space.frequency_response(f).unwrap();
+        let e = element.linear.state_space.frequency_response(f).unwrap();
         let top = -(kw + h[(fz, 3)]) / (h[(fz, 1)] - kw + mc);
         let plate = kw * (top - 1.0);
         for name in ["seat_Fz", "feet_Fz", "head_az", "L5S1_Fc", "pelvis_az"] {
@@ -307,25 +307,25 @@ fn cushion_mass_leaves_the_body_statics_unchanged() {
             assert_eq!(a, b, "{name}");
         }
     }
-    assert_eq!(massless.total_mass_kg, with_mass.total_mass_kg);
+    assert_eq!(massless.linear.total_mass_kg, with_mass.linear.total_mass_kg);
 }
 
 /// Top mass 0 is the massless cushion, bit for bit; a small mass converges to it; a mass
 /// adds one state. Bad values are refused naming `cushion_mass`.
 #[test]
 fn cushion_mass_zero_is_the_massless_cushion() {
-    let massless = SeatedHuman::new(&with_cushion(1.2e5, 600.0)).unwrap().state_space;
-    let zero = SeatedHuman::new(&with_cushion_mass(1.2e5, 600.0, 0.0)).unwrap().state_space;
+    let massless = SeatedHuman::new(&with_cushion(1.2e5, 600.0)).unwrap().linear.state_space;
+    let zero = SeatedHuman::new(&with_cushion_mass(1.2e5, 600.0, 0.0)).unwrap().linear.state_space;
     assert_eq!(massless.a, zero.a);
     assert_eq!(massless.b, zero.b);
     assert_eq!(massless.c, zero.c);
     assert_eq!(massless.d, zero.d);
     assert_eq!(massless.output_offset, zero.output_offset);
-    let heavy = SeatedHuman::new(&with_cushion_mass(1.2e5, 600.0, 3.0)).unwrap().state_space;
+    let heavy = SeatedHuman::new(&with_cushion_mass(1.2e5, 600.0, 3.0)).unwrap().linear.state_space;
     assert_eq!(heavy.a.nrows(), massless.a.nrows() + 1);
     assert_eq!(heavy.states.last().unwrap().name, "cushion_vz");
     // A tiny top (1 g: its own mode at c_c/m_c = 6·10⁵ rad/s) is the massless cushion within 1e-4.
-    let light = SeatedHuman::new(&with_cushion_mass(1.2e5, 600.0, 1e-3)).unwrap().state_space;
+    let light = SeatedHuman::new(&with_cushion_mass(1.2e5, 600.0, 1e-3)).unwrap().linear.state_space;
     for f in [1.0, 4.5, 12.0] {
         let (a, b) = (light.frequency_response(f).unwrap(), massless.frequency_response(f).unwrap());
         for name in ["seat_Fz", "feet_Fz", "L5S1_Fc"] {
@@ -353,7 +353,7 @@ fn cushion_mass_limits() {
     let stiff = SeatedHuman::new(&with_cushion_mass(1.0e9, 1.0e4, mc)).unwrap();
     let mut worst = 0.0f64;
     for f in [1.0, 2.0, 4.5, 9.0, 15.0] {
-        let (r, s) = (rigid.state_space.frequency_response(f).unwrap(), stiff.state_space.frequency_response(f).unwrap());
+        let (r, s) = (rigid.linear.state_space.frequency_response(f).unwrap(), stiff.linear.state_space.frequency_response(f).unwrap());
         for name in ["seat_Fz", "feet_Fz", "head_az", "L5S1_Fc", "pelvis_az"] {
             let o = output(name);
             let expected = if name == "seat_Fz" { r[(o, 1)] + mc } else { r[(o, 1)] };
@@ -365,7 +365,7 @@ fn cushion_mass_limits() {
     eprintln!("stiff cushion with top mass vs rigid seat + m_c: largest relative deviation {worst:.2e}");
     let soft = SeatedHuman::new(&with_cushion_mass(1.2e5, 600.0, mc)).unwrap();
     let total = frf(&soft, 0.02, "seat_Fz") + frf(&soft, 0.02, "feet_Fz");
-    let expected = soft.total_mass_kg + mc;
+    let expected = soft.linear.total_mass_kg + mc;
     assert!((total.re - expected).abs() < 2e-3 * expected && total.im.abs() < 0.02 * expected, "{total} vs {expected}");
     let sum = soft.static_output("seat_Fz").unwrap() + soft.static_output("feet_Fz").unwrap();
     assert!((sum - expected * GRAVITY_M_PER_S2).abs() < 1e-6 * sum, "{sum} vs {}", expected * GRAVITY_M_PER_S2);

@@ -5,7 +5,7 @@ use clap::Parser;
 use nalgebra::{DMatrix, DVector};
 use seated_human::cli::csv_input::parse_input_table;
 use seated_human::cli::{run, simulate, Cli, CliError, LinearModel};
-use seated_human::models::seated_human::{Mode, SeatedHumanParameters, INPUTS, OUTPUTS};
+use seated_human::models::seated_human::{LinearSubject, Mode, SeatedHumanParameters, INPUTS, OUTPUTS};
 use seated_human::numerics::modal::{modal_damping_matrix, undamped_modes};
 use seated_human::numerics::state_space::{Signal, StateSpace};
 use std::f64::consts::PI;
@@ -70,17 +70,17 @@ fn two_mass_model(parameters: &SeatedHumanParameters) -> Result<LinearModel, Cli
             kinetic_energy_shares: vec![],
         })
         .collect();
-    Ok(LinearModel {
+    let linear = LinearSubject {
         parameters: parameters.clone(),
         total_mass_kg: m1 + m2,
         coordinate_names: vec!["pelvis_z".into(), "torso_z".into()],
-        feedback: None,
         mass,
         stiffness,
         damping,
         modes,
         state_space,
-    })
+    };
+    Ok(LinearModel { linear, feedback: None })
 }
 
 fn run_args(args: &[&str]) -> Result<String, CliError> {
@@ -155,13 +155,13 @@ fn simulate_reproduces_the_frequency_response_of_a_sine() {
         text += &format!("{t},{}\n", (2.0 * PI * f * t).sin());
     }
     let table = parse_input_table("sine.csv", &text).unwrap();
-    let result = simulate(&model.state_space, None, &table).unwrap();
-    let h = model.state_space.frequency_response(f).unwrap();
-    let out = model.state_space.output_index("L5S1_Fc").unwrap();
-    let inp = model.state_space.input_index("seat_az").unwrap();
+    let result = simulate(&model.linear.state_space, None, &table).unwrap();
+    let h = model.linear.state_space.frequency_response(f).unwrap();
+    let out = model.linear.state_space.output_index("L5S1_Fc").unwrap();
+    let inp = model.linear.state_space.input_index("seat_az").unwrap();
     let expected = h[(out, inp)];
     let y = result.column("L5S1_Fc").unwrap();
-    let static_part = model.state_space.output_offset[out];
+    let static_part = model.linear.state_space.output_offset[out];
     // Fit amplitude and phase over the last 3 s (whole periods).
     let (mut s, mut c) = (0.0, 0.0);
     let start = n - 1 - 3000;

@@ -159,13 +159,13 @@ fn declared_output_dependencies_match_the_feedthrough_of_the_model() {
         let declared = DESCRIPTION.outputs.iter().find(|o| o.output == out_vr).expect("output in ModelStructure");
         for dep in declared.depends_on.expect("dependencies declared for every output") {
             let col = input_vrs.iter().position(|v| v == dep).expect("outputs depend on inputs only");
-            let used = models.iter().any(|m| m.state_space.d[(row, col)].abs() > 1e-9 * m.state_space.d.row(row).amax().max(1.0));
+            let used = models.iter().any(|m| m.linear.state_space.d[(row, col)].abs() > 1e-9 * m.linear.state_space.d.row(row).amax().max(1.0));
             assert!(used, "{} declares a dependency on {} that the model does not have", OUTPUTS[row], INPUTS[col]);
         }
     }
     for feet_on_seat in [true, false] {
         let m = SeatedHuman::new(&SeatedHumanParameters { feet_on_seat, ..Default::default() }).unwrap();
-        let d = &m.state_space.d;
+        let d = &m.linear.state_space.d;
         for (row, &out_vr) in OUT.iter().enumerate() {
             let declared = DESCRIPTION.outputs.iter().find(|o| o.output == out_vr).expect("output in ModelStructure");
             let deps: Vec<ValueReference> = declared.depends_on.map(|d| d.to_vec()).unwrap_or_else(|| input_vrs.to_vec());
@@ -214,7 +214,7 @@ fn a_parameter_file_in_the_resources_replaces_the_parameters() {
     let expected = SeatedHuman::new(&expected_parameters).unwrap();
     assert!((get(c, vr::TOTAL_MASS) - 90.0).abs() < 1e-9);
     let i = expected.diagnostics.table3_match[2].unwrap();
-    assert_eq!(get(c, vr::MODE3_F), expected.modes[i].frequency_hz);
+    assert_eq!(get(c, vr::MODE3_F), expected.linear.modes[i].frequency_hz);
     // With a parameter file, single tunable parameters are refused, not silently ignored.
     let k = 70_000.0;
     assert_eq!(fmi2SetReal(c, &vr::PELVIS_SEAT_AXIAL_STIFFNESS.get(), 1, &k), fmi2Status::fmi2Error);
@@ -249,8 +249,8 @@ fn the_seat_cushion_parameters_reach_the_model() {
     p.extensions.cushion_damping_ns_per_m = cc;
     let cushion = SeatedHuman::new(&p).unwrap();
     let rigid = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap();
-    let mut with = Simulator::new(cushion.state_space.clone()).unwrap();
-    let mut without = Simulator::new(rigid.state_space.clone()).unwrap();
+    let mut with = Simulator::new(cushion.linear.state_space.clone()).unwrap();
+    let mut without = Simulator::new(rigid.linear.state_space.clone()).unwrap();
     let h = 1e-3;
     let mut a = 0.0;
     let (mut max_difference, mut max_rigid) = (0.0f64, 0.0f64);
@@ -295,8 +295,8 @@ fn the_seat_cushion_mass_reaches_the_model() {
     let start = outputs(c);
     assert_eq!(start[fz], with_mass.static_output("seat_Fz").unwrap());
     assert!((start[fz] - massless.static_output("seat_Fz").unwrap() - mc * GRAVITY_M_PER_S2).abs() < 1e-9 * start[fz]);
-    let mut with = Simulator::new(with_mass.state_space.clone()).unwrap();
-    let mut without = Simulator::new(massless.state_space.clone()).unwrap();
+    let mut with = Simulator::new(with_mass.linear.state_space.clone()).unwrap();
+    let mut without = Simulator::new(massless.linear.state_space.clone()).unwrap();
     let h = 1e-3;
     let mut u = [0.0; 4];
     let (mut max_difference, mut max_massless) = (0.0f64, 0.0f64);
@@ -353,10 +353,10 @@ fn the_pelvis_tissue_parameter_reaches_the_model() {
     let linear = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap();
     let start = outputs(c);
     for o in 0..OUTPUTS.len() {
-        assert_eq!(start[o], linear.state_space.output_offset[o], "{}: statics unchanged", OUTPUTS[o]);
+        assert_eq!(start[o], linear.linear.state_space.output_offset[o], "{}: statics unchanged", OUTPUTS[o]);
     }
-    let mut with = FeedbackSimulator::new(soft.state_space.clone(), soft.pelvis_tissue.feedback(PELVIS_TISSUE_SUBSTEP_S)).unwrap();
-    let mut without = FeedbackSimulator::new(linear.state_space.clone(), None).unwrap();
+    let mut with = FeedbackSimulator::new(soft.linear.state_space.clone(), soft.pelvis_tissue.feedback(PELVIS_TISSUE_SUBSTEP_S)).unwrap();
+    let mut without = FeedbackSimulator::new(linear.linear.state_space.clone(), None).unwrap();
     let h = 5e-3; // five 1 ms sub-steps per communication step
     let fz = OUTPUTS.iter().position(|n| *n == "seat_Fz").unwrap();
     let (mut max_difference, mut max_linear) = (0.0f64, 0.0f64);
@@ -373,7 +373,7 @@ fn the_pelvis_tissue_parameter_reaches_the_model() {
         with.output_into(&u, &mut y).unwrap();
         without.output_into(&u, &mut y_lin).unwrap();
         max_difference = max_difference.max((y[fz] - y_lin[fz]).abs());
-        max_linear = max_linear.max((y_lin[fz] - linear.state_space.output_offset[fz]).abs());
+        max_linear = max_linear.max((y_lin[fz] - linear.linear.state_space.output_offset[fz]).abs());
     }
     let fmu = outputs(c);
     for o in 0..OUTPUTS.len() {

@@ -187,11 +187,11 @@ fn energy_balance_of_the_passive_body_closes() {
     let ride_s = if cfg!(debug_assertions) { 20.0 } else { 360.0 };
     let rest_s = 30.0;
     let model = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap();
-    let ss = &model.state_space;
-    let n = model.mass.nrows();
+    let ss = &model.linear.state_space;
+    let n = model.linear.mass.nrows();
     let nu = ss.b.ncols();
     assert_eq!(ss.a.nrows(), 2 * n, "feet on the seat: the state is [y; ẏ]");
-    let (mass, stiffness, damping) = (&model.mass, &model.stiffness, &model.damping);
+    let (mass, stiffness, damping) = (&model.linear.mass, &model.linear.stiffness, &model.linear.damping);
     // The state space is the mechanical model: A = [[0, I], [−M⁻¹K, −M⁻¹C]].
     let a_y = ss.a.view((n, 0), (n, n)).into_owned();
     let a_v = ss.a.view((n, n), (n, n)).into_owned();

@@ -52,7 +52,7 @@ fn small_amplitude_is_the_linear_model_and_statics_are_unchanged() {
     let soft = model(400.0);
     assert!(linear.pelvis_tissue.feedback(1e-3).is_none(), "β = 0 is the linear model, stepped exactly");
     for (i, name) in OUTPUTS.iter().enumerate() {
-        assert_eq!(linear.state_space.output_offset[i], soft.state_space.output_offset[i], "{name}: statics unchanged");
+        assert_eq!(linear.linear.state_space.output_offset[i], soft.linear.state_space.output_offset[i], "{name}: statics unchanged");
     }
     // At rest the law carries no force: the state stays exactly at the static equilibrium.
     let y = soft.vertical_seat_response(&vec![0.0; 512], FS, &[seat_fz()], 1e-3).unwrap();
@@ -137,7 +137,7 @@ fn time_domain_prediction_is_independent_of_the_sampling_rate() {
     let norm = |v: &[(Complex<f64>, Complex<f64>)]| v.iter().map(|(m, _)| m.norm_sqr()).sum::<f64>().sqrt();
     let difference: Vec<_> = a.iter().zip(&b).map(|(p, q)| (p.0 - q.0, p.1 - q.1)).collect();
     let relative = norm(&difference) / norm(&a);
-    let apparent_mass = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap().total_mass_kg;
+    let apparent_mass = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap().linear.total_mass_kg;
     eprintln!("apparent-mass change by the law: {:.2} kg rms over the bands (body {apparent_mass:.1} kg); 128 Hz vs 1024 Hz simulation differ by {relative:.2e} of it", norm(&a) / (a.len() as f64).sqrt());
     assert!(norm(&a) / (a.len() as f64).sqrt() > 1.0, "the law changes the apparent mass noticeably at 1.5 m/s²");
     assert!(relative < 0.03, "{relative}");

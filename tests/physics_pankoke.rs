@@ -18,7 +18,7 @@ fn output(name: &str) -> usize {
 /// Apparent mass (seat + feet vertical force per vertical seat acceleration, feet on the
 /// seat) at a frequency, complex.
 fn apparent_mass(model: &SeatedHuman, f_hz: f64) -> nalgebra::Complex<f64> {
-    let h = model.state_space.frequency_response(f_hz).expect("regular at this frequency");
+    let h = model.linear.state_space.frequency_response(f_hz).expect("regular at this frequency");
     h[(output("seat_Fz"), 1)] + h[(output("feet_Fz"), 1)]
 }
 
@@ -40,11 +40,11 @@ fn static_support_forces_carry_the_body_weight() {
     for posture in Posture::ALL {
         let m = subject(82.0, 1.76, posture);
         let total = m.static_output("seat_Fz").unwrap() + m.static_output("feet_Fz").unwrap();
-        let weight = m.total_mass_kg * GRAVITY_M_PER_S2;
+        let weight = m.linear.total_mass_kg * GRAVITY_M_PER_S2;
         assert!((total / weight - 1.0).abs() < 1e-3, "{posture:?}: {total} N vs weight {weight} N");
         let fx = m.static_output("seat_Fx").unwrap() + m.static_output("feet_Fx").unwrap();
         assert!(fx.abs() < 1e-6 * weight, "horizontal support forces balance: {fx}");
-        assert!((m.total_mass_kg - 82.0).abs() < 1e-9, "scaled masses add up to the body mass");
+        assert!((m.linear.total_mass_kg - 82.0).abs() < 1e-9, "scaled masses add up to the body mass");
     }
 }
 
@@ -76,19 +76,19 @@ fn modes_match_table3_by_character_within_ten_percent() {
     for (t, f_ref) in TABLE3_FREQUENCIES_HZ.iter().enumerate() {
         let i = m.diagnostics.table3_match[t].unwrap_or_else(|| panic!("no mode of the character of Table 3 mode {}", t + 1));
         assert_eq!(m.diagnostics.characters[i], TABLE3_CHARACTERS[t].0);
-        let err = m.modes[i].frequency_hz / f_ref - 1.0;
+        let err = m.linear.modes[i].frequency_hz / f_ref - 1.0;
         worst = worst.max(err.abs());
-        report += &format!("mode {}: {:.3} Hz vs {f_ref} Hz ({:+.1} %) {}\n", t + 1, m.modes[i].frequency_hz, err * 100.0, m.modes[i].description);
+        report += &format!("mode {}: {:.3} Hz vs {f_ref} Hz ({:+.1} %) {}\n", t + 1, m.linear.modes[i].frequency_hz, err * 100.0, m.linear.modes[i].description);
     }
     println!("{report}");
     assert!(worst <= 0.10, "worst Table 3 error {:.1} %\n{report}", worst * 100.0);
     // The matched modes carry the Table 3 damping ratios.
     for t in 0..8 {
         let i = m.diagnostics.table3_match[t].unwrap();
-        assert_eq!(m.modes[i].damping_ratio, SeatedHumanParameters::default().damping.table3[t]);
+        assert_eq!(m.linear.modes[i].damping_ratio, SeatedHumanParameters::default().damping.table3[t]);
     }
     // Character checks on where the kinetic energy sits.
-    let share = |i: usize, names: &[&str]| m.modes[i].kinetic_energy_shares.iter().filter(|(n, _)| names.contains(&n.as_str())).map(|(_, s)| s).sum::<f64>();
+    let share = |i: usize, names: &[&str]| m.linear.modes[i].kinetic_energy_shares.iter().filter(|(n, _)| names.contains(&n.as_str())).map(|(_, s)| s).sum::<f64>();
     let shoulder = m.diagnostics.table3_match[4].unwrap();
     assert!(share(shoulder, &["upper_arm", "forearm"]) > 0.45);
     for t in [5, 6] {
@@ -105,7 +105,7 @@ fn apparent_mass_tends_to_the_total_mass_at_low_frequency() {
     for posture in Posture::ALL {
         let m = subject(82.0, 1.76, posture);
         let am = apparent_mass(&m, 0.1).norm();
-        assert!((am / m.total_mass_kg - 1.0).abs() < 0.01, "{posture:?}: |M(0.1 Hz)| = {am} kg vs {} kg", m.total_mass_kg);
+        assert!((am / m.linear.total_mass_kg - 1.0).abs() < 0.01, "{posture:?}: |M(0.1 Hz)| = {am} kg vs {} kg", m.linear.total_mass_kg);
     }
 }
 
@@ -136,7 +136,7 @@ fn heavier_subject_has_lower_and_higher_apparent_mass_peak() {
 /// impedance the paper compares with measurements (force plate under the buttocks).
 fn impedance_peak(m: &SeatedHuman) -> (f64, f64) {
     peak(m, |m, f| {
-        let h = m.state_space.frequency_response(f).expect("regular");
+        let h = m.linear.state_space.frequency_response(f).expect("regular");
         h[(output("seat_Fz"), 1)].norm() * 2.0 * std::f64::consts::PI * f
     })
 }

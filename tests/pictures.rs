@@ -102,7 +102,7 @@ fn mode_shapes_carry_the_model_frequencies_and_table3_characters() {
     let figures = pictures::seated_human_mode_figures(&p).unwrap();
     let bodies = models::seated_human(&p).unwrap().assembly.bodies.len();
     assert_eq!(figures.len(), pictures::SEATED_HUMAN_MODES);
-    for (f, mode) in figures.iter().zip(&model.modes) {
+    for (f, mode) in figures.iter().zip(&model.linear.modes) {
         let heading = format!("SeatedHuman mode {}: {:.3} Hz, damping ratio {:.3}", mode.index, mode.frequency_hz, mode.damping_ratio);
         assert!(f.svg.contains(&heading), "{heading}");
         assert!(f.svg.contains(&mode.description.replace('&', "&amp;")), "{}", mode.description);

@@ -637,7 +637,7 @@ pub fn fast_frf(model: &SeatedHuman, outputs: &[usize], inputs: &[usize], freque
     if frequencies_hz.len() < SWEEP_FROM_FREQUENCIES {
         return second_order_frf(model, outputs, inputs, frequencies_hz);
     }
-    FrequencySweep::new(&model.state_space, outputs, inputs).ok()?.responses(frequencies_hz).ok()
+    FrequencySweep::new(&model.linear.state_space, outputs, inputs).ok()?.responses(frequencies_hz).ok()
 }
 
 /// From how many frequencies on [`fast_frf`] reduces the state matrix once instead of
@@ -652,8 +652,8 @@ pub const SWEEP_FROM_FREQUENCIES: usize = 48;
 /// (−ω² I − A₂₁ − jω A₂₂ − A₂ₑ Z_y) y = (B₂ + A₂ₑ Z_u) u. Equal to
 /// `StateSpace::frequency_response`, at a fraction of the cost for a few frequencies.
 pub fn second_order_frf(model: &SeatedHuman, outputs: &[usize], inputs: &[usize], frequencies_hz: &[f64]) -> Option<Vec<DMatrix<C64>>> {
-    let ss = &model.state_space;
-    let n = model.mass.nrows();
+    let ss = &model.linear.state_space;
+    let n = model.linear.mass.nrows();
     let nx = ss.a.nrows();
     let ne = nx - 2 * n;
     let k = inputs.len();
@@ -738,7 +738,7 @@ pub fn second_order_frf(model: &SeatedHuman, outputs: &[usize], inputs: &[usize]
 /// Predictions on the record's frequencies (see [`Prediction`]).
 fn predict_core(p: &SeatedHumanParameters, freqs: &[f64]) -> Option<Vec<Prediction>> {
     let model = SeatedHuman::new(p).ok()?;
-    let ss = &model.state_space;
+    let ss = &model.linear.state_space;
     let fz = ss.output_index("seat_Fz").ok()?;
     let hz = ss.output_index("head_az").ok()?;
     let l5 = ss.output_index("L5S1_Fc").ok()?;
@@ -866,7 +866,7 @@ const ESTIMATOR_VIEW_MARGIN: (f64, f64) = (0.25, 1.0);
 pub fn estimator_view(p: &SeatedHumanParameters, drive: &TimeSeriesDrive) -> Option<Vec<(C64, C64)>> {
     use rustfft::FftPlanner;
     let model = SeatedHuman::new(p).ok()?;
-    let ss = &model.state_space;
+    let ss = &model.linear.state_space;
     let outputs = [ss.output_index("seat_Fz").ok()?, ss.output_index("head_az").ok()?];
     let sz = ss.input_index("seat_az").ok()?;
     let (fs, n) = (drive.sample_rate_hz, drive.seat_az.len());

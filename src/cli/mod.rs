@@ -18,7 +18,7 @@ pub mod ssv;
 pub mod sweep_plot;
 
 use crate::analysis::frf::{frequency_responses, log_grid, seated_body_frf_specs, FrequencyResponse};
-use crate::models::seated_human::{Mode, Posture, SeatedHuman, SeatedHumanParameters};
+use crate::models::seated_human::{LinearSubject, Posture, SeatedHuman, SeatedHumanParameters};
 use crate::numerics::feedback::{Feedback, FeedbackSimulator};
 use crate::numerics::state_space::StateSpace;
 use clap::{Parser, Subcommand};
@@ -221,14 +221,7 @@ impl Cli {
 /// What the tool needs of an assembled model.
 #[derive(Debug, Clone)]
 pub struct LinearModel {
-    pub parameters: SeatedHumanParameters,
-    pub total_mass_kg: f64,
-    pub coordinate_names: Vec<String>,
-    pub mass: DMatrix<f64>,
-    pub stiffness: DMatrix<f64>,
-    pub damping: DMatrix<f64>,
-    pub modes: Vec<Mode>,
-    pub state_space: StateSpace,
+    pub linear: LinearSubject,
     /// A nonlinear element of the time response (the amplitude-dependent pelvis tissue);
     /// modes, FRFs and the export are of the small-amplitude model.
     pub feedback: Option<Feedback>,
@@ -236,17 +229,7 @@ pub struct LinearModel {
 
 impl From<SeatedHuman> for LinearModel {
     fn from(m: SeatedHuman) -> Self {
-        LinearModel {
-            parameters: m.parameters,
-            total_mass_kg: m.total_mass_kg,
-            coordinate_names: m.coordinate_names,
-            mass: m.mass,
-            stiffness: m.stiffness,
-            damping: m.damping,
-            modes: m.modes,
-            feedback: m.pelvis_tissue.feedback(crate::models::seated_human::PELVIS_TISSUE_SUBSTEP_S),
-            state_space: m.state_space,
-        }
+        LinearModel { feedback: m.pelvis_tissue.feedback(crate::models::seated_human::PELVIS_TISSUE_SUBSTEP_S), linear: m.linear }
     }
 }
 
@@ -327,7 +310,7 @@ fn run_on_subject(
         Command::Simulate { input, output, plot } => {
             let table = csv_input::read_input_table(input)?;
             let model = build(&parameters)?;
-            let result = simulate(&model.state_space, model.feedback.clone(), &table)?;
+            let result = simulate(&model.linear.state_space, model.feedback.clone(), &table)?;
             write_file(output, &result.to_csv())?;
             if let Some(path) = plot {
                 plot::simulation_svg(path, &table, &result, &describe_subject(&parameters))?;
@@ -385,7 +368,7 @@ fn describe_subject(p: &SeatedHumanParameters) -> String {
 pub fn write_modes(model: &LinearModel, json: bool, out: &mut dyn Write) -> Result<(), CliError> {
     if json {
         let modes: Vec<serde_json::Value> = model
-            .modes
+            .linear.modes
             .iter()
             .map(|m| {
                 serde_json::json!({
@@ -400,7 +383,7 @@ pub fn write_modes(model: &LinearModel, json: bool, out: &mut dyn Write) -> Resu
         return writeln!(out, "{text}").map_err(io_error);
     }
     let mut text = format!("{:>5}  {:>14}  {:>9}  description\n", "mode", "frequency [Hz]", "damping %");
-    for m in &model.modes {
+    for m in &model.linear.modes {
         text += &format!("{:>5}  {:>14.3}  {:>9.1}  {}\n", m.index, m.frequency_hz, 100.0 * m.damping_ratio, m.description);
     }
     out.write_all(text.as_bytes()).map_err(io_error)
@@ -408,7 +391,7 @@ pub fn write_modes(model: &LinearModel, json: bool, out: &mut dyn Write) -> Resu
 
 /// The standard FRFs of the seated body for this model's support configuration.
 pub fn model_frfs(model: &LinearModel, grid: &[f64]) -> Result<Vec<FrequencyResponse>, CliError> {
-    frequency_responses(&model.state_space, &seated_body_frf_specs(model.parameters.feet_on_seat), grid).map_err(|e| error(e.to_string()))
+    frequency_responses(&model.linear.state_space, &seated_body_frf_specs(model.linear.parameters.feet_on_seat), grid).map_err(|e| error(e.to_string()))
 }
 
 /// CSV: frequency, then modulus and unwrapped phase of each FRF.
@@ -449,8 +432,8 @@ fn frf_json(model: &LinearModel, responses: &[FrequencyResponse]) -> serde_json:
         })
         .collect();
     serde_json::json!({
-        "parameters": model.parameters,
-        "total_mass_kg": model.total_mass_kg,
+        "parameters": model.linear.parameters,
+        "total_mass_kg": model.linear.total_mass_kg,
         "frequency_hz": responses.first().map(|r| r.frequencies_hz.clone()).unwrap_or_default(),
         "frfs": frfs,
     })
@@ -544,18 +527,18 @@ fn matrix_rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
 
 /// `export`: the linear model with named signals and units.
 pub fn export_json(model: &LinearModel) -> serde_json::Value {
-    let ss = &model.state_space;
+    let ss = &model.linear.state_space;
     serde_json::json!({
         "description": "Linear seated-human model. Second order: M q'' + C q' + K q = f (coordinates relative as named). \
 State space: x' = A x + B u, y = y0 + C x + D u; y0 holds the static part (gravity, muscle force, pelvis moment). SI units.",
-        "parameters": model.parameters,
-        "total_mass_kg": model.total_mass_kg,
-        "coordinates": model.coordinate_names,
-        "mass_matrix": matrix_rows(&model.mass),
-        "stiffness_matrix": matrix_rows(&model.stiffness),
-        "damping_matrix": matrix_rows(&model.damping),
-        "natural_frequencies_hz": model.modes.iter().map(|m| m.frequency_hz).collect::<Vec<_>>(),
-        "modes": model.modes,
+        "parameters": model.linear.parameters,
+        "total_mass_kg": model.linear.total_mass_kg,
+        "coordinates": model.linear.coordinate_names,
+        "mass_matrix": matrix_rows(&model.linear.mass),
+        "stiffness_matrix": matrix_rows(&model.linear.stiffness),
+        "damping_matrix": matrix_rows(&model.linear.damping),
+        "natural_frequencies_hz": model.linear.modes.iter().map(|m| m.frequency_hz).collect::<Vec<_>>(),
+        "modes": model.linear.modes,
         "state_space": {
             "states": ss.states,
             "inputs": ss.inputs,

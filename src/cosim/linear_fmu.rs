@@ -210,7 +210,7 @@ mod tests {
         let context = ModelContext::default();
         let mut adapter = crate::cosim::bindings::seated_human::create(&values, &context).unwrap();
         let model = SeatedHuman::new(&SeatedHumanParameters::default()).unwrap();
-        let mut direct = ExactStepper::with_modes(model.state_space.clone(), model.second_order_modes.as_ref()).unwrap();
+        let mut direct = ExactStepper::with_modes(model.linear.state_space.clone(), model.second_order_modes.as_ref()).unwrap();
         assert!(direct.is_modal());
         let mut derivatives = InputDerivatives::default();
         let w = 2.0 * std::f64::consts::PI * 4.0;
@@ -233,7 +233,7 @@ mod tests {
             let r = DESCRIPTION.variables.iter().find(|v| v.name == *name).unwrap().value_reference;
             assert_eq!(values.real(r).to_bits(), y[i].to_bits(), "{name}: {} vs {}", values.real(r), y[i]);
         }
-        assert_eq!(values.real(vr::TOTAL_MASS), model.total_mass_kg);
+        assert_eq!(values.real(vr::TOTAL_MASS), model.linear.total_mass_kg);
         assert!(values.real(vr::L5S1_FC) > 100.0);
 
         let state = adapter.state();
@@ -245,7 +245,7 @@ mod tests {
         adapter.retune(&values, &context).unwrap();
         // Retuning keeps the physical state (the first n entries; the modal ones are of the
         // new basis).
-        let n = model.state_space.state_count();
+        let n = model.linear.state_space.state_count();
         let kept = adapter.state();
         let scale = state[..n].iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let moved = kept[..n].iter().zip(&state[..n]).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));

@@ -165,7 +165,7 @@ pub fn seated_human_modes(parameters: &SeatedHumanParameters, count: usize) -> R
     let reduced = drawn.assembly.reduce()?;
     let shapes = assembly_modes(&reduced)?;
     let mut result = Vec::new();
-    for (mode, (omega, _, full)) in model.modes.iter().zip(shapes).take(count) {
+    for (mode, (omega, _, full)) in model.linear.modes.iter().zip(shapes).take(count) {
         let f = omega / (2.0 * std::f64::consts::PI);
         if (f - mode.frequency_hz).abs() > 1e-6 * mode.frequency_hz {
             return Err(PictureError::ModeFrequency { index: mode.index, shape_hz: f, model_hz: mode.frequency_hz });

@@ -129,7 +129,7 @@ pub fn cosimulate_with(
 /// Fails if the seat deflection leaves the free travel (the reference is linear).
 pub fn monolithic(human: &SeatedHumanParameters, vehicle: &SeatVehicleParameters, h: f64, stop_s: f64, dt: f64) -> Result<Trajectory, ModelError> {
     let human_model = SeatedHuman::new(human)?;
-    let ss = &human_model.state_space;
+    let ss = &human_model.linear.state_space;
     let mut p = vehicle.clone();
     p.seat_static_load = human_model.static_output("seat_Fz").unwrap();
     p.feet_static_load = human_model.static_output("feet_Fz").unwrap();

@@ -187,13 +187,13 @@ fn real_parameters(p: &mut SeatedHumanParameters) -> Vec<(ValueReference, &mut f
 
 /// Total mass, static disc forces and the Table 3 mode frequencies of a model.
 fn calculated_parameters(model: &SeatedHuman) -> Vec<(ValueReference, f64)> {
-    let mut calculated = vec![(vr::TOTAL_MASS, model.total_mass_kg)];
+    let mut calculated = vec![(vr::TOTAL_MASS, model.linear.total_mass_kg)];
     for ((compression, shear), (compression_vr, shear_vr)) in DISC_OUTPUTS.into_iter().zip(DISC_STATIC_VRS) {
         calculated.push((compression_vr, model.static_value(compression)));
         calculated.push((shear_vr, model.static_value(shear)));
     }
     for (t, r) in MODE_VRS.iter().enumerate() {
-        calculated.push((*r, model.diagnostics.table3_match[t].map_or(f64::NAN, |i| model.modes[i].frequency_hz)));
+        calculated.push((*r, model.diagnostics.table3_match[t].map_or(f64::NAN, |i| model.linear.modes[i].frequency_hz)));
     }
     calculated
 }
@@ -209,7 +209,7 @@ pub fn definition(values: &Values, context: &ModelContext) -> Result<LinearDefin
     let model = SeatedHuman::new(&parameters)?;
     let calculated = calculated_parameters(&model);
     let feedback = model.pelvis_tissue.feedback(PELVIS_TISSUE_SUBSTEP_S);
-    Ok(LinearDefinition { state_space: model.state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback, parameters_in_force, modes: model.second_order_modes })
+    Ok(LinearDefinition { state_space: model.linear.state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback, parameters_in_force, modes: model.second_order_modes })
 }
 
 /// The registry's factory for SeatedHuman.

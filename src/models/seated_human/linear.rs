@@ -23,7 +23,7 @@
 use super::assembly::{self, Layout};
 use super::geometry::ReconstructedGeometry;
 use super::outputs::{Output, DISC_OUTPUTS, OUTPUT_TABLE};
-use super::{Extensions, Mode, SeatedHuman, SeatedHumanParameters, INPUTS};
+use super::{Extensions, LinearSubject, Mode, SeatedHuman, SeatedHumanParameters, INPUTS};
 use crate::mechanics::multibody::GRAVITY_M_PER_S2;
 use crate::mechanics::support_driven::{CoordinateAccelerations, ElementStrain, SupportDrivenModel, SupportMotion, FLOOR_STATE_DESCRIPTION, FLOOR_STATE_SIGNALS};
 use crate::models::PhysicsError;
@@ -105,7 +105,7 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     };
 
     let diagnostics = diagnostics(&model, table3_match, characters, layout);
-    Ok(SeatedHuman {
+    let linear = LinearSubject {
         parameters: parameters.clone(),
         total_mass_kg,
         coordinate_names,
@@ -114,6 +114,9 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
         damping: model.damping.clone(),
         modes,
         state_space,
+    };
+    Ok(SeatedHuman {
+        linear,
         second_order_modes,
         pelvis_tissue,
         diagnostics,

@@ -39,9 +39,10 @@ pub struct Mode {
     pub kinetic_energy_shares: Vec<(String, f64)>,
 }
 
-/// The assembled, linearised model of one subject in one posture.
+/// The linear model of one subject in one posture: what its modes, frequency responses,
+/// time response and export are computed from (also the command-line tool's model).
 #[derive(Debug, Clone)]
-pub struct SeatedHuman {
+pub struct LinearSubject {
     pub parameters: SeatedHumanParameters,
     /// Total body mass [kg] after scaling (equals the requested body mass).
     pub total_mass_kg: f64,
@@ -56,6 +57,13 @@ pub struct SeatedHuman {
     /// State-space model from [`INPUTS`] to [`OUTPUTS`]; its output offset is the static
     /// part (gravity, muscle force F, pelvis moment M).
     pub state_space: StateSpace,
+}
+
+/// The assembled, linearised model of one subject in one posture.
+#[derive(Debug, Clone)]
+pub struct SeatedHuman {
+    /// Parameters, reduced matrices, modes and state space.
+    pub linear: LinearSubject,
     /// The undamped modes with their damping ratios when the model is classically damped
     /// (modal damping only, no disc dampers or cushion states): its state matrix is then
     /// block diagonal in them, which makes a retune cheap.
@@ -67,7 +75,7 @@ pub struct SeatedHuman {
 }
 
 /// The pelvis–seat tissue law ([`Extensions::pelvis_tissue_softening_per_m`]) as a feedback
-/// φ = f(e) on [`SeatedHuman::state_space`]: e the dynamic axial elongation of the
+/// φ = f(e) on [`LinearSubject::state_space`]: e the dynamic axial elongation of the
 /// pelvis–seat spring [m], φ the deviation of its axial tension from k_a·e [N].
 #[derive(Debug, Clone)]
 pub struct PelvisTissue {
@@ -127,7 +135,7 @@ impl SeatedHuman {
         if let Some(&o) = outputs.iter().find(|&&o| o >= OUTPUTS.len()) {
             return Err(PhysicsError::Failed(format!("output index {o} is not one of the {} outputs", OUTPUTS.len())));
         }
-        let y_static = &self.state_space.output_offset;
+        let y_static = &self.linear.state_space.output_offset;
         let mut out: Vec<Vec<f64>> = outputs.iter().map(|_| Vec::with_capacity(seat_az.len())).collect();
         self.drive_seat_vertically(seat_az, sample_rate_hz, max_substep_s, |sim, a| {
             // Only the requested rows of y − y₀ = C x + D u + d φ (φ = 0 for a linear tissue).
@@ -158,7 +166,7 @@ impl SeatedHuman {
         if !(sample_rate_hz.is_finite() && sample_rate_hz > 0.0) {
             return Err(PhysicsError::Failed(format!("sample rate {sample_rate_hz} Hz must be positive")));
         }
-        let mut sim = FeedbackSimulator::new(self.state_space.clone(), self.pelvis_tissue.feedback(max_substep_s)).map_err(|e| PhysicsError::Failed(e.to_string()))?;
+        let mut sim = FeedbackSimulator::new(self.linear.state_space.clone(), self.pelvis_tissue.feedback(max_substep_s)).map_err(|e| PhysicsError::Failed(e.to_string()))?;
         let h = 1.0 / sample_rate_hz;
         for (i, &a) in seat_az.iter().enumerate() {
             at_sample(&sim, a);
@@ -171,13 +179,13 @@ impl SeatedHuman {
 
     /// Static value of an output (before any vibration).
     pub fn static_value(&self, output: outputs::Output) -> f64 {
-        self.state_space.output_offset[output.row()]
+        self.linear.state_space.output_offset[output.row()]
     }
 
     /// Static value of an output (before any vibration), by name of [`OUTPUTS`].
     pub fn static_output(&self, name: &str) -> Option<f64> {
         let i = OUTPUTS.iter().position(|n| *n == name)?;
-        Some(self.state_space.output_offset[i])
+        Some(self.linear.state_space.output_offset[i])
     }
 }
 
@@ -195,7 +203,7 @@ mod tests {
             parameters.extensions.cushion_stiffness_n_per_m = cushion_n_per_m;
             parameters.extensions.cushion_damping_ns_per_m = 900.0;
             let model = SeatedHuman::new(&parameters).unwrap();
-            let outputs: Vec<(&str, &str)> = model.state_space.outputs.iter().map(|s| (s.name.as_str(), s.unit.as_str())).collect();
+            let outputs: Vec<(&str, &str)> = model.linear.state_space.outputs.iter().map(|s| (s.name.as_str(), s.unit.as_str())).collect();
             let table: Vec<(&str, &str)> = OUTPUT_TABLE.iter().map(|o| (o.name, o.unit)).collect();
             assert_eq!(outputs, table, "feet on seat {feet_on_seat}, cushion {cushion_n_per_m} N/m");
         }
