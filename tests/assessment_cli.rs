@@ -27,7 +27,7 @@ fn the_command_line_definition_is_consistent() {
     let refused = |args: &[&str]| {
         let cli = Cli::try_parse_from(args).unwrap();
         let mut out = Vec::new();
-        run(&cli, &build_seated_human, &mut out).unwrap_err().0
+        run(&cli, &build_seated_human, &mut out).unwrap_err().to_string()
     };
     assert!(refused(&["seated-human", "--mass", "60,90", "modes"]).contains("--mass takes one value"));
     assert!(refused(&["seated-human", "assess", "--input", "x.csv", "--mass", "80"]).contains("--mass would be ignored"));

@@ -84,7 +84,7 @@ fn two_mass_model(parameters: &SeatedHumanParameters) -> Result<LinearModel, Cli
 }
 
 fn run_args(args: &[&str]) -> Result<String, CliError> {
-    let cli = Cli::try_parse_from(std::iter::once("seated-human").chain(args.iter().copied())).map_err(|e| CliError(e.to_string()))?;
+    let cli = Cli::try_parse_from(std::iter::once("seated-human").chain(args.iter().copied())).map_err(|e| CliError::Usage(e.to_string()))?;
     let mut out = Vec::new();
     run(&cli, &two_mass_model, &mut out)?;
     Ok(String::from_utf8(out).unwrap())
@@ -226,7 +226,7 @@ fn malformed_input_tables_name_line_and_column() {
     ];
     for (text, expected) in cases {
         let e = parse_input_table("f.csv", text).unwrap_err();
-        assert!(e.0.contains(expected), "{text:?}: {e}");
+        assert!(e.to_string().contains(expected), "{text:?}: {e}");
     }
     let t = parse_input_table("f.csv", "time, seat_az ,floor_az\n0,1,2\n0.5,3,4\n").unwrap();
     assert_eq!(t.times_s, vec![0.0, 0.5]);

@@ -33,7 +33,7 @@ fn tornado_rejects_a_perturbation_outside_0_1() {
     let cli = Cli::try_parse_from(["seated-human", "semi-supine", "tornado", "--out", "/tmp/unused-semi-supine", "--delta", "1.5", "--quiet"]).unwrap();
     let mut out = Vec::new();
     let err = run(&cli, &build_seated_human, &mut out).unwrap_err();
-    assert!(err.0.contains("perturbation"), "{}", err.0);
+    assert!(err.to_string().contains("perturbation"), "{err}");
 }
 
 /// `--all-positive-geometry` reads Table 1 as printed: its first horizontal mode is the

@@ -26,7 +26,7 @@ fn main() -> ExitCode {
             .map(|s| s.to_string())
             .or_else(|| payload.downcast_ref::<String>().cloned())
             .unwrap_or_else(|| "unknown cause".to_string());
-        Err(CliError(format!("internal error: {detail}")))
+        Err(CliError::Internal(detail))
     });
     match result {
         Ok(()) => ExitCode::SUCCESS,

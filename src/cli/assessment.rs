@@ -10,7 +10,7 @@ use super::sweep_plot::plot_svg;
 use crate::studies::sweep::{grid, run, to_csv, Settings};
 use crate::models::seat_vehicle::SeatVehicleParameters;
 use crate::models::seated_human::Posture;
-use super::{error, CliError};
+use super::{usage, CliError};
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -61,11 +61,11 @@ pub fn sweep(args: &SweepArgs, subjects: &SweepSubjects, stdout: &mut dyn Write)
     if let Some(t) = args.threads {
         settings.threads = t;
     }
-    let rows = run(&points, &SeatVehicleParameters::default(), &settings, &|done, total| eprintln!("sweep: {done}/{total} points")).map_err(|e| error(e.to_string()))?;
+    let rows = run(&points, &SeatVehicleParameters::default(), &settings, &|done, total| eprintln!("sweep: {done}/{total} points")).map_err(CliError::failed)?;
     let csv = to_csv(&rows);
     match &args.csv {
-        Some(path) => std::fs::write(path, csv).map_err(|e| error(format!("{}: {e}", path.display())))?,
-        None => stdout.write_all(csv.as_bytes()).map_err(|e| error(e.to_string()))?,
+        Some(path) => std::fs::write(path, csv).map_err(|e| CliError::file(path, e))?,
+        None => stdout.write_all(csv.as_bytes()).map_err(CliError::Io)?,
     }
     if let Some(path) = &args.plot {
         plot_svg(&rows, path)?;
@@ -142,29 +142,29 @@ pub struct SignalTable {
 pub fn parse_signal_table(source: &str, text: &str) -> Result<SignalTable, CliError> {
     use crate::tabular::{self, TabularError};
     let table = tabular::read(source, text, tabular::Options::default()).map_err(|e| match e {
-        TabularError::Empty { .. } => error(format!("{source}: empty file")),
-        TabularError::Ragged { line, fields, expected, .. } => error(format!("{source}:{line}: {fields} fields, header has {expected}")),
-        other => error(other.to_string()),
+        TabularError::Empty { .. } => CliError::Input(format!("{source}: empty file")),
+        TabularError::Ragged { line, fields, expected, .. } => CliError::Input(format!("{source}:{line}: {fields} fields, header has {expected}")),
+        other => CliError::Input(other.to_string()),
     })?;
     let names = table.header.clone();
-    let time_index = names.iter().position(|n| n == "time").ok_or_else(|| error(format!("{source}:{}: no 'time' column", table.header_line)))?;
+    let time_index = names.iter().position(|n| n == "time").ok_or_else(|| CliError::Input(format!("{source}:{}: no 'time' column", table.header_line)))?;
     let mut values: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
     for (row, r) in table.rows.iter().enumerate() {
         for (column, field) in r.fields.iter().enumerate() {
-            let v = table.number(row, column).map_err(|_| error(format!("{source}:{}: column {}: not a number: '{field}'", r.line, column + 1)))?;
+            let v = table.number(row, column).map_err(|_| CliError::Input(format!("{source}:{}: column {}: not a number: '{field}'", r.line, column + 1)))?;
             if !v.is_finite() {
-                return Err(error(format!("{source}:{}: column {}: not finite", r.line, column + 1)));
+                return Err(CliError::Input(format!("{source}:{}: column {}: not finite", r.line, column + 1)));
             }
             values[column].push(v);
         }
     }
     let time = &values[time_index];
     if time.len() < 2 {
-        return Err(error(format!("{source}: fewer than two samples")));
+        return Err(CliError::Input(format!("{source}: fewer than two samples")));
     }
     let dt = (time[time.len() - 1] - time[0]) / (time.len() - 1) as f64;
     if !(dt > 0.0) || time.windows(2).any(|w| ((w[1] - w[0]) / dt - 1.0).abs() > 1e-6) {
-        return Err(error(format!("{source}: time must increase in constant steps")));
+        return Err(CliError::Input(format!("{source}: time must increase in constant steps")));
     }
     let columns = names.into_iter().zip(values).enumerate().filter(|(i, _)| *i != time_index).map(|(_, c)| c).collect();
     Ok(SignalTable { sample_rate_hz: 1.0 / dt, columns })
@@ -180,7 +180,7 @@ pub fn assessment_json(args: &AssessArgs, table: &SignalTable) -> Result<serde_j
     let samples = table.columns.first().map_or(0, |c| c.1.len());
     let skip = (args.settle * fs).round() as usize;
     if skip >= samples {
-        return Err(error(format!("--settle {} s leaves no samples of {}", args.settle, samples)));
+        return Err(usage(format!("--settle {} s leaves no samples of {}", args.settle, samples)));
     }
     let run = Evaluation { args, table, fs, skip, measured_s: (samples - skip) as f64 / fs, exposure_s: args.exposure_hours * 3600.0 };
     let (bands, moduli) = weighting_moduli_json(&args.weighting, fs);
@@ -219,7 +219,7 @@ struct Evaluation<'a> {
 
 impl Evaluation<'_> {
     fn column(&self, name: &str) -> Result<&[f64], CliError> {
-        self.table.columns.iter().find(|(n, _)| n == name).map(|(_, v)| v.as_slice()).ok_or_else(|| error(format!("no column '{name}' in {}", self.args.input.display())))
+        self.table.columns.iter().find(|(n, _)| n == name).map(|(_, v)| v.as_slice()).ok_or_else(|| CliError::Input(format!("no column '{name}' in {}", self.args.input.display())))
     }
 
     /// The weighted signal after settling, and its metrics.
@@ -338,8 +338,8 @@ fn weighting_moduli_json(weightings: &[Weighting], fs: f64) -> (Vec<f64>, serde_
 }
 
 pub fn assess(args: &AssessArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
-    let text = std::fs::read_to_string(&args.input).map_err(|e| error(format!("{}: {e}", args.input.display())))?;
+    let text = std::fs::read_to_string(&args.input).map_err(|e| CliError::file(&args.input, e))?;
     let table = parse_signal_table(&args.input.display().to_string(), &text)?;
     let json = assessment_json(args, &table)?;
-    writeln!(stdout, "{}", serde_json::to_string(&json).map_err(|e| error(e.to_string()))?).map_err(|e| error(e.to_string()))
+    writeln!(stdout, "{}", serde_json::to_string(&json).map_err(CliError::failed)?).map_err(CliError::Io)
 }

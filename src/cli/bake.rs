@@ -31,7 +31,7 @@ pub struct BakeArgs {
 }
 
 fn err(message: impl Into<String>) -> CliError {
-    CliError(message.into())
+    CliError::Failed(message.into())
 }
 
 /// The files the baked FMU replaces or adds.
@@ -50,11 +50,11 @@ fn start_text(value: &Value) -> String {
 }
 
 pub fn run(args: &BakeArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
-    let parameters = SeatedHumanParameters::from_file(&args.calibrated).map_err(|e| err(e.to_string()))?;
+    let parameters = SeatedHumanParameters::from_file(&args.calibrated).map_err(CliError::Parameters)?;
     if args.out.canonicalize().ok().is_some_and(|o| args.fmu.canonicalize().ok() == Some(o)) {
-        return Err(err(format!("--out {} is the --fmu file itself: give another name", args.out.display())));
+        return Err(CliError::Usage(format!("--out {} is the --fmu file itself: give another name", args.out.display())));
     }
-    let fmu = |e: &dyn std::fmt::Display| err(format!("{}: {e}", args.fmu.display()));
+    let fmu = |e: &dyn std::fmt::Display| CliError::content(&args.fmu, e);
     let file = std::fs::File::open(&args.fmu).map_err(|e| fmu(&e))?;
     let mut archive = zip::ZipArchive::new(file).map_err(|e| fmu(&e))?;
     let description_xml = read_entry(&mut archive, MODEL_DESCRIPTION).map_err(|e| fmu(&e))?;
@@ -79,12 +79,12 @@ pub fn run(args: &BakeArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
     }
     // Written beside the target and renamed: never a half-written FMU.
     let partial = args.out.with_extension("fmu.partial");
-    let written = write_archive(&mut archive, &added, &partial).map_err(|e| err(format!("{}: {e}", args.out.display())));
-    if let Err(e) = written.and_then(|_| std::fs::rename(&partial, &args.out).map_err(|e| err(format!("{}: {e}", args.out.display())))) {
+    let written = write_archive(&mut archive, &added, &partial).map_err(|e| CliError::content(&args.out, e));
+    if let Err(e) = written.and_then(|_| std::fs::rename(&partial, &args.out).map_err(|e| CliError::file(&args.out, e))) {
         let _ = std::fs::remove_file(&partial);
         return Err(e);
     }
-    writeln!(stdout, "{} written: {} start values from {}", args.out.display(), starts.len(), args.calibrated.display()).map_err(|e| err(e.to_string()))
+    writeln!(stdout, "{} written: {} start values from {}", args.out.display(), starts.len(), args.calibrated.display()).map_err(CliError::Io)
 }
 
 fn read_entry<R: Read + std::io::Seek>(archive: &mut zip::ZipArchive<R>, name: &str) -> Result<Vec<u8>, CliError> {
@@ -96,7 +96,7 @@ fn read_entry<R: Read + std::io::Seek>(archive: &mut zip::ZipArchive<R>, name: &
 
 /// Copies every entry except those in `added` (unchanged, not recompressed), then adds them.
 fn write_archive<R: Read + std::io::Seek>(archive: &mut zip::ZipArchive<R>, added: &[(String, Vec<u8>)], path: &Path) -> Result<(), CliError> {
-    let file = std::fs::File::create(path).map_err(|e| err(e.to_string()))?;
+    let file = std::fs::File::create(path).map_err(CliError::Io)?;
     let mut out = zip::ZipWriter::new(file);
     for i in 0..archive.len() {
         let entry = archive.by_index_raw(i).map_err(|e| err(e.to_string()))?;
@@ -213,8 +213,8 @@ struct Provenance {
 
 impl Provenance {
     fn read(path: &Path) -> Result<Provenance, CliError> {
-        let text = std::fs::read_to_string(path).map_err(|e| err(format!("{}: {e}", path.display())))?;
-        let calibrated: serde_json::Value = serde_json::from_str(&text).map_err(|e| err(format!("{}: {e}", path.display())))?;
+        let text = std::fs::read_to_string(path).map_err(|e| CliError::file(path, e))?;
+        let calibrated: serde_json::Value = serde_json::from_str(&text).map_err(|e| CliError::content(path, e))?;
         let summary = path
             .parent()
             .map(|d| d.join("summary.json"))

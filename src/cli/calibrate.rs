@@ -129,12 +129,12 @@ impl clap::ValueEnum for SensorChannel {
 }
 
 fn err(s: impl Into<String>) -> CliError {
-    CliError(s.into())
+    CliError::Usage(s.into())
 }
 
 /// Parameters from a `calibrated.json` (its `parameters`) or a bare parameter JSON.
 pub fn load_parameters(path: &Path) -> Result<SeatedHumanParameters, CliError> {
-    SeatedHumanParameters::from_file(path).map_err(|e| err(e.to_string()))
+    SeatedHumanParameters::from_file(path).map_err(CliError::Parameters)
 }
 
 /// Write a folder's files so that none is ever left half written: `write` fills a fresh
@@ -144,18 +144,18 @@ pub fn load_parameters(path: &Path) -> Result<SeatedHumanParameters, CliError> {
 pub fn write_folder_whole(out: &Path, write: impl FnOnce(&Path) -> Result<(), CliError>) -> Result<(), CliError> {
     let name = out.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_else(|| "out".into());
     let parent = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::create_dir_all(parent).map_err(|e| err(format!("{}: {e}", parent.display())))?;
+    std::fs::create_dir_all(parent).map_err(|e| CliError::file(parent, e))?;
     let tmp = parent.join(format!(".{name}.partial-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&tmp);
-    std::fs::create_dir(&tmp).map_err(|e| err(format!("{}: {e}", tmp.display())))?;
+    std::fs::create_dir(&tmp).map_err(|e| CliError::file(&tmp, e))?;
     let moved = write(&tmp).and_then(|()| {
         if !out.exists() {
-            return std::fs::rename(&tmp, out).map_err(|e| err(format!("{}: {e}", out.display())));
+            return std::fs::rename(&tmp, out).map_err(|e| CliError::file(out, e));
         }
-        for entry in std::fs::read_dir(&tmp).map_err(|e| err(format!("{}: {e}", tmp.display())))? {
-            let entry = entry.map_err(|e| err(format!("{}: {e}", tmp.display())))?;
+        for entry in std::fs::read_dir(&tmp).map_err(|e| CliError::file(&tmp, e))? {
+            let entry = entry.map_err(|e| CliError::file(&tmp, e))?;
             let target = out.join(entry.file_name());
-            std::fs::rename(entry.path(), &target).map_err(|e| err(format!("{}: {e}", target.display())))?;
+            std::fs::rename(entry.path(), &target).map_err(|e| CliError::file(&target, e))?;
         }
         Ok(())
     });
@@ -179,19 +179,18 @@ pub fn run_calibrate(a: &CalibrateArgs, subject: &SeatedHumanParameters, out: &m
         bar.set_length(n as u64);
         bar.set_position(i as u64);
         bar.set_message(m.to_string());
-    })
-    .map_err(|e| err(e.to_string()))?;
+    })?;
     bar.finish_and_clear();
     write_folder_whole(&a.out, |dir| {
-        let w = |name: &str, text: String| std::fs::write(dir.join(name), text).map_err(|e| err(format!("{}: {e}", dir.join(name).display())));
+        let w = |name: &str, text: String| std::fs::write(dir.join(name), text).map_err(|e| CliError::file(dir.join(name), e));
         w("summary.json", serde_json::to_string_pretty(&outcome.summary).unwrap())?;
         w("calibrated.json", serde_json::to_string_pretty(&outcome.calibrated).unwrap())?;
         super::ssv::write_calibrated_ssv(dir, &outcome.calibrated)?;
         w("report.html", super::calibration_report::html(&outcome))
     })?;
     if let Some(path) = &a.plot_svg {
-        let svg = super::calibration_report::overview_svg(&outcome, 0).ok_or_else(|| err("no data to plot"))?;
-        std::fs::write(path, svg).map_err(|e| err(format!("{}: {e}", path.display())))?;
+        let svg = super::calibration_report::overview_svg(&outcome, 0).ok_or_else(|| CliError::failed("no data to plot"))?;
+        std::fs::write(path, svg).map_err(|e| CliError::file(path, e))?;
     }
     let s = &outcome.summary;
     writeln!(
@@ -199,7 +198,7 @@ pub fn run_calibrate(a: &CalibrateArgs, subject: &SeatedHumanParameters, out: &m
         "effect_class {} (confidence {:.3}); drive timing {}; error default {:.4}, before {:.4}, after {:.4}, noise {:.4}; {:.1} s\n{}: {}",
         s.effect_class, s.confidence, s.drive_timing.name(), s.error_default, s.error_before, s.error_after, s.noise_error, s.runtime_s, s.decision, s.reason
     )
-    .map_err(|e| err(e.to_string()))
+    .map_err(CliError::Io)
 }
 
 /// The injected effects of `synth`'s options: each `--effect` with its `--effect-values`
@@ -251,8 +250,8 @@ pub fn run_synth(a: &SynthArgs, out: &mut dyn Write) -> Result<(), CliError> {
     cfg.sample_rate_hz = a.sample_rate;
     let mut files = Vec::new();
     write_folder_whole(&a.out, |dir| {
-        files = synth::write_dataset(&cfg, dir).map_err(|e| err(e.to_string()))?;
+        files = synth::write_dataset(&cfg, dir)?;
         Ok(())
     })?;
-    writeln!(out, "{} records written to {} (subject {:.1} kg, {:.3} m)", files.len(), a.out.display(), cfg.mass_kg, cfg.height_m).map_err(|e| err(e.to_string()))
+    writeln!(out, "{} records written to {} (subject {:.1} kg, {:.3} m)", files.len(), a.out.display(), cfg.mass_kg, cfg.height_m).map_err(CliError::Io)
 }

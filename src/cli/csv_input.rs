@@ -27,7 +27,7 @@ impl InputTable {
 
 /// Read and check an input CSV file.
 pub fn read_input_table(path: &Path) -> Result<InputTable, CliError> {
-    let text = std::fs::read_to_string(path).map_err(|e| CliError(format!("{}: {e}", path.display())))?;
+    let text = std::fs::read_to_string(path).map_err(|e| CliError::file(path, e))?;
     parse_input_table(&path.display().to_string(), &text)
 }
 
@@ -36,11 +36,11 @@ pub fn read_input_table(path: &Path) -> Result<InputTable, CliError> {
 /// [`crate::tabular`] (BOM, quoting, `,`/`;`/tab). Blank lines are skipped. Time must be
 /// finite and strictly increasing, values finite.
 pub fn parse_input_table(source: &str, text: &str) -> Result<InputTable, CliError> {
-    let fail = |line: usize, message: String| CliError(format!("{source}:{line}: {message}"));
+    let fail = |line: usize, message: String| CliError::Input(format!("{source}:{line}: {message}"));
     let table = tabular::read(source, text, tabular::Options::default()).map_err(|e| match e {
-        TabularError::Empty { .. } => CliError(format!("{source}: empty file, expected a header line")),
+        TabularError::Empty { .. } => CliError::Input(format!("{source}: empty file, expected a header line")),
         TabularError::Ragged { line, fields, expected, .. } => fail(line, format!("{fields} fields, the header has {expected}")),
-        other => CliError(other.to_string()),
+        other => CliError::Input(other.to_string()),
     })?;
     let (header_line, names) = (table.header_line, &table.header);
     let mut time_column = None;
@@ -98,7 +98,7 @@ pub fn parse_input_table(source: &str, text: &str) -> Result<InputTable, CliErro
         }
     }
     if times_s.is_empty() {
-        return Err(CliError(format!("{source}: no data rows after the header")));
+        return Err(CliError::Input(format!("{source}: no data rows after the header")));
     }
     Ok(InputTable {
         source: source.to_string(),

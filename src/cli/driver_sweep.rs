@@ -5,6 +5,7 @@ use crate::models::seat_vehicle::SeatVehicleParameters;
 use crate::models::suspended_driver::SuspendedDriverParameters;
 use crate::studies::driver_sweep::{run, seed_stiffnesses_n_per_m, to_csv, SEED_DAMPING_N_S_PER_M};
 use crate::studies::sweep::Settings;
+use super::CliError;
 
 /// `seated-human driver-sweep`: the Gągorowski stiffness sweep of SuspendedDriver in
 /// SeatVehicle from the command line (tidy CSV).
@@ -39,17 +40,17 @@ pub struct DriverSweepArgs {
     pub csv: Option<std::path::PathBuf>,
 }
 
-pub fn run_cli(args: &DriverSweepArgs, stdout: &mut dyn std::io::Write) -> Result<(), super::CliError> {
+pub fn run_cli(args: &DriverSweepArgs, stdout: &mut dyn std::io::Write) -> Result<(), CliError> {
     let k = args.k.clone().unwrap_or_else(seed_stiffnesses_n_per_m);
     let mut settings = Settings { step_s: args.step, duration_s: args.duration, settle_s: args.settle, ..Settings::default() };
     if let Some(t) = args.threads {
         settings.threads = t;
     }
     let vehicle = SeatVehicleParameters { road_class: args.road_class.number(), speed_m_per_s: args.speed, ..Default::default() };
-    let rows = run(&k, args.c, &SuspendedDriverParameters::default(), &vehicle, &settings).map_err(|e| super::error(e.to_string()))?;
+    let rows = run(&k, args.c, &SuspendedDriverParameters::default(), &vehicle, &settings).map_err(CliError::failed)?;
     let csv = to_csv(&rows);
     match &args.csv {
-        Some(path) => std::fs::write(path, csv).map_err(|e| super::error(format!("{}: {e}", path.display()))),
-        None => stdout.write_all(csv.as_bytes()).map_err(|e| super::error(e.to_string())),
+        Some(path) => std::fs::write(path, csv).map_err(|e| CliError::file(path, e)),
+        None => stdout.write_all(csv.as_bytes()).map_err(CliError::Io),
     }
 }

@@ -27,33 +27,110 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// An error for the user: printed on stderr, exit code 2.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CliError(pub String);
+#[derive(Debug)]
+pub enum CliError {
+    /// Options that contradict each other, or a value the command cannot use.
+    Usage(String),
+    /// A file or folder that cannot be read or written.
+    File { path: PathBuf, source: std::io::Error },
+    /// A file whose content is refused (an archive, a JSON document).
+    Content { path: PathBuf, message: String },
+    /// Input data that cannot be used; the message names its source, line and column.
+    Input(String),
+    /// Standard output that cannot be written ("writing output: …").
+    Output(std::io::Error),
+    /// Any other read or write that fails, with the system's message alone.
+    Io(std::io::Error),
+    /// A plot that cannot be drawn into its file.
+    Plot { path: PathBuf, message: String },
+    /// The subject model cannot be assembled ("model: …").
+    Model(crate::models::PhysicsError),
+    /// A parameter file that is refused.
+    Parameters(crate::models::PhysicsError),
+    /// A calibration or dataset that fails, with the calibration's message.
+    Calibration(crate::calibration::CalibrationError),
+    /// A drawing that cannot be made, with the pictures' message.
+    Picture(crate::pictures::PictureError),
+    /// A computation that fails (frequency grid, simulation, sweep, serialization).
+    Failed(String),
+    /// A panic inside the model, caught by the tool.
+    Internal(String),
+}
+
+impl CliError {
+    /// A file error of `path`.
+    pub fn file(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        CliError::File { path: path.into(), source }
+    }
+
+    /// Refused content of the file at `path`.
+    pub fn content(path: impl Into<PathBuf>, message: impl std::fmt::Display) -> Self {
+        CliError::Content { path: path.into(), message: message.to_string() }
+    }
+
+    /// A plot into `path` that fails.
+    pub fn plot(path: impl Into<PathBuf>, message: impl std::fmt::Display) -> Self {
+        CliError::Plot { path: path.into(), message: message.to_string() }
+    }
+
+    /// A failed computation, by its message.
+    pub fn failed(message: impl std::fmt::Display) -> Self {
+        CliError::Failed(message.to_string())
+    }
+}
 
 impl std::fmt::Display for CliError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
+        match self {
+            CliError::Usage(message) | CliError::Input(message) | CliError::Failed(message) => f.write_str(message),
+            CliError::File { path, source } => write!(f, "{}: {source}", path.display()),
+            CliError::Content { path, message } => write!(f, "{}: {message}", path.display()),
+            CliError::Output(e) => write!(f, "writing output: {e}"),
+            CliError::Io(e) => write!(f, "{e}"),
+            CliError::Plot { path, message } => write!(f, "{}: plotting failed: {message}", path.display()),
+            CliError::Model(e) => write!(f, "model: {e}"),
+            CliError::Parameters(e) => write!(f, "{e}"),
+            CliError::Calibration(e) => write!(f, "{e}"),
+            CliError::Picture(e) => write!(f, "{e}"),
+            CliError::Internal(detail) => write!(f, "internal error: {detail}"),
+        }
     }
 }
 
-impl std::error::Error for CliError {}
+impl std::error::Error for CliError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            CliError::File { source, .. } => Some(source),
+            CliError::Output(e) | CliError::Io(e) => Some(e),
+            CliError::Model(e) | CliError::Parameters(e) => Some(e),
+            CliError::Calibration(e) => Some(e),
+            CliError::Picture(e) => Some(e),
+            _ => None,
+        }
+    }
+}
 
-/// A drawing that cannot be made is reported with the pictures' message.
 impl From<crate::pictures::PictureError> for CliError {
     fn from(e: crate::pictures::PictureError) -> Self {
-        CliError(e.to_string())
+        CliError::Picture(e)
     }
 }
 
-/// A calibration or dataset that fails is reported with the calibration's message.
 impl From<crate::calibration::CalibrationError> for CliError {
     fn from(e: crate::calibration::CalibrationError) -> Self {
-        CliError(e.to_string())
+        CliError::Calibration(e)
     }
 }
 
-fn error(message: impl Into<String>) -> CliError {
-    CliError(message.into())
+/// A model that cannot be assembled.
+impl From<crate::models::PhysicsError> for CliError {
+    fn from(e: crate::models::PhysicsError) -> Self {
+        CliError::Model(e)
+    }
+}
+
+fn usage(message: impl Into<String>) -> CliError {
+    CliError::Usage(message.into())
 }
 
 /// Seated human under whole-body vibration: modes, frequency responses, time simulation
@@ -164,7 +241,7 @@ fn single<T: Copy + std::fmt::Debug>(option: &str, values: &Option<Vec<T>>, defa
     match values.as_deref() {
         None => Ok(default),
         Some([value]) => Ok(*value),
-        Some(list) => Err(error(format!("--{option} takes one value here, not {} ({list:?}); lists are for `sweep`", list.len()))),
+        Some(list) => Err(usage(format!("--{option} takes one value here, not {} ({list:?}); lists are for `sweep`", list.len()))),
     }
 }
 
@@ -186,7 +263,7 @@ impl Cli {
         let given = self.subject_options_given();
         if let Some(path) = &self.parameters {
             if !given.is_empty() {
-                return Err(error(format!(
+                return Err(usage(format!(
                     "--parameters {} sets the whole subject; {} cannot be combined with it (edit the file instead)",
                     path.display(),
                     given.join(", ")
@@ -213,7 +290,7 @@ impl Cli {
         if given.is_empty() {
             Ok(())
         } else {
-            Err(error(format!("`{command}` has no subject model: {} would be ignored", given.join(", "))))
+            Err(usage(format!("`{command}` has no subject model: {} would be ignored", given.join(", "))))
         }
     }
 }
@@ -235,7 +312,7 @@ impl From<SeatedHuman> for LinearModel {
 
 /// Assemble the seated-human model for the tool.
 pub fn build_seated_human(parameters: &SeatedHumanParameters) -> Result<LinearModel, CliError> {
-    SeatedHuman::new(parameters).map(LinearModel::from).map_err(|e| error(format!("model: {e}")))
+    SeatedHuman::new(parameters).map(LinearModel::from).map_err(CliError::Model)
 }
 
 /// Run one command. `build` assembles the model; `stdout` receives tables and JSON.
@@ -261,7 +338,7 @@ pub fn run(
         }
         Command::Sweep(args) => {
             if let Some(path) = &cli.parameters {
-                return Err(error(format!("`sweep` builds its subjects from --mass, --height and --posture lists; --parameters {} is not used by it", path.display())));
+                return Err(usage(format!("`sweep` builds its subjects from --mass, --height and --posture lists; --parameters {} is not used by it", path.display())));
             }
             let subjects = crate::cli::assessment::SweepSubjects {
                 mass_kg: cli.mass.clone().unwrap_or_else(|| vec![85.0]),
@@ -292,14 +369,14 @@ fn run_on_subject(
             write_modes(&model, *json, stdout)
         }
         Command::Frf { fmin, fmax, points, csv, json, plot } => {
-            let grid = log_grid(*fmin, *fmax, *points).map_err(|e| error(e.to_string()))?;
+            let grid = log_grid(*fmin, *fmax, *points).map_err(CliError::failed)?;
             let model = build(&parameters)?;
             let responses = model_frfs(&model, &grid)?;
             if let Some(path) = csv {
                 write_file(path, &frf_csv(&responses))?;
             }
             if let Some(path) = json {
-                let text = serde_json::to_string_pretty(&frf_json(&model, &responses)).map_err(|e| error(e.to_string()))?;
+                let text = serde_json::to_string_pretty(&frf_json(&model, &responses)).map_err(CliError::failed)?;
                 write_file(path, &text)?;
             }
             if let Some(path) = plot {
@@ -316,18 +393,18 @@ fn run_on_subject(
                 plot::simulation_svg(path, &table, &result, &describe_subject(&parameters))?;
             }
             writeln!(stdout, "{} samples, {} outputs written to {}", result.times_s.len(), result.output_names.len(), output.display())
-                .map_err(io_error)
+                .map_err(CliError::Output)
         }
         Command::Export { json } => {
             let model = build(&parameters)?;
-            let text = serde_json::to_string_pretty(&export_json(&model)).map_err(|e| error(e.to_string()))?;
+            let text = serde_json::to_string_pretty(&export_json(&model)).map_err(CliError::failed)?;
             match json {
                 Some(path) => write_file(path, &text),
-                None => writeln!(stdout, "{text}").map_err(io_error),
+                None => writeln!(stdout, "{text}").map_err(CliError::Output),
             }
         }
         Command::Synth(_) | Command::SemiSupine(_) | Command::Assess(_) | Command::DriverSweep(_) | Command::Sweep(_) | Command::Bake(_) => {
-            Err(error("this command does not run on one subject model"))
+            Err(usage("this command does not run on one subject model"))
         }
     }
 }
@@ -346,12 +423,9 @@ fn write_mode_plots(dir: &Path, parameters: &SeatedHumanParameters) -> Result<()
     Ok(())
 }
 
-fn io_error(e: std::io::Error) -> CliError {
-    error(format!("writing output: {e}"))
-}
 
 fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
-    std::fs::write(path, text).map_err(|e| error(format!("{}: {e}", path.display())))
+    std::fs::write(path, text).map_err(|e| CliError::file(path, e))
 }
 
 fn describe_subject(p: &SeatedHumanParameters) -> String {
@@ -379,19 +453,19 @@ pub fn write_modes(model: &LinearModel, json: bool, out: &mut dyn Write) -> Resu
                 })
             })
             .collect();
-        let text = serde_json::to_string_pretty(&serde_json::json!({ "modes": modes })).map_err(|e| error(e.to_string()))?;
-        return writeln!(out, "{text}").map_err(io_error);
+        let text = serde_json::to_string_pretty(&serde_json::json!({ "modes": modes })).map_err(CliError::failed)?;
+        return writeln!(out, "{text}").map_err(CliError::Output);
     }
     let mut text = format!("{:>5}  {:>14}  {:>9}  description\n", "mode", "frequency [Hz]", "damping %");
     for m in &model.linear.modes {
         text += &format!("{:>5}  {:>14.3}  {:>9.1}  {}\n", m.index, m.frequency_hz, 100.0 * m.damping_ratio, m.description);
     }
-    out.write_all(text.as_bytes()).map_err(io_error)
+    out.write_all(text.as_bytes()).map_err(CliError::Output)
 }
 
 /// The standard FRFs of the seated body for this model's support configuration.
 pub fn model_frfs(model: &LinearModel, grid: &[f64]) -> Result<Vec<FrequencyResponse>, CliError> {
-    frequency_responses(&model.linear.state_space, &seated_body_frf_specs(model.linear.parameters.feet_on_seat), grid).map_err(|e| error(e.to_string()))
+    frequency_responses(&model.linear.state_space, &seated_body_frf_specs(model.linear.parameters.feet_on_seat), grid).map_err(CliError::failed)
 }
 
 /// CSV: frequency, then modulus and unwrapped phase of each FRF.
@@ -446,7 +520,7 @@ fn write_frf_summary(responses: &[FrequencyResponse], out: &mut dyn Write) -> Re
             text += &format!("{:<26} {:>12.3} {:>14.4}  {}\n", r.spec.name, p.frequency_hz, p.modulus, r.spec.unit);
         }
     }
-    out.write_all(text.as_bytes()).map_err(io_error)
+    out.write_all(text.as_bytes()).map_err(CliError::Output)
 }
 
 /// Time response: outputs at the input sample times.
@@ -490,7 +564,7 @@ pub fn simulate(model: &StateSpace, feedback: Option<Feedback>, table: &csv_inpu
     let m = model.input_count();
     let mut columns = Vec::with_capacity(table.columns.len());
     for (name, values) in &table.columns {
-        let index = model.input_index(name).map_err(|e| error(format!("{}: {e}", table.source)))?;
+        let index = model.input_index(name).map_err(|e| CliError::Input(format!("{}: {e}", table.source)))?;
         columns.push((index, values));
     }
     let input_at = |k: usize| {
@@ -500,13 +574,13 @@ pub fn simulate(model: &StateSpace, feedback: Option<Feedback>, table: &csv_inpu
         }
         u
     };
-    let mut simulator = FeedbackSimulator::new(model.clone(), feedback).map_err(|e| error(e.to_string()))?;
+    let mut simulator = FeedbackSimulator::new(model.clone(), feedback).map_err(CliError::failed)?;
     let zero = vec![0.0; m];
     let mut outputs = Vec::with_capacity(table.times_s.len());
     let mut y = vec![0.0; model.output_count()];
     let mut u = input_at(0);
     for k in 0..table.times_s.len() {
-        simulator.output_into(u.as_slice(), &mut y).map_err(|e| error(e.to_string()))?;
+        simulator.output_into(u.as_slice(), &mut y).map_err(CliError::failed)?;
         outputs.push(y.clone());
         if k + 1 < table.times_s.len() {
             let next = input_at(k + 1);
@@ -514,7 +588,7 @@ pub fn simulate(model: &StateSpace, feedback: Option<Feedback>, table: &csv_inpu
             let slope = (&next - &u) / h;
             simulator
                 .step(u.as_slice(), slope.as_slice(), &zero, h)
-                .map_err(|e| error(format!("{}: step at t = {} s: {e}", table.source, table.times_s[k])))?;
+                .map_err(|e| CliError::Failed(format!("{}: step at t = {} s: {e}", table.source, table.times_s[k])))?;
             u = next;
         }
     }

@@ -92,8 +92,8 @@ pub fn svg_path(name: &str) -> Result<PathBuf, CliError> {
     let path = PathBuf::from(name);
     match path.extension().and_then(|e| e.to_str()) {
         Some(e) if e.eq_ignore_ascii_case("svg") => Ok(path),
-        Some(e) => Err(CliError(format!("plots are written as SVG only, not .{e}: give a file name ending in .svg"))),
-        None => Err(CliError("plots are written as SVG: give a file name ending in .svg".into())),
+        Some(e) => Err(CliError::Usage(format!("plots are written as SVG only, not .{e}: give a file name ending in .svg"))),
+        None => Err(CliError::Usage("plots are written as SVG: give a file name ending in .svg".into())),
     }
 }
 
@@ -104,7 +104,7 @@ mod tests {
     #[test]
     fn plot_names_must_end_in_svg() {
         assert!(svg_path("a/b.SVG").is_ok());
-        assert!(svg_path("x.png").unwrap_err().0.contains(".png"));
+        assert!(svg_path("x.png").unwrap_err().to_string().contains(".png"));
         assert!(svg_path("plot").is_err());
     }
 }

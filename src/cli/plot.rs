@@ -7,7 +7,7 @@ use plotters::prelude::*;
 use std::path::Path;
 
 fn plot_error(path: &Path, e: impl std::fmt::Display) -> CliError {
-    CliError(format!("{}: plotting failed: {e}", path.display()))
+    CliError::plot(path, e)
 }
 
 fn range_of(values: &[f64]) -> (f64, f64) {

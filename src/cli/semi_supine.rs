@@ -50,26 +50,21 @@ pub enum SemiSupineCommand {
     },
 }
 
-fn error(message: String) -> CliError {
-    CliError(message)
-}
-
 pub fn run(args: &SemiSupineArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
     let unit = if args.lever_arms_in_metres { LeverArmUnit::Metre } else { LeverArmUnit::Millimetre };
     let reading = if args.all_positive_geometry { GeometryReading::AllPositive } else { GeometryReading::Posture };
     let parameters = SemiSupineParameters { lever_arm_unit: unit, geometry: Geometry::of_reading(reading), ..SemiSupineParameters::default() };
-    let io = |e: std::io::Error| error(format!("writing output: {e}"));
     match &args.command {
         SemiSupineCommand::Modes { json } => {
-            let model = SemiSupineHuman::new(&parameters).map_err(|e| error(format!("model: {e}")))?;
+            let model = SemiSupineHuman::new(&parameters).map_err(CliError::Model)?;
             if *json {
-                let text = serde_json::to_string_pretty(&serde_json::json!({ "modes": model.modes })).map_err(|e| error(e.to_string()))?;
-                writeln!(stdout, "{text}").map_err(io)
+                let text = serde_json::to_string_pretty(&serde_json::json!({ "modes": model.modes })).map_err(CliError::failed)?;
+                writeln!(stdout, "{text}").map_err(CliError::Output)
             } else {
-                writeln!(stdout, "mode  frequency [Hz]  Meff x [kg]  Meff z [kg]  dominant").map_err(io)?;
+                writeln!(stdout, "mode  frequency [Hz]  Meff x [kg]  Meff z [kg]  dominant").map_err(CliError::Output)?;
                 for m in &model.modes {
                     writeln!(stdout, "{:4}  {:14.3}  {:11.2}  {:11.2}  {}", m.index, m.frequency_hz, m.effective_mass_x_kg, m.effective_mass_z_kg, m.description)
-                        .map_err(io)?;
+                        .map_err(CliError::Output)?;
                 }
                 Ok(())
             }
@@ -80,16 +75,16 @@ pub fn run(args: &SemiSupineArgs, stdout: &mut dyn Write) -> Result<(), CliError
                 bar.set_length(total as u64);
                 bar.set_position(done as u64);
             })
-            .map_err(|e| error(format!("sensitivity analysis: {e}")))?;
+            .map_err(|e| CliError::Failed(format!("sensitivity analysis: {e}")))?;
             bar.finish_and_clear();
-            std::fs::create_dir_all(out).map_err(|e| error(format!("{}: {e}", out.display())))?;
+            std::fs::create_dir_all(out).map_err(|e| CliError::file(out, e))?;
             write_outputs(&tornado, out, *top)?;
             writeln!(
                 stdout,
                 "nominal: peak apparent mass {:.3} kg at {:.3} Hz; δ = ±{}",
                 tornado.nominal.peak_apparent_mass_kg, tornado.nominal.peak_frequency_hz, tornado.perturbation
             )
-            .map_err(io)?;
+            .map_err(CliError::Output)?;
             for (r, response) in ["R1 (peak apparent mass)", "R2 (peak frequency)"].iter().enumerate() {
                 for group in [Group::Mass, Group::Stiffness, Group::Damping] {
                     let ranked: Vec<String> = tornado
@@ -98,10 +93,10 @@ pub fn run(args: &SemiSupineArgs, stdout: &mut dyn Write) -> Result<(), CliError
                         .take(5)
                         .map(|p| format!("{} {:+.2}/{:+.2} %", p.symbol, 100.0 * p.increase.total[r], 100.0 * p.decrease.total[r]))
                         .collect();
-                    writeln!(stdout, "{response}, {}: {}", group.name(), ranked.join(", ")).map_err(io)?;
+                    writeln!(stdout, "{response}, {}: {}", group.name(), ranked.join(", ")).map_err(CliError::Output)?;
                 }
             }
-            writeln!(stdout, "written: {}", out.join("tornado.{csv,json,svg}").display()).map_err(io)
+            writeln!(stdout, "written: {}", out.join("tornado.{csv,json,svg}").display()).map_err(CliError::Output)
         }
     }
 }
@@ -128,15 +123,15 @@ pub fn write_outputs(tornado: &Tornado, out: &Path, top: usize) -> Result<(), Cl
     }
     let write = |name: &str, text: &str| {
         let path = out.join(name);
-        std::fs::write(&path, text).map_err(|e| error(format!("{}: {e}", path.display())))
+        std::fs::write(&path, text).map_err(|e| CliError::file(&path, e))
     };
     write("tornado.csv", &csv)?;
-    write("tornado.json", &serde_json::to_string_pretty(tornado).map_err(|e| error(e.to_string()))?)?;
+    write("tornado.json", &serde_json::to_string_pretty(tornado).map_err(CliError::failed)?)?;
     tornado_svg(&out.join("tornado.svg"), tornado, top)
 }
 
 fn plot_error(path: &Path, e: impl std::fmt::Display) -> CliError {
-    error(format!("{}: plotting failed: {e}", path.display()))
+    CliError::plot(path, e)
 }
 
 /// Fig. 6 layout: rows mass / stiffness / damping, columns R1 / R2; per parameter six bars

@@ -37,9 +37,9 @@ version=\"1.0\" name=\"{}\" generationTool=\"seated-human {}\">\n  <ssv:Paramete
 /// Writes `calibrated.ssv` into `dir` from the parameters of a calibration result.
 pub fn write_calibrated_ssv(dir: &std::path::Path, calibrated: &serde_json::Value) -> Result<(), super::CliError> {
     let source = dir.join("calibrated.json").display().to_string();
-    let parameters = SeatedHumanParameters::from_json(&calibrated.to_string(), &source).map_err(|e| super::CliError(e.to_string()))?;
+    let parameters = SeatedHumanParameters::from_json(&calibrated.to_string(), &source).map_err(super::CliError::Parameters)?;
     let path = dir.join("calibrated.ssv");
-    std::fs::write(&path, ssv_text(&parameters, "calibrated")).map_err(|e| super::CliError(format!("{}: {e}", path.display())))
+    std::fs::write(&path, ssv_text(&parameters, "calibrated")).map_err(|e| super::CliError::file(&path, e))
 }
 
 #[cfg(test)]

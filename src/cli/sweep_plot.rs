@@ -7,7 +7,7 @@ use crate::studies::sweep::Row;
 /// seat stiffness (first road class / speed / subject of the rows).
 pub fn plot_svg(rows: &[Row], path: &std::path::Path) -> Result<(), CliError> {
     use plotters::prelude::*;
-    let Some(first) = rows.first() else { return Err(CliError("no rows to plot".into())) };
+    let Some(first) = rows.first() else { return Err(CliError::failed("no rows to plot")) };
     let same = |r: &&Row| {
         let (a, b) = (&r.point, &first.point);
         a.road_class == b.road_class && a.speed == b.speed && a.body_mass == b.body_mass && a.seat_damping == b.seat_damping && a.posture == b.posture && a.body_height == b.body_height
@@ -24,7 +24,7 @@ pub fn plot_svg(rows: &[Row], path: &std::path::Path) -> Result<(), CliError> {
     let kmax = (selected.last().unwrap().point.seat_stiffness / 1e3).max(kmin + 1.0);
     let ymax = selected.iter().flat_map(|r| series.iter().map(move |s| (s.1)(r))).fold(0.0f64, f64::max) * 1.1 + 1e-9;
     let root = SVGBackend::new(path, (800, 500)).into_drawing_area();
-    let e = |e: &dyn std::fmt::Display| CliError(e.to_string());
+    let e = |e: &dyn std::fmt::Display| CliError::failed(e);
     root.fill(&WHITE).map_err(|x| e(&x))?;
     let p = &first.point;
     let title = format!("Wk-weighted rms, road class {}, {} m/s, {} kg, c = {} N·s/m", p.road_class, p.speed, p.body_mass, p.seat_damping);
