@@ -108,8 +108,8 @@ impl Kinematics {
             && s.joints == assembly.joints
             && s.springs.len() == assembly.springs.len()
             && s.dampers.len() == assembly.dampers.len()
-            && s.springs.iter().zip(&assembly.springs).all(|(a, b)| (&a.name, a.a, a.point_a_m, a.b, a.point_b_m, a.axis) == (&b.name, b.a, b.point_a_m, b.b, b.point_b_m, b.axis))
-            && s.dampers.iter().zip(&assembly.dampers).all(|(a, b)| (&a.name, a.a, a.point_a_m, a.b, a.point_b_m, a.axis) == (&b.name, b.a, b.point_a_m, b.b, b.point_b_m, b.axis))
+            && s.springs.iter().zip(&assembly.springs).all(|(a, b)| a.geometry == b.geometry)
+            && s.dampers.iter().zip(&assembly.dampers).all(|(a, b)| a.geometry == b.geometry)
     }
 
     /// Rᵀ diag(w) S for element rows R (3 per element), weights w (three per element) and

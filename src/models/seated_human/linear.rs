@@ -23,7 +23,7 @@
 use super::assembly::{self, Layout};
 use super::geometry::ReconstructedGeometry;
 use super::outputs::{Output, DISC_OUTPUTS, OUTPUT_TABLE};
-use super::{Extensions, Mode, SeatedHuman, SeatedHumanParameters, INPUTS};
+use super::{Extensions, LinearSubject, Mode, SeatedHuman, SeatedHumanParameters, INPUTS};
 use crate::mechanics::kinematics::Kinematics;
 use crate::mechanics::multibody::GRAVITY_M_PER_S2;
 use crate::mechanics::support_driven::{CoordinateAccelerations, ElementStrain, SupportDrivenModel, SupportMotion, FLOOR_STATE_DESCRIPTION, FLOOR_STATE_SIGNALS};
@@ -110,7 +110,7 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
 
     let diagnostics = diagnostics(&model, table3_match, characters, layout);
     let kinematics = Arc::clone(&model.reduced.kinematics);
-    Ok(SeatedHuman {
+    let linear = LinearSubject {
         parameters: parameters.clone(),
         total_mass_kg,
         coordinate_names,
@@ -119,6 +119,9 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
         damping: model.damping.clone(),
         modes,
         state_space,
+    };
+    Ok(SeatedHuman {
+        linear,
         second_order_modes,
         pelvis_tissue,
         diagnostics,
@@ -348,7 +351,7 @@ impl<'a> OutputBuilder<'a> {
         let n = self.dof;
         let spring = &self.model.assembly.springs[self.layout.seat_spring];
         let strain = self.model.spring_strain(self.layout.seat_spring);
-        let (axis, k_a, k_p) = (spring.axis, spring.axial_n_per_m, spring.perpendicular_n_per_m);
+        let (axis, k_a, k_p) = (spring.geometry.axis, spring.axial_n_per_m, spring.perpendicular_n_per_m);
         let perpendicular = Vector2::new(-axis.y, axis.x);
         let damping_reaction = self.seat_damping_reaction(modal_damping)?;
         if self.cushion.present {
