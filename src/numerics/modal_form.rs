@@ -204,24 +204,23 @@ pub fn modal_form(a: &DMatrix<f64>) -> Result<ModalForm, ModalFormError> {
     Ok(ModalForm { blocks, basis, inverse_basis, condition_number })
 }
 
-/// φ₀..φ₃ of a complex argument: the Taylor series for |z| < 1, the recurrence above.
+/// φ₀..φ₃ of a complex argument: for |z| < 1 the Taylor series of φ₃, Σ z^j / (j + 3)!, and
+/// the recurrence φₖ = z φₖ₊₁ + 1/k! down to φ₀ (each step multiplies by |z| < 1: stable);
+/// above, the recurrence φₖ₊₁ = (φₖ − 1/k!) / z up from e^z.
 fn phi_functions(z: Complex<f64>) -> [Complex<f64>; 4] {
-    if z.norm() < 1.0 {
-        let mut out = [Complex::new(0.0, 0.0); 4];
-        for (k, slot) in out.iter_mut().enumerate() {
-            // Σ_j z^j / (j + k)!
-            let mut term = Complex::new(1.0 / factorial(k), 0.0);
-            let mut sum = term;
-            for j in 1..30 {
-                term *= z / (j + k) as f64;
-                sum += term;
-                if term.norm() <= 1e-18 * sum.norm() {
-                    break;
-                }
+    if z.norm_sqr() < 1.0 {
+        let mut term = Complex::new(1.0 / 6.0, 0.0);
+        let mut phi3 = term;
+        for j in 1..30 {
+            term *= z / (j + 3) as f64;
+            phi3 += term;
+            if term.norm_sqr() <= 1e-36 * phi3.norm_sqr() {
+                break;
             }
-            *slot = sum;
         }
-        out
+        let phi2 = z * phi3 + 0.5;
+        let phi1 = z * phi2 + 1.0;
+        [z * phi1 + 1.0, phi1, phi2, phi3]
     } else {
         let e = z.exp();
         let p1 = (e - 1.0) / z;
@@ -229,10 +228,6 @@ fn phi_functions(z: Complex<f64>) -> [Complex<f64>; 4] {
         let p3 = (p2 - 0.5) / z;
         [e, p1, p2, p3]
     }
-}
-
-fn factorial(k: usize) -> f64 {
-    (1..=k).map(|i| i as f64).product()
 }
 
 /// e^{Jh} and h φ₁(Jh), h² φ₂(Jh), h³ φ₃(Jh) of one block.
