@@ -14,7 +14,7 @@ pub fn balancing_scales(a: &DMatrix<f64>) -> Vec<f64> {
     for _ in 0..100 {
         let mut converged = true;
         for i in 0..n {
-            let (column, row) = off_diagonal_sums(&b, i);
+            let (column, row) = off_diagonal_sums(&mut b, i);
             if column == 0.0 || row == 0.0 {
                 continue;
             }
@@ -34,8 +34,9 @@ pub fn balancing_scales(a: &DMatrix<f64>) -> Vec<f64> {
                 converged = false;
                 d[i] *= f;
                 // Column i times f, row i divided by f.
+                // (1/f is exact for a power of two: a product, not a division per entry.)
                 b.column_mut(i).scale_mut(f);
-                b.row_mut(i).unscale_mut(f);
+                b.row_mut(i).scale_mut(1.0 / f);
             }
         }
         if converged {
@@ -45,20 +46,24 @@ pub fn balancing_scales(a: &DMatrix<f64>) -> Vec<f64> {
     d
 }
 
-/// Σ_{k≠i} |b_ki| and Σ_{k≠i} |b_ik|, each summed in the order k = 0, 1, … (the matrix is
-/// stored by columns: the column is one slice, the row a stride through them).
-fn off_diagonal_sums(b: &DMatrix<f64>, i: usize) -> (f64, f64) {
+/// Σ_{k≠i} |b_ki| and Σ_{k≠i} |b_ik|, each in four interleaved partial sums (independent
+/// additions, not one chain of n), with the diagonal entry set aside meanwhile (adding its
+/// zero changes no sum). The matrix is stored by columns: the column is one slice, the row a
+/// stride through them.
+fn off_diagonal_sums(b: &mut DMatrix<f64>, i: usize) -> (f64, f64) {
     let n = b.nrows();
+    let diagonal = std::mem::replace(&mut b[(i, i)], 0.0);
     let entries = b.as_slice();
-    let column = &entries[i * n..(i + 1) * n];
-    let (mut column_sum, mut row_sum) = (0.0, 0.0);
-    for k in 0..n {
-        if k != i {
-            column_sum += column[k].abs();
-            row_sum += entries[k * n + i].abs();
+    let (mut column, mut row) = ([0.0f64; 4], [0.0f64; 4]);
+    for (chunk, start) in entries[i * n..(i + 1) * n].chunks(4).zip((0..n).step_by(4)) {
+        for (lane, (&v, k)) in chunk.iter().zip(start..).enumerate() {
+            column[lane] += v.abs();
+            row[lane] += entries[k * n + i].abs();
         }
     }
-    (column_sum, row_sum)
+    b[(i, i)] = diagonal;
+    let total = |s: [f64; 4]| (s[0] + s[1]) + (s[2] + s[3]);
+    (total(column), total(row))
 }
 
 /// D⁻¹AD for the scales d of [`balancing_scales`].
