@@ -20,7 +20,7 @@
 //! extra states) is refused, and the caller takes the general modal form.
 
 use super::balancing::balancing_scales;
-use super::modal_form::{one_norm, ModalBlock, ModalForm, ModalFormError};
+use super::modal_form::{ModalBlock, ModalForm, ModalFormError};
 use nalgebra::{DMatrix, DVector, Matrix2};
 
 /// Largest residual of A X v = X J v and X⁻¹ X v = v on the probes, relative to the sizes of
@@ -113,7 +113,7 @@ fn projected_blocks(a: &DMatrix<f64>, modes: &SecondOrderModes) -> Vec<ModalBloc
         .map(|i| {
             let omega = modes.angular_frequencies_rad_s[i];
             let projection = modes.shapes_transpose_mass.row(i);
-            let diagonal = |p: &DMatrix<f64>| projection.dot(&p.column(i).transpose());
+            let diagonal = |p: &DMatrix<f64>| projection.iter().zip(p.column(i).iter()).map(|(r, c)| r * c).sum::<f64>();
             let matrix = Matrix2::new(diagonal(&products[0]), omega * diagonal(&products[1]), diagonal(&products[2]) / omega, diagonal(&products[3]));
             ModalBlock { offset: 2 * i, size: 2, matrix }
         })
@@ -162,24 +162,21 @@ fn residual(a: &DMatrix<f64>, blocks: &[ModalBlock], basis: &DMatrix<f64>, inver
 /// rates in their own units would otherwise show the spread of the frequencies.
 fn normalise(a: &DMatrix<f64>, basis: &mut DMatrix<f64>, inverse_basis: &mut DMatrix<f64>) -> f64 {
     let scales = balancing_scales(a);
-    let mut balanced = basis.clone();
-    for (i, &d) in scales.iter().enumerate() {
-        balanced.row_mut(i).unscale_mut(d);
-    }
-    let mut balanced_inverse = inverse_basis.clone();
-    for (i, &d) in scales.iter().enumerate() {
-        balanced_inverse.column_mut(i).scale_mut(d);
-    }
     for o in (0..basis.ncols()).step_by(2) {
-        let norm = balanced.columns(o, 2).norm() / std::f64::consts::SQRT_2;
-        for m in [&mut *basis, &mut balanced] {
-            m.columns_mut(o, 2).unscale_mut(norm);
+        let mut balanced_squares = 0.0;
+        for column in basis.columns(o, 2).column_iter() {
+            for (v, d) in column.iter().zip(&scales) {
+                balanced_squares += (v / d) * (v / d);
+            }
         }
-        for m in [&mut *inverse_basis, &mut balanced_inverse] {
-            m.rows_mut(o, 2).scale_mut(norm);
-        }
+        let norm = balanced_squares.sqrt() / std::f64::consts::SQRT_2;
+        basis.columns_mut(o, 2).unscale_mut(norm);
+        inverse_basis.rows_mut(o, 2).scale_mut(norm);
     }
-    one_norm(&balanced) * one_norm(&balanced_inverse)
+    // ‖D⁻¹X‖₁ ‖X⁻¹D‖₁, without forming D⁻¹X and X⁻¹D (d a power of two: exact).
+    let balanced = basis.column_iter().map(|c| c.iter().zip(&scales).map(|(v, d)| (v / d).abs()).sum::<f64>()).fold(0.0, f64::max);
+    let balanced_inverse = inverse_basis.column_iter().zip(&scales).map(|(c, d)| c.iter().map(|v| (v * d).abs()).sum::<f64>()).fold(0.0, f64::max);
+    balanced * balanced_inverse
 }
 
 /// The modal form of state matrix `a` from the modes of its second-order system (see the
