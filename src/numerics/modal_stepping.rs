@@ -171,32 +171,40 @@ fn step_map<'a>(cache: &'a mut StepSizeCache<ModalStep>, blocks: &[ModalBlock], 
 impl ModalSimulator {
     /// A simulator at x = 0, if the state matrix has a well-conditioned modal form.
     pub fn new(model: StateSpace) -> Result<Self, NoModalForm> {
-        model.validate().map_err(|e| NoModalForm::Model(e.into()))?;
-        let form = modal_form(&model.a).map_err(NoModalForm::Form)?;
-        Self::with_form(model, form)
+        Self::in_form(model, modal_form).map_err(|(e, _)| e)
     }
 
     /// A simulator at x = 0 in the modal form given by the undamped modes of a classically
     /// damped second-order model ([`second_order_modal_form`]: no Schur decomposition);
     /// refused when they do not diagonalise the state matrix.
     pub fn with_second_order_modes(model: StateSpace, modes: &SecondOrderModes) -> Result<Self, NoModalForm> {
-        model.validate().map_err(|e| NoModalForm::Model(e.into()))?;
-        let form = second_order_modal_form(&model.a, modes).map_err(NoModalForm::Form)?;
-        Self::with_form(model, form)
+        Self::in_form(model, |a| second_order_modal_form(a, modes)).map_err(|(e, _)| e)
+    }
+
+    /// A simulator at x = 0 in the modal form `form` finds for the state matrix; refused with
+    /// the model handed back (for a caller that then steps it densely, without a copy).
+    fn in_form(model: StateSpace, form: impl FnOnce(&DMatrix<f64>) -> Result<ModalForm, ModalFormError>) -> Result<Self, (NoModalForm, StateSpace)> {
+        if let Err(e) = model.validate() {
+            return Err((NoModalForm::Model(e.into()), model));
+        }
+        match form(&model.a) {
+            Ok(form) => Self::with_form(model, form),
+            Err(e) => Err((NoModalForm::Form(e), model)),
+        }
     }
 
     /// A simulator at x = 0 in `form`, if its basis is well conditioned and keeps the static
-    /// gains.
-    fn with_form(model: StateSpace, form: ModalForm) -> Result<Self, NoModalForm> {
+    /// gains (else the model is handed back).
+    fn with_form(model: StateSpace, form: ModalForm) -> Result<Self, (NoModalForm, StateSpace)> {
         if !(form.condition_number <= MODAL_CONDITION_LIMIT) {
-            return Err(NoModalForm::IllConditioned { condition_number: form.condition_number });
+            return Err((NoModalForm::IllConditioned { condition_number: form.condition_number }, model));
         }
         let modal_input = &form.inverse_basis * &model.b;
         let modal_output_columns = (&model.c * &form.basis).transpose();
         let static_difference = static_gain_difference(&model, &form.blocks, &modal_input, &modal_output_columns);
 
         if !(static_difference <= STATIC_GAIN_TOLERANCE) {
-            return Err(NoModalForm::OutputCancellation { relative_difference: static_difference });
+            return Err((NoModalForm::OutputCancellation { relative_difference: static_difference }, model));
         }
         let n = model.state_count();
         let pairs_only = 2 * form.blocks.len() == n && form.blocks.iter().enumerate().all(|(i, b)| b.size == 2 && b.offset == 2 * i);
@@ -362,21 +370,26 @@ pub enum ExactStepper {
 impl ExactStepper {
     /// Modal where possible, dense otherwise.
     pub fn new(model: StateSpace) -> Result<Self, DiscretisationError> {
-        match ModalSimulator::new(model.clone()) {
-            Ok(modal) => Ok(ExactStepper::Modal(Box::new(modal))),
-            Err(NoModalForm::Model(e)) => Err(e),
-            Err(_) => Ok(ExactStepper::Dense(Simulator::new(model)?)),
-        }
+        Self::modal_or_dense(ModalSimulator::in_form(model, modal_form))
     }
 
     /// Modal in the form given by `modes` where they diagonalise the state matrix (see
     /// [`ModalSimulator::with_second_order_modes`]), else as [`ExactStepper::new`].
     pub fn with_modes(model: StateSpace, modes: Option<&SecondOrderModes>) -> Result<Self, DiscretisationError> {
         let Some(modes) = modes else { return Self::new(model) };
-        match ModalSimulator::with_second_order_modes(model.clone(), modes) {
+        match ModalSimulator::in_form(model, |a| second_order_modal_form(a, modes)) {
             Ok(modal) => Ok(ExactStepper::Modal(Box::new(modal))),
-            Err(NoModalForm::Model(e)) => Err(e),
-            Err(_) => Self::new(model),
+            Err((NoModalForm::Model(e), _)) => Err(e),
+            Err((_, model)) => Self::new(model),
+        }
+    }
+
+    /// The modal simulator, or the dense one for the model it handed back.
+    fn modal_or_dense(modal: Result<ModalSimulator, (NoModalForm, StateSpace)>) -> Result<Self, DiscretisationError> {
+        match modal {
+            Ok(modal) => Ok(ExactStepper::Modal(Box::new(modal))),
+            Err((NoModalForm::Model(e), _)) => Err(e),
+            Err((_, model)) => Ok(ExactStepper::Dense(Simulator::new(model)?)),
         }
     }
 
