@@ -4,10 +4,32 @@
 //! L5S1_Fc/seat_az, see [`QUASI_STATIC_HZ`]) for a parameter vector.
 
 use super::welch;
+use crate::mechanics::kinematics::Kinematics;
 use crate::models::seated_human::{Posture, SeatedHuman, SeatedHumanParameters, OUTPUTS};
+use crate::models::PhysicsError;
 use crate::numerics::frequency_sweep::FrequencySweep;
 use nalgebra::{Complex, DMatrix};
+use std::cell::RefCell;
 use std::f64::consts::PI;
+use std::sync::Arc;
+
+thread_local! {
+    /// The kinematics of the last model this thread built. A fit's evaluations mostly change
+    /// coefficients only (stiffnesses, damping, loads), so the next model reuses them; a model
+    /// built on them is the fresh model bit for bit ([`SeatedHuman::reusing`]).
+    static LAST_KINEMATICS: RefCell<Option<Arc<Kinematics>>> = const { RefCell::new(None) };
+}
+
+/// [`SeatedHuman::new`], on this thread's last kinematics where they fit the parameters.
+fn seated_human(p: &SeatedHumanParameters) -> Result<SeatedHuman, PhysicsError> {
+    let last = LAST_KINEMATICS.with(|k| k.borrow().clone());
+    let model = match last {
+        Some(kinematics) => SeatedHuman::reusing(p, &kinematics)?,
+        None => SeatedHuman::new(p)?,
+    };
+    LAST_KINEMATICS.with(|k| *k.borrow_mut() = Some(Arc::clone(&model.kinematics)));
+    Ok(model)
+}
 
 type C64 = Complex<f64>;
 
@@ -737,7 +759,7 @@ pub fn second_order_frf(model: &SeatedHuman, outputs: &[usize], inputs: &[usize]
 
 /// Predictions on the record's frequencies (see [`Prediction`]).
 fn predict_core(p: &SeatedHumanParameters, freqs: &[f64]) -> Option<Vec<Prediction>> {
-    let model = SeatedHuman::new(p).ok()?;
+    let model = seated_human(p).ok()?;
     let ss = &model.linear.state_space;
     let fz = ss.output_index("seat_Fz").ok()?;
     let hz = ss.output_index("head_az").ok()?;
@@ -760,7 +782,7 @@ fn predict_core(p: &SeatedHumanParameters, freqs: &[f64]) -> Option<Vec<Predicti
 /// difference keeps the exact linear FRF as the base, so the candidate is nested in the
 /// base model (β = 0 gives it exactly) and estimator bias and start transient cancel.
 pub fn tissue_law_change(p: &SeatedHumanParameters, drive: &TimeSeriesDrive) -> Option<Vec<(C64, C64)>> {
-    let nonlinear = SeatedHuman::new(p).ok()?;
+    let nonlinear = seated_human(p).ok()?;
     let mut linear = nonlinear.clone();
     linear.pelvis_tissue.softening_per_m = 0.0;
     let outputs = [OUTPUTS.iter().position(|n| *n == "seat_Fz")?, OUTPUTS.iter().position(|n| *n == "head_az")?];
@@ -794,7 +816,7 @@ pub fn tissue_law_change(p: &SeatedHumanParameters, drive: &TimeSeriesDrive) -> 
 pub fn pelvis_deflection_rms_m(p: &SeatedHumanParameters, drive: &TimeSeriesDrive) -> Option<f64> {
     let mut linear = p.clone();
     linear.extensions.pelvis_tissue_softening_per_m = 0.0;
-    let e = SeatedHuman::new(&linear).ok()?.pelvis_tissue_deflection_m(&drive.seat_az, drive.sample_rate_hz, TIME_DOMAIN_SUBSTEP_S).ok()?;
+    let e = seated_human(&linear).ok()?.pelvis_tissue_deflection_m(&drive.seat_az, drive.sample_rate_hz, TIME_DOMAIN_SUBSTEP_S).ok()?;
     Some((e.iter().map(|v| v * v).sum::<f64>() / e.len().max(1) as f64).sqrt())
 }
 
@@ -865,7 +887,7 @@ const ESTIMATOR_VIEW_MARGIN: (f64, f64) = (0.25, 1.0);
 /// (apparent mass, seat-to-head).
 pub fn estimator_view(p: &SeatedHumanParameters, drive: &TimeSeriesDrive) -> Option<Vec<(C64, C64)>> {
     use rustfft::FftPlanner;
-    let model = SeatedHuman::new(p).ok()?;
+    let model = seated_human(p).ok()?;
     let ss = &model.linear.state_space;
     let outputs = [ss.output_index("seat_Fz").ok()?, ss.output_index("head_az").ok()?];
     let sz = ss.input_index("seat_az").ok()?;
