@@ -23,7 +23,7 @@ pub const MODAL_CONDITION_LIMIT: f64 = 1e5;
 /// the physical coordinates. An output whose static gain differs by ε differs over a ride by
 /// about ε of its range or less (SeatedHuman in the form of its undamped modes: 1.2e-10 in
 /// the static gains, ≤ 8e-11 of the range over a 60 s random ride); a model whose outputs
-/// cancel in modal coordinates lies orders above (SemiSupineHuman: 4.6e-8).
+/// cancel in modal coordinates lies orders above (SemiSupineHuman: 2.6e-8).
 pub const STATIC_GAIN_TOLERANCE: f64 = 1e-9;
 
 /// The static gains (outputs per unit constant input, x at rest) in modal coordinates,
