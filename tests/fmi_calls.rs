@@ -87,6 +87,14 @@ fn unknown_value_reference_and_type_mismatch_name_the_reference() {
     let mut value = 0.0;
     assert_eq!(fmi2GetReal(c, &999, 1, &mut value), fmi2Error);
     assert!(log.has(fmi2Error, "unknown value reference 999"));
+    // References between and below those of the description (the instance's table by
+    // reference has holes there) are unknown too.
+    for unknown in [0, 150, 299] {
+        let c = initialized(&log);
+        assert_eq!(fmi2SetReal(c, &unknown, 1, &value), fmi2Error);
+        assert!(log.has(fmi2Error, &format!("unknown value reference {unknown}")));
+        fmi2FreeInstance(c);
+    }
 
     let c2 = initialized(&log);
     let mut integer = 0;

@@ -8,7 +8,7 @@ use super::types::fmi2Status;
 use crate::cosim::ModelContext;
 use crate::cosim::registry::RegisteredModel;
 use crate::cosim::{
-    Causality, CoSimulation, InputDerivatives, ModelError, Value, ValueReference, ValueType, Values, Variability, VariableSpec,
+    Causality, CoSimulation, InputDerivatives, ModelDescription, ModelError, Value, ValueReference, ValueType, Values, Variability, VariableSpec,
 };
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -69,12 +69,36 @@ pub struct Instance {
     /// The variable indices of the references of the current get or set call, each looked
     /// up once; kept between calls so that a call allocates nothing after the first.
     resolved: Vec<usize>,
+    /// The variable index of each value reference, by reference (`NO_VARIABLE`: none): a
+    /// look-up per reference of a call instead of a search of the description's sorted list
+    /// (empty when the references are too sparse for a table; the list is searched then).
+    index_by_reference: Vec<u32>,
     pub(super) time: f64,
     pub(super) start_time: f64,
     pub(super) stop_time: Option<f64>,
     pub(super) last_step_status: fmi2Status,
     /// Strings returned by `fmi2GetString` stay valid until the next call of it.
     pub(super) string_buffer: Vec<CString>,
+}
+
+/// Marks a value reference of no variable in [`Instance`]'s table.
+const NO_VARIABLE: u32 = u32::MAX;
+
+/// Largest value reference a table by reference is made for (a description numbered beyond
+/// it is searched instead).
+const LARGEST_TABULATED_REFERENCE: u32 = 1 << 16;
+
+/// The variable index of every value reference of `description`, by reference.
+fn index_by_reference(description: &ModelDescription) -> Vec<u32> {
+    let largest = description.value_reference_index.iter().map(|(r, _)| r.get()).max().unwrap_or(0);
+    if largest > LARGEST_TABULATED_REFERENCE {
+        return Vec::new();
+    }
+    let mut table = vec![NO_VARIABLE; largest as usize + 1];
+    for &(reference, index) in description.value_reference_index {
+        table[reference.get() as usize] = index;
+    }
+    table
 }
 
 impl Instance {
@@ -107,6 +131,7 @@ impl Instance {
             output_generation: 1,
             output_written: vec![0; model.description.variables.len()],
             resolved: Vec::new(),
+            index_by_reference: index_by_reference(model.description),
             time: start_time,
             start_time,
             stop_time: None,
@@ -229,7 +254,12 @@ impl Instance {
     /// The index of a variable in the description's variables; the error names the
     /// reference and the model.
     fn index_of(&self, value_reference: ValueReference) -> FmiResult<usize> {
-        self.model.description.index_of(value_reference).ok_or_else(|| {
+        let found = match self.index_by_reference.get(value_reference.get() as usize) {
+            Some(&index) => (index != NO_VARIABLE).then_some(index as usize),
+            None if self.index_by_reference.is_empty() => self.model.description.index_of(value_reference),
+            None => None,
+        };
+        found.ok_or_else(|| {
             error(format!(
                 "unknown value reference {value_reference} (model {})",
                 self.model.description.model_identifier
