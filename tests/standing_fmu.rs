@@ -40,7 +40,7 @@ fn fmu_steps_the_pure_rust_model_and_reports_its_modes() {
     let mut p = StandingHumanParameters::default();
     p.masses_kg[0] = head_mass;
     let reduced = standing::assembly(&p).reduce().unwrap();
-    let modes = seated_human::numerics::modal::undamped_modes(&reduced.mass, &reduced.stiffness).unwrap();
+    let modes = seated_human::numerics::modal::undamped_modes(&reduced.kinematics.mass, &reduced.stiffness).unwrap();
     let mut f1 = 0.0;
     assert_eq!(fmi2GetReal(c, &vr::NATURAL_FREQUENCY_1.get(), 1, &mut f1), fmi2Status::fmi2OK);
     assert_eq!(f1, modes.natural_frequencies_hz[0]);

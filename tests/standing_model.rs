@@ -29,15 +29,15 @@ fn printed_matrix(g: &[f64; 6], double_2: bool) -> DMatrix<f64> {
 /// z = T_z η and T_z orthogonal, the physical matrix is T_z X T_zᵀ.
 fn physical(p: &StandingHumanParameters) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
     let r = standing::assembly(p).reduce().unwrap();
-    assert_eq!(r.mass.nrows(), 6, "six vertical degrees of freedom");
-    let z_rows: Vec<usize> = r.coordinate_offsets.iter().map(|o| o + 1).collect();
-    let x_rows: Vec<usize> = r.coordinate_offsets.clone();
-    let tz = DMatrix::from_fn(6, 6, |i, j| r.basis[(z_rows[i], j)]);
+    assert_eq!(r.kinematics.mass.nrows(), 6, "six vertical degrees of freedom");
+    let z_rows: Vec<usize> = r.kinematics.coordinate_offsets.iter().map(|o| o + 1).collect();
+    let x_rows: Vec<usize> = r.kinematics.coordinate_offsets.clone();
+    let tz = DMatrix::from_fn(6, 6, |i, j| r.kinematics.basis[(z_rows[i], j)]);
     for &x in &x_rows {
-        assert!(r.basis.row(x).amax() < 1e-12, "the sliders keep the segments vertical");
+        assert!(r.kinematics.basis.row(x).amax() < 1e-12, "the sliders keep the segments vertical");
     }
     let back = |m: &DMatrix<f64>| &tz * m * tz.transpose();
-    (back(&r.mass), back(&r.damping), back(&r.stiffness))
+    (back(&r.kinematics.mass), back(&r.damping), back(&r.stiffness))
 }
 
 fn relative_difference(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
@@ -73,7 +73,7 @@ fn eigen_solution_of_the_model_is_that_of_the_printed_equations() {
     let k_printed = printed_matrix(&p.stiffnesses_n_per_m, true);
     let printed = undamped_modes(&m_printed, &k_printed).unwrap();
     let r = standing::assembly(&p).reduce().unwrap();
-    let model = undamped_modes(&r.mass, &r.stiffness).unwrap();
+    let model = undamped_modes(&r.kinematics.mass, &r.stiffness).unwrap();
     for (i, (a, b)) in model.natural_frequencies_hz.iter().zip(&printed.natural_frequencies_hz).enumerate() {
         assert!((a / b - 1.0).abs() < 1e-10, "mode {}: {a} Hz vs {b} Hz", i + 1);
         let phi = printed.shape(i);

@@ -88,8 +88,8 @@ fn modes_of_driver_and_seat() {
     for k in [7000.0, 15000.0, 24000.0] {
         let p = SuspendedDriverParameters { seat_stiffness_n_per_m: k, ..Default::default() };
         let r = driver::assembly(&p).reduce().unwrap();
-        assert_eq!(r.mass.nrows(), 6, "six vertical degrees of freedom");
-        let modes = undamped_modes(&r.mass, &r.stiffness).unwrap();
+        assert_eq!(r.kinematics.mass.nrows(), 6, "six vertical degrees of freedom");
+        let modes = undamped_modes(&r.kinematics.mass, &r.stiffness).unwrap();
         let rigid = (k / (driver::seated_mass_kg() + p.seat_mass_kg)).sqrt() / std::f64::consts::TAU;
         println!("k = {k} N/m: f = {:?} Hz (rigid driver on the spring {rigid:.3} Hz)", modes.natural_frequencies_hz);
         // the cushion and spine in series lower the seat mode below the rigid-driver value

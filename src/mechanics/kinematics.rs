@@ -6,7 +6,7 @@
 //! sums K = Σ (G T)ᵀ k (G T) over the elements (three rows each) instead of the constraint
 //! elimination again ([`super::multibody::Assembly::reduce_reusing`]).
 
-use super::multibody::{constraint_null_space, Assembly, SUPPORT_COORDINATES};
+use super::multibody::{constraint_null_space, symmetrize, Assembly, SUPPORT_COORDINATES};
 use super::MechanicsError;
 use crate::numerics::modal::inverse_mass_factor;
 use nalgebra::DMatrix;
@@ -69,7 +69,7 @@ impl Kinematics {
             p_aug[(n + i, i)] = 1.0;
         }
         let mass = basis.transpose() * &full_mass * &basis;
-        let mass = (&mass + mass.transpose()) * 0.5;
+        let mass = symmetrize(mass);
         let mass_support = basis.transpose() * &full_mass * &support_map;
         let (mass_inverse, inverse_mass_factor) = if mass.is_empty() {
             (mass.clone(), mass.clone())

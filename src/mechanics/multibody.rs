@@ -133,23 +133,14 @@ pub struct Assembly {
 /// discrete [`Damper`]s, zero when there are none).
 #[derive(Debug, Clone)]
 pub struct ReducedSystem {
-    /// Offsets of each body's first coordinate in q, and the size of q.
-    pub coordinate_offsets: Vec<usize>,
-    pub full_size: usize,
-    /// Null-space basis T (full × reduced) and particular support map P (full × 4).
-    pub basis: DMatrix<f64>,
-    pub support_map: DMatrix<f64>,
-    pub mass: DMatrix<f64>,
-    pub mass_support: DMatrix<f64>,
+    /// What the bodies, joints and element geometry fix: the coordinates' offsets, the
+    /// basis T and support map P (q = T η + P u), the masses M, M_u and the full mass.
+    pub kinematics: Arc<Kinematics>,
     pub stiffness: DMatrix<f64>,
     pub stiffness_support: DMatrix<f64>,
     pub damping: DMatrix<f64>,
     pub damping_support: DMatrix<f64>,
     pub load: DVector<f64>,
-    /// Full mass matrix (diagonal) of q.
-    pub full_mass: DMatrix<f64>,
-    /// What the geometry fixes, for a retune to reuse ([`Assembly::reduce_reusing`]).
-    pub kinematics: Arc<Kinematics>,
 }
 
 /// Strain of a spring: rows (axial, perpendicular, torsional) acting on [q; u].
@@ -271,21 +262,7 @@ impl Assembly {
             (Kinematics::weighted_product(&k.damper_rows, &weights, &k.damper_rows), Kinematics::weighted_product(&k.damper_rows, &weights, &k.damper_support_rows))
         };
         let load = k.basis.transpose() * self.full_load(&k.coordinate_offsets, k.full_size);
-        Ok(ReducedSystem {
-            coordinate_offsets: k.coordinate_offsets.clone(),
-            full_size: k.full_size,
-            basis: k.basis.clone(),
-            support_map: k.support_map.clone(),
-            mass: k.mass.clone(),
-            mass_support: k.mass_support.clone(),
-            stiffness: symmetrize(stiffness),
-            stiffness_support,
-            damping: symmetrize(damping),
-            damping_support,
-            load,
-            full_mass: k.full_mass.clone(),
-            kinematics,
-        })
+        Ok(ReducedSystem { kinematics, stiffness: symmetrize(stiffness), stiffness_support, damping: symmetrize(damping), damping_support, load })
     }
 
     /// The unreduced (diagonal) mass matrix of the bodies' coordinates.
@@ -371,7 +348,7 @@ pub(super) fn constraint_null_space(g_q: &DMatrix<f64>, g_u: &DMatrix<f64>, n: u
     }
 }
 
-fn symmetrize(m: DMatrix<f64>) -> DMatrix<f64> {
+pub(super) fn symmetrize(m: DMatrix<f64>) -> DMatrix<f64> {
     (&m + m.transpose()) * 0.5
 }
 
@@ -399,8 +376,8 @@ mod tests {
             torsional_nm_per_rad: 30.0,
         });
         let r = a.reduce().unwrap();
-        assert_eq!(r.mass.nrows(), 1);
-        let omega2 = r.stiffness[(0, 0)] / r.mass[(0, 0)];
+        assert_eq!(r.kinematics.mass.nrows(), 1);
+        let omega2 = r.stiffness[(0, 0)] / r.kinematics.mass[(0, 0)];
         let expected = 30.0 / (0.1 + 2.0 * l * l);
         assert!((omega2 - expected).abs() < 1e-9 * expected, "{omega2} vs {expected}");
     }
@@ -428,7 +405,7 @@ mod tests {
         // Quasi-static response to a common translation (1, 2) of seat and floor.
         let u = DVector::from_vec(vec![1.0, 2.0, 1.0, 2.0]);
         let eta = -r.stiffness.clone().lu().solve(&(&r.stiffness_support * &u)).unwrap();
-        let q = &r.basis * eta + &r.support_map * &u;
+        let q = &r.kinematics.basis * eta + &r.kinematics.support_map * &u;
         assert!((q[0] - 1.0).abs() < 1e-9 && (q[1] - 2.0).abs() < 1e-9 && q[2].abs() < 1e-9, "{q}");
     }
 
@@ -460,10 +437,10 @@ mod tests {
             torsional_nm_s_per_rad: 0.0,
         });
         let r = a.reduce().unwrap();
-        assert_eq!(r.mass.nrows(), 1);
+        assert_eq!(r.kinematics.mass.nrows(), 1);
         // the reduced coordinate is ±z: sign-free checks
-        assert!((r.damping[(0, 0)] / r.mass[(0, 0)] - 45.0 / 3.0).abs() < 1e-12);
-        assert!((r.stiffness[(0, 0)] / r.mass[(0, 0)] - 1200.0 / 3.0).abs() < 1e-9);
+        assert!((r.damping[(0, 0)] / r.kinematics.mass[(0, 0)] - 45.0 / 3.0).abs() < 1e-12);
+        assert!((r.stiffness[(0, 0)] / r.kinematics.mass[(0, 0)] - 1200.0 / 3.0).abs() < 1e-9);
         // support velocity: only seat z feeds the damper, with the opposite sign of η̇
         assert!((r.damping_support[(0, 1)] + r.damping[(0, 0)]).abs() < 1e-12);
         for col in [0, 2, 3] {

@@ -114,7 +114,6 @@ pub struct SupportDrivenModel {
     pub damping: DMatrix<f64>,
     /// Whether the floor moves relative to the seat (four more states).
     pub support_motion: SupportMotion,
-    mass_inverse: DMatrix<f64>,
     stiffness_lu: LU<f64, Dyn, Dyn>,
 }
 
@@ -149,7 +148,7 @@ impl SupportDrivenModel {
             return Err(MechanicsError::InputMapRows { rows: input_map.nrows() });
         }
         let reduced = assembly.reduce_reusing(previous)?;
-        let n = reduced.mass.nrows();
+        let n = reduced.kinematics.mass.nrows();
         if n == 0 {
             return Err(MechanicsError::NoDegreeOfFreedom);
         }
@@ -158,7 +157,6 @@ impl SupportDrivenModel {
             .solve(&reduced.load)
             .ok_or(MechanicsError::SingularStiffness { free_body: true })?;
         let influence = -stiffness_lu.solve(&reduced.stiffness_support).ok_or(MechanicsError::SingularStiffness { free_body: false })?;
-        let mass_inverse = reduced.kinematics.mass_inverse.clone();
 
         let model = SupportDrivenModel {
             damping: reduced.damping.clone(),
@@ -168,7 +166,6 @@ impl SupportDrivenModel {
             influence,
             input_map,
             support_motion,
-            mass_inverse,
             stiffness_lu,
         };
         model.check_support_motion()?;
@@ -205,16 +202,16 @@ impl SupportDrivenModel {
 
     /// [q; u] per reduced coordinate: (T; 0).
     fn basis_augmented(&self) -> DMatrix<f64> {
-        let nq = self.reduced.full_size;
+        let nq = self.reduced.kinematics.full_size;
         let n = self.dof();
         let mut x = DMatrix::zeros(nq + SUPPORT_COORDINATES, n);
-        x.view_mut((0, 0), (nq, n)).copy_from(&self.reduced.basis);
+        x.view_mut((0, 0), (nq, n)).copy_from(&self.reduced.kinematics.basis);
         x
     }
 
     /// Number of reduced coordinates (degrees of freedom).
     pub fn dof(&self) -> usize {
-        self.reduced.mass.nrows()
+        self.reduced.kinematics.mass.nrows()
     }
 
     pub fn state_count(&self) -> usize {
@@ -231,7 +228,7 @@ impl SupportDrivenModel {
 
     /// M⁻¹ of the reduced mass matrix.
     pub fn mass_inverse(&self) -> &DMatrix<f64> {
-        &self.mass_inverse
+        &self.reduced.kinematics.mass_inverse
     }
 
     /// K⁻¹ `rhs` (e.g. the quasi-static response to a load or a support coupling).
@@ -263,10 +260,10 @@ impl SupportDrivenModel {
         let n = self.dof();
         let nu = self.input_count();
         let nx = self.state_count();
-        let minv_k = &self.mass_inverse * &self.reduced.stiffness;
-        let minv_c = &self.mass_inverse * &self.damping;
-        let load = &self.reduced.mass * &self.influence + &self.reduced.mass_support;
-        let minv_l = &self.mass_inverse * load * &self.input_map;
+        let minv_k = self.mass_inverse() * &self.reduced.stiffness;
+        let minv_c = self.mass_inverse() * &self.damping;
+        let load = &self.reduced.kinematics.mass * &self.influence + &self.reduced.kinematics.mass_support;
+        let minv_l = self.mass_inverse() * load * &self.input_map;
         let mut a = DMatrix::zeros(nx, nx);
         let mut b = DMatrix::zeros(nx, nu);
         for i in 0..n {
@@ -288,13 +285,13 @@ impl SupportDrivenModel {
 
     /// Absolute accelerations of the full coordinates (see [`CoordinateAccelerations`]).
     pub fn coordinate_accelerations(&self) -> CoordinateAccelerations {
-        let t = &self.reduced.basis;
-        let minv_k = &self.mass_inverse * &self.reduced.stiffness;
-        let minv_c = &self.mass_inverse * &self.damping;
+        let t = &self.reduced.kinematics.basis;
+        let minv_k = self.mass_inverse() * &self.reduced.stiffness;
+        let minv_c = self.mass_inverse() * &self.damping;
         CoordinateAccelerations {
             per_coordinate: -(t * &minv_k),
             per_rate: -(t * &minv_c),
-            per_input: (&self.reduced.support_map - t * &self.mass_inverse * &self.reduced.mass_support) * &self.input_map,
+            per_input: (&self.reduced.kinematics.support_map - t * self.mass_inverse() * &self.reduced.kinematics.mass_support) * &self.input_map,
         }
     }
 
@@ -314,10 +311,10 @@ impl SupportDrivenModel {
         let s = &self.assembly.springs[spring];
         let g = self.assembly.spring_strain(s).rows;
         let ks = DMatrix::from_diagonal(&DVector::from_vec(vec![s.axial_n_per_m, s.perpendicular_n_per_m, s.torsional_nm_per_rad]));
-        let nq = self.reduced.full_size;
+        let nq = self.reduced.kinematics.full_size;
         let mut support = DMatrix::zeros(nq + SUPPORT_COORDINATES, support_columns.len());
         for (c, &j) in support_columns.iter().enumerate() {
-            support.view_mut((0, c), (nq, 1)).copy_from(&self.reduced.support_map.columns(j, 1));
+            support.view_mut((0, c), (nq, 1)).copy_from(&self.reduced.kinematics.support_map.columns(j, 1));
             support[(nq + j, c)] = 1.0;
         }
         (&g * self.basis_augmented()).transpose() * &ks * (&g * &support)
@@ -406,12 +403,12 @@ impl SupportDrivenModel {
     /// q̈ = −T M⁻¹ (K y + C ẏ) + (P − T M⁻¹ M_u) ü.
     pub fn point_acceleration_rows(&self, body: usize, point_m: &Vector2<f64>) -> OutputRows {
         let n = self.dof();
-        let nq = self.reduced.full_size;
+        let nq = self.reduced.kinematics.full_size;
         let g = self.assembly.point_displacement(Anchor::Body(body), point_m).columns(0, nq).into_owned(); // 2 × nq
-        let t = &self.reduced.basis;
-        let per_y = -(&g * t * &self.mass_inverse * &self.reduced.stiffness);
-        let per_ydot = -(&g * t * &self.mass_inverse * &self.damping);
-        let per_u = &g * (&self.reduced.support_map - t * &self.mass_inverse * &self.reduced.mass_support) * &self.input_map;
+        let t = &self.reduced.kinematics.basis;
+        let per_y = -(&g * t * self.mass_inverse() * &self.reduced.stiffness);
+        let per_ydot = -(&g * t * self.mass_inverse() * &self.damping);
+        let per_u = &g * (&self.reduced.kinematics.support_map - t * self.mass_inverse() * &self.reduced.kinematics.mass_support) * &self.input_map;
         let mut rows = OutputRows::zeros(2, self.state_count(), self.input_count());
         rows.state.view_mut((0, 0), (2, n)).copy_from(&per_y);
         rows.state.view_mut((0, n), (2, n)).copy_from(&per_ydot);

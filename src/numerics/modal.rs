@@ -96,6 +96,15 @@ fn check_square(name: &'static str, a: &DMatrix<f64>) -> Result<(), ModalError> 
     Ok(())
 }
 
+/// Refuses a mass-side matrix (`what`) of another size than the stiffness.
+fn check_same_size(what: &str, mass_side: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<(), ModalError> {
+    if mass_side.shape() == stiffness.shape() {
+        return Ok(());
+    }
+    let ((r, c), (sr, sc)) = (mass_side.shape(), stiffness.shape());
+    Err(ModalError::Shape(format!("{what} is {r}×{c} but stiffness is {sr}×{sc}")))
+}
+
 /// How the generalised eigenproblem is reduced to a standard one with the Cholesky factor L
 /// of M. Both give the same modes to roundoff (for SeatedHuman: natural frequencies within
 /// 5e-11 relative, the modal damping matrix within 3e-13 of its largest entry); they differ
@@ -120,15 +129,7 @@ pub fn undamped_modes(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<U
 pub fn undamped_modes_by(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>, reduction: Reduction) -> Result<UndampedModes, ModalError> {
     check_square("mass", mass)?;
     check_square("stiffness", stiffness)?;
-    if mass.shape() != stiffness.shape() {
-        return Err(ModalError::Shape(format!(
-            "mass is {}×{} but stiffness is {}×{}",
-            mass.nrows(),
-            mass.ncols(),
-            stiffness.nrows(),
-            stiffness.ncols()
-        )));
-    }
+    check_same_size("mass", mass, stiffness)?;
     let (reduced, to_shape) = match reduction {
         Reduction::TriangularSolves => reduce_by_triangular_solves(mass, stiffness)?,
         Reduction::ExplicitInverseFactor => reduce_by_explicit_inverse(&inverse_mass_factor(mass)?, stiffness),
@@ -148,15 +149,7 @@ pub fn inverse_mass_factor(mass: &DMatrix<f64>) -> Result<DMatrix<f64>, ModalErr
 /// [`inverse_mass_factor`]: the same modes, bit for bit, without factoring M again.
 pub fn undamped_modes_with_inverse_factor(inverse_factor: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<UndampedModes, ModalError> {
     check_square("stiffness", stiffness)?;
-    if inverse_factor.shape() != stiffness.shape() {
-        return Err(ModalError::Shape(format!(
-            "the mass factor is {}×{} but stiffness is {}×{}",
-            inverse_factor.nrows(),
-            inverse_factor.ncols(),
-            stiffness.nrows(),
-            stiffness.ncols()
-        )));
-    }
+    check_same_size("the mass factor", inverse_factor, stiffness)?;
     let (reduced, to_shape) = reduce_by_explicit_inverse(inverse_factor, stiffness);
     modes_of_reduced(reduced, &to_shape)
 }

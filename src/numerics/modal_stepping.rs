@@ -11,7 +11,7 @@
 
 use super::discretisation::{check_input, check_ramp, check_step, DiscretisationError, StepSizeCache, Simulator};
 use super::modal_form::{block_step, modal_form, ModalBlock, ModalForm, ModalFormError};
-use super::second_order_form::{second_order_modal_form, SecondOrderModes};
+use super::second_order_form::{is_identity, is_zero, second_order_modal_form, SecondOrderModes};
 use super::state_space::StateSpace;
 use nalgebra::{DMatrix, DVector, Matrix2};
 
@@ -59,10 +59,7 @@ fn static_gain_difference(model: &StateSpace, blocks: &[ModalBlock], modal_input
 /// x₁ = A₂₁⁻¹ (B₂ − A₂₂ B₁), an eighth of the work. `None` for a singular A.
 fn static_state(a: &DMatrix<f64>, b: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let n = a.nrows() / 2;
-    let second_order = a.nrows() % 2 == 0
-        && n > 0
-        && a.view((0, 0), (n, n)).iter().all(|&v| v == 0.0)
-        && (0..n).all(|j| (0..n).all(|i| a[(i, n + j)] == if i == j { 1.0 } else { 0.0 }));
+    let second_order = a.nrows() % 2 == 0 && n > 0 && is_zero(&a.view((0, 0), (n, n))) && is_identity(&a.view((0, n), (n, n)));
     if !second_order {
         return a.clone().lu().solve(b);
     }

@@ -21,7 +21,7 @@
 
 use super::balancing::balancing_scales;
 use super::modal_form::{ModalBlock, ModalForm, ModalFormError};
-use nalgebra::{DMatrix, DVector, Matrix2};
+use nalgebra::{DMatrix, DMatrixView, DVector, Matrix2};
 
 /// Largest residual of A X v = X J v and X⁻¹ X v = v on the probes, relative to the sizes of
 /// the terms, for the modes to be taken as the modal form of A.
@@ -99,10 +99,9 @@ fn projected_blocks(a: &DMatrix<f64>, modes: &SecondOrderModes) -> Vec<ModalBloc
     // products are Φ·0 and Φ exactly: not multiplied out).
     let quarter = |r: usize, c: usize| {
         let block = a.view((r * n, c * n), (n, n));
-        let identity = |i: usize, j: usize| if i == j { 1.0 } else { 0.0 };
-        if block.iter().all(|&v| v == 0.0) {
+        if is_zero(&block) {
             DMatrix::zeros(n, n)
-        } else if (0..n).all(|j| (0..n).all(|i| block[(i, j)] == identity(i, j))) {
+        } else if is_identity(&block) {
             modes.shapes.clone()
         } else {
             block * &modes.shapes
@@ -118,6 +117,16 @@ fn projected_blocks(a: &DMatrix<f64>, modes: &SecondOrderModes) -> Vec<ModalBloc
             ModalBlock { offset: 2 * i, size: 2, matrix }
         })
         .collect()
+}
+
+/// Whether every entry of `block` is exactly zero (a quarter of a second-order state matrix).
+pub(crate) fn is_zero(block: &DMatrixView<'_, f64>) -> bool {
+    block.iter().all(|&v| v == 0.0)
+}
+
+/// Whether square `block` is exactly the identity.
+pub(crate) fn is_identity(block: &DMatrixView<'_, f64>) -> bool {
+    block.column_iter().enumerate().all(|(j, column)| column.iter().enumerate().all(|(i, &v)| v == if i == j { 1.0 } else { 0.0 }))
 }
 
 /// J v for the block-diagonal J.

@@ -140,16 +140,16 @@ pub struct ModeShape {
 
 /// Undamped modes of an assembly's reduced system: (ω [rad/s], reduced shape, full shape).
 fn assembly_modes(reduced: &ReducedSystem) -> Result<Vec<(f64, DVector<f64>, DVector<f64>)>, PictureError> {
-    let modes = undamped_modes(&reduced.mass, &reduced.stiffness)?;
-    Ok((0..modes.len()).map(|i| (modes.angular_frequencies_rad_s[i], modes.shape(i), &reduced.basis * modes.shape(i))).collect())
+    let modes = undamped_modes(&reduced.kinematics.mass, &reduced.stiffness)?;
+    Ok((0..modes.len()).map(|i| (modes.angular_frequencies_rad_s[i], modes.shape(i), &reduced.kinematics.basis * modes.shape(i))).collect())
 }
 
 /// The body holding the largest share of a mode's kinetic energy, as "mostly head (82 %)".
 fn energy_character(assembly: &Assembly, reduced: &ReducedSystem, full: &DVector<f64>) -> String {
     let energy = |i: usize| {
-        let o = reduced.coordinate_offsets[i];
+        let o = reduced.kinematics.coordinate_offsets[i];
         let n = if assembly.bodies[i].inertia_kg_m2.is_some() { 3 } else { 2 };
-        (o..o + n).map(|k| reduced.full_mass[(k, k)] * full[k] * full[k]).sum::<f64>()
+        (o..o + n).map(|k| reduced.kinematics.full_mass[(k, k)] * full[k] * full[k]).sum::<f64>()
     };
     let total: f64 = (0..assembly.bodies.len()).map(energy).sum();
     let (best, e) = (0..assembly.bodies.len()).map(|i| (i, energy(i))).max_by(|a, b| a.1.total_cmp(&b.1)).unwrap_or((0, 0.0));
@@ -195,8 +195,8 @@ pub fn lumped_modes(drawn: &DrawnAssembly, damping: &DMatrix<f64>, below_hz: f64
 /// The undeformed and the deformed scene of a mode, the largest point motion `amplitude_m`.
 pub fn mode_scenes(drawn: &DrawnAssembly, mode: &ModeShape, amplitude_m: f64) -> Result<(Scene, Scene), PictureError> {
     let reduced = drawn.assembly.reduce()?;
-    let largest = largest_point_motion(&drawn.assembly, &reduced.coordinate_offsets, &mode.full_shape);
+    let largest = largest_point_motion(&drawn.assembly, &reduced.kinematics.coordinate_offsets, &mode.full_shape);
     let factor = amplitude_m / largest.max(f64::MIN_POSITIVE);
-    let moved = displaced(&drawn.assembly, &reduced.coordinate_offsets, &mode.full_shape, factor);
+    let moved = displaced(&drawn.assembly, &reduced.kinematics.coordinate_offsets, &mode.full_shape, factor);
     Ok((drawn.scene(), Scene::from_assembly(&moved, drawn.supports)))
 }

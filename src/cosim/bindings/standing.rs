@@ -40,7 +40,7 @@ pub fn definition(values: &Values, _context: &ModelContext) -> Result<LinearDefi
     let p = parameters_from(values);
     let state_space = state_space(&p).map_err(|e| ModelError::Failed(e.to_string()))?;
     let reduced = crate::models::standing::assembly(&p).reduce().map_err(|e| ModelError::Failed(e.to_string()))?;
-    let modes = undamped_modes(&reduced.mass, &reduced.stiffness).map_err(|e| ModelError::Failed(e.to_string()))?;
+    let modes = undamped_modes(&reduced.kinematics.mass, &reduced.stiffness).map_err(|e| ModelError::Failed(e.to_string()))?;
     let mut calculated = vec![(vr::TOTAL_MASS, p.total_mass_kg())];
     calculated.extend(FREQUENCY_VRS.iter().zip(&modes.natural_frequencies_hz).map(|(r, f)| (*r, *f)));
     Ok(LinearDefinition { state_space, input_vrs: &INPUT_VRS, output_vrs: &OUTPUT_VRS, calculated, feedback: None, parameters_in_force: Vec::new(), modes: None, kinematics: None })

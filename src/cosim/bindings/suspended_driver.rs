@@ -37,7 +37,7 @@ pub fn definition(values: &Values, _context: &ModelContext) -> Result<LinearDefi
     })?;
     let state_space = state_space(&p).map_err(|e| ModelError::Failed(e.to_string()))?;
     let reduced = crate::models::suspended_driver::assembly(&p).reduce().map_err(|e| ModelError::Failed(e.to_string()))?;
-    let modes = undamped_modes(&reduced.mass, &reduced.stiffness).map_err(|e| ModelError::Failed(e.to_string()))?;
+    let modes = undamped_modes(&reduced.kinematics.mass, &reduced.stiffness).map_err(|e| ModelError::Failed(e.to_string()))?;
     let mut calculated = vec![
         (vr::TOTAL_MASS, crate::models::suspended_driver::driver_mass_kg()),
         (vr::SEAT_STATIC_LOAD, crate::models::suspended_driver::seated_mass_kg() * GRAVITY_M_PER_S2),

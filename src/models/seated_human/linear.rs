@@ -96,13 +96,13 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     rows.body_accelerations();
     let pelvis_tissue = rows.pelvis_tissue(&seat);
     let total_mass_kg = rows.total_mass_kg;
-    let coordinate_names = coordinate_names(&model.assembly, &model.reduced.basis, &model.reduced.coordinate_offsets);
+    let coordinate_names = coordinate_names(&model.assembly, &model.reduced.kinematics.basis, &model.reduced.kinematics.coordinate_offsets);
     let state_space = rows.into_state_space(&coordinate_names);
     // Classically damped (modal damping only, the body's states only): the stepper takes
     // its modal form from these modes instead of a Schur decomposition.
     let classical = !damped_by_elements && parameters.extensions.disc_damping_ns_per_m <= 0.0 && state_space.state_count() == 2 * model.dof();
     let second_order_modes = if classical {
-        let modes = SecondOrderModes::new(&model.reduced.mass, undamped.shapes, undamped.angular_frequencies_rad_s, ratios);
+        let modes = SecondOrderModes::new(&model.reduced.kinematics.mass, undamped.shapes, undamped.angular_frequencies_rad_s, ratios);
         Some(modes.map_err(|e| PhysicsError::Failed(e.to_string()))?)
     } else {
         None
@@ -114,7 +114,7 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
         parameters: parameters.clone(),
         total_mass_kg,
         coordinate_names,
-        mass: model.reduced.mass.clone(),
+        mass: model.reduced.kinematics.mass.clone(),
         stiffness: model.reduced.stiffness.clone(),
         damping: model.damping.clone(),
         modes,
@@ -167,12 +167,12 @@ fn add_modal_damping(model: &mut SupportDrivenModel, layout: &Layout, parameters
     if let Some(i) = undamped.angular_frequencies_rad_s.iter().position(|w| *w <= 0.0) {
         return Err(PhysicsError::Failed(format!("mode {} has a non-positive stiffness eigenvalue 0", i + 1)));
     }
-    let full_shapes = &model.reduced.basis * &undamped.shapes;
+    let full_shapes = &model.reduced.kinematics.basis * &undamped.shapes;
     let mut characters = Vec::with_capacity(undamped.len());
     let mut modes = Vec::with_capacity(undamped.len());
     for (c, omega) in undamped.angular_frequencies_rad_s.iter().enumerate() {
         let shape = full_shapes.column(c).into_owned();
-        let (character, shares) = classify(&model.assembly, &model.reduced.coordinate_offsets, &model.reduced.full_mass, layout, &shape);
+        let (character, shares) = classify(&model.assembly, &model.reduced.kinematics.coordinate_offsets, &model.reduced.kinematics.full_mass, layout, &shape);
         characters.push(character);
         let description = describe(character, &shares);
         let frequency_hz = omega / (2.0 * std::f64::consts::PI);
@@ -187,7 +187,7 @@ fn add_modal_damping(model: &mut SupportDrivenModel, layout: &Layout, parameters
         }
     }
     let ratios: Vec<f64> = modes.iter().map(|m| m.damping_ratio).collect();
-    let matrix = modal::modal_damping_matrix(&model.reduced.mass, &undamped.shapes, &undamped.angular_frequencies_rad_s, &ratios)
+    let matrix = modal::modal_damping_matrix(&model.reduced.kinematics.mass, &undamped.shapes, &undamped.angular_frequencies_rad_s, &ratios)
         .map_err(|e| PhysicsError::Failed(e.to_string()))?;
     model.add_damping(&matrix)?;
     Ok(ModalDamping { modes, characters, table3_match, matrix, undamped, ratios })
@@ -201,11 +201,11 @@ fn add_disc_dampers(model: &mut SupportDrivenModel, layout: &Layout, damping_ns_
     if damping_ns_per_m <= 0.0 {
         return;
     }
-    let nq = model.reduced.full_size;
+    let nq = model.reduced.kinematics.full_size;
     let discs = layout.disc_springs.iter().chain(std::iter::once(&layout.torso_l3_disc_spring));
     for &spring in discs {
         let g = model.assembly.spring_strain(&model.assembly.springs[spring]).rows;
-        let axial = g.view((0, 0), (1, nq)) * &model.reduced.basis; // 1 × n: axial elongation per y
+        let axial = g.view((0, 0), (1, nq)) * &model.reduced.kinematics.basis; // 1 × n: axial elongation per y
         let added = axial.transpose() * &axial * damping_ns_per_m;
         model.damping += added;
     }
@@ -265,11 +265,11 @@ impl<'a> OutputBuilder<'a> {
         let mut b = DMatrix::zeros(nx, INPUTS.len());
         a.view_mut((0, 0), a_model.shape()).copy_from(&a_model);
         b.view_mut((0, 0), b_model.shape()).copy_from(&b_model);
-        let nq = model.reduced.full_size;
+        let nq = model.reduced.kinematics.full_size;
         let mut total_mass_kg = layout.foot_mass_kg;
         let mut inertia_rows = DMatrix::zeros(2, nq);
         for (i, body) in model.assembly.bodies.iter().enumerate() {
-            let o = model.reduced.coordinate_offsets[i];
+            let o = model.reduced.kinematics.coordinate_offsets[i];
             inertia_rows[(0, o)] = body.mass_kg;
             inertia_rows[(1, o + 1)] = body.mass_kg;
             total_mass_kg += body.mass_kg;
@@ -341,7 +341,7 @@ impl<'a> OutputBuilder<'a> {
         for i in 0..n {
             self.a[(n + i, self.cushion.deflection)] = -minv_kw[(i, 0)];
         }
-        self.cushion_accelerations = Some(-(&self.model.reduced.basis * &minv_kw));
+        self.cushion_accelerations = Some(-(&self.model.reduced.kinematics.basis * &minv_kw));
     }
 
     /// Seat force on the body: −(k_a e_a n + k_p e_p n⊥) of the pelvis–seat spring plus the
@@ -430,7 +430,7 @@ impl<'a> OutputBuilder<'a> {
     /// Full coordinate (and the output) of each body acceleration output: head x, z, pelvis
     /// z, torso z of the centres of gravity.
     fn acceleration_coordinates(&self) -> [(Output, usize); 4] {
-        let at = |body: usize, dir: usize| self.model.reduced.coordinate_offsets[body] + dir;
+        let at = |body: usize, dir: usize| self.model.reduced.kinematics.coordinate_offsets[body] + dir;
         let l = self.layout;
         [
             (Output::HeadAccelerationX, at(l.head, 0)),
@@ -476,7 +476,7 @@ impl OutputBuilder<'_> {
         for i in 0..n {
             state_column[n + i] = -minv_g[i];
         }
-        let accel_phi = -(&self.model.reduced.basis * &minv_g); // nq: absolute accelerations per unit φ
+        let accel_phi = -(&self.model.reduced.kinematics.basis * &minv_g); // nq: absolute accelerations per unit φ
         let mut output_column = DVector::zeros(ny);
         let (sx, sz) = (Output::SeatForceX.row(), Output::SeatForceZ.row());
         output_column[sx] = -axis.x;
@@ -555,8 +555,8 @@ impl OutputBuilder<'_> {
 /// be small, the paper's F and M keep the torso erect), with the Table 3 match.
 fn diagnostics(model: &SupportDrivenModel, table3_match: [Option<usize>; 8], characters: Vec<Character>, layout: Layout) -> Diagnostics {
     let pitch = |body: usize| {
-        let q = &model.reduced.basis * &model.eta_static;
-        q[model.reduced.coordinate_offsets[body] + 2]
+        let q = &model.reduced.kinematics.basis * &model.eta_static;
+        q[model.reduced.kinematics.coordinate_offsets[body] + 2]
     };
     Diagnostics { static_torso_pitch_rad: pitch(layout.torso), static_pelvis_pitch_rad: pitch(layout.pelvis), table3_match, characters, layout }
 }

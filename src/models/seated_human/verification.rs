@@ -77,7 +77,7 @@ pub fn segment_response(case: LoadCase, parameters: &SeatedHumanParameters, geom
     segment.loads.push(Load { body: upper, point_m: segment.bodies[upper].cog_m, force_n: Vector2::new(0.0, mass * crate::mechanics::multibody::GRAVITY_M_PER_S2), moment_nm: 0.0 });
     let reduced = segment.reduce().expect("segment assembly");
     let eta = reduced.stiffness.clone().lu().solve(&reduced.load).expect("segment stiffness is regular");
-    let q: DVector<f64> = &reduced.basis * eta;
+    let q: DVector<f64> = &reduced.kinematics.basis * eta;
     let displacement = Vector2::new(q[0], q[1]);
     (axis.dot(&displacement) * 1e3, anterior.dot(&displacement) * 1e3, q[2].to_degrees())
 }

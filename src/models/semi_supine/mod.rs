@@ -131,7 +131,7 @@ impl SemiSupineHuman {
 
     /// Mass matrix M of equation (14) in the coordinates q = (x1, z1, θ1, …, x5, z5, θ5).
     pub fn mass(&self) -> &DMatrix<f64> {
-        &self.model.reduced.mass
+        &self.model.reduced.kinematics.mass
     }
 
     /// Stiffness matrix K of equation (14).
@@ -179,7 +179,7 @@ impl SemiSupineHuman {
 
 /// Modes and effective modal masses of the model (equations 30–32).
 fn modes_of(model: &SupportDrivenModel) -> Result<Vec<Mode>, modal::ModalError> {
-    let mass = &model.reduced.mass;
+    let mass = &model.reduced.kinematics.mass;
     let modes = modal::undamped_modes(mass, &model.reduced.stiffness)?;
     // rigid support translation x (column 0) and z (column 1) of the seat anchor
     let influence_x = model.influence.column(0).into_owned();

@@ -121,13 +121,13 @@ impl Tornado {
 /// M q̈ + C q̇ + K q = f_k z₀ + f_c ż₀, equation 15). One 15 × 15 complex solve.
 pub fn vertical_apparent_mass(reduced: &ReducedSystem, segment_mass_kg: &[f64], frequency_hz: f64) -> Option<Complex<f64>> {
     let w = 2.0 * std::f64::consts::PI * frequency_hz;
-    let n = reduced.mass.nrows();
+    let n = reduced.kinematics.mass.nrows();
     let dynamic = DMatrix::from_fn(n, n, |i, j| {
-        Complex::new(reduced.stiffness[(i, j)] - w * w * reduced.mass[(i, j)], w * reduced.damping[(i, j)])
+        Complex::new(reduced.stiffness[(i, j)] - w * w * reduced.kinematics.mass[(i, j)], w * reduced.damping[(i, j)])
     });
     // support z is support coordinate 1; forcing −(K_u + jω C_u − ω² M_u) per unit z₀
     let forcing = DVector::from_fn(n, |i, _| {
-        -Complex::new(reduced.stiffness_support[(i, 1)] - w * w * reduced.mass_support[(i, 1)], w * reduced.damping_support[(i, 1)])
+        -Complex::new(reduced.stiffness_support[(i, 1)] - w * w * reduced.kinematics.mass_support[(i, 1)], w * reduced.damping_support[(i, 1)])
     });
     let q = dynamic.lu().solve(&forcing)?;
     // coordinates per segment are (x, z, θ); no joints, so q is the reduced vector itself

@@ -262,11 +262,11 @@ pub fn assembly(p: &StandingHumanParameters) -> Assembly {
 /// masses sum to the total mass (the whole chain follows a quasi-static floor motion).
 pub fn modes_with_effective_mass(p: &StandingHumanParameters) -> Result<Vec<(f64, f64)>, StandingError> {
     let r = assembly(p).reduce()?;
-    let modes = crate::numerics::modal::undamped_modes(&r.mass, &r.stiffness).map_err(StandingError::Modes)?;
+    let modes = crate::numerics::modal::undamped_modes(&r.kinematics.mass, &r.stiffness).map_err(StandingError::Modes)?;
     // quasi-static response of the reduced coordinates to a unit floor lift
     let lift = nalgebra::DVector::from_vec(vec![0.0, 0.0, 0.0, 1.0]);
     let influence = r.stiffness.clone().lu().solve(&(-(&r.stiffness_support * lift))).ok_or(StandingError::SingularStiffness)?;
-    let m_r = &r.mass * influence;
+    let m_r = &r.kinematics.mass * influence;
     Ok((0..modes.len()).map(|i| (modes.natural_frequencies_hz[i], modes.shape(i).dot(&m_r).powi(2))).collect())
 }
 
@@ -277,19 +277,19 @@ pub fn modes_with_effective_mass(p: &StandingHumanParameters) -> Result<Vec<(f64
 pub fn apparent_mass(p: &StandingHumanParameters, frequencies_hz: &[f64]) -> Result<Vec<nalgebra::Complex<f64>>, StandingError> {
     use nalgebra::{Complex, DMatrix, DVector};
     let r = assembly(p).reduce()?;
-    let n = r.mass.nrows();
-    let basis = r.basis.map(|v| Complex::new(v, 0.0));
+    let n = r.kinematics.mass.nrows();
+    let basis = r.kinematics.basis.map(|v| Complex::new(v, 0.0));
     frequencies_hz
         .iter()
         .map(|f| {
             let w = 2.0 * PI * f;
-            let dynamic = DMatrix::from_fn(n, n, |i, j| Complex::new(r.stiffness[(i, j)] - w * w * r.mass[(i, j)], w * r.damping[(i, j)]));
+            let dynamic = DMatrix::from_fn(n, n, |i, j| Complex::new(r.stiffness[(i, j)] - w * w * r.kinematics.mass[(i, j)], w * r.damping[(i, j)]));
             let rhs = DVector::from_fn(n, |i, _| -Complex::new(r.stiffness_support[(i, 3)], w * r.damping_support[(i, 3)]));
             let eta = dynamic.lu().solve(&rhs).ok_or(StandingError::SingularDynamicStiffness)?;
             // full coordinates per unit floor displacement: q = T η + P u
-            let q = &basis * eta + r.support_map.column(3).map(|v| Complex::new(v, 0.0));
+            let q = &basis * eta + r.kinematics.support_map.column(3).map(|v| Complex::new(v, 0.0));
             // Σ mᵢ zᵢ (z is each body's second coordinate)
-            Ok(r.coordinate_offsets.iter().map(|&o| q[o + 1] * r.full_mass[(o + 1, o + 1)]).sum())
+            Ok(r.kinematics.coordinate_offsets.iter().map(|&o| q[o + 1] * r.kinematics.full_mass[(o + 1, o + 1)]).sum())
         })
         .collect()
 }
