@@ -64,6 +64,13 @@ pub struct CoordinateAccelerations {
     pub per_input: DMatrix<f64>,
 }
 
+/// M⁻¹K and M⁻¹C of a support-driven model ([`SupportDrivenModel::mass_normalised`]).
+#[derive(Debug, Clone)]
+pub struct MassNormalised {
+    pub stiffness: DMatrix<f64>,
+    pub damping: DMatrix<f64>,
+}
+
 /// Rows of outputs y = static + state·x + input·u.
 #[derive(Debug, Clone)]
 pub struct OutputRows {
@@ -255,13 +262,21 @@ impl SupportDrivenModel {
         self.assembly.bodies.iter().map(|b| b.mass_kg).sum()
     }
 
+    /// M⁻¹K and M⁻¹C, which the state matrices and the coordinate accelerations share.
+    pub fn mass_normalised(&self) -> MassNormalised {
+        MassNormalised { stiffness: self.mass_inverse() * &self.reduced.stiffness, damping: self.mass_inverse() * &self.damping }
+    }
+
     /// ẋ = A x + B u for x = [y; ẏ] (and d̈ = ü_floor − ü_seat for the floor states).
     pub fn state_matrices(&self) -> (DMatrix<f64>, DMatrix<f64>) {
+        self.state_matrices_with(&self.mass_normalised())
+    }
+
+    /// [`SupportDrivenModel::state_matrices`] from M⁻¹K and M⁻¹C formed already.
+    pub fn state_matrices_with(&self, normalised: &MassNormalised) -> (DMatrix<f64>, DMatrix<f64>) {
         let n = self.dof();
         let nu = self.input_count();
         let nx = self.state_count();
-        let minv_k = self.mass_inverse() * &self.reduced.stiffness;
-        let minv_c = self.mass_inverse() * &self.damping;
         let load = &self.reduced.kinematics.mass * &self.influence + &self.reduced.kinematics.mass_support;
         let minv_l = self.mass_inverse() * load * &self.input_map;
         let mut a = DMatrix::zeros(nx, nx);
@@ -269,8 +284,8 @@ impl SupportDrivenModel {
         for i in 0..n {
             a[(i, n + i)] = 1.0;
         }
-        a.view_mut((n, 0), (n, n)).copy_from(&(-minv_k));
-        a.view_mut((n, n), (n, n)).copy_from(&(-minv_c));
+        a.view_mut((n, 0), (n, n)).copy_from(&(-&normalised.stiffness));
+        a.view_mut((n, n), (n, n)).copy_from(&(-&normalised.damping));
         b.view_mut((n, 0), (n, nu)).copy_from(&(-minv_l));
         if self.floor_state_count() > 0 {
             for i in 0..2 {
@@ -285,12 +300,15 @@ impl SupportDrivenModel {
 
     /// Absolute accelerations of the full coordinates (see [`CoordinateAccelerations`]).
     pub fn coordinate_accelerations(&self) -> CoordinateAccelerations {
+        self.coordinate_accelerations_with(&self.mass_normalised())
+    }
+
+    /// [`SupportDrivenModel::coordinate_accelerations`] from M⁻¹K and M⁻¹C formed already.
+    pub fn coordinate_accelerations_with(&self, normalised: &MassNormalised) -> CoordinateAccelerations {
         let t = &self.reduced.kinematics.basis;
-        let minv_k = self.mass_inverse() * &self.reduced.stiffness;
-        let minv_c = self.mass_inverse() * &self.damping;
         CoordinateAccelerations {
-            per_coordinate: -(t * &minv_k),
-            per_rate: -(t * &minv_c),
+            per_coordinate: -(t * &normalised.stiffness),
+            per_rate: -(t * &normalised.damping),
             per_input: (&self.reduced.kinematics.support_map - t * self.mass_inverse() * &self.reduced.kinematics.mass_support) * &self.input_map,
         }
     }

@@ -10,11 +10,18 @@ use nalgebra::DMatrix;
 pub fn balancing_scales(a: &DMatrix<f64>) -> Vec<f64> {
     let n = a.nrows();
     let mut d = vec![1.0f64; n];
-    let mut b = a.clone();
+    let mut inverse = vec![1.0f64; n];
+    // |A| and |A|ᵀ without their diagonals, both by columns: column i of the one is the
+    // column of A, of the other its row, each a contiguous slice.
+    let magnitudes = off_diagonal_magnitudes(a);
+    let transposed = off_diagonal_magnitudes(&a.transpose());
     for _ in 0..100 {
         let mut converged = true;
         for i in 0..n {
-            let (column, row) = off_diagonal_sums(&mut b, i);
+            // The sums of D⁻¹AD's column and row i: d_i Σ_k |a_ki| / d_k and Σ_k |a_ik| d_k / d_i
+            // (powers of two: the same numbers as the sums of the scaled matrix, bit for bit).
+            let column = d[i] * weighted_sum(&magnitudes.as_slice()[i * n..(i + 1) * n], &inverse);
+            let row = inverse[i] * weighted_sum(&transposed.as_slice()[i * n..(i + 1) * n], &d);
             if column == 0.0 || row == 0.0 {
                 continue;
             }
@@ -33,10 +40,7 @@ pub fn balancing_scales(a: &DMatrix<f64>) -> Vec<f64> {
             if c + r < 0.95 * (column + row) {
                 converged = false;
                 d[i] *= f;
-                // Column i times f, row i divided by f.
-                // (1/f is exact for a power of two: a product, not a division per entry.)
-                b.column_mut(i).scale_mut(f);
-                b.row_mut(i).scale_mut(1.0 / f);
+                inverse[i] = 1.0 / d[i];
             }
         }
         if converged {
@@ -46,24 +50,29 @@ pub fn balancing_scales(a: &DMatrix<f64>) -> Vec<f64> {
     d
 }
 
-/// Σ_{k≠i} |b_ki| and Σ_{k≠i} |b_ik|, each in four interleaved partial sums (independent
-/// additions, not one chain of n), with the diagonal entry set aside meanwhile (adding its
-/// zero changes no sum). The matrix is stored by columns: the column is one slice, the row a
-/// stride through them.
-fn off_diagonal_sums(b: &mut DMatrix<f64>, i: usize) -> (f64, f64) {
-    let n = b.nrows();
-    let diagonal = std::mem::replace(&mut b[(i, i)], 0.0);
-    let entries = b.as_slice();
-    let (mut column, mut row) = ([0.0f64; 4], [0.0f64; 4]);
-    for (chunk, start) in entries[i * n..(i + 1) * n].chunks(4).zip((0..n).step_by(4)) {
-        for (lane, (&v, k)) in chunk.iter().zip(start..).enumerate() {
-            column[lane] += v.abs();
-            row[lane] += entries[k * n + i].abs();
-        }
+/// |A| with its diagonal set to zero (adding a zero changes no sum).
+fn off_diagonal_magnitudes(a: &DMatrix<f64>) -> DMatrix<f64> {
+    let mut magnitudes = a.abs();
+    magnitudes.fill_diagonal(0.0);
+    magnitudes
+}
+
+/// Σ_k v_k w_k in four interleaved partial sums (independent additions, not one chain of n);
+/// with w_k powers of two each product is exact.
+fn weighted_sum(values: &[f64], weights: &[f64]) -> f64 {
+    let mut lanes = [0.0f64; 4];
+    let (values_4, weights_4) = (values.chunks_exact(4), weights.chunks_exact(4));
+    let tail = values_4.remainder().iter().zip(weights_4.remainder());
+    for (v, w) in values_4.zip(weights_4) {
+        lanes[0] += v[0] * w[0];
+        lanes[1] += v[1] * w[1];
+        lanes[2] += v[2] * w[2];
+        lanes[3] += v[3] * w[3];
     }
-    b[(i, i)] = diagonal;
-    let total = |s: [f64; 4]| (s[0] + s[1]) + (s[2] + s[3]);
-    (total(column), total(row))
+    for (lane, (v, w)) in lanes.iter_mut().zip(tail) {
+        *lane += v * w;
+    }
+    (lanes[0] + lanes[1]) + (lanes[2] + lanes[3])
 }
 
 /// D⁻¹AD for the scales d of [`balancing_scales`].
@@ -90,5 +99,34 @@ mod tests {
         assert_eq!(b[(0, 0)], a[(0, 0)]);
         assert_eq!(b[(1, 1)], a[(1, 1)]);
         assert_eq!(b[(0, 1)] * b[(1, 0)], a[(0, 1)] * a[(1, 0)]);
+    }
+
+    /// On a chain of oscillators from 0.5 Hz to 2 kHz (a mechanical state matrix with
+    /// couplings), the scales are converged: no index's column and row sums of D⁻¹AD would
+    /// shrink by 5 % if it were scaled by 2 or 1/2 (the stopping rule of Parlett & Reinsch).
+    #[test]
+    fn balanced_sums_are_converged() {
+        let n = 5;
+        let mut a = DMatrix::zeros(2 * n, 2 * n);
+        for i in 0..n {
+            let w2 = (2.0 * std::f64::consts::PI * 0.5 * 15.0f64.powi(i as i32)).powi(2);
+            a[(i, n + i)] = 1.0;
+            a[(n + i, i)] = -w2;
+            a[(n + i, n + i)] = -0.1 * w2.sqrt();
+            if i + 1 < n {
+                a[(n + i, i + 1)] = 0.3 * w2;
+                a[(n + i + 1, i)] = 0.2 * w2;
+            }
+        }
+        let d = balancing_scales(&a);
+        let b = balanced(&a, &d);
+        for i in 0..2 * n {
+            let column: f64 = (0..2 * n).filter(|&k| k != i).map(|k| b[(k, i)].abs()).sum();
+            let row: f64 = (0..2 * n).filter(|&k| k != i).map(|k| b[(i, k)].abs()).sum();
+            for f in [2.0, 0.5] {
+                assert!(column * f + row / f >= 0.95 * (column + row) * (1.0 - 1e-12), "index {i}: scaling by {f} would shrink {column} + {row}");
+            }
+        }
+        assert!(d.iter().any(|&s| s != 1.0), "the spread of frequencies needs scaling: {d:?}");
     }
 }

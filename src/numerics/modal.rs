@@ -79,7 +79,15 @@ fn relative_asymmetry(a: &DMatrix<f64>) -> f64 {
     if scale == 0.0 {
         return 0.0;
     }
-    (a - a.transpose()).amax() / scale
+    // max |a_ij − a_ji| over the pairs, without forming Aᵀ.
+    let n = a.nrows();
+    let mut largest = 0.0f64;
+    for j in 0..n {
+        for i in 0..j {
+            largest = largest.max((a[(i, j)] - a[(j, i)]).abs());
+        }
+    }
+    largest / scale
 }
 
 fn check_square(name: &'static str, a: &DMatrix<f64>) -> Result<(), ModalError> {

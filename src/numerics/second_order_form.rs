@@ -168,24 +168,39 @@ fn residual(a: &DMatrix<f64>, blocks: &[ModalBlock], basis: &DMatrix<f64>, inver
 /// Scale each block column pair of X to unit norm in the balanced coordinates D⁻¹X (D the
 /// power-of-two balancing of A), as the general modal form does (J is unchanged by a scalar
 /// per block), and return ‖D⁻¹X‖₁ ‖X⁻¹D‖₁, the condition number it reports: positions and
-/// rates in their own units would otherwise show the spread of the frequencies.
+/// rates in their own units would otherwise show the spread of the frequencies. X is laid
+/// out as [`assemble`] makes it: a pair's position column is zero in the rate half, its rate
+/// column in the position half, and so are the rows of X⁻¹.
 fn normalise(a: &DMatrix<f64>, basis: &mut DMatrix<f64>, inverse_basis: &mut DMatrix<f64>) -> f64 {
+    // 1/d is exact for a power of two: products instead of divisions, the same numbers.
     let scales = balancing_scales(a);
+    let inverse_scales: Vec<f64> = scales.iter().map(|d| 1.0 / d).collect();
+    let (n, half) = (basis.nrows(), basis.nrows() / 2);
     for o in (0..basis.ncols()).step_by(2) {
-        let mut balanced_squares = 0.0;
-        for column in basis.columns(o, 2).column_iter() {
-            for (v, d) in column.iter().zip(&scales) {
-                balanced_squares += (v / d) * (v / d);
-            }
-        }
+        // The pair's nonzero halves: (φ/ω; 0) and (0; φ) (the zeros add nothing).
+        let position = &basis.as_slice()[o * n..o * n + half];
+        let rate = &basis.as_slice()[(o + 1) * n + half..(o + 2) * n];
+        let balanced_squares = add_squares(add_squares(0.0, position, &inverse_scales[..half]), rate, &inverse_scales[half..]);
         let norm = balanced_squares.sqrt() / std::f64::consts::SQRT_2;
-        basis.columns_mut(o, 2).unscale_mut(norm);
-        inverse_basis.rows_mut(o, 2).scale_mut(norm);
+        // The nonzero halves only (0 / norm is 0).
+        basis.view_mut((0, o), (half, 1)).unscale_mut(norm);
+        basis.view_mut((half, o + 1), (half, 1)).unscale_mut(norm);
+        inverse_basis.view_mut((o, 0), (1, half)).scale_mut(norm);
+        inverse_basis.view_mut((o + 1, half), (1, half)).scale_mut(norm);
     }
-    // ‖D⁻¹X‖₁ ‖X⁻¹D‖₁, without forming D⁻¹X and X⁻¹D (d a power of two: exact).
-    let balanced = basis.column_iter().map(|c| c.iter().zip(&scales).map(|(v, d)| (v / d).abs()).sum::<f64>()).fold(0.0, f64::max);
+    // ‖D⁻¹X‖₁ ‖X⁻¹D‖₁, without forming D⁻¹X and X⁻¹D.
+    let balanced = basis.column_iter().map(|c| c.iter().zip(&inverse_scales).map(|(v, d)| (v * d).abs()).sum::<f64>()).fold(0.0, f64::max);
     let balanced_inverse = inverse_basis.column_iter().zip(&scales).map(|(c, d)| c.iter().map(|v| (v * d).abs()).sum::<f64>()).fold(0.0, f64::max);
     balanced * balanced_inverse
+}
+
+/// `sum` + Σ (vᵢ wᵢ)², added in order.
+fn add_squares(mut sum: f64, values: &[f64], weights: &[f64]) -> f64 {
+    for (v, w) in values.iter().zip(weights) {
+        let scaled = v * w;
+        sum += scaled * scaled;
+    }
+    sum
 }
 
 /// The modal form of state matrix `a` from the modes of its second-order system (see the

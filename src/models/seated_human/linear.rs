@@ -171,8 +171,8 @@ fn add_modal_damping(model: &mut SupportDrivenModel, layout: &Layout, parameters
     let mut characters = Vec::with_capacity(undamped.len());
     let mut modes = Vec::with_capacity(undamped.len());
     for (c, omega) in undamped.angular_frequencies_rad_s.iter().enumerate() {
-        let shape = full_shapes.column(c).into_owned();
-        let (character, shares) = classify(&model.assembly, &model.reduced.kinematics.coordinate_offsets, &model.reduced.kinematics.full_mass, layout, &shape);
+        let shape = &full_shapes.as_slice()[c * full_shapes.nrows()..(c + 1) * full_shapes.nrows()];
+        let (character, shares) = classify(&model.assembly, &model.reduced.kinematics.coordinate_offsets, &model.reduced.kinematics.full_mass, layout, shape);
         characters.push(character);
         let description = describe(character, &shares);
         let frequency_hz = omega / (2.0 * std::f64::consts::PI);
@@ -260,7 +260,8 @@ impl<'a> OutputBuilder<'a> {
         let top_mass = present && parameters.extensions.cushion_mass_kg > 0.0;
         let cushion = CushionStates { present, top_mass, deflection: model.state_count() };
         let nx = model.state_count() + usize::from(present) + usize::from(top_mass);
-        let (a_model, b_model) = model.state_matrices();
+        let normalised = model.mass_normalised();
+        let (a_model, b_model) = model.state_matrices_with(&normalised);
         let mut a = DMatrix::zeros(nx, nx);
         let mut b = DMatrix::zeros(nx, INPUTS.len());
         a.view_mut((0, 0), a_model.shape()).copy_from(&a_model);
@@ -282,7 +283,7 @@ impl<'a> OutputBuilder<'a> {
             dof: model.dof(),
             feet_free: !parameters.feet_on_seat,
             cushion,
-            accelerations: model.coordinate_accelerations(),
+            accelerations: model.coordinate_accelerations_with(&normalised),
             cushion_accelerations: None,
             inertia_rows,
             total_mass_kg,
@@ -606,7 +607,7 @@ fn classify(
     offsets: &[usize],
     full_mass: &DMatrix<f64>,
     layout: &Layout,
-    shape: &DVector<f64>,
+    shape: &[f64],
 ) -> (Character, Vec<(String, f64)>) {
     let mut total = 0.0;
     let mut per_body = vec![[0.0f64; 3]; assembly.bodies.len()];
@@ -663,6 +664,12 @@ fn describe(character: Character, shares: &[(String, f64)]) -> String {
         Character::VisceraHorizontal => "local mode, viscera, horizontal",
         Character::Local => "local mode",
     };
-    let top: Vec<String> = shares.iter().take(3).filter(|(_, s)| *s > 0.05).map(|(n, s)| format!("{n} {:.0} %", s * 100.0)).collect();
-    format!("{kind} ({})", top.join(", "))
+    // One string written in place (a retune describes every mode anew).
+    use std::fmt::Write;
+    let mut text = format!("{kind} (");
+    for (i, (name, share)) in shares.iter().take(3).filter(|(_, s)| *s > 0.05).enumerate() {
+        let _ = write!(text, "{}{name} {:.0} %", if i > 0 { ", " } else { "" }, share * 100.0);
+    }
+    text.push(')');
+    text
 }
