@@ -122,12 +122,12 @@ fn linear_entries_are_those_of_d_by_value_reference() {
     let d = &definition.state_space.d;
     for (row, &y) in definition.output_vrs.iter().enumerate() {
         for (column, &u) in definition.input_vrs.iter().enumerate() {
-            assert_eq!(feedthrough(&definition, y, u), Some(d[(row, column)]));
+            assert_eq!(feedthrough(&definition, d, y, u), Some(d[(row, column)]));
         }
     }
-    assert_eq!(feedthrough(&definition, vr::L5S1_FC, vr::BODY_MASS), None);
-    assert_eq!(feedthrough(&definition, vr::SEAT_AZ, vr::SEAT_AZ), None);
-    assert_eq!(feedthrough(&definition, ValueReference::new(99_999), vr::SEAT_AZ), None);
+    assert_eq!(feedthrough(&definition, d, vr::L5S1_FC, vr::BODY_MASS), None);
+    assert_eq!(feedthrough(&definition, d, vr::SEAT_AZ, vr::SEAT_AZ), None);
+    assert_eq!(feedthrough(&definition, d, ValueReference::new(99_999), vr::SEAT_AZ), None);
 }
 
 #[test]

@@ -7,12 +7,14 @@
 
 use super::linear_fmu::LinearDefinition;
 use super::ValueReference;
+use nalgebra::DMatrix;
 
-/// D's entry for the output and input of these value references; `None` when either is not
-/// a signal of the state space.
-pub fn feedthrough(definition: &LinearDefinition, output_vr: ValueReference, input_vr: ValueReference) -> Option<f64> {
+/// D's entry (`feedthrough`, the model's D, whose first columns are the definition's inputs)
+/// for the output and input of these value references; `None` when either is not a signal of
+/// the state space.
+pub fn feedthrough(definition: &LinearDefinition, feedthrough: &DMatrix<f64>, output_vr: ValueReference, input_vr: ValueReference) -> Option<f64> {
     let row = definition.output_vrs.iter().position(|&r| r == output_vr)?;
     let column = definition.input_vrs.iter().position(|&r| r == input_vr)?;
-    Some(definition.state_space.d[(row, column)])
+    Some(feedthrough[(row, column)])
 }
 

@@ -55,6 +55,8 @@ pub type LinearBuilder = fn(&Values, &ModelContext, Option<&LinearDefinition>) -
 /// One instance of a linear FMU.
 pub struct LinearFmu {
     builder: LinearBuilder,
+    /// The definition in force, its state space moved into the simulator (not copied: read
+    /// it as [`FeedbackSimulator::model`]).
     definition: LinearDefinition,
     simulator: FeedbackSimulator,
     /// Where the inputs and outputs are held in the values (looked up once).
@@ -91,9 +93,10 @@ fn check(definition: &LinearDefinition) -> Result<(), ModelError> {
 
 /// The registry factory of a linear FMU: `create(build, values, context)`.
 pub fn create(builder: LinearBuilder, values: &Values, context: &ModelContext) -> Result<Box<dyn CoSimulation>, ModelError> {
-    let definition = builder(values, context, None)?;
+    let mut definition = builder(values, context, None)?;
     check(&definition)?;
-    let simulator = FeedbackSimulator::with_modes(definition.state_space.clone(), definition.feedback.clone(), definition.modes.as_ref())
+    let state_space = std::mem::take(&mut definition.state_space);
+    let simulator = FeedbackSimulator::with_modes(state_space, definition.feedback.clone(), definition.modes.as_ref())
         .map_err(|e| ModelError::Failed(e.to_string()))?;
     let (input_slots, output_slots) = (real_slots(values, definition.input_vrs)?, real_slots(values, definition.output_vrs)?);
     let mut output_rows = vec![None; values.description().variables.len()];
@@ -120,13 +123,14 @@ impl LinearFmu {
 
 impl CoSimulation for LinearFmu {
     fn retune(&mut self, values: &Values, context: &ModelContext) -> Result<(), ModelError> {
-        let definition = (self.builder)(values, &ModelContext { retuning: true, ..*context }, Some(&self.definition))?;
+        let mut definition = (self.builder)(values, &ModelContext { retuning: true, ..*context }, Some(&self.definition))?;
         check(&definition)?;
-        if definition.state_space.state_count() != self.definition.state_space.state_count() {
+        if definition.state_space.state_count() != self.simulator.model().state_count() {
             return Err(ModelError::Failed("retuning changed the number of states".into()));
         }
+        let state_space = std::mem::take(&mut definition.state_space);
         self.simulator
-            .set_model(definition.state_space.clone(), definition.feedback.clone(), definition.modes.as_ref())
+            .set_model(state_space, definition.feedback.clone(), definition.modes.as_ref())
             .map_err(|e| ModelError::Failed(e.to_string()))?;
         self.definition = definition;
         Ok(())
@@ -175,7 +179,7 @@ impl CoSimulation for LinearFmu {
                 u[2][i] = derivatives.get(*r, 2);
             }
             if !(u[0][i].is_finite() && u[1][i].is_finite() && u[2][i].is_finite()) {
-                let name = self.definition.state_space.inputs[i].name.clone();
+                let name = self.simulator.model().inputs[i].name.clone();
                 return Err(ModelError::InvalidValue { variable: name, message: "input or its derivative is not finite".into() });
             }
         }
@@ -196,7 +200,7 @@ impl CoSimulation for LinearFmu {
     }
 
     fn output_input_derivative(&self, output_vr: ValueReference, input_vr: ValueReference) -> Option<f64> {
-        super::linear_derivatives::feedthrough(&self.definition, output_vr, input_vr)
+        super::linear_derivatives::feedthrough(&self.definition, &self.simulator.model().d, output_vr, input_vr)
     }
 }
 

@@ -10,6 +10,17 @@ use super::multibody::{constraint_null_space, symmetrize, Assembly, SUPPORT_COOR
 use super::MechanicsError;
 use crate::numerics::modal::inverse_mass_factor;
 use nalgebra::DMatrix;
+use std::sync::OnceLock;
+
+/// Names of the reduced coordinates η and of their rates (see [`Kinematics::coordinate_names`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoordinateNames {
+    /// "eta{k}_{body}_{x|z|pitch}": the body and direction of the full coordinate that
+    /// coordinate k (1-based) moves most (its largest entry of T).
+    pub coordinates: Vec<String>,
+    /// "der(…)" of each coordinate's name.
+    pub rates: Vec<String>,
+}
 
 /// The reduction of an assembly and the strain rows of its elements on it.
 #[derive(Debug, Clone)]
@@ -37,6 +48,9 @@ pub struct Kinematics {
     /// The same for the dampers (on the rates η̇ and u̇).
     pub damper_rows: DMatrix<f64>,
     pub damper_support_rows: DMatrix<f64>,
+    /// Formatted on first use and kept: every model on these kinematics has the same
+    /// coordinates (a retune formats no names).
+    names: OnceLock<CoordinateNames>,
 }
 
 /// Three strain rows per element, on η and on u, for element strains `strains` (3 × (n + 4)).
@@ -97,6 +111,7 @@ impl Kinematics {
             spring_support_rows,
             damper_rows,
             damper_support_rows,
+            names: OnceLock::new(),
         })
     }
 
@@ -110,6 +125,24 @@ impl Kinematics {
             && s.dampers.len() == assembly.dampers.len()
             && s.springs.iter().zip(&assembly.springs).all(|(a, b)| a.geometry == b.geometry)
             && s.dampers.iter().zip(&assembly.dampers).all(|(a, b)| a.geometry == b.geometry)
+    }
+
+    /// The names of the reduced coordinates and their rates (see [`CoordinateNames`]).
+    pub fn coordinate_names(&self) -> &CoordinateNames {
+        self.names.get_or_init(|| {
+            let offsets = &self.coordinate_offsets;
+            let coordinates: Vec<String> = (0..self.basis.ncols())
+                .map(|c| {
+                    let column = self.basis.column(c);
+                    let (imax, _) = column.iter().enumerate().fold((0, 0.0), |acc, (i, v)| if v.abs() > acc.1 { (i, v.abs()) } else { acc });
+                    let body = offsets.iter().rposition(|&o| o <= imax).unwrap_or(0);
+                    let dof = ["x", "z", "pitch"][imax - offsets[body]];
+                    format!("eta{}_{}_{}", c + 1, self.source.bodies[body].name, dof)
+                })
+                .collect();
+            let rates = coordinates.iter().map(|name| format!("der({name})")).collect();
+            CoordinateNames { coordinates, rates }
+        })
     }
 
     /// Rᵀ diag(w) S for element rows R (3 per element), weights w (three per element) and

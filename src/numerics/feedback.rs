@@ -137,6 +137,12 @@ impl FeedbackSimulator {
         Ok(())
     }
 
+    /// The linear model stepped: the one given, with the feedback force's input column
+    /// appended (after the model's inputs) when there is a feedback.
+    pub fn model(&self) -> &StateSpace {
+        self.simulator.model()
+    }
+
     /// Whether the linear part is stepped in modal coordinates.
     pub fn is_modal(&self) -> bool {
         self.simulator.is_modal()

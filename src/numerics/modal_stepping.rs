@@ -59,7 +59,7 @@ fn static_gain_difference(model: &StateSpace, blocks: &[ModalBlock], modal_input
 /// x₁ = A₂₁⁻¹ (B₂ − A₂₂ B₁), an eighth of the work. `None` for a singular A.
 fn static_state(a: &DMatrix<f64>, b: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let n = a.nrows() / 2;
-    let second_order = a.nrows() % 2 == 0 && n > 0 && is_zero(&a.view((0, 0), (n, n))) && is_identity(&a.view((0, n), (n, n)));
+    let second_order = a.nrows() % 2 == 0 && n > 0 && is_zero(a, (0, 0), n) && is_identity(a, (0, n), n);
     if !second_order {
         return a.clone().lu().solve(b);
     }

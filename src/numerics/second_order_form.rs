@@ -21,7 +21,7 @@
 
 use super::balancing::balancing_scales;
 use super::modal_form::{ModalBlock, ModalForm, ModalFormError};
-use nalgebra::{DMatrix, DMatrixView, DVector, Matrix2};
+use nalgebra::{DMatrix, DVector, Matrix2};
 
 /// Largest residual of A X v = X J v and X⁻¹ X v = v on the probes, relative to the sizes of
 /// the terms, for the modes to be taken as the modal form of A.
@@ -98,35 +98,52 @@ fn projected_blocks(a: &DMatrix<f64>, modes: &SecondOrderModes) -> Vec<ModalBloc
     // Aₖₗ Φ for the four n × n quarters of A (A₁₁ = 0, A₁₂ = I for the classical form, whose
     // products are Φ·0 and Φ exactly: not multiplied out).
     let quarter = |r: usize, c: usize| {
-        let block = a.view((r * n, c * n), (n, n));
-        if is_zero(&block) {
+        if is_zero(a, (r * n, c * n), n) {
             DMatrix::zeros(n, n)
-        } else if is_identity(&block) {
+        } else if is_identity(a, (r * n, c * n), n) {
             modes.shapes.clone()
         } else {
-            block * &modes.shapes
+            a.view((r * n, c * n), (n, n)) * &modes.shapes
         }
     };
     let products = [quarter(0, 0), quarter(0, 1), quarter(1, 0), quarter(1, 1)];
     (0..n)
         .map(|i| {
             let omega = modes.angular_frequencies_rad_s[i];
-            let projection = modes.shapes_transpose_mass.row(i);
-            let diagonal = |p: &DMatrix<f64>| projection.iter().zip(p.column(i).iter()).map(|(r, c)| r * c).sum::<f64>();
+            // Row i of ΦᵀM times column i of the product, by index (a row of a matrix stored
+            // by columns is a stride).
+            let projection = &modes.shapes_transpose_mass;
+            let diagonal = |p: &DMatrix<f64>| {
+                let column = &p.as_slice()[i * n..(i + 1) * n];
+                (0..n).map(|r| projection[(i, r)] * column[r]).sum::<f64>()
+            };
             let matrix = Matrix2::new(diagonal(&products[0]), omega * diagonal(&products[1]), diagonal(&products[2]) / omega, diagonal(&products[3]));
             ModalBlock { offset: 2 * i, size: 2, matrix }
         })
         .collect()
 }
 
-/// Whether every entry of `block` is exactly zero (a quarter of a second-order state matrix).
-pub(crate) fn is_zero(block: &DMatrixView<'_, f64>) -> bool {
-    block.iter().all(|&v| v == 0.0)
+/// Column j of the `size` × `size` block of `a` at (row, column) `corner`, as a slice of
+/// `a`'s storage (by columns: a block's column is contiguous).
+fn block_column(a: &DMatrix<f64>, corner: (usize, usize), size: usize, j: usize) -> &[f64] {
+    let start = (corner.1 + j) * a.nrows() + corner.0;
+    &a.as_slice()[start..start + size]
 }
 
-/// Whether square `block` is exactly the identity.
-pub(crate) fn is_identity(block: &DMatrixView<'_, f64>) -> bool {
-    block.column_iter().enumerate().all(|(j, column)| column.iter().enumerate().all(|(i, &v)| v == if i == j { 1.0 } else { 0.0 }))
+/// Whether every entry of the `size` × `size` block of `a` at `corner` is exactly zero (a
+/// quarter of a second-order state matrix).
+pub(crate) fn is_zero(a: &DMatrix<f64>, corner: (usize, usize), size: usize) -> bool {
+    (0..size).all(|j| block_column(a, corner, size, j).iter().all(|&v| v == 0.0))
+}
+
+/// Whether the `size` × `size` block of `a` at `corner` is exactly the identity.
+pub(crate) fn is_identity(a: &DMatrix<f64>, corner: (usize, usize), size: usize) -> bool {
+    (0..size).all(|j| block_column(a, corner, size, j).iter().enumerate().all(|(i, &v)| v == if i == j { 1.0 } else { 0.0 }))
+}
+
+/// max |vᵢ| of a slice (0 for an empty one).
+fn largest_magnitude(values: &[f64]) -> f64 {
+    values.iter().fold(0.0, |m, v| m.max(v.abs()))
 }
 
 /// J v for the block-diagonal J.
@@ -151,7 +168,7 @@ fn probes(size: usize) -> [DVector<f64>; 2] {
 
 /// The largest relative residual of A X v = X J v and X⁻¹ X v = v over the probes.
 fn residual(a: &DMatrix<f64>, blocks: &[ModalBlock], basis: &DMatrix<f64>, inverse_basis: &DMatrix<f64>) -> f64 {
-    let a_scale = a.amax().max(f64::MIN_POSITIVE);
+    let a_scale = largest_magnitude(a.as_slice()).max(f64::MIN_POSITIVE);
     probes(a.nrows())
         .iter()
         .map(|v| {
@@ -189,8 +206,8 @@ fn normalise(a: &DMatrix<f64>, basis: &mut DMatrix<f64>, inverse_basis: &mut DMa
         inverse_basis.view_mut((o + 1, half), (1, half)).scale_mut(norm);
     }
     // ‖D⁻¹X‖₁ ‖X⁻¹D‖₁, without forming D⁻¹X and X⁻¹D.
-    let balanced = basis.column_iter().map(|c| c.iter().zip(&inverse_scales).map(|(v, d)| (v * d).abs()).sum::<f64>()).fold(0.0, f64::max);
-    let balanced_inverse = inverse_basis.column_iter().zip(&scales).map(|(c, d)| c.iter().map(|v| (v * d).abs()).sum::<f64>()).fold(0.0, f64::max);
+    let balanced = basis.as_slice().chunks_exact(n).map(|c| c.iter().zip(&inverse_scales).map(|(v, d)| (v * d).abs()).sum::<f64>()).fold(0.0, f64::max);
+    let balanced_inverse = inverse_basis.as_slice().chunks_exact(n).zip(&scales).map(|(c, d)| c.iter().map(|v| (v * d).abs()).sum::<f64>()).fold(0.0, f64::max);
     balanced * balanced_inverse
 }
 
@@ -210,7 +227,7 @@ pub fn second_order_modal_form(a: &DMatrix<f64>, modes: &SecondOrderModes) -> Re
     if a.shape() != (2 * n, 2 * n) {
         return Err(ModalFormError::Shape(format!("state matrix is {}×{}, the {n} modes need {}×{}", a.nrows(), a.ncols(), 2 * n, 2 * n)));
     }
-    if a.iter().any(|v| !v.is_finite()) {
+    if a.as_slice().iter().any(|v| !v.is_finite()) {
         return Err(ModalFormError::Shape("state matrix holds NaN or Inf".into()));
     }
     let (mut basis, mut inverse_basis) = assemble(modes);

@@ -17,7 +17,8 @@ impl Signal {
 }
 
 /// ẋ = A x + B u,  y = y₀ + C x + D u; `output_offset` y₀ carries the static (preload) part.
-#[derive(Debug, Clone)]
+/// The default is the empty model (no states, inputs or outputs).
+#[derive(Debug, Clone, Default)]
 pub struct StateSpace {
     pub a: DMatrix<f64>,
     pub b: DMatrix<f64>,
@@ -111,8 +112,8 @@ impl StateSpace {
                 self.outputs.len()
             ));
         }
-        let all_finite = [&self.a, &self.b, &self.c, &self.d].iter().all(|x| x.iter().all(|v| v.is_finite()))
-            && self.output_offset.iter().all(|v| v.is_finite());
+        let all_finite = [&self.a, &self.b, &self.c, &self.d].iter().all(|x| x.as_slice().iter().all(|v| v.is_finite()))
+            && self.output_offset.as_slice().iter().all(|v| v.is_finite());
         if !all_finite {
             problems.push("a matrix contains NaN or Inf".to_string());
         }

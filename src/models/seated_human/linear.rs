@@ -24,7 +24,7 @@ use super::assembly::{self, Layout};
 use super::geometry::ReconstructedGeometry;
 use super::outputs::{Output, DISC_OUTPUTS, OUTPUT_TABLE};
 use super::{Extensions, LinearSubject, Mode, SeatedHuman, SeatedHumanParameters, INPUTS};
-use crate::mechanics::kinematics::Kinematics;
+use crate::mechanics::kinematics::{CoordinateNames, Kinematics};
 use crate::mechanics::multibody::GRAVITY_M_PER_S2;
 use crate::mechanics::support_driven::{CoordinateAccelerations, ElementStrain, SupportDrivenModel, SupportMotion, FLOOR_STATE_DESCRIPTION, FLOOR_STATE_SIGNALS};
 use crate::models::PhysicsError;
@@ -96,8 +96,9 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     rows.body_accelerations();
     let pelvis_tissue = rows.pelvis_tissue(&seat);
     let total_mass_kg = rows.total_mass_kg;
-    let coordinate_names = coordinate_names(&model.assembly, &model.reduced.kinematics.basis, &model.reduced.kinematics.coordinate_offsets);
-    let state_space = rows.into_state_space(&coordinate_names);
+    let names = model.reduced.kinematics.coordinate_names();
+    let coordinate_names = names.coordinates.clone();
+    let state_space = rows.into_state_space(names);
     // Classically damped (modal damping only, the body's states only): the stepper takes
     // its modal form from these modes instead of a Schur decomposition.
     let classical = !damped_by_elements && parameters.extensions.disc_damping_ns_per_m <= 0.0 && state_space.state_count() == 2 * model.dof();
@@ -521,14 +522,14 @@ impl OutputBuilder<'_> {
     /// The state space with its signals: the dynamic reduced coordinates and their rates,
     /// the relative floor states, the cushion states; inputs [`INPUTS`]; outputs from
     /// [`OUTPUT_TABLE`] (names and units).
-    fn into_state_space(self, coordinate_names: &[String]) -> StateSpace {
+    fn into_state_space(self, names: &CoordinateNames) -> StateSpace {
         let nx = self.a.nrows();
         let mut states: Vec<Signal> = Vec::with_capacity(nx);
-        for name in coordinate_names {
+        for name in &names.coordinates {
             states.push(Signal { name: name.clone(), unit: String::new(), description: "dynamic reduced coordinate (relative to the quasi-static position)".into() });
         }
-        for name in coordinate_names {
-            states.push(Signal { name: format!("der({name})"), unit: String::new(), description: "rate of the dynamic reduced coordinate".into() });
+        for name in &names.rates {
+            states.push(Signal { name: name.clone(), unit: String::new(), description: "rate of the dynamic reduced coordinate".into() });
         }
         for (name, unit) in FLOOR_STATE_SIGNALS.iter().take(self.model.floor_state_count()) {
             states.push(Signal { name: name.to_string(), unit: unit.to_string(), description: FLOOR_STATE_DESCRIPTION.into() });
@@ -586,19 +587,6 @@ fn cushion_top_dynamics(a: &mut DMatrix<f64>, b: &mut DMatrix<f64>, pan_force: &
         }
         a[(iw, iw)] -= kc / cc;
     }
-}
-
-/// Names of the reduced coordinates: the full coordinate each basis vector moves most.
-fn coordinate_names(assembly: &crate::mechanics::multibody::Assembly, basis: &DMatrix<f64>, offsets: &[usize]) -> Vec<String> {
-    let mut names = Vec::with_capacity(basis.ncols());
-    for c in 0..basis.ncols() {
-        let col = basis.column(c);
-        let (imax, _) = col.iter().enumerate().fold((0, 0.0), |acc, (i, v)| if v.abs() > acc.1 { (i, v.abs()) } else { acc });
-        let body = offsets.iter().rposition(|&o| o <= imax).unwrap_or(0);
-        let dof = ["x", "z", "pitch"][imax - offsets[body]];
-        names.push(format!("eta{}_{}_{}", c + 1, assembly.bodies[body].name, dof));
-    }
-    names
 }
 
 /// Kinetic-energy shares of a mode per body, and its character.
