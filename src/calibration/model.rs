@@ -20,13 +20,12 @@ thread_local! {
     static LAST_KINEMATICS: RefCell<Option<Arc<Kinematics>>> = const { RefCell::new(None) };
 }
 
-/// [`SeatedHuman::new`], on this thread's last kinematics where they fit the parameters.
+/// [`SeatedHuman::for_simulation`], on this thread's last kinematics where they fit the
+/// parameters.
 fn seated_human(p: &SeatedHumanParameters) -> Result<SeatedHuman, PhysicsError> {
     let last = LAST_KINEMATICS.with(|k| k.borrow().clone());
-    let model = match last {
-        Some(kinematics) => SeatedHuman::reusing(p, &kinematics)?,
-        None => SeatedHuman::new(p)?,
-    };
+    // A fit reads frequencies and responses, never the modes' descriptions.
+    let model = SeatedHuman::for_simulation(p, last.as_ref())?;
     LAST_KINEMATICS.with(|k| *k.borrow_mut() = Some(Arc::clone(&model.kinematics)));
     Ok(model)
 }

@@ -212,10 +212,8 @@ fn definition_after(values: &Values, context: &ModelContext, previous: Option<&L
     } else {
         parameter_values(&parameters).into_iter().map(|(spec, value)| (spec.value_reference, value)).collect()
     };
-    let model = match previous.and_then(|p| p.kinematics.as_ref()) {
-        Some(kinematics) => SeatedHuman::reusing(&parameters, kinematics)?,
-        None => SeatedHuman::new(&parameters)?,
-    };
+    // The FMU shows no mode descriptions: the model without them, fresh or retuned alike.
+    let model = SeatedHuman::for_simulation(&parameters, previous.and_then(|p| p.kinematics.as_ref()))?;
     let calculated = calculated_parameters(&model);
     let feedback = model.pelvis_tissue.feedback(PELVIS_TISSUE_SUBSTEP_S);
     let (state_space, modes, kinematics) = (model.linear.state_space, model.second_order_modes, Some(model.kinematics));

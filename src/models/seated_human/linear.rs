@@ -75,15 +75,24 @@ pub struct Diagnostics {
     pub layout: Layout,
 }
 
+/// How much the model says of its modes: all (descriptions and kinetic-energy shares, for
+/// reports), or frequencies, ratios and characters only (a simulator or a fit that rebuilds
+/// the model often; the numbers are the same).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModeDetail {
+    Described,
+    FrequenciesOnly,
+}
+
 /// The model of `parameters`, with the kinematics of `previous` where they still fit (a
 /// retune of stiffnesses, damping ratios or static loads).
-pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &ReconstructedGeometry, previous: Option<&Arc<Kinematics>>) -> Result<SeatedHuman, PhysicsError> {
+pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &ReconstructedGeometry, previous: Option<&Arc<Kinematics>>, detail: ModeDetail) -> Result<SeatedHuman, PhysicsError> {
     let (assembly, layout) = assembly::build(parameters, geometry);
     let feet_free = !parameters.feet_on_seat;
     let support_motion = if feet_free { SupportMotion::FloorRelativeToSeat } else { SupportMotion::Rigid };
     let mut model = SupportDrivenModel::reusing(assembly, input_map(feet_free), support_motion, previous)?;
     let damped_by_elements = model.damping.amax() > 0.0;
-    let ModalDamping { modes, characters, table3_match, matrix: modal_damping, undamped, ratios } = add_modal_damping(&mut model, &layout, parameters)?;
+    let ModalDamping { modes, characters, table3_match, matrix: modal_damping, undamped, ratios } = add_modal_damping(&mut model, &layout, parameters, detail)?;
     add_disc_dampers(&mut model, &layout, parameters.extensions.disc_damping_ns_per_m);
 
     let mut rows = OutputBuilder::new(&model, &layout, parameters);
@@ -161,7 +170,7 @@ struct ModalDamping {
 /// Table 3 mode of its character (in ascending frequency within a character), the others
 /// `damping.higher_modes`. The modes are solved with the explicit inverse factor, the form
 /// the reference outputs were computed with.
-fn add_modal_damping(model: &mut SupportDrivenModel, layout: &Layout, parameters: &SeatedHumanParameters) -> Result<ModalDamping, PhysicsError> {
+fn add_modal_damping(model: &mut SupportDrivenModel, layout: &Layout, parameters: &SeatedHumanParameters, detail: ModeDetail) -> Result<ModalDamping, PhysicsError> {
     // Reduction::ExplicitInverseFactor with the factor the kinematics hold.
     let undamped = modal::undamped_modes_with_inverse_factor(&model.reduced.kinematics.inverse_mass_factor, &model.reduced.stiffness)
         .map_err(|e| PhysicsError::Failed(e.to_string()))?;
@@ -173,9 +182,15 @@ fn add_modal_damping(model: &mut SupportDrivenModel, layout: &Layout, parameters
     let mut modes = Vec::with_capacity(undamped.len());
     for (c, omega) in undamped.angular_frequencies_rad_s.iter().enumerate() {
         let shape = &full_shapes.as_slice()[c * full_shapes.nrows()..(c + 1) * full_shapes.nrows()];
-        let (character, shares) = classify(&model.assembly, &model.reduced.kinematics.coordinate_offsets, &model.reduced.kinematics.full_mass, layout, shape);
+        let (character, fractions) = classify(&model.assembly, &model.reduced.kinematics.coordinate_offsets, &model.reduced.kinematics.full_mass, layout, shape);
         characters.push(character);
-        let description = describe(character, &shares);
+        let (description, shares) = match detail {
+            ModeDetail::Described => {
+                let shares = kinetic_energy_shares(&model.assembly, &fractions);
+                (describe(character, &shares), shares)
+            }
+            ModeDetail::FrequenciesOnly => (String::new(), Vec::new()),
+        };
         let frequency_hz = omega / (2.0 * std::f64::consts::PI);
         modes.push(Mode { index: c + 1, frequency_hz, damping_ratio: parameters.damping.higher_modes, description, kinetic_energy_shares: shares });
     }
@@ -184,7 +199,9 @@ fn add_modal_damping(model: &mut SupportDrivenModel, layout: &Layout, parameters
         table3_match[t] = characters.iter().enumerate().filter(|(_, ch)| *ch == character).map(|(i, _)| i).nth(*occurrence);
         if let Some(i) = table3_match[t] {
             modes[i].damping_ratio = parameters.damping.table3[t];
-            modes[i].description = format!("Table 3 mode {}: {}", t + 1, modes[i].description);
+            if detail == ModeDetail::Described {
+                modes[i].description = format!("Table 3 mode {}: {}", t + 1, modes[i].description);
+            }
         }
     }
     let ratios: Vec<f64> = modes.iter().map(|m| m.damping_ratio).collect();
@@ -589,14 +606,14 @@ fn cushion_top_dynamics(a: &mut DMatrix<f64>, b: &mut DMatrix<f64>, pan_force: &
     }
 }
 
-/// Kinetic-energy shares of a mode per body, and its character.
+/// A mode's character, and the fraction of its kinetic energy in each body (by index).
 fn classify(
     assembly: &crate::mechanics::multibody::Assembly,
     offsets: &[usize],
     full_mass: &DMatrix<f64>,
     layout: &Layout,
     shape: &[f64],
-) -> (Character, Vec<(String, f64)>) {
+) -> (Character, Vec<f64>) {
     let mut total = 0.0;
     let mut per_body = vec![[0.0f64; 3]; assembly.bodies.len()];
     for (i, b) in assembly.bodies.iter().enumerate() {
@@ -633,14 +650,14 @@ fn classify(
     } else {
         Character::SpinalBending
     };
-    let mut shares: Vec<(String, f64)> = assembly
-        .bodies
-        .iter()
-        .enumerate()
-        .map(|(i, b)| (b.name.clone(), per_body[i].iter().sum::<f64>() / total))
-        .collect();
+    (character, per_body.iter().map(|e| e.iter().sum::<f64>() / total).collect())
+}
+
+/// The bodies' names with their fractions of a mode's kinetic energy, largest first.
+fn kinetic_energy_shares(assembly: &crate::mechanics::multibody::Assembly, fractions: &[f64]) -> Vec<(String, f64)> {
+    let mut shares: Vec<(String, f64)> = assembly.bodies.iter().zip(fractions).map(|(b, &f)| (b.name.clone(), f)).collect();
     shares.sort_by(|a, b| b.1.total_cmp(&a.1));
-    (character, shares)
+    shares
 }
 
 fn describe(character: Character, shares: &[(String, f64)]) -> String {

@@ -126,7 +126,7 @@ impl SeatedHuman {
         geometry: &geometry::ReconstructedGeometry,
     ) -> Result<Self, crate::models::PhysicsError> {
         parameters.validate()?;
-        linear::build(parameters, geometry, None)
+        linear::build(parameters, geometry, None, linear::ModeDetail::Described)
     }
 
     /// The model of `parameters` with the default geometry (as [`SeatedHuman::new`]), taking
@@ -135,7 +135,15 @@ impl SeatedHuman {
     /// static loads): the joints are then not eliminated again.
     pub fn reusing(parameters: &SeatedHumanParameters, kinematics: &Arc<Kinematics>) -> Result<Self, PhysicsError> {
         parameters.validate()?;
-        linear::build(parameters, &geometry::ReconstructedGeometry::default(), Some(kinematics))
+        linear::build(parameters, &geometry::ReconstructedGeometry::default(), Some(kinematics), linear::ModeDetail::Described)
+    }
+
+    /// [`SeatedHuman::reusing`] (or [`SeatedHuman::new`] without `kinematics`) for a simulator
+    /// or a fit that rebuilds the model often: the modes carry no descriptions and no
+    /// kinetic-energy shares (empty), everything else is the same, bit for bit.
+    pub fn for_simulation(parameters: &SeatedHumanParameters, kinematics: Option<&Arc<Kinematics>>) -> Result<Self, PhysicsError> {
+        parameters.validate()?;
+        linear::build(parameters, &geometry::ReconstructedGeometry::default(), kinematics, linear::ModeDetail::FrequenciesOnly)
     }
 
     /// Dynamic response (outputs minus their static values, by index of [`OUTPUTS`]) to a
@@ -245,6 +253,15 @@ mod tests {
             let again = SeatedHuman::reusing(&parameters, &first.kinematics).unwrap();
             assert_eq!(Arc::ptr_eq(&again.kinematics, &first.kinematics), reused, "{:?}", parameters.posture);
             assert!(matrices(&again) == matrices(&fresh), "{:?}: the model differs from the fresh one", parameters.posture);
+            // Without the modes' words: the same numbers and characters.
+            let lean = SeatedHuman::for_simulation(&parameters, Some(&first.kinematics)).unwrap();
+            assert!(matrices(&lean) == matrices(&fresh), "{:?}: the model for simulation differs", parameters.posture);
+            assert_eq!(lean.diagnostics.characters, fresh.diagnostics.characters);
+            assert_eq!(lean.diagnostics.table3_match, fresh.diagnostics.table3_match);
+            for (a, b) in lean.linear.modes.iter().zip(&fresh.linear.modes) {
+                assert_eq!((a.frequency_hz.to_bits(), a.damping_ratio.to_bits()), (b.frequency_hz.to_bits(), b.damping_ratio.to_bits()));
+                assert!(a.description.is_empty() && a.kinetic_energy_shares.is_empty() && !b.description.is_empty());
+            }
             assert_ne!(fresh.linear.state_space.a, first.linear.state_space.a);
         }
     }
