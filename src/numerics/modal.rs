@@ -179,12 +179,12 @@ fn modes_of_reduced(reduced: DMatrix<f64>, to_shape: &BackTransform) -> Result<U
             return Err(ModalError::NegativeStiffness { mode_index: column + 1, eigenvalue_rad2_per_s2: lambda });
         }
         angular.push(lambda.max(0.0).sqrt());
-        let mut phi = to_shape.shape(&eigen.eigenvectors.column(i).into_owned())?;
+        let mut phi = shapes.column_mut(column);
+        to_shape.shape_into(&eigen.eigenvectors.as_slice()[i * n..(i + 1) * n], phi.as_mut_slice())?;
         let imax = phi.iamax();
         if phi[imax] < 0.0 {
             phi.neg_mut();
         }
-        shapes.set_column(column, &phi);
     }
     let natural_frequencies_hz = angular.iter().map(|w| w / (2.0 * PI)).collect();
     Ok(UndampedModes { angular_frequencies_rad_s: angular, natural_frequencies_hz, shapes })
@@ -199,10 +199,32 @@ enum BackTransform {
 }
 
 impl BackTransform {
-    fn shape(&self, v: &DVector<f64>) -> Result<DVector<f64>, ModalError> {
+    /// The mode shape of eigenvector `v` of the reduced problem, into `shape`.
+    fn shape_into(&self, v: &[f64], shape: &mut [f64]) -> Result<(), ModalError> {
         match self {
-            BackTransform::SolveUpper(lt) => lt.solve_upper_triangular(v).ok_or(ModalError::MassNotPositiveDefinite),
-            BackTransform::MultiplyInverse(l_inv_t) => Ok(l_inv_t * v),
+            BackTransform::SolveUpper(lt) => {
+                let solved = lt.solve_upper_triangular(&DVector::from_column_slice(v)).ok_or(ModalError::MassNotPositiveDefinite)?;
+                shape.copy_from_slice(solved.as_slice());
+            }
+            BackTransform::MultiplyInverse(l_inv_t) => multiply_into(l_inv_t, v, shape),
+        }
+        Ok(())
+    }
+}
+
+/// `out` = A v, summed column by column (out = a₀v₀, then out += aⱼvⱼ: the order of
+/// nalgebra's matrix-vector product, so the same numbers) without an allocation.
+fn multiply_into(a: &DMatrix<f64>, v: &[f64], out: &mut [f64]) {
+    let n = a.nrows();
+    for (j, (column, &vj)) in a.as_slice().chunks_exact(n).zip(v).enumerate() {
+        if j == 0 {
+            for (o, &c) in out.iter_mut().zip(column) {
+                *o = vj * c;
+            }
+        } else {
+            for (o, &c) in out.iter_mut().zip(column) {
+                *o += vj * c;
+            }
         }
     }
 }
