@@ -1,0 +1,47 @@
+//! A fixed number of retunes of SeatedHuman through the C API, for a deterministic count of
+//! the instructions a retune costs (a timing on a shared machine drifts, an instruction count
+//! does not):
+//!
+//! ```text
+//! cargo build --release --example retune_count
+//! valgrind --tool=callgrind --callgrind-out-file=10.out target/release/examples/retune_count 10
+//! valgrind --tool=callgrind --callgrind-out-file=60.out target/release/examples/retune_count 60
+//! ```
+//!
+//! The difference of the two totals over 50 is the count per retune (instantiation and
+//! initialisation cancel). A retune is what `fmi/retune_stiffness` of `benches/step.rs`
+//! times: `pelvis_seat_axial_stiffness` set in step mode (alternating ±1 %), then one 1 ms step.
+
+use seated_human::cosim::generated::seated_human::{vr, GUID};
+use seated_human::fmi::types::*;
+use seated_human::fmi::*;
+use std::ffi::CString;
+
+fn main() {
+    let retunes: usize = match std::env::args().nth(1).map(|a| a.parse()) {
+        None => 50,
+        Some(Ok(n)) => n,
+        Some(Err(e)) => {
+            eprintln!("retune_count [N]: N must be a whole number of retunes ({e})");
+            std::process::exit(2);
+        }
+    };
+    let (name, guid) = (CString::new("retune_count").unwrap(), CString::new(GUID).unwrap());
+    let comp = fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), std::ptr::null(), fmi2False, fmi2False);
+    assert!(!comp.is_null(), "fmi2Instantiate failed");
+    assert_eq!(fmi2SetupExperiment(comp, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
+    assert_eq!(fmi2EnterInitializationMode(comp), fmi2Status::fmi2OK);
+    assert_eq!(fmi2ExitInitializationMode(comp), fmi2Status::fmi2OK);
+    let reference = vr::PELVIS_SEAT_AXIAL_STIFFNESS.get();
+    let mut stiffness = 0.0;
+    assert_eq!(fmi2GetReal(comp, &reference, 1, &mut stiffness), fmi2Status::fmi2OK);
+    let mut time_s = 0.0;
+    for k in 0..retunes {
+        let value = stiffness * if k % 2 == 0 { 1.01 } else { 0.99 };
+        assert_eq!(fmi2SetReal(comp, &reference, 1, &value), fmi2Status::fmi2OK, "retune {k}");
+        assert_eq!(fmi2DoStep(comp, time_s, 1e-3, fmi2True), fmi2Status::fmi2OK, "step {k}");
+        time_s += 1e-3;
+    }
+    fmi2FreeInstance(comp);
+    println!("{retunes} retunes");
+}
