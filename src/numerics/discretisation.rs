@@ -140,11 +140,14 @@ struct CacheEntry<T> {
 pub(crate) struct StepSizeCache<T> {
     entries: Vec<CacheEntry<T>>,
     clock: u64,
+    /// The entry of the last look-up: a master mostly repeats its step size, which is then
+    /// found by one comparison instead of a search.
+    last: usize,
 }
 
 impl<T> Default for StepSizeCache<T> {
     fn default() -> Self {
-        StepSizeCache { entries: Vec::new(), clock: 0 }
+        StepSizeCache { entries: Vec::new(), clock: 0, last: 0 }
     }
 }
 
@@ -154,8 +157,19 @@ impl<T> StepSizeCache<T> {
     }
 
     /// The step map for `step_s`, made by `make` when none is cached.
+    #[inline]
     pub(crate) fn get_or_insert(&mut self, step_s: f64, make: impl FnOnce() -> Result<T, DiscretisationError>) -> Result<&T, DiscretisationError> {
         self.clock += 1;
+        if self.entries.get(self.last).is_some_and(|e| Self::same_step(e.step_s, step_s)) {
+            let entry = &mut self.entries[self.last];
+            entry.last_used = self.clock;
+            return Ok(&entry.value);
+        }
+        self.find_or_insert(step_s, make)
+    }
+
+    /// [`StepSizeCache::get_or_insert`] for a step size other than the last.
+    fn find_or_insert(&mut self, step_s: f64, make: impl FnOnce() -> Result<T, DiscretisationError>) -> Result<&T, DiscretisationError> {
         let index = match self.entries.iter().position(|e| Self::same_step(e.step_s, step_s)) {
             Some(i) => i,
             None => {
@@ -171,11 +185,13 @@ impl<T> StepSizeCache<T> {
             }
         };
         self.entries[index].last_used = self.clock;
+        self.last = index;
         Ok(&self.entries[index].value)
     }
 
     pub(crate) fn clear(&mut self) {
         self.entries.clear();
+        self.last = 0;
     }
 
     pub(crate) fn step_sizes(&self) -> Vec<f64> {
@@ -205,6 +221,13 @@ pub(crate) fn check_input(argument: &'static str, u: &[f64], expected: usize) ->
 
 /// Checks the arguments of a step (as [`Simulator::step`]); `false`: a zero step, nothing to do.
 pub(crate) fn check_step(u0: &[f64], u1: &[f64], u2: &[f64], inputs: usize, step_s: f64) -> Result<bool, DiscretisationError> {
+    // The common case in one pass without exits (v − v is +0 for a finite v, NaN else);
+    // the checks below name what is wrong.
+    let lengths_fit = u0.len() == inputs && u1.len() == inputs && u2.len() == inputs;
+    let bits = u0.iter().chain(u1).chain(u2).fold(0u64, |bits, &v| bits | (v - v).to_bits());
+    if lengths_fit && bits == 0 && step_s.is_finite() && step_s >= 0.0 {
+        return Ok(step_s != 0.0);
+    }
     check_input("input", u0, inputs)?;
     check_input("first input derivative", u1, inputs)?;
     check_input("second input derivative", u2, inputs)?;

@@ -74,7 +74,9 @@ fn static_state(a: &DMatrix<f64>, b: &DMatrix<f64>) -> Option<DMatrix<f64>> {
 /// The step map over one step size, in modal coordinates.
 #[derive(Debug, Clone)]
 struct ModalStep {
-    transitions: Vec<Matrix2<f64>>,
+    /// Each block's e^{Jh} by columns, [t₀₀, t₁₀, t₀₁, t₁₁] (a 1×1 block: t₀₀ only), in
+    /// one array per block: a pair's step reads one 32-byte run, no matrix indexing.
+    transitions: Vec<[f64; 4]>,
     /// Γ̃ₖ = hᵏ⁺¹ φₖ₊₁(Jh) X⁻¹B, k = 0, 1, 2 (n × m each).
     gammas: [DMatrix<f64>; 3],
 }
@@ -140,7 +142,94 @@ fn all_finite(values: &[f64]) -> bool {
     (lanes[0] + lanes[1] + lanes[2] + lanes[3] + tail) == 0.0
 }
 
+/// Most input columns the step over pairs adds in its one pass (more go the way of the
+/// general block layout: a pass per column).
+const DRIVEN_COLUMNS: usize = 4;
+
+/// next = e^{Jh} z + Σ column·value for a state of 2×2 blocks only, in one pass over the
+/// pairs (a copy of the loop per number of columns, so that each vectorises); whether
+/// every entry of `next` is finite.
+fn step_pairs(z: &[f64], next: &mut [f64], transitions: &[[f64; 4]], driven: &[(&[f64], f64)]) -> bool {
+    match *driven {
+        [] => pairs_with(z, next, transitions, []),
+        [a] => pairs_with(z, next, transitions, [a]),
+        [a, b] => pairs_with(z, next, transitions, [a, b]),
+        [a, b, c] => pairs_with(z, next, transitions, [a, b, c]),
+        [a, b, c, d] => pairs_with(z, next, transitions, [a, b, c, d]),
+        _ => {
+            pairs_with(z, next, transitions, []);
+            for &(column, value) in driven {
+                add_column(next, column, value);
+            }
+            all_finite(next)
+        }
+    }
+}
+
+/// [`step_pairs`] with `K` columns: each pair's two entries are summed in the order of the
+/// general path (transition, then the columns in turn), so both give the same bits. The
+/// finiteness: v − v is +0 (all bits clear) for a finite v and NaN otherwise; the bits are
+/// or-ed (an or takes a cycle, an addition's chain three or four).
+fn pairs_with<const K: usize>(z: &[f64], next: &mut [f64], transitions: &[[f64; 4]], driven: [(&[f64], f64); K]) -> bool {
+    let pairs = next.len() / 2;
+    let (z, next, transitions) = (&z[..2 * pairs], &mut next[..2 * pairs], &transitions[..pairs]);
+    let columns = driven.map(|(column, _)| &column[..2 * pairs]);
+    let values = driven.map(|(_, value)| value);
+    let mut lanes = [0u64; 2];
+    for i in 0..pairs {
+        let (t, z0, z1) = (&transitions[i], z[2 * i], z[2 * i + 1]);
+        let mut x = [t[0] * z0 + t[2] * z1, t[1] * z0 + t[3] * z1];
+        for k in 0..K {
+            x[0] += columns[k][2 * i] * values[k];
+            x[1] += columns[k][2 * i + 1] * values[k];
+        }
+        next[2 * i] = x[0];
+        next[2 * i + 1] = x[1];
+        lanes[0] |= (x[0] - x[0]).to_bits();
+        lanes[1] |= (x[1] - x[1]).to_bits();
+    }
+    lanes[0] | lanes[1] == 0
+}
+
+/// next = e^{Jh} z block by block (blocks of 1 or 2 states at any offset).
+fn step_blocks(blocks: &[ModalBlock], z: &[f64], next: &mut [f64], transitions: &[[f64; 4]]) {
+    for (block, t) in blocks.iter().zip(transitions) {
+        let o = block.offset;
+        if block.size == 1 {
+            next[o] = t[0] * z[o];
+        } else {
+            let (z0, z1) = (z[o], z[o + 1]);
+            next[o] = t[0] * z0 + t[2] * z1;
+            next[o + 1] = t[1] * z0 + t[3] * z1;
+        }
+    }
+}
+
+/// next += column·value.
+fn add_column(next: &mut [f64], column: &[f64], value: f64) {
+    for (x, g) in next.iter_mut().zip(column) {
+        *x += g * value;
+    }
+}
+
+/// aᵀb in eight partial sums, four pairs of neighbours (a pair is one SSE2 register):
+/// one chain of dependent additions would cost an addition's latency per entry.
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let (a, b) = (a.chunks_exact(8), b.chunks_exact(8));
+    let tail: f64 = a.remainder().iter().zip(b.remainder()).map(|(x, y)| x * y).sum();
+    let mut sums = [[0.0f64; 2]; 4];
+    for (a, b) in a.zip(b) {
+        for (j, pair) in sums.iter_mut().enumerate() {
+            pair[0] += a[2 * j] * b[2 * j];
+            pair[1] += a[2 * j + 1] * b[2 * j + 1];
+        }
+    }
+    let lane = |l: usize| (sums[0][l] + sums[1][l]) + (sums[2][l] + sums[3][l]);
+    lane(0) + lane(1) + tail
+}
+
 /// The cached step map over `step_s`, made per block when new.
+#[inline]
 fn step_map<'a>(cache: &'a mut StepSizeCache<ModalStep>, blocks: &[ModalBlock], modal_input: &DMatrix<f64>, step_s: f64) -> Result<&'a ModalStep, DiscretisationError> {
     cache.get_or_insert(step_s, || {
         let (n, m) = modal_input.shape();
@@ -148,7 +237,8 @@ fn step_map<'a>(cache: &'a mut StepSizeCache<ModalStep>, blocks: &[ModalBlock], 
         let mut gammas: [DMatrix<f64>; 3] = [DMatrix::zeros(n, m), DMatrix::zeros(n, m), DMatrix::zeros(n, m)];
         for block in blocks {
             let step = block_step(block, step_s);
-            transitions.push(step.transition);
+            let t = step.transition;
+            transitions.push([t[(0, 0)], t[(1, 0)], t[(0, 1)], t[(1, 1)]]);
             for (gamma, weight) in gammas.iter_mut().zip(step.input_weights.iter()) {
                 for r in 0..block.size {
                     for c in 0..m {
@@ -157,7 +247,7 @@ fn step_map<'a>(cache: &'a mut StepSizeCache<ModalStep>, blocks: &[ModalBlock], 
                 }
             }
         }
-        let finite = transitions.iter().all(|t| t.iter().all(|v| v.is_finite())) && gammas.iter().all(|g| g.iter().all(|v| v.is_finite()));
+        let finite = transitions.iter().all(|t| all_finite(t)) && gammas.iter().all(|g| g.iter().all(|v| v.is_finite()));
         if !finite {
             return Err(DiscretisationError::NonFiniteExponential { step_s });
         }
@@ -232,39 +322,37 @@ impl ModalSimulator {
             return Ok(());
         }
         let map = step_map(&mut self.cache, &self.blocks, &self.modal_input, step_s)?;
-        let (z, next) = (self.state.as_slice(), self.next_state.as_mut_slice());
-        if self.pairs_only {
-            // Every block 2×2, in order: no offsets to look up.
-            for ((out, z), t) in next.chunks_exact_mut(2).zip(z.chunks_exact(2)).zip(&map.transitions) {
-                out[0] = t[(0, 0)] * z[0] + t[(0, 1)] * z[1];
-                out[1] = t[(1, 0)] * z[0] + t[(1, 1)] * z[1];
-            }
-        } else {
-            for (block, t) in self.blocks.iter().zip(&map.transitions) {
-                let o = block.offset;
-                if block.size == 1 {
-                    next[o] = t[(0, 0)] * z[o];
-                } else {
-                    let (z0, z1) = (z[o], z[o + 1]);
-                    next[o] = t[(0, 0)] * z0 + t[(0, 1)] * z1;
-                    next[o + 1] = t[(1, 0)] * z0 + t[(1, 1)] * z1;
-                }
-            }
-        }
-        // Input columns one by one, skipping inputs at zero: a master that drives one input
-        // pays for one column.
-        let n = next.len();
+        let n = self.state.len();
+        // The columns of the inputs not at zero, in the order Γ̃₀, Γ̃₁, Γ̃₂ and by input: a
+        // master that drives one input pays for one column.
+        let mut driven: [(&[f64], f64); DRIVEN_COLUMNS] = [(&[], 0.0); DRIVEN_COLUMNS];
+        let (mut count, mut total) = (0, 0);
         for (gamma, u) in map.gammas.iter().zip([u0, u1, u2]) {
             for (j, &value) in u.iter().enumerate() {
                 if value != 0.0 {
-                    let column = &gamma.as_slice()[j * n..(j + 1) * n];
-                    for (x, g) in next.iter_mut().zip(column) {
-                        *x += g * value;
+                    if count < DRIVEN_COLUMNS {
+                        driven[count] = (&gamma.as_slice()[j * n..(j + 1) * n], value);
+                        count += 1;
                     }
+                    total += 1;
                 }
             }
         }
-        if !all_finite(next) {
+        let (z, next) = (self.state.as_slice(), self.next_state.as_mut_slice());
+        let finite = if self.pairs_only && total == count {
+            step_pairs(z, next, &map.transitions, &driven[..count])
+        } else {
+            step_blocks(&self.blocks, z, next, &map.transitions);
+            for (gamma, u) in map.gammas.iter().zip([u0, u1, u2]) {
+                for (j, &value) in u.iter().enumerate() {
+                    if value != 0.0 {
+                        add_column(next, &gamma.as_slice()[j * n..(j + 1) * n], value);
+                    }
+                }
+            }
+            all_finite(next)
+        };
+        if !finite {
             return Err(DiscretisationError::NonFiniteExponential { step_s });
         }
         std::mem::swap(&mut self.state, &mut self.next_state);
@@ -283,7 +371,9 @@ impl ModalSimulator {
 
     /// Output `row`: y₀ + (CX)z + D u for that row only (n + m multiply-adds).
     pub fn output_row(&self, row: usize, u: &[f64]) -> f64 {
-        output_row_value(&self.model, row, self.modal_output_columns.column(row).dot(&self.state), u)
+        let n = self.state.len();
+        let column = &self.modal_output_columns.as_slice()[row * n..(row + 1) * n];
+        output_row_value(&self.model, row, dot(column, self.state.as_slice()), u)
     }
 
     /// All outputs y = y₀ + C x + D u into `y` (no allocation).
