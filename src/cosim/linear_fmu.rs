@@ -108,13 +108,10 @@ impl LinearFmu {
         self.definition.input_vrs.len()
     }
 
-    /// The input values, by slot (the first `input_count()` entries).
+    /// The input values, by slot (the first `input_count()` entries; each entry written
+    /// once, without a zeroing pass before).
     fn inputs(&self, values: &Values) -> [f64; MAX_INPUTS] {
-        let mut u = [0.0; MAX_INPUTS];
-        for (i, &slot) in self.input_slots.iter().enumerate() {
-            u[i] = values.real_in_slot(slot);
-        }
-        u
+        std::array::from_fn(|i| self.input_slots.get(i).map_or(0.0, |&slot| values.real_in_slot(slot)))
     }
 }
 
@@ -165,21 +162,25 @@ impl CoSimulation for LinearFmu {
     }
 
     fn do_step(&mut self, _current_time: f64, step_size: f64, values: &Values, derivatives: &InputDerivatives) -> Result<(), ModelError> {
+        const NO_RATES: [f64; MAX_INPUTS] = [0.0; MAX_INPUTS];
         let nu = self.input_count();
-        let mut u = [[0.0; MAX_INPUTS]; 3];
-        let no_derivatives = derivatives.is_empty();
-        for (i, r) in self.definition.input_vrs.iter().enumerate() {
-            u[0][i] = values.real_in_slot(self.input_slots[i]);
-            if !no_derivatives {
-                u[1][i] = derivatives.get(*r, 1);
-                u[2][i] = derivatives.get(*r, 2);
+        let u = self.inputs(values);
+        let result = if derivatives.is_empty() {
+            self.simulator.step(&u[..nu], &NO_RATES[..nu], &NO_RATES[..nu], step_size)
+        } else {
+            let mut rates = [NO_RATES; 2];
+            for (i, &r) in self.definition.input_vrs.iter().enumerate() {
+                rates[0][i] = derivatives.get(r, 1);
+                rates[1][i] = derivatives.get(r, 2);
             }
-            if !(u[0][i].is_finite() && u[1][i].is_finite() && u[2][i].is_finite()) {
-                let name = self.definition.state_space.inputs[i].name.clone();
-                return Err(ModelError::InvalidValue { variable: name, message: "input or its derivative is not finite".into() });
-            }
-        }
-        self.simulator.step(&u[0][..nu], &u[1][..nu], &u[2][..nu], step_size).map_err(|e| match e {
+            self.simulator.step(&u[..nu], &rates[0][..nu], &rates[1][..nu], step_size)
+        };
+        // The simulator checks the inputs (a non-finite one is named here by its variable).
+        result.map_err(|e| match e {
+            DiscretisationError::NonFiniteInput { index, .. } if index < nu => ModelError::InvalidValue {
+                variable: self.definition.state_space.inputs[index].name.clone(),
+                message: "input or its derivative is not finite".into(),
+            },
             // The state left the range the model can be integrated in (a nonlinear element's
             // force or the state became non-finite): not the step size's fault.
             DiscretisationError::InvalidState(message) => ModelError::Failed(message),
