@@ -253,11 +253,11 @@ unsafe fn instantiate(
         };
         let name = match required_str(instance_name, "instanceName") {
             Ok(name) => name,
-            Err(e) => return refuse(&[], e.message),
+            Err(e) => return refuse(&[], e.into_message()),
         };
         let guid = match required_str(fmu_guid, "fmuGUID") {
             Ok(guid) => guid,
-            Err(e) => return refuse(&[], e.message),
+            Err(e) => return refuse(&[], e.into_message()),
         };
         let Some(model) = find_model(guid) else {
             let served: Vec<String> = registry::models()

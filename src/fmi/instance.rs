@@ -13,21 +13,39 @@ use crate::cosim::{
 use std::ffi::CString;
 use std::path::PathBuf;
 
-/// A failed call: the status to return and the message to log.
+/// A failed call: the status to return and the message to log, boxed so that a result
+/// of the FMI layer is two machine words (returned in registers by the calls that succeed,
+/// a master's every set, step and get).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Failure {
+pub struct Failure(Box<FailureDetail>);
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct FailureDetail {
     pub status: fmi2Status,
     pub message: String,
+}
+
+impl std::ops::Deref for Failure {
+    type Target = FailureDetail;
+    fn deref(&self) -> &FailureDetail {
+        &self.0
+    }
+}
+
+impl Failure {
+    pub fn into_message(self) -> String {
+        self.0.message
+    }
 }
 
 pub type FmiResult<T = fmi2Status> = Result<T, Failure>;
 
 pub fn error(message: impl Into<String>) -> Failure {
-    Failure { status: fmi2Status::fmi2Error, message: message.into() }
+    Failure(Box::new(FailureDetail { status: fmi2Status::fmi2Error, message: message.into() }))
 }
 
 pub fn discard(message: impl Into<String>) -> Failure {
-    Failure { status: fmi2Status::fmi2Discard, message: message.into() }
+    Failure(Box::new(FailureDetail { status: fmi2Status::fmi2Discard, message: message.into() }))
 }
 
 /// Communication points of master and FMU agree if they differ by less than this relative

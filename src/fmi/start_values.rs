@@ -118,7 +118,7 @@ pub fn apply(values: &mut Values, text: &str, source: &str) -> Result<(), StartV
             (value_type, v) => return Err(StartValueError::WrongType { source, key, given: v.to_string(), value_type }),
         };
         if let Err(failure) = super::instance::check_value(spec, &value) {
-            return Err(StartValueError::NotAllowed { source, key, message: failure.message });
+            return Err(StartValueError::NotAllowed { source, key, message: failure.into_message() });
         }
         if let Err(error) = values.set(spec.value_reference, value) {
             return Err(StartValueError::Values { source, key, error });
