@@ -173,8 +173,10 @@ fn step_pairs(z: &[f64], next: &mut [f64], transitions: &[[f64; 4]], driven: &[(
 fn pairs_with<const K: usize>(z: &[f64], next: &mut [f64], transitions: &[[f64; 4]], driven: [(&[f64], f64); K]) -> bool {
     let pairs = next.len() / 2;
     let (z, next, transitions) = (&z[..2 * pairs], &mut next[..2 * pairs], &transitions[..pairs]);
-    let columns = driven.map(|(column, _)| &column[..2 * pairs]);
-    let values = driven.map(|(_, value)| value);
+    let (mut columns, mut values): ([&[f64]; K], [f64; K]) = ([&[]; K], [0.0; K]);
+    for (k, &(column, value)) in driven.iter().enumerate() {
+        (columns[k], values[k]) = (&column[..2 * pairs], value);
+    }
     let mut lanes = [0u64; 2];
     for i in 0..pairs {
         let (t, z0, z1) = (&transitions[i], z[2 * i], z[2 * i + 1]);
@@ -318,17 +320,20 @@ impl ModalSimulator {
     /// Advance by `step_s` with u(τ) = u₀ + u₁τ + u₂τ²/2 (as [`Simulator::step`]).
     pub fn step(&mut self, u0: &[f64], u1: &[f64], u2: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
         let m = self.model.input_count();
-        if !check_step(u0, u1, u2, m, step_s)? {
+        let usual = u0.len() == m && u1.len() == m && u2.len() == m && step_s.is_finite() && step_s > 0.0;
+        if !usual && !check_step(u0, u1, u2, m, step_s)? {
             return Ok(());
         }
         let map = step_map(&mut self.cache, &self.blocks, &self.modal_input, step_s)?;
         let n = self.state.len();
         // The columns of the inputs not at zero, in the order Γ̃₀, Γ̃₁, Γ̃₂ and by input: a
-        // master that drives one input pays for one column.
+        // master that drives one input pays for one column. The same pass sees whether every
+        // input is finite (v − v is +0 for a finite v); `check_step` names one that is not.
         let mut driven: [(&[f64], f64); DRIVEN_COLUMNS] = [(&[], 0.0); DRIVEN_COLUMNS];
-        let (mut count, mut total) = (0, 0);
+        let (mut count, mut total, mut bits) = (0, 0, 0u64);
         for (gamma, u) in map.gammas.iter().zip([u0, u1, u2]) {
             for (j, &value) in u.iter().enumerate() {
+                bits |= (value - value).to_bits();
                 if value != 0.0 {
                     if count < DRIVEN_COLUMNS {
                         driven[count] = (&gamma.as_slice()[j * n..(j + 1) * n], value);
@@ -337,6 +342,9 @@ impl ModalSimulator {
                     total += 1;
                 }
             }
+        }
+        if bits != 0 {
+            check_step(u0, u1, u2, m, step_s)?;
         }
         let (z, next) = (self.state.as_slice(), self.next_state.as_mut_slice());
         let finite = if self.pairs_only && total == count {
