@@ -608,3 +608,60 @@ pub(crate) fn check_value(spec: &VariableSpec, value: &Value) -> FmiResult<()> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cosim::variables::DefaultExperiment;
+    use crate::cosim::{Causality, ModelDescription, StartValue, Variability, ValueType, VariableSpec};
+
+    /// A Real parameter of value reference `reference` and start value `start`.
+    const fn parameter(name: &'static str, reference: u32, start: f64) -> VariableSpec {
+        VariableSpec {
+            name,
+            value_reference: ValueReference::new(reference),
+            value_type: ValueType::Real,
+            causality: Causality::Parameter,
+            variability: Variability::Tunable,
+            initial: None,
+            start: Some(StartValue::Real(start)),
+            min: None,
+            max: None,
+            unit: None,
+            description: "",
+            enumeration: None,
+        }
+    }
+
+    static SPARSE_VARIABLES: [VariableSpec; 2] = [parameter("low", 3, 1.5), parameter("high", 200_000, 2.5)];
+    static SPARSE: ModelDescription = ModelDescription {
+        model_identifier: "Sparse",
+        guid: "{sparse}",
+        variables: &SPARSE_VARIABLES,
+        value_reference_index: &[(ValueReference::new(3), 0), (ValueReference::new(200_000), 1)],
+        log_categories: &[],
+        outputs: &[],
+        default_experiment: DefaultExperiment { start_time: None, stop_time: None, tolerance: None, step_size: None },
+    };
+    static SPARSE_MODEL: RegisteredModel = RegisteredModel { description: &SPARSE, factory: crate::cosim::bindings::seated_human::create };
+
+    /// A description numbered beyond the table's limit gets no table: its references are
+    /// found by the search of the sorted list, an unknown one (in the gap, or beyond the
+    /// last) is refused by number and model, and a set reaches the variable of its reference.
+    #[test]
+    fn references_beyond_the_table_are_searched() {
+        let mut instance = Instance::new(&SPARSE_MODEL, Logger::silent(), None);
+        assert!(instance.index_by_reference.is_empty(), "no table for references to 200 000");
+        let mut read = [0.0; 2];
+        let references = [ValueReference::new(200_000), ValueReference::new(3)];
+        instance.get_values(&references, ValueType::Real, |i, v| read[i] = if let Value::Real(x) = v { *x } else { f64::NAN }).unwrap();
+        assert_eq!(read, [2.5, 1.5]);
+        for unknown in [4, 199_999, 300_000] {
+            let failure = instance.get_values(&[ValueReference::new(unknown)], ValueType::Real, |_, _| {}).unwrap_err();
+            assert!(failure.message.contains(&format!("unknown value reference {unknown} (model Sparse)")), "{}", failure.message);
+        }
+        instance.set_values(&[ValueReference::new(200_000)], |_| Ok(Value::Real(7.0))).unwrap();
+        assert_eq!(instance.values().get(ValueReference::new(200_000)), Some(&Value::Real(7.0)));
+        assert_eq!(instance.values().get(ValueReference::new(3)), Some(&Value::Real(1.5)));
+    }
+}
