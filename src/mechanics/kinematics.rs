@@ -133,8 +133,7 @@ impl Kinematics {
             let offsets = &self.coordinate_offsets;
             let coordinates: Vec<String> = (0..self.basis.ncols())
                 .map(|c| {
-                    let column = self.basis.column(c);
-                    let (imax, _) = column.iter().enumerate().fold((0, 0.0), |acc, (i, v)| if v.abs() > acc.1 { (i, v.abs()) } else { acc });
+                    let imax = self.basis.column(c).iamax();
                     let body = offsets.iter().rposition(|&o| o <= imax).unwrap_or(0);
                     let dof = ["x", "z", "pitch"][imax - offsets[body]];
                     format!("eta{}_{}_{}", c + 1, self.source.bodies[body].name, dof)
