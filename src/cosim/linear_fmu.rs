@@ -111,10 +111,13 @@ impl LinearFmu {
         self.definition.input_vrs.len()
     }
 
-    /// The input values, by slot (the first `input_count()` entries; each entry written
-    /// once, without a zeroing pass before).
-    fn inputs(&self, values: &Values) -> [f64; MAX_INPUTS] {
-        std::array::from_fn(|i| self.input_slots.get(i).map_or(0.0, |&slot| values.real_in_slot(slot)))
+    /// The input values into `u` by slot (the first `input_count()` entries; the caller's
+    /// buffer, so that no array is copied out).
+    #[inline]
+    fn read_inputs(&self, values: &Values, u: &mut [f64; MAX_INPUTS]) {
+        for (value, &slot) in u.iter_mut().zip(&self.input_slots) {
+            *value = values.real_in_slot(slot);
+        }
     }
 }
 
@@ -135,7 +138,8 @@ impl CoSimulation for LinearFmu {
 
     fn write_requested_outputs(&self, values: &mut Values, indices: &[usize]) -> bool {
         let nu = self.input_count();
-        let u = self.inputs(values);
+        let mut u = [0.0; MAX_INPUTS];
+        self.read_inputs(values, &mut u);
         self.simulator.with_output_rows(&u[..nu], |output_row| {
             for &index in indices {
                 if let Some(&Some(row)) = self.output_rows.get(index) {
@@ -149,7 +153,8 @@ impl CoSimulation for LinearFmu {
     fn write_outputs(&self, values: &mut Values) {
         let nu = self.input_count();
         let ny = self.definition.output_vrs.len();
-        let u = self.inputs(values);
+        let mut u = [0.0; MAX_INPUTS];
+        self.read_inputs(values, &mut u);
         let mut y = [0.0; MAX_OUTPUTS];
         if self.simulator.output_into(&u[..nu], &mut y[..ny]).is_ok() {
             for (i, &slot) in self.output_slots.iter().enumerate() {
@@ -168,7 +173,8 @@ impl CoSimulation for LinearFmu {
     fn do_step(&mut self, _current_time: f64, step_size: f64, values: &Values, derivatives: &InputDerivatives) -> Result<(), ModelError> {
         const NO_RATES: [f64; MAX_INPUTS] = [0.0; MAX_INPUTS];
         let nu = self.input_count();
-        let u = self.inputs(values);
+        let mut u = [0.0; MAX_INPUTS];
+        self.read_inputs(values, &mut u);
         let result = if derivatives.is_empty() {
             self.simulator.step(&u[..nu], &NO_RATES[..nu], &NO_RATES[..nu], step_size)
         } else {

@@ -205,6 +205,13 @@ impl Values {
         self.slots[slot.0] = Value::Real(value);
     }
 
+    /// The slot of the variable at `index` of the description's variables if it is a Real
+    /// variable (a caller that has looked the reference up reads and writes through it).
+    #[inline]
+    pub fn real_slot_at(&self, index: usize) -> Option<RealSlot> {
+        matches!(self.slots.get(index), Some(Value::Real(_))).then_some(RealSlot(index))
+    }
+
     pub fn try_real(&self, value_reference: ValueReference) -> Result<f64, ValuesError> {
         match self.typed(value_reference, ValueType::Real)? {
             Value::Real(x) => Ok(*x),

@@ -48,19 +48,19 @@ fn run(
     arguments: impl FnOnce() -> String,
     body: impl FnOnce(&mut Instance) -> FmiResult,
 ) -> fmi2Status {
-    catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: the importer passes what fmi2Instantiate returned (checked for NULL and
-        // for the marker inside).
-        let Some(instance) = (unsafe { instance_mut(component) }) else {
-            return fmi2Error; // no instance, so no logger to say so
-        };
+    // SAFETY: the importer passes what fmi2Instantiate returned (checked for NULL and for
+    // the marker inside).
+    let Some(instance) = (unsafe { instance_mut(component) }) else {
+        return fmi2Error; // no instance, so no logger to say so
+    };
+    // One frame catches a panic of the body and of the logging (a master's every call pays
+    // for one, not two).
+    let finished = catch_unwind(AssertUnwindSafe(|| {
         if instance.logger.calls_enabled() {
             instance.logger.log(fmi2OK, "logCalls", &format!("{function}({})", arguments()));
         }
         let outcome = if is_allowed(call, instance.state) {
-            catch_unwind(AssertUnwindSafe(|| body(&mut *instance))).unwrap_or_else(|payload| {
-                Err(error(format!("internal error (panic): {}", panic_message(payload.as_ref()))))
-            })
+            body(&mut *instance)
         } else {
             let why = if call == Call::CancelStep { " (fmi2DoStep always completes synchronously)" } else { "" };
             Err(error(format!("{function} is not allowed in state {}{why}", instance.state.name())))
@@ -75,14 +75,21 @@ fn run(
                 failure.status
             }
         }
-    }))
-    .unwrap_or(fmi2Error)
+    }));
+    finished.unwrap_or_else(|payload| {
+        let message = format!("{function}: internal error (panic): {}", panic_message(payload.as_ref()));
+        // A logger that panicked once may again: the instance still goes to the error state.
+        let _ = catch_unwind(AssertUnwindSafe(|| instance.logger.log_status(fmi2Error, &message)));
+        instance.state = InstanceState::Error;
+        fmi2Error
+    })
 }
 
 /// `n` elements at `pointer`; NULL is accepted for `n == 0` only.
 ///
 /// # Safety
 /// A non-NULL `pointer` points at `n` valid elements.
+#[inline]
 unsafe fn input_slice<'a, T>(pointer: *const T, n: usize, name: &str) -> FmiResult<&'a [T]> {
     if n == 0 {
         Ok(&[])
@@ -98,12 +105,14 @@ unsafe fn input_slice<'a, T>(pointer: *const T, n: usize, name: &str) -> FmiResu
 ///
 /// # Safety
 /// A non-NULL `pointer` points at `n` valid elements.
+#[inline]
 unsafe fn value_references<'a>(pointer: *const fmi2ValueReference, n: usize, name: &str) -> FmiResult<&'a [ValueReference]> {
     Ok(super::value_references::from_raw(input_slice(pointer, n, name)?))
 }
 
 /// # Safety
 /// A non-NULL `pointer` points at `n` writable elements.
+#[inline]
 unsafe fn output_slice<'a, T>(pointer: *mut T, n: usize, name: &str) -> FmiResult<&'a mut [T]> {
     if n == 0 {
         Ok(&mut [])
@@ -478,7 +487,11 @@ fn set_values<T: Copy>(
 
 #[no_mangle]
 pub extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
-    set_values(c, "fmi2SetReal", vr, nvr, value, |x| Ok(Value::Real(x)))
+    run(c, "fmi2SetReal", Call::SetValues, || format!("nvr = {nvr}"), |instance| {
+        let references = unsafe { value_references(vr, nvr, "vr")? };
+        let given = unsafe { input_slice(value, nvr, "value")? };
+        instance.set_reals(references, given)
+    })
 }
 
 #[no_mangle]

@@ -240,6 +240,7 @@ impl Instance {
     /// Brings the outputs among the variables at `indices` up to date, one row each, or
     /// (`all`, or a model that writes only all at once) every output and calculated
     /// parameter; builds the model on demand in initialization mode.
+    #[inline]
     fn refresh_outputs(&mut self, indices: &[usize], all: bool) -> FmiResult<()> {
         if self.state == InstanceState::InitializationMode {
             self.ensure_simulation()?;
@@ -271,18 +272,24 @@ impl Instance {
 
     /// The index of a variable in the description's variables; the error names the
     /// reference and the model.
+    #[inline]
     fn index_of(&self, value_reference: ValueReference) -> FmiResult<usize> {
-        let found = match self.index_by_reference.get(value_reference.get() as usize) {
+        self.lookup(value_reference).ok_or_else(|| self.unknown_reference(value_reference))
+    }
+
+    #[cold]
+    fn unknown_reference(&self, value_reference: ValueReference) -> Failure {
+        error(format!("unknown value reference {value_reference} (model {})", self.model.description.model_identifier))
+    }
+
+    /// The index of a variable in the description's variables, `None` for an unknown reference.
+    #[inline]
+    fn lookup(&self, value_reference: ValueReference) -> Option<usize> {
+        match self.index_by_reference.get(value_reference.get() as usize) {
             Some(&index) => (index != NO_VARIABLE).then_some(index as usize),
             None if self.index_by_reference.is_empty() => self.model.description.index_of(value_reference),
             None => None,
-        };
-        found.ok_or_else(|| {
-            error(format!(
-                "unknown value reference {value_reference} (model {})",
-                self.model.description.model_identifier
-            ))
-        })
+        }
     }
 
     fn variable(&self, value_reference: ValueReference) -> FmiResult<&'static VariableSpec> {
@@ -318,10 +325,7 @@ impl Instance {
         for (i, (&index, vr)) in indices.iter().zip(value_references).enumerate() {
             // The values belong to the description that gave every index.
             let Some(value) = self.values.at(index) else {
-                return Err(error(format!(
-                    "unknown value reference {vr} (model {})",
-                    self.model.description.model_identifier
-                )));
+                return Err(self.unknown_reference(*vr));
             };
             write(i, value);
         }
@@ -392,6 +396,42 @@ impl Instance {
             _ => {}
         }
         Ok(fmi2Status::fmi2OK)
+    }
+
+    /// `fmi2SetReal`. A call that sets Real inputs only, each to a finite value within its
+    /// bounds (a master's every step), writes them at once; any other (a parameter, a value
+    /// to refuse) takes [`Instance::set_values`], which also words the errors. Either way the
+    /// inputs set forget their derivatives and the outputs go stale.
+    pub fn set_reals(&mut self, value_references: &[ValueReference], given: &[f64]) -> FmiResult {
+        let inputs_only = value_references.len() == given.len() && value_references.iter().zip(given).all(|(&vr, &x)| self.takes_input(vr, x));
+        if !inputs_only {
+            return self.set_values(value_references, |i| Ok(Value::Real(given[i])));
+        }
+        for (&vr, &x) in value_references.iter().zip(given) {
+            if let Some(slot) = self.lookup(vr).and_then(|index| self.values.real_slot_at(index)) {
+                self.values.set_real_in_slot(slot, x);
+            }
+        }
+        if !self.derivatives.is_empty() {
+            for &vr in value_references {
+                self.derivatives.remove(vr);
+            }
+        }
+        self.invalidate_outputs();
+        if self.state == InstanceState::InitializationMode {
+            self.simulation_stale = self.simulation.is_some();
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// Whether `x` can be set on `value_reference` without more ado: a Real input, `x`
+    /// finite and within its bounds (what [`check_value`] checks of it).
+    #[inline]
+    fn takes_input(&self, value_reference: ValueReference, x: f64) -> bool {
+        let Some(index) = self.lookup(value_reference) else { return false };
+        let spec = &self.model.description.variables[index];
+        let within = spec.min.is_none_or(|min| x >= min) && spec.max.is_none_or(|max| x <= max);
+        spec.causality == Causality::Input && spec.value_type == ValueType::Real && x.is_finite() && within
     }
 
     fn check_settable(&self, spec: &VariableSpec) -> FmiResult<()> {
@@ -549,20 +589,20 @@ impl Instance {
     }
 }
 
+#[inline]
 fn check_type(spec: &VariableSpec, requested: ValueType) -> FmiResult<()> {
     let fits = spec.value_type == requested
         || (requested == ValueType::Integer && spec.value_type == ValueType::Enumeration);
     if fits {
         Ok(())
     } else {
-        Err(error(format!(
-            "value reference {} ({}) is {}, not {}",
-            spec.value_reference,
-            spec.name,
-            spec.value_type.name(),
-            requested.name()
-        )))
+        Err(wrong_type(spec, requested))
     }
+}
+
+#[cold]
+fn wrong_type(spec: &VariableSpec, requested: ValueType) -> Failure {
+    error(format!("value reference {} ({}) is {}, not {}", spec.value_reference, spec.name, spec.value_type.name(), requested.name()))
 }
 
 /// Finite, within the declared bounds, an item of its enumeration.
@@ -631,6 +671,61 @@ mod tests {
             description: "",
             enumeration: None,
         }
+    }
+
+    /// A Real input of value reference `reference` allowed within [`min`, `max`].
+    const fn bounded_input(name: &'static str, reference: u32, min: f64, max: f64) -> VariableSpec {
+        VariableSpec {
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            start: Some(StartValue::Real(0.0)),
+            min: Some(min),
+            max: Some(max),
+            ..parameter(name, reference, 0.0)
+        }
+    }
+
+    static BOUNDED_VARIABLES: [VariableSpec; 2] = [bounded_input("u", 1, -2.0, 2.0), parameter("p", 2, 1.0)];
+    static BOUNDED: ModelDescription = ModelDescription {
+        model_identifier: "Bounded",
+        guid: "{bounded}",
+        variables: &BOUNDED_VARIABLES,
+        value_reference_index: &[(ValueReference::new(1), 0), (ValueReference::new(2), 1)],
+        log_categories: &[],
+        outputs: &[],
+        default_experiment: DefaultExperiment { start_time: None, stop_time: None, tolerance: None, step_size: None },
+    };
+    static BOUNDED_MODEL: RegisteredModel = RegisteredModel { description: &BOUNDED, factory: crate::cosim::bindings::seated_human::create };
+
+    /// `fmi2SetReal` of Real inputs within their bounds (the short path) leaves the instance
+    /// as the checked path does: the value set, its derivatives forgotten, the outputs stale.
+    /// A value to refuse (NaN, infinite, beyond a bound), an unknown reference or a parameter
+    /// in the call takes the checked path: the same message, nothing set.
+    #[test]
+    fn real_inputs_are_set_as_the_checked_path_sets_them() {
+        let (u, p) = (ValueReference::new(1), ValueReference::new(2));
+        let mut short = Instance::new(&BOUNDED_MODEL, Logger::silent(), None);
+        let mut checked = Instance::new(&BOUNDED_MODEL, Logger::silent(), None);
+        for instance in [&mut short, &mut checked] {
+            instance.set_input_derivatives(&[u], &[1], &[0.5]).unwrap();
+        }
+        short.set_reals(&[u], &[1.5]).unwrap();
+        checked.set_values(&[u], |_| Ok(Value::Real(1.5))).unwrap();
+        assert_eq!(short.values(), checked.values());
+        assert_eq!(short.values().get(u), Some(&Value::Real(1.5)));
+        assert!(short.derivatives.is_empty() && checked.derivatives.is_empty(), "a new value forgets the derivatives");
+        assert_eq!((short.outputs_current, short.output_generation), (checked.outputs_current, checked.output_generation));
+        for bad in [f64::NAN, f64::INFINITY, 2.5, -3.0] {
+            let refused = short.set_reals(&[u], &[bad]).unwrap_err();
+            assert_eq!(refused, checked.set_values(&[u], |_| Ok(Value::Real(bad))).unwrap_err(), "{bad}");
+            assert!(refused.message.contains("value reference 1 (u)"), "{}", refused.message);
+            assert_eq!(short.values().get(u), Some(&Value::Real(1.5)), "{bad} not set");
+        }
+        let unknown = short.set_reals(&[u, ValueReference::new(9)], &[0.5, 0.0]).unwrap_err();
+        assert!(unknown.message.contains("unknown value reference 9 (model Bounded)"), "{}", unknown.message);
+        assert_eq!(short.values().get(u), Some(&Value::Real(1.5)), "a refused call sets nothing");
+        short.set_reals(&[u, p], &[0.5, 3.0]).unwrap();
+        assert_eq!((short.values().get(u), short.values().get(p)), (Some(&Value::Real(0.5)), Some(&Value::Real(3.0))));
     }
 
     static SPARSE_VARIABLES: [VariableSpec; 2] = [parameter("low", 3, 1.5), parameter("high", 200_000, 2.5)];

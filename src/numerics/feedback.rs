@@ -183,7 +183,17 @@ impl FeedbackSimulator {
 
     /// Advance by `step_s` with u(τ) = u₀ + u₁τ + u₂τ²/2 (as [`Simulator::step`]); with
     /// feedback in sub-steps of at most `max_substep_s`.
+    #[inline]
     pub fn step(&mut self, u0: &[f64], u1: &[f64], u2: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
+        match self.feedback {
+            None => self.simulator.step(u0, u1, u2, step_s),
+            Some(_) => self.step_with_feedback(u0, u1, u2, step_s),
+        }
+    }
+
+    /// [`FeedbackSimulator::step`] of a model with feedback: sub-steps with the element's
+    /// force by predictor and corrector.
+    fn step_with_feedback(&mut self, u0: &[f64], u1: &[f64], u2: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
         let Some(f) = &self.feedback else {
             return self.simulator.step(u0, u1, u2, step_s);
         };
@@ -244,6 +254,7 @@ impl FeedbackSimulator {
     /// Hands `read` a function giving output rows (as [`FeedbackSimulator::output_row`]) at
     /// the current state and inputs `u`: the feedback force φ is evaluated once for all the
     /// rows read.
+    #[inline]
     pub fn with_output_rows<R>(&self, u: &[f64], read: impl FnOnce(&dyn Fn(usize) -> f64) -> R) -> R {
         if self.feedback.is_none() {
             return read(&|row| self.simulator.output_row(row, u));

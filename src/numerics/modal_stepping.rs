@@ -504,6 +504,7 @@ impl ExactStepper {
         }
     }
 
+    #[inline]
     pub fn step(&mut self, u0: &[f64], u1: &[f64], u2: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
         match self {
             ExactStepper::Modal(s) => s.step(u0, u1, u2, step_s),
@@ -526,6 +527,7 @@ impl ExactStepper {
     }
 
     /// One output row; `u` must have the model's input count (checked by the caller).
+    #[inline]
     pub fn output_row(&self, row: usize, u: &[f64]) -> f64 {
         match self {
             ExactStepper::Modal(s) => s.output_row(row, u),
