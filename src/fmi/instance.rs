@@ -84,8 +84,9 @@ pub struct Instance {
     /// variable index), so a repeated read within a step computes nothing.
     output_generation: u64,
     output_written: Vec<u64>,
-    /// The variable indices of the references of the current get or set call, each looked
-    /// up once; kept between calls so that a call allocates nothing after the first.
+    /// The variable indices of the references of the current set call (or a get call of
+    /// more than [`SHORT_CALL`]), each looked up once; kept between calls so that a call
+    /// allocates nothing after the first.
     resolved: Vec<usize>,
     /// The variable index of each value reference, by reference (`NO_VARIABLE`: none): a
     /// look-up per reference of a call instead of a search of the description's sorted list
@@ -98,6 +99,10 @@ pub struct Instance {
     /// Strings returned by `fmi2GetString` stay valid until the next call of it.
     pub(super) string_buffer: Vec<CString>,
 }
+
+/// Most references a get call resolves on the stack (a longer call uses the instance's
+/// `resolved` buffer).
+const SHORT_CALL: usize = 16;
 
 /// Marks a value reference of no variable in [`Instance`]'s table.
 const NO_VARIABLE: u32 = u32::MAX;
@@ -301,23 +306,29 @@ impl Instance {
     /// checked before any is handed out; each reference is looked up once, and nothing is
     /// allocated after the first call (this is the hot path of a master's step).
     pub fn get_values(&mut self, value_references: &[ValueReference], value_type: ValueType, write: impl FnMut(usize, &Value)) -> FmiResult {
+        if value_references.len() <= SHORT_CALL {
+            let mut indices = [0; SHORT_CALL];
+            return self.get_resolved(value_references, value_type, &mut indices[..value_references.len()], write);
+        }
         let mut indices = std::mem::take(&mut self.resolved);
+        indices.clear();
+        indices.resize(value_references.len(), 0);
         let result = self.get_resolved(value_references, value_type, &mut indices, write);
         self.resolved = indices;
         result
     }
 
-    /// [`Instance::get_values`] with `indices` to hold the variable indices.
-    fn get_resolved(&mut self, value_references: &[ValueReference], value_type: ValueType, indices: &mut Vec<usize>, mut write: impl FnMut(usize, &Value)) -> FmiResult {
-        indices.clear();
+    /// [`Instance::get_values`] with `indices` (as many as references) to hold the variable
+    /// indices.
+    fn get_resolved(&mut self, value_references: &[ValueReference], value_type: ValueType, indices: &mut [usize], mut write: impl FnMut(usize, &Value)) -> FmiResult {
         let (mut needs_outputs, mut needs_all) = (false, false);
-        for &vr in value_references {
+        for (slot, &vr) in indices.iter_mut().zip(value_references) {
             let index = self.index_of(vr)?;
             let spec = &self.model.description.variables[index];
             check_type(spec, value_type)?;
             needs_outputs |= spec.causality == Causality::Output;
             needs_all |= spec.causality == Causality::CalculatedParameter || (spec.causality == Causality::Parameter && self.simulation_stale);
-            indices.push(index);
+            *slot = index;
         }
         if needs_outputs || needs_all {
             self.refresh_outputs(indices, needs_all)?;
