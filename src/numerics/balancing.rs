@@ -1,27 +1,43 @@
 //! Diagonal balancing of a state matrix by powers of two (exact in floating point), for the
 //! dense and the modal discretisation alike.
 
+use super::second_order_form::{is_identity, is_zero};
 use nalgebra::DMatrix;
 
 /// Powers of two dᵢ such that D⁻¹AD has rows and columns of like norms (Parlett & Reinsch's
 /// balancing; exact in floating point). A mechanical state matrix mixes positions and
 /// velocities, its entries spanning ω² ≈ 1e8 to 1: unbalanced, the Schur form's backward
-/// error ε‖A‖ would swamp the slow modes.
+/// error ε‖A‖ would swamp the slow modes. A second-order state matrix [0 I; A₂₁ A₂₂] has
+/// its sums formed from the lower half (the same numbers: the zeros add nothing).
 pub fn balancing_scales(a: &DMatrix<f64>) -> Vec<f64> {
-    let n = a.nrows();
+    let half = a.nrows() / 2;
+    if a.nrows() % 2 == 0 && half > 0 && is_zero(a, (0, 0), half) && is_identity(a, (0, half), half) {
+        balance(&SecondOrderSums::new(a))
+    } else {
+        balance(&GeneralSums::new(a))
+    }
+}
+
+/// The off-diagonal sums of |A|'s column i and row i, weighted by 1/d and d (before the
+/// factors dᵢ and 1/dᵢ).
+trait WeightedSums {
+    fn size(&self) -> usize;
+    fn column(&self, i: usize, inverse: &[f64]) -> f64;
+    fn row(&self, i: usize, d: &[f64]) -> f64;
+}
+
+/// The Parlett–Reinsch sweeps over the sums of `sums`.
+fn balance(sums: &impl WeightedSums) -> Vec<f64> {
+    let n = sums.size();
     let mut d = vec![1.0f64; n];
     let mut inverse = vec![1.0f64; n];
-    // |A| and |A|ᵀ without their diagonals, both by columns: column i of the one is the
-    // column of A, of the other its row, each a contiguous slice.
-    let magnitudes = off_diagonal_magnitudes(a);
-    let transposed = off_diagonal_magnitudes(&a.transpose());
     for _ in 0..100 {
         let mut converged = true;
         for i in 0..n {
             // The sums of D⁻¹AD's column and row i: d_i Σ_k |a_ki| / d_k and Σ_k |a_ik| d_k / d_i
             // (powers of two: the same numbers as the sums of the scaled matrix, bit for bit).
-            let column = d[i] * weighted_sum(&magnitudes.as_slice()[i * n..(i + 1) * n], &inverse);
-            let row = inverse[i] * weighted_sum(&transposed.as_slice()[i * n..(i + 1) * n], &d);
+            let column = d[i] * sums.column(i, &inverse);
+            let row = inverse[i] * sums.row(i, &d);
             if column == 0.0 || row == 0.0 {
                 continue;
             }
@@ -50,6 +66,89 @@ pub fn balancing_scales(a: &DMatrix<f64>) -> Vec<f64> {
     d
 }
 
+/// |A| and |A|ᵀ without their diagonals, both by columns: column i of the one is the column
+/// of A, of the other its row, each a contiguous slice.
+struct GeneralSums {
+    magnitudes: DMatrix<f64>,
+    transposed: DMatrix<f64>,
+}
+
+impl GeneralSums {
+    fn new(a: &DMatrix<f64>) -> Self {
+        GeneralSums { magnitudes: off_diagonal_magnitudes(a), transposed: off_diagonal_magnitudes(&a.transpose()) }
+    }
+}
+
+impl WeightedSums for GeneralSums {
+    fn size(&self) -> usize {
+        self.magnitudes.nrows()
+    }
+
+    fn column(&self, i: usize, inverse: &[f64]) -> f64 {
+        let n = self.size();
+        weighted_sum(&self.magnitudes.as_slice()[i * n..(i + 1) * n], inverse)
+    }
+
+    fn row(&self, i: usize, d: &[f64]) -> f64 {
+        let n = self.size();
+        weighted_sum(&self.transposed.as_slice()[i * n..(i + 1) * n], d)
+    }
+}
+
+/// The sums of A = [0 I; A₂₁ A₂₂] (h × h quarters) from its lower half: position column
+/// i < h holds A₂₁'s column, rate column h + j the 1 of row j and A₂₂'s column; position
+/// row i holds the 1 at h + i only, rate rows are whole rows. Each entry goes to the lane of
+/// its index in the full column or row, in order, so the sums are those of [`GeneralSums`].
+struct SecondOrderSums {
+    half: usize,
+    /// |[A₂₁ A₂₂]| (h × 2h) without A's diagonal, by columns.
+    lower: DMatrix<f64>,
+    /// Its transpose: column j is rate row h + j.
+    lower_rows: DMatrix<f64>,
+}
+
+impl SecondOrderSums {
+    fn new(a: &DMatrix<f64>) -> Self {
+        let half = a.nrows() / 2;
+        let mut lower = DMatrix::zeros(half, 2 * half);
+        for (target, source) in lower.as_mut_slice().chunks_exact_mut(half).zip(a.as_slice().chunks_exact(2 * half)) {
+            for (t, s) in target.iter_mut().zip(&source[half..]) {
+                *t = s.abs();
+            }
+        }
+        for j in 0..half {
+            lower[(j, half + j)] = 0.0;
+        }
+        let lower_rows = lower.transpose();
+        SecondOrderSums { half, lower, lower_rows }
+    }
+}
+
+impl WeightedSums for SecondOrderSums {
+    fn size(&self) -> usize {
+        2 * self.half
+    }
+
+    fn column(&self, i: usize, inverse: &[f64]) -> f64 {
+        let h = self.half;
+        let mut lanes = [0.0f64; 4];
+        if i >= h {
+            // The identity's 1 in row i − h (1 · w is w).
+            lanes[(i - h) % 4] = inverse[i - h];
+        }
+        add_lanes(&mut lanes, h, &self.lower.as_slice()[i * h..(i + 1) * h], &inverse[h..]);
+        combine(lanes)
+    }
+
+    fn row(&self, i: usize, d: &[f64]) -> f64 {
+        let h = self.half;
+        if i < h {
+            return d[h + i];
+        }
+        weighted_sum(&self.lower_rows.as_slice()[(i - h) * 2 * h..(i - h + 1) * 2 * h], d)
+    }
+}
+
 /// |A| with its diagonal set to zero (adding a zero changes no sum).
 fn off_diagonal_magnitudes(a: &DMatrix<f64>) -> DMatrix<f64> {
     let mut magnitudes = a.abs();
@@ -61,7 +160,18 @@ fn off_diagonal_magnitudes(a: &DMatrix<f64>) -> DMatrix<f64> {
 /// with w_k powers of two each product is exact.
 fn weighted_sum(values: &[f64], weights: &[f64]) -> f64 {
     let mut lanes = [0.0f64; 4];
-    let (values_4, weights_4) = (values.chunks_exact(4), weights.chunks_exact(4));
+    add_lanes(&mut lanes, 0, values, weights);
+    combine(lanes)
+}
+
+/// Adds v_k w_k to lane (first + k) mod 4, in the order of k: entries of a longer vector
+/// from index `first` on, each in the lane and place [`weighted_sum`] gives it.
+fn add_lanes(lanes: &mut [f64; 4], first: usize, values: &[f64], weights: &[f64]) {
+    let lead = ((4 - first % 4) % 4).min(values.len());
+    for k in 0..lead {
+        lanes[(first + k) % 4] += values[k] * weights[k];
+    }
+    let (values_4, weights_4) = (values[lead..].chunks_exact(4), weights[lead..].chunks_exact(4));
     let tail = values_4.remainder().iter().zip(weights_4.remainder());
     for (v, w) in values_4.zip(weights_4) {
         lanes[0] += v[0] * w[0];
@@ -72,6 +182,10 @@ fn weighted_sum(values: &[f64], weights: &[f64]) -> f64 {
     for (lane, (v, w)) in lanes.iter_mut().zip(tail) {
         *lane += v * w;
     }
+}
+
+/// The four partial sums added pairwise.
+fn combine(lanes: [f64; 4]) -> f64 {
     (lanes[0] + lanes[1]) + (lanes[2] + lanes[3])
 }
 
@@ -99,6 +213,25 @@ mod tests {
         assert_eq!(b[(0, 0)], a[(0, 0)]);
         assert_eq!(b[(1, 1)], a[(1, 1)]);
         assert_eq!(b[(0, 1)] * b[(1, 0)], a[(0, 1)] * a[(1, 0)]);
+    }
+
+    /// A second-order state matrix's scales from its lower half equal those of the general
+    /// sums, bit for bit (sizes whose halves do and do not start at a lane boundary).
+    #[test]
+    fn second_order_sums_are_the_general_ones() {
+        for n in [5, 6, 8] {
+            let mut a = DMatrix::zeros(2 * n, 2 * n);
+            for i in 0..n {
+                a[(i, n + i)] = 1.0;
+                for j in 0..n {
+                    let w2 = (2.0 * std::f64::consts::PI * 0.7 * 3.0f64.powi(i as i32)).powi(2);
+                    a[(n + i, j)] = if i == j { -w2 } else { 0.1 * w2 / (1 + i + 2 * j) as f64 };
+                    a[(n + i, n + j)] = if i == j { -0.05 * w2.sqrt() } else { 0.01 * (i as f64 - j as f64) };
+                }
+            }
+            assert_eq!(balancing_scales(&a), balance(&GeneralSums::new(&a)), "n = {n}");
+            assert!(balancing_scales(&a).iter().any(|&s| s != 1.0));
+        }
     }
 
     /// On a chain of oscillators from 0.5 Hz to 2 kHz (a mechanical state matrix with
