@@ -46,12 +46,17 @@ fn static_gain_difference(model: &StateSpace, blocks: &[ModalBlock], modal_input
         }
     }
     let (gain_modal, gain_physical) = (modal_output_columns.tr_mul(&modal), &model.c * physical);
-    (0..gain_physical.nrows())
-        .map(|r| {
-            let scale = gain_physical.row(r).amax();
-            if scale == 0.0 { 0.0 } else { (gain_modal.row(r) - gain_physical.row(r)).amax() / scale }
-        })
-        .fold(0.0, f64::max)
+    // Row by row without forming the rows (a row of a matrix stored by columns is a stride).
+    let (rows, columns) = gain_physical.shape();
+    let (mut scales, mut differences) = (vec![0.0f64; rows], vec![0.0f64; rows]);
+    for c in 0..columns {
+        for r in 0..rows {
+            let physical = gain_physical[(r, c)];
+            scales[r] = scales[r].max(physical.abs());
+            differences[r] = differences[r].max((gain_modal[(r, c)] - physical).abs());
+        }
+    }
+    scales.iter().zip(&differences).map(|(&scale, &difference)| if scale == 0.0 { 0.0 } else { difference / scale }).fold(0.0, f64::max)
 }
 
 /// A⁻¹B by LU; for the state matrix of a second-order system, A = [0 I; A₂₁ A₂₂] (positions
