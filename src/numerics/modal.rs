@@ -74,30 +74,30 @@ const SYMMETRY_TOLERANCE: f64 = 1e-9;
 /// Eigenvalues ω² above −this·max|ω²| are roundoff of a zero (rigid-body) mode and clamped to 0.
 const NEGATIVE_EIGENVALUE_TOLERANCE: f64 = 1e-10;
 
-fn relative_asymmetry(a: &DMatrix<f64>) -> f64 {
-    let scale = a.amax();
-    if scale == 0.0 {
-        return 0.0;
-    }
-    // max |a_ij − a_ji| over the pairs, without forming Aᵀ.
-    let n = a.nrows();
-    let mut largest = 0.0f64;
-    for j in 0..n {
-        for i in 0..j {
-            largest = largest.max((a[(i, j)] - a[(j, i)]).abs());
-        }
-    }
-    largest / scale
-}
-
+/// Refuses an empty or non-square matrix, NaN or Inf, and asymmetry beyond
+/// [`SYMMETRY_TOLERANCE`] relative to the largest entry; one pass over the pairs.
 fn check_square(name: &'static str, a: &DMatrix<f64>) -> Result<(), ModalError> {
     if a.is_empty() || !a.is_square() {
         return Err(ModalError::Shape(format!("{name} matrix is {}×{}, expected square and non-empty", a.nrows(), a.ncols())));
     }
-    if a.iter().any(|v| !v.is_finite()) {
+    let (n, values) = (a.nrows(), a.as_slice());
+    // v − v is 0 for a finite v and NaN otherwise: summed, NaN if any entry is not finite.
+    let (mut not_finite, mut scale, mut largest) = (0.0f64, 0.0f64, 0.0f64);
+    for j in 0..n {
+        let column = &values[j * n..(j + 1) * n];
+        for (i, &upper) in column[..j].iter().enumerate() {
+            let lower = values[i * n + j];
+            not_finite += (upper - upper) + (lower - lower);
+            scale = scale.max(upper.abs()).max(lower.abs());
+            largest = largest.max((upper - lower).abs());
+        }
+        not_finite += column[j] - column[j];
+        scale = scale.max(column[j].abs());
+    }
+    if not_finite != 0.0 {
         return Err(ModalError::Shape(format!("{name} matrix contains NaN or Inf")));
     }
-    let asym = relative_asymmetry(a);
+    let asym = if scale == 0.0 { 0.0 } else { largest / scale };
     if asym > SYMMETRY_TOLERANCE {
         return Err(ModalError::NotSymmetric { matrix: name, relative_asymmetry: asym });
     }
@@ -138,11 +138,17 @@ pub fn undamped_modes_by(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>, reductio
     check_square("mass", mass)?;
     check_square("stiffness", stiffness)?;
     check_same_size("mass", mass, stiffness)?;
-    let (reduced, to_shape) = match reduction {
-        Reduction::TriangularSolves => reduce_by_triangular_solves(mass, stiffness)?,
-        Reduction::ExplicitInverseFactor => reduce_by_explicit_inverse(&inverse_mass_factor(mass)?, stiffness),
-    };
-    modes_of_reduced(reduced, &to_shape)
+    match reduction {
+        Reduction::TriangularSolves => {
+            let (reduced, to_shape) = reduce_by_triangular_solves(mass, stiffness)?;
+            modes_of_reduced(reduced, &to_shape)
+        }
+        Reduction::ExplicitInverseFactor => {
+            let factor = inverse_mass_factor(mass)?;
+            let (reduced, to_shape) = reduce_by_explicit_inverse(&factor, stiffness);
+            modes_of_reduced(reduced, &to_shape)
+        }
+    }
 }
 
 /// L⁻¹ for the Cholesky factor L of `mass` (M = L Lᵀ): what
@@ -172,15 +178,18 @@ fn modes_of_reduced(reduced: DMatrix<f64>, to_shape: &BackTransform) -> Result<U
     let largest = eigen.eigenvalues.amax();
 
     let mut angular = Vec::with_capacity(n);
-    let mut shapes = DMatrix::zeros(n, n);
+    // The eigenvectors in ascending order, back to shapes all at once.
+    let mut ascending = DMatrix::zeros(n, n);
     for (column, &i) in order.iter().enumerate() {
         let lambda = eigen.eigenvalues[i];
         if lambda < -NEGATIVE_EIGENVALUE_TOLERANCE * largest.max(f64::MIN_POSITIVE) {
             return Err(ModalError::NegativeStiffness { mode_index: column + 1, eigenvalue_rad2_per_s2: lambda });
         }
         angular.push(lambda.max(0.0).sqrt());
-        let mut phi = shapes.column_mut(column);
-        to_shape.shape_into(&eigen.eigenvectors.as_slice()[i * n..(i + 1) * n], phi.as_mut_slice())?;
+        ascending.column_mut(column).copy_from(&eigen.eigenvectors.column(i));
+    }
+    let mut shapes = to_shape.shapes(ascending)?;
+    for mut phi in shapes.column_iter_mut() {
         let imax = phi.iamax();
         if phi[imax] < 0.0 {
             phi.neg_mut();
@@ -190,48 +199,44 @@ fn modes_of_reduced(reduced: DMatrix<f64>, to_shape: &BackTransform) -> Result<U
     Ok(UndampedModes { angular_frequencies_rad_s: angular, natural_frequencies_hz, shapes })
 }
 
-/// From an eigenvector v of the reduced problem back to the mode shape φ = L⁻ᵀ v.
-enum BackTransform {
-    /// Lᵀ, to solve Lᵀ φ = v.
+/// From the eigenvectors V of the reduced problem back to the mode shapes Φ = L⁻ᵀ V.
+enum BackTransform<'a> {
+    /// Lᵀ, to solve Lᵀ Φ = V.
     SolveUpper(DMatrix<f64>),
-    /// L⁻ᵀ, to multiply.
-    MultiplyInverse(DMatrix<f64>),
+    /// L⁻¹, whose transpose multiplies.
+    MultiplyInverse(&'a DMatrix<f64>),
 }
 
-impl BackTransform {
-    /// The mode shape of eigenvector `v` of the reduced problem, into `shape`.
-    fn shape_into(&self, v: &[f64], shape: &mut [f64]) -> Result<(), ModalError> {
+impl BackTransform<'_> {
+    /// The mode shapes of eigenvectors `v` (columns) of the reduced problem.
+    fn shapes(&self, mut v: DMatrix<f64>) -> Result<DMatrix<f64>, ModalError> {
         match self {
             BackTransform::SolveUpper(lt) => {
-                let solved = lt.solve_upper_triangular(&DVector::from_column_slice(v)).ok_or(ModalError::MassNotPositiveDefinite)?;
-                shape.copy_from_slice(solved.as_slice());
+                if !lt.solve_upper_triangular_mut(&mut v) {
+                    return Err(ModalError::MassNotPositiveDefinite);
+                }
+                Ok(v)
             }
-            BackTransform::MultiplyInverse(l_inv_t) => multiply_into(l_inv_t, v, shape),
+            BackTransform::MultiplyInverse(l_inv) => Ok(l_inv.transpose() * v),
         }
-        Ok(())
     }
 }
 
-/// `out` = A v, summed column by column (out = a₀v₀, then out += aⱼvⱼ: the order of
-/// nalgebra's matrix-vector product, so the same numbers) without an allocation.
-fn multiply_into(a: &DMatrix<f64>, v: &[f64], out: &mut [f64]) {
-    let n = a.nrows();
-    for (j, (column, &vj)) in a.as_slice().chunks_exact(n).zip(v).enumerate() {
-        if j == 0 {
-            for (o, &c) in out.iter_mut().zip(column) {
-                *o = vj * c;
-            }
-        } else {
-            for (o, &c) in out.iter_mut().zip(column) {
-                *o += vj * c;
-            }
+/// (A + Aᵀ)/2 in place: each pair (a_ij + a_ji)/2 once, written to both (the same numbers as
+/// the sum with the transpose).
+pub fn symmetrise_in_place(a: &mut DMatrix<f64>) {
+    for j in 0..a.ncols() {
+        for i in 0..j {
+            let mean = (a[(i, j)] + a[(j, i)]) * 0.5;
+            a[(i, j)] = mean;
+            a[(j, i)] = mean;
         }
     }
 }
 
 /// L⁻¹ K L⁻ᵀ (symmetrised) by two triangular solves on the symmetrised M and K:
 /// X = L⁻¹ K, then (L⁻¹ Xᵀ)ᵀ = L⁻¹ K L⁻ᵀ (K symmetric).
-fn reduce_by_triangular_solves(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<(DMatrix<f64>, BackTransform), ModalError> {
+fn reduce_by_triangular_solves(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<(DMatrix<f64>, BackTransform<'static>), ModalError> {
     let mass_sym = (mass + mass.transpose()) * 0.5;
     let stiffness_sym = (stiffness + stiffness.transpose()) * 0.5;
     let cholesky = mass_sym.cholesky().ok_or(ModalError::MassNotPositiveDefinite)?;
@@ -242,9 +247,10 @@ fn reduce_by_triangular_solves(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) ->
 }
 
 /// L⁻¹ K L⁻ᵀ (symmetrised) with L⁻¹ formed explicitly, on M and K as given.
-fn reduce_by_explicit_inverse(l_inv: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> (DMatrix<f64>, BackTransform) {
-    let reduced = l_inv * stiffness * l_inv.transpose();
-    ((&reduced + reduced.transpose()) * 0.5, BackTransform::MultiplyInverse(l_inv.transpose()))
+fn reduce_by_explicit_inverse<'a>(l_inv: &'a DMatrix<f64>, stiffness: &DMatrix<f64>) -> (DMatrix<f64>, BackTransform<'a>) {
+    let mut reduced = l_inv * stiffness * l_inv.transpose();
+    symmetrise_in_place(&mut reduced);
+    (reduced, BackTransform::MultiplyInverse(l_inv))
 }
 
 /// Viscous damping matrix with the given modal damping ratios:
@@ -272,16 +278,26 @@ pub fn modal_damping_matrix(
             shapes.nrows()
         )));
     }
+    modal_damping_of_mass_shapes(&(mass * shapes), angular_frequencies_rad_s, damping_ratios)
+}
+
+/// [`modal_damping_matrix`] from MΦ formed already (the product whose transpose is the
+/// projection ΦᵀM of a symmetric M).
+pub fn modal_damping_of_mass_shapes(mass_shapes: &DMatrix<f64>, angular_frequencies_rad_s: &[f64], damping_ratios: &[f64]) -> Result<DMatrix<f64>, ModalError> {
+    let modes = mass_shapes.ncols();
+    if angular_frequencies_rad_s.len() != modes || damping_ratios.len() != modes {
+        return Err(ModalError::DampingInput(format!("{modes} shapes, {} frequencies and {} damping ratios", angular_frequencies_rad_s.len(), damping_ratios.len())));
+    }
     if let Some(z) = damping_ratios.iter().find(|z| !z.is_finite() || **z < 0.0) {
         return Err(ModalError::DampingInput(format!("damping ratio {z} must be finite and non-negative")));
     }
-    let m_phi = mass * shapes;
-    let mut scaled = m_phi.clone();
+    let mut scaled = mass_shapes.clone();
     for (i, mut column) in scaled.column_iter_mut().enumerate() {
         column *= 2.0 * damping_ratios[i] * angular_frequencies_rad_s[i];
     }
-    let c = &scaled * m_phi.transpose();
-    Ok((&c + c.transpose()) * 0.5)
+    let mut c = &scaled * mass_shapes.transpose();
+    symmetrise_in_place(&mut c);
+    Ok(c)
 }
 
 /// Share of the kinetic energy of mode `shape` per group of coordinates (each group: a

@@ -43,24 +43,19 @@ pub struct SecondOrderModes {
 impl SecondOrderModes {
     /// The modes of mass `mass` with `shapes`, `angular_frequencies_rad_s` and ratios.
     pub fn new(mass: &DMatrix<f64>, shapes: DMatrix<f64>, angular_frequencies_rad_s: Vec<f64>, damping_ratios: Vec<f64>) -> Result<Self, ModalFormError> {
-        let n = shapes.nrows();
-        let sizes_fit = shapes.is_square() && mass.shape() == (n, n) && angular_frequencies_rad_s.len() == n && damping_ratios.len() == n;
-        if n == 0 || !sizes_fit {
-            return Err(ModalFormError::Shape(format!(
-                "second-order modes: {}×{} shapes, {}×{} mass, {} frequencies, {} damping ratios",
-                shapes.nrows(),
-                shapes.ncols(),
-                mass.nrows(),
-                mass.ncols(),
-                angular_frequencies_rad_s.len(),
-                damping_ratios.len()
-            )));
-        }
+        check_sizes("mass", mass, &shapes, &angular_frequencies_rad_s, &damping_ratios)?;
+        let shapes_transpose_mass = shapes.transpose() * mass;
+        Self::with_projection(shapes, shapes_transpose_mass, angular_frequencies_rad_s, damping_ratios)
+    }
+
+    /// [`SecondOrderModes::new`] with ΦᵀM formed already (e.g. as (MΦ)ᵀ of a symmetric M,
+    /// the product the modal damping matrix shares).
+    pub fn with_projection(shapes: DMatrix<f64>, shapes_transpose_mass: DMatrix<f64>, angular_frequencies_rad_s: Vec<f64>, damping_ratios: Vec<f64>) -> Result<Self, ModalFormError> {
+        check_sizes("ΦᵀM", &shapes_transpose_mass, &shapes, &angular_frequencies_rad_s, &damping_ratios)?;
         let valid = |w: &f64| w.is_finite() && *w > 0.0;
         if !angular_frequencies_rad_s.iter().all(valid) || !damping_ratios.iter().all(|z| z.is_finite() && *z >= 0.0) {
             return Err(ModalFormError::Shape("second-order modes: frequencies must be positive and damping ratios non-negative".into()));
         }
-        let shapes_transpose_mass = shapes.tr_mul(mass);
         Ok(SecondOrderModes { shapes, shapes_transpose_mass, angular_frequencies_rad_s, damping_ratios })
     }
 
@@ -73,19 +68,44 @@ impl SecondOrderModes {
     }
 }
 
-/// The basis X, X⁻¹ of the module documentation.
+/// Refuses shapes that are not square, or a mass-side matrix (`what`), frequencies or ratios
+/// that do not fit them.
+fn check_sizes(what: &str, mass_side: &DMatrix<f64>, shapes: &DMatrix<f64>, frequencies: &[f64], ratios: &[f64]) -> Result<(), ModalFormError> {
+    let n = shapes.nrows();
+    let sizes_fit = shapes.is_square() && mass_side.shape() == (n, n) && frequencies.len() == n && ratios.len() == n;
+    if n == 0 || !sizes_fit {
+        return Err(ModalFormError::Shape(format!(
+            "second-order modes: {}×{} shapes, {}×{} {what}, {} frequencies, {} damping ratios",
+            shapes.nrows(),
+            shapes.ncols(),
+            mass_side.nrows(),
+            mass_side.ncols(),
+            frequencies.len(),
+            ratios.len()
+        )));
+    }
+    Ok(())
+}
+
+/// The basis X, X⁻¹ of the module documentation (written entry by entry into the zeros).
 fn assemble(modes: &SecondOrderModes) -> (DMatrix<f64>, DMatrix<f64>) {
     let n = modes.len();
     let mut basis = DMatrix::zeros(2 * n, 2 * n);
     let mut inverse_basis = DMatrix::zeros(2 * n, 2 * n);
+    let projection = &modes.shapes_transpose_mass;
     for (i, &omega) in modes.angular_frequencies_rad_s.iter().enumerate() {
         let o = 2 * i;
-        let shape = modes.shapes.column(i);
-        basis.view_mut((0, o), (n, 1)).copy_from(&(shape / omega));
-        basis.view_mut((n, o + 1), (n, 1)).copy_from(&shape);
-        let projection = modes.shapes_transpose_mass.row(i);
-        inverse_basis.view_mut((o, 0), (1, n)).copy_from(&(projection * omega));
-        inverse_basis.view_mut((o + 1, n), (1, n)).copy_from(&projection);
+        let shape = &modes.shapes.as_slice()[i * n..(i + 1) * n];
+        let columns = &mut basis.as_mut_slice()[2 * n * o..2 * n * (o + 2)];
+        for (r, &phi) in shape.iter().enumerate() {
+            columns[r] = phi / omega;
+            columns[3 * n + r] = phi;
+        }
+        for c in 0..n {
+            let p = projection[(i, c)];
+            inverse_basis[(o, c)] = p * omega;
+            inverse_basis[(o + 1, n + c)] = p;
+        }
     }
     (basis, inverse_basis)
 }
@@ -99,28 +119,37 @@ fn projected_blocks(a: &DMatrix<f64>, modes: &SecondOrderModes) -> Vec<ModalBloc
     // products are Φ·0 and Φ exactly: not multiplied out).
     let quarter = |r: usize, c: usize| {
         if is_zero(a, (r * n, c * n), n) {
-            DMatrix::zeros(n, n)
+            Quarter::Zero
         } else if is_identity(a, (r * n, c * n), n) {
-            modes.shapes.clone()
+            Quarter::Identity
         } else {
-            a.view((r * n, c * n), (n, n)) * &modes.shapes
+            Quarter::Product(a.view((r * n, c * n), (n, n)) * &modes.shapes)
         }
     };
     let products = [quarter(0, 0), quarter(0, 1), quarter(1, 0), quarter(1, 1)];
+    // Column i is row i of ΦᵀM: contiguous.
+    let projection_rows = modes.shapes_transpose_mass.transpose();
     (0..n)
         .map(|i| {
             let omega = modes.angular_frequencies_rad_s[i];
-            // Row i of ΦᵀM times column i of the product, by index (a row of a matrix stored
-            // by columns is a stride).
-            let projection = &modes.shapes_transpose_mass;
-            let diagonal = |p: &DMatrix<f64>| {
-                let column = &p.as_slice()[i * n..(i + 1) * n];
-                (0..n).map(|r| projection[(i, r)] * column[r]).sum::<f64>()
+            let row = &projection_rows.as_slice()[i * n..(i + 1) * n];
+            // Row i of ΦᵀM times column i of the product (of a zero quarter: the terms p·0).
+            let diagonal = |p: &Quarter| match p {
+                Quarter::Zero => row.iter().map(|p| p * 0.0).sum::<f64>(),
+                Quarter::Identity => row.iter().zip(&modes.shapes.as_slice()[i * n..(i + 1) * n]).map(|(p, c)| p * c).sum::<f64>(),
+                Quarter::Product(product) => row.iter().zip(&product.as_slice()[i * n..(i + 1) * n]).map(|(p, c)| p * c).sum::<f64>(),
             };
             let matrix = Matrix2::new(diagonal(&products[0]), omega * diagonal(&products[1]), diagonal(&products[2]) / omega, diagonal(&products[3]));
             ModalBlock { offset: 2 * i, size: 2, matrix }
         })
         .collect()
+}
+
+/// A quarter Aₖₗ of the state matrix times Φ: 0, Φ itself, or the product.
+enum Quarter {
+    Zero,
+    Identity,
+    Product(DMatrix<f64>),
 }
 
 /// Column j of the `size` × `size` block of `a` at (row, column) `corner`, as a slice of
@@ -172,14 +201,47 @@ fn residual(a: &DMatrix<f64>, blocks: &[ModalBlock], basis: &DMatrix<f64>, inver
     probes(a.nrows())
         .iter()
         .map(|v| {
-            let x = basis * v;
-            let (left, right) = (a * &x, basis * block_product(blocks, v));
+            let x = basis_product(basis, v);
+            let (left, right) = (a * &x, basis_product(basis, &block_product(blocks, v)));
             let scale = a_scale * x.amax() * a.nrows() as f64;
             let eigen = (left - &right).amax() / scale.max(right.amax()).max(f64::MIN_POSITIVE);
-            let inverse = (inverse_basis * &x - v).amax() / v.amax();
+            let inverse = (inverse_basis_product(inverse_basis, &x) - v).amax() / v.amax();
             eigen.max(inverse)
         })
         .fold(0.0, f64::max)
+}
+
+/// X v for X as [`assemble`] lays it out, over the nonzero halves only (a pair's position
+/// column in the position half, its rate column in the rate half), column by column as a
+/// matrix-vector product sums.
+fn basis_product(basis: &DMatrix<f64>, v: &DVector<f64>) -> DVector<f64> {
+    let (n, half) = (basis.nrows(), basis.nrows() / 2);
+    let mut x = DVector::zeros(n);
+    let (top, bottom) = x.as_mut_slice().split_at_mut(half);
+    for (o, pair) in basis.as_slice().chunks_exact(2 * n).enumerate() {
+        let (position, rate) = (&pair[..half], &pair[n + half..]);
+        for (t, p) in top.iter_mut().zip(position) {
+            *t += p * v[2 * o];
+        }
+        for (b, r) in bottom.iter_mut().zip(rate) {
+            *b += r * v[2 * o + 1];
+        }
+    }
+    x
+}
+
+/// X⁻¹ x for X⁻¹ as [`assemble`] lays it out: a pair's position row reads the position half,
+/// its rate row the rate half.
+fn inverse_basis_product(inverse_basis: &DMatrix<f64>, x: &DVector<f64>) -> DVector<f64> {
+    let (n, half) = (inverse_basis.nrows(), inverse_basis.nrows() / 2);
+    let mut z = DVector::zeros(n);
+    for (j, column) in inverse_basis.as_slice().chunks_exact(n).enumerate() {
+        let first = if j < half { 0 } else { 1 };
+        for r in (first..n).step_by(2) {
+            z[r] += column[r] * x[j];
+        }
+    }
+    z
 }
 
 /// Scale each block column pair of X to unit norm in the balanced coordinates D⁻¹X (D the

@@ -92,7 +92,7 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     let support_motion = if feet_free { SupportMotion::FloorRelativeToSeat } else { SupportMotion::Rigid };
     let mut model = SupportDrivenModel::reusing(assembly, input_map(feet_free), support_motion, previous)?;
     let damped_by_elements = model.damping.amax() > 0.0;
-    let ModalDamping { modes, characters, table3_match, matrix: modal_damping, undamped, ratios } = add_modal_damping(&mut model, &layout, parameters, detail)?;
+    let ModalDamping { modes, characters, table3_match, matrix: modal_damping, undamped, mass_shapes, ratios } = add_modal_damping(&mut model, &layout, parameters, detail)?;
     add_disc_dampers(&mut model, &layout, parameters.extensions.disc_damping_ns_per_m);
 
     let mut rows = OutputBuilder::new(&model, &layout, parameters);
@@ -112,7 +112,8 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     // its modal form from these modes instead of a Schur decomposition.
     let classical = !damped_by_elements && parameters.extensions.disc_damping_ns_per_m <= 0.0 && state_space.state_count() == 2 * model.dof();
     let second_order_modes = if classical {
-        let modes = SecondOrderModes::new(&model.reduced.kinematics.mass, undamped.shapes, undamped.angular_frequencies_rad_s, ratios);
+        // ΦᵀM = (MΦ)ᵀ: the reduced mass is symmetric (symmetrised when formed).
+        let modes = SecondOrderModes::with_projection(undamped.shapes, mass_shapes.transpose(), undamped.angular_frequencies_rad_s, ratios);
         Some(modes.map_err(|e| PhysicsError::Failed(e.to_string()))?)
     } else {
         None
@@ -161,8 +162,9 @@ struct ModalDamping {
     characters: Vec<Character>,
     table3_match: [Option<usize>; 8],
     matrix: DMatrix<f64>,
-    /// The undamped modes and their ratios (for a stepper of the classically damped model).
+    /// The undamped modes, MΦ and their ratios (for a stepper of the classically damped model).
     undamped: UndampedModes,
+    mass_shapes: DMatrix<f64>,
     ratios: Vec<f64>,
 }
 
@@ -205,10 +207,10 @@ fn add_modal_damping(model: &mut SupportDrivenModel, layout: &Layout, parameters
         }
     }
     let ratios: Vec<f64> = modes.iter().map(|m| m.damping_ratio).collect();
-    let matrix = modal::modal_damping_matrix(&model.reduced.kinematics.mass, &undamped.shapes, &undamped.angular_frequencies_rad_s, &ratios)
-        .map_err(|e| PhysicsError::Failed(e.to_string()))?;
+    let mass_shapes = &model.reduced.kinematics.mass * &undamped.shapes;
+    let matrix = modal::modal_damping_of_mass_shapes(&mass_shapes, &undamped.angular_frequencies_rad_s, &ratios).map_err(|e| PhysicsError::Failed(e.to_string()))?;
     model.add_damping(&matrix)?;
-    Ok(ModalDamping { modes, characters, table3_match, matrix, undamped, ratios })
+    Ok(ModalDamping { modes, characters, table3_match, matrix, undamped, mass_shapes, ratios })
 }
 
 /// Optional discrete disc dampers (Extensions) on the axial elongation rate of the lumbar
