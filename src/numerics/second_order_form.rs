@@ -21,6 +21,7 @@
 
 use super::balancing::balancing_scales;
 use super::modal_form::{ModalBlock, ModalForm, ModalFormError};
+use super::state_space::all_finite;
 use nalgebra::{DMatrix, DVector, Matrix2};
 
 /// Largest residual of A X v = X J v and X⁻¹ X v = v on the probes, relative to the sizes of
@@ -289,7 +290,7 @@ pub fn second_order_modal_form(a: &DMatrix<f64>, modes: &SecondOrderModes) -> Re
     if a.shape() != (2 * n, 2 * n) {
         return Err(ModalFormError::Shape(format!("state matrix is {}×{}, the {n} modes need {}×{}", a.nrows(), a.ncols(), 2 * n, 2 * n)));
     }
-    if a.as_slice().iter().any(|v| !v.is_finite()) {
+    if !all_finite(a.as_slice()) {
         return Err(ModalFormError::Shape("state matrix holds NaN or Inf".into()));
     }
     let (mut basis, mut inverse_basis) = assemble(modes);

@@ -57,6 +57,20 @@ impl std::fmt::Display for StateSpaceError {
 
 impl std::error::Error for StateSpaceError {}
 
+/// Whether every entry is finite: v − v is 0 for a finite v and NaN otherwise, summed in
+/// four lanes without an early exit (one pass that vectorises).
+pub fn all_finite(values: &[f64]) -> bool {
+    let mut lanes = [0.0f64; 4];
+    let chunks = values.chunks_exact(4);
+    let tail: f64 = chunks.remainder().iter().map(|&v| v - v).sum();
+    for chunk in chunks {
+        for (lane, &v) in lanes.iter_mut().zip(chunk) {
+            *lane += v - v;
+        }
+    }
+    (lanes[0] + lanes[1] + lanes[2] + lanes[3] + tail) == 0.0
+}
+
 impl StateSpace {
     /// A model with unnamed signals (`x1…`, `u1…`, `y1…`, unit "1") and zero output offset.
     pub fn unnamed(a: DMatrix<f64>, b: DMatrix<f64>, c: DMatrix<f64>, d: DMatrix<f64>) -> Self {
@@ -112,9 +126,8 @@ impl StateSpace {
                 self.outputs.len()
             ));
         }
-        let all_finite = [&self.a, &self.b, &self.c, &self.d].iter().all(|x| x.as_slice().iter().all(|v| v.is_finite()))
-            && self.output_offset.as_slice().iter().all(|v| v.is_finite());
-        if !all_finite {
+        let finite = [&self.a, &self.b, &self.c, &self.d].iter().all(|x| all_finite(x.as_slice())) && all_finite(self.output_offset.as_slice());
+        if !finite {
             problems.push("a matrix contains NaN or Inf".to_string());
         }
         if problems.is_empty() {
