@@ -48,6 +48,10 @@ pub struct Kinematics {
     /// The same for the dampers (on the rates η̇ and u̇).
     pub damper_rows: DMatrix<f64>,
     pub damper_support_rows: DMatrix<f64>,
+    /// (G T)ᵀ of the springs and of the dampers: the left factors of
+    /// [`Kinematics::weighted_product`], transposed once.
+    pub spring_columns: DMatrix<f64>,
+    pub damper_columns: DMatrix<f64>,
     /// Formatted on first use and kept: every model on these kinematics has the same
     /// coordinates (a retune formats no names).
     names: OnceLock<CoordinateNames>,
@@ -107,6 +111,8 @@ impl Kinematics {
             mass_support,
             mass_inverse,
             inverse_mass_factor,
+            spring_columns: spring_rows.transpose(),
+            damper_columns: damper_rows.transpose(),
             spring_rows,
             spring_support_rows,
             damper_rows,
@@ -144,13 +150,13 @@ impl Kinematics {
         })
     }
 
-    /// Rᵀ diag(w) S for element rows R (3 per element), weights w (three per element) and
-    /// rows S of the same elements: e.g. K = Σ (G T)ᵀ k (G T).
-    pub fn weighted_product(rows: &DMatrix<f64>, weights: &[f64], right: &DMatrix<f64>) -> DMatrix<f64> {
+    /// Rᵀ diag(w) S for element rows R (3 per element) given as Rᵀ (`columns`), weights w
+    /// (three per element) and rows S of the same elements: e.g. K = Σ (G T)ᵀ k (G T).
+    pub fn weighted_product(columns: &DMatrix<f64>, weights: &[f64], right: &DMatrix<f64>) -> DMatrix<f64> {
         let mut weighted = right.clone();
         for (r, &w) in weights.iter().enumerate() {
             weighted.row_mut(r).scale_mut(w);
         }
-        rows.transpose() * weighted
+        columns * weighted
     }
 }

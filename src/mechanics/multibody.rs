@@ -251,15 +251,15 @@ impl Assembly {
         };
         let k = &*kinematics;
         let spring_weights: Vec<f64> = self.springs.iter().flat_map(|s| [s.axial_n_per_m, s.perpendicular_n_per_m, s.torsional_nm_per_rad]).collect();
-        let stiffness = Kinematics::weighted_product(&k.spring_rows, &spring_weights, &k.spring_rows);
-        let stiffness_support = Kinematics::weighted_product(&k.spring_rows, &spring_weights, &k.spring_support_rows);
+        let stiffness = Kinematics::weighted_product(&k.spring_columns, &spring_weights, &k.spring_rows);
+        let stiffness_support = Kinematics::weighted_product(&k.spring_columns, &spring_weights, &k.spring_support_rows);
         let reduced = k.basis.ncols();
         // Without dampers the sums are zero: skipped (a model damped modally has none).
         let (damping, damping_support) = if self.dampers.is_empty() {
             (DMatrix::zeros(reduced, reduced), DMatrix::zeros(reduced, SUPPORT_COORDINATES))
         } else {
             let weights: Vec<f64> = self.dampers.iter().flat_map(|d| [d.axial_n_s_per_m, d.perpendicular_n_s_per_m, d.torsional_nm_s_per_rad]).collect();
-            (Kinematics::weighted_product(&k.damper_rows, &weights, &k.damper_rows), Kinematics::weighted_product(&k.damper_rows, &weights, &k.damper_support_rows))
+            (Kinematics::weighted_product(&k.damper_columns, &weights, &k.damper_rows), Kinematics::weighted_product(&k.damper_columns, &weights, &k.damper_support_rows))
         };
         let load = k.basis.transpose() * self.full_load(&k.coordinate_offsets, k.full_size);
         Ok(ReducedSystem { kinematics, stiffness: symmetrize(stiffness), stiffness_support, damping: symmetrize(damping), damping_support, load })

@@ -185,23 +185,26 @@ impl SupportDrivenModel {
     /// translation of seat and floor must strain no element (so the strain depends on d only).
     fn check_support_motion(&self) -> Result<(), MechanicsError> {
         let k = &*self.reduced.kinematics;
-        let scale = self.input_map.amax().max(f64::MIN_POSITIVE);
+        let limit = RIGIDITY_TOLERANCE * self.input_map.amax().max(f64::MIN_POSITIVE);
         // Strain per unit support displacement with the body quasi-static: (G T) S + G P̃.
         let spring_motion = &k.spring_rows * &self.influence + &k.spring_support_rows;
         let damper_motion = &k.damper_rows * &self.influence + &k.damper_support_rows;
         let common = DMatrix::from_row_slice(SUPPORT_COORDINATES, 2, &[1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0]);
-        let springs = self.assembly.springs.iter().enumerate().map(|(i, s)| (s.geometry.name.as_str(), spring_motion.rows(3 * i, 3).into_owned()));
-        let dampers = self.assembly.dampers.iter().enumerate().map(|(i, d)| (d.geometry.name.as_str(), damper_motion.rows(3 * i, 3).into_owned()));
-        let checked: Vec<(&str, DMatrix<f64>)> = match self.support_motion {
-            SupportMotion::Rigid => springs.chain(dampers).map(|(name, g)| (name, &g * &self.input_map)).collect(),
+        let springs: Vec<&str> = self.assembly.springs.iter().map(|s| s.geometry.name.as_str()).collect();
+        let dampers: Vec<&str> = self.assembly.dampers.iter().map(|d| d.geometry.name.as_str()).collect();
+        // All elements' strains in one product per motion (each row as the element's own
+        // product gives it), checked in the order of the elements.
+        let checked: Vec<(&[&str], DMatrix<f64>)> = match self.support_motion {
+            SupportMotion::Rigid => vec![(&springs, &spring_motion * &self.input_map), (&dampers, &damper_motion * &self.input_map)],
             SupportMotion::FloorRelativeToSeat => {
-                let by_inputs = dampers.clone().map(|(name, g)| (name, &g * &self.input_map));
-                springs.chain(dampers).map(|(name, g)| (name, &g * &common)).chain(by_inputs).collect()
+                vec![(&springs, &spring_motion * &common), (&dampers, &damper_motion * &common), (&dampers, &damper_motion * &self.input_map)]
             }
         };
-        for (name, strain) in checked {
-            if strain.amax() > RIGIDITY_TOLERANCE * scale {
-                return Err(MechanicsError::SupportsMoveRelative { element: name.to_string() });
+        for (names, strain) in checked {
+            for (i, name) in names.iter().enumerate() {
+                if strain.rows(3 * i, 3).amax() > limit {
+                    return Err(MechanicsError::SupportsMoveRelative { element: name.to_string() });
+                }
             }
         }
         Ok(())
@@ -309,7 +312,8 @@ impl SupportDrivenModel {
         CoordinateAccelerations {
             per_coordinate: -(t * &normalised.stiffness),
             per_rate: -(t * &normalised.damping),
-            per_input: (&self.reduced.kinematics.support_map - t * self.mass_inverse() * &self.reduced.kinematics.mass_support) * &self.input_map,
+            // T (M⁻¹ M_u): M⁻¹ M_u has four columns, T M⁻¹ as many as T.
+            per_input: (&self.reduced.kinematics.support_map - t * (self.mass_inverse() * &self.reduced.kinematics.mass_support)) * &self.input_map,
         }
     }
 
