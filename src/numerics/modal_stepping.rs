@@ -76,6 +76,14 @@ fn static_state(a: &DMatrix<f64>, b: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     Some(x)
 }
 
+/// X⁻¹B without B's leading zero rows (a second-order model's inputs drive the rates only):
+/// the columns of X⁻¹ they would multiply add nothing.
+fn modal_input(inverse_basis: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
+    let n = b.nrows();
+    let first = (0..n).find(|&r| b.row(r).iter().any(|&v| v != 0.0)).unwrap_or(n);
+    inverse_basis.columns(first, n - first) * b.rows(first, n - first)
+}
+
 /// The step map over one step size, in modal coordinates.
 #[derive(Debug, Clone)]
 struct ModalStep {
@@ -293,7 +301,7 @@ impl ModalSimulator {
         if !(form.condition_number <= MODAL_CONDITION_LIMIT) {
             return Err((NoModalForm::IllConditioned { condition_number: form.condition_number }, model));
         }
-        let modal_input = &form.inverse_basis * &model.b;
+        let modal_input = modal_input(&form.inverse_basis, &model.b);
         let modal_output_columns = (&model.c * &form.basis).transpose();
         let static_difference = static_gain_difference(&model, &form.blocks, &modal_input, &modal_output_columns);
 

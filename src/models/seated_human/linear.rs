@@ -575,10 +575,8 @@ impl OutputBuilder<'_> {
 /// Static pitches of torso and pelvis under gravity, F and M (equations 3–4: both should
 /// be small, the paper's F and M keep the torso erect), with the Table 3 match.
 fn diagnostics(model: &SupportDrivenModel, table3_match: [Option<usize>; 8], characters: Vec<Character>, layout: Layout) -> Diagnostics {
-    let pitch = |body: usize| {
-        let q = &model.reduced.kinematics.basis * &model.eta_static;
-        q[model.reduced.kinematics.coordinate_offsets[body] + 2]
-    };
+    let q = &model.reduced.kinematics.basis * &model.eta_static;
+    let pitch = |body: usize| q[model.reduced.kinematics.coordinate_offsets[body] + 2];
     Diagnostics { static_torso_pitch_rad: pitch(layout.torso), static_pelvis_pitch_rad: pitch(layout.pelvis), table3_match, characters, layout }
 }
 
