@@ -102,6 +102,23 @@ impl OutputRows {
     }
 }
 
+/// −`source` into `target` from (row, column) `corner`, column by column.
+fn copy_negated(target: &mut DMatrix<f64>, corner: (usize, usize), source: &DMatrix<f64>) {
+    let rows = target.nrows();
+    for (j, column) in source.as_slice().chunks_exact(source.nrows().max(1)).enumerate() {
+        let start = (corner.1 + j) * rows + corner.0;
+        for (t, &v) in target.as_mut_slice()[start..start + column.len()].iter_mut().zip(column) {
+            *t = -v;
+        }
+    }
+}
+
+/// −`m`, in its own storage.
+fn negated(mut m: DMatrix<f64>) -> DMatrix<f64> {
+    m.neg_mut();
+    m
+}
+
 /// Three strain rows of one element, a view into the [`Kinematics`].
 type StrainRows<'a> = nalgebra::DMatrixView<'a, f64>;
 
@@ -287,9 +304,10 @@ impl SupportDrivenModel {
         for i in 0..n {
             a[(i, n + i)] = 1.0;
         }
-        a.view_mut((n, 0), (n, n)).copy_from(&(-&normalised.stiffness));
-        a.view_mut((n, n), (n, n)).copy_from(&(-&normalised.damping));
-        b.view_mut((n, 0), (n, nu)).copy_from(&(-minv_l));
+        // The lower quarters and B's lower rows negated in place (no negated copies).
+        copy_negated(&mut a, (n, 0), &normalised.stiffness);
+        copy_negated(&mut a, (n, n), &normalised.damping);
+        copy_negated(&mut b, (n, 0), &minv_l);
         if self.floor_state_count() > 0 {
             for i in 0..2 {
                 a[(2 * n + i, 2 * n + 2 + i)] = 1.0;
@@ -310,8 +328,8 @@ impl SupportDrivenModel {
     pub fn coordinate_accelerations_with(&self, normalised: &MassNormalised) -> CoordinateAccelerations {
         let t = &self.reduced.kinematics.basis;
         CoordinateAccelerations {
-            per_coordinate: -(t * &normalised.stiffness),
-            per_rate: -(t * &normalised.damping),
+            per_coordinate: negated(t * &normalised.stiffness),
+            per_rate: negated(t * &normalised.damping),
             // T (M⁻¹ M_u): M⁻¹ M_u has four columns, T M⁻¹ as many as T.
             per_input: (&self.reduced.kinematics.support_map - t * (self.mass_inverse() * &self.reduced.kinematics.mass_support)) * &self.input_map,
         }

@@ -282,10 +282,9 @@ impl<'a> OutputBuilder<'a> {
         let nx = model.state_count() + usize::from(present) + usize::from(top_mass);
         let normalised = model.mass_normalised();
         let (a_model, b_model) = model.state_matrices_with(&normalised);
-        let mut a = DMatrix::zeros(nx, nx);
-        let mut b = DMatrix::zeros(nx, INPUTS.len());
-        a.view_mut((0, 0), a_model.shape()).copy_from(&a_model);
-        b.view_mut((0, 0), b_model.shape()).copy_from(&b_model);
+        // Widened by zero rows and columns for the cushion states (as they are without).
+        let a = if a_model.shape() == (nx, nx) { a_model } else { a_model.resize(nx, nx, 0.0) };
+        let b = if b_model.shape() == (nx, INPUTS.len()) { b_model } else { b_model.resize(nx, INPUTS.len(), 0.0) };
         let nq = model.reduced.kinematics.full_size;
         let mut total_mass_kg = layout.foot_mass_kg;
         let mut inertia_rows = DMatrix::zeros(2, nq);
