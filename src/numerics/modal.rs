@@ -178,17 +178,15 @@ fn modes_of_reduced(reduced: DMatrix<f64>, to_shape: &BackTransform) -> Result<U
     let largest = eigen.eigenvalues.amax();
 
     let mut angular = Vec::with_capacity(n);
-    // The eigenvectors in ascending order, back to shapes all at once.
-    let mut ascending = DMatrix::zeros(n, n);
     for (column, &i) in order.iter().enumerate() {
         let lambda = eigen.eigenvalues[i];
         if lambda < -NEGATIVE_EIGENVALUE_TOLERANCE * largest.max(f64::MIN_POSITIVE) {
             return Err(ModalError::NegativeStiffness { mode_index: column + 1, eigenvalue_rad2_per_s2: lambda });
         }
         angular.push(lambda.max(0.0).sqrt());
-        ascending.column_mut(column).copy_from(&eigen.eigenvectors.column(i));
     }
-    let mut shapes = to_shape.shapes(ascending)?;
+    // The eigenvectors in ascending order, back to shapes all at once.
+    let mut shapes = to_shape.shapes(eigen.eigenvectors.select_columns(&order))?;
     for mut phi in shapes.column_iter_mut() {
         let imax = phi.iamax();
         if phi[imax] < 0.0 {

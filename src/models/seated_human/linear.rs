@@ -126,8 +126,9 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
         total_mass_kg,
         coordinate_names,
         mass: model.reduced.kinematics.mass.clone(),
-        stiffness: model.reduced.stiffness.clone(),
-        damping: model.damping.clone(),
+        // The model is not used after this: its matrices move.
+        stiffness: std::mem::take(&mut model.reduced.stiffness),
+        damping: std::mem::take(&mut model.damping),
         modes,
         state_space,
     };
