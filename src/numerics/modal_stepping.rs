@@ -46,12 +46,17 @@ fn static_gain_difference(model: &StateSpace, blocks: &[ModalBlock], modal_input
         }
     }
     let (gain_modal, gain_physical) = (modal_output_columns.tr_mul(&modal), &model.c * physical);
-    (0..gain_physical.nrows())
-        .map(|r| {
-            let scale = gain_physical.row(r).amax();
-            if scale == 0.0 { 0.0 } else { (gain_modal.row(r) - gain_physical.row(r)).amax() / scale }
-        })
-        .fold(0.0, f64::max)
+    // Row by row without forming the rows (a row of a matrix stored by columns is a stride).
+    let (rows, columns) = gain_physical.shape();
+    let (mut scales, mut differences) = (vec![0.0f64; rows], vec![0.0f64; rows]);
+    for c in 0..columns {
+        for r in 0..rows {
+            let physical = gain_physical[(r, c)];
+            scales[r] = scales[r].max(physical.abs());
+            differences[r] = differences[r].max((gain_modal[(r, c)] - physical).abs());
+        }
+    }
+    scales.iter().zip(&differences).map(|(&scale, &difference)| if scale == 0.0 { 0.0 } else { difference / scale }).fold(0.0, f64::max)
 }
 
 /// A⁻¹B by LU; for the state matrix of a second-order system, A = [0 I; A₂₁ A₂₂] (positions
@@ -69,6 +74,14 @@ fn static_state(a: &DMatrix<f64>, b: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     x.rows_mut(0, n).copy_from(&x1);
     x.rows_mut(n, n).copy_from(&b1);
     Some(x)
+}
+
+/// X⁻¹B without B's leading zero rows (a second-order model's inputs drive the rates only):
+/// the columns of X⁻¹ they would multiply add nothing.
+fn modal_input(inverse_basis: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
+    let n = b.nrows();
+    let first = (0..n).find(|&r| b.row(r).iter().any(|&v| v != 0.0)).unwrap_or(n);
+    inverse_basis.columns(first, n - first) * b.rows(first, n - first)
 }
 
 /// The step map over one step size, in modal coordinates.
@@ -288,7 +301,7 @@ impl ModalSimulator {
         if !(form.condition_number <= MODAL_CONDITION_LIMIT) {
             return Err((NoModalForm::IllConditioned { condition_number: form.condition_number }, model));
         }
-        let modal_input = &form.inverse_basis * &model.b;
+        let modal_input = modal_input(&form.inverse_basis, &model.b);
         let modal_output_columns = (&model.c * &form.basis).transpose();
         let static_difference = static_gain_difference(&model, &form.blocks, &modal_input, &modal_output_columns);
 

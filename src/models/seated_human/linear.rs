@@ -92,7 +92,7 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     let support_motion = if feet_free { SupportMotion::FloorRelativeToSeat } else { SupportMotion::Rigid };
     let mut model = SupportDrivenModel::reusing(assembly, input_map(feet_free), support_motion, previous)?;
     let damped_by_elements = model.damping.amax() > 0.0;
-    let ModalDamping { modes, characters, table3_match, matrix: modal_damping, undamped, ratios } = add_modal_damping(&mut model, &layout, parameters, detail)?;
+    let ModalDamping { modes, characters, table3_match, matrix: modal_damping, undamped, mass_shapes, ratios } = add_modal_damping(&mut model, &layout, parameters, detail)?;
     add_disc_dampers(&mut model, &layout, parameters.extensions.disc_damping_ns_per_m);
 
     let mut rows = OutputBuilder::new(&model, &layout, parameters);
@@ -112,7 +112,8 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
     // its modal form from these modes instead of a Schur decomposition.
     let classical = !damped_by_elements && parameters.extensions.disc_damping_ns_per_m <= 0.0 && state_space.state_count() == 2 * model.dof();
     let second_order_modes = if classical {
-        let modes = SecondOrderModes::new(&model.reduced.kinematics.mass, undamped.shapes, undamped.angular_frequencies_rad_s, ratios);
+        // ΦᵀM = (MΦ)ᵀ: the reduced mass is symmetric (symmetrised when formed).
+        let modes = SecondOrderModes::with_projection(undamped.shapes, mass_shapes.transpose(), undamped.angular_frequencies_rad_s, ratios);
         Some(modes.map_err(|e| PhysicsError::Failed(e.to_string()))?)
     } else {
         None
@@ -125,8 +126,9 @@ pub(super) fn build(parameters: &SeatedHumanParameters, geometry: &Reconstructed
         total_mass_kg,
         coordinate_names,
         mass: model.reduced.kinematics.mass.clone(),
-        stiffness: model.reduced.stiffness.clone(),
-        damping: model.damping.clone(),
+        // The model is not used after this: its matrices move.
+        stiffness: std::mem::take(&mut model.reduced.stiffness),
+        damping: std::mem::take(&mut model.damping),
         modes,
         state_space,
     };
@@ -161,8 +163,9 @@ struct ModalDamping {
     characters: Vec<Character>,
     table3_match: [Option<usize>; 8],
     matrix: DMatrix<f64>,
-    /// The undamped modes and their ratios (for a stepper of the classically damped model).
+    /// The undamped modes, MΦ and their ratios (for a stepper of the classically damped model).
     undamped: UndampedModes,
+    mass_shapes: DMatrix<f64>,
     ratios: Vec<f64>,
 }
 
@@ -205,10 +208,10 @@ fn add_modal_damping(model: &mut SupportDrivenModel, layout: &Layout, parameters
         }
     }
     let ratios: Vec<f64> = modes.iter().map(|m| m.damping_ratio).collect();
-    let matrix = modal::modal_damping_matrix(&model.reduced.kinematics.mass, &undamped.shapes, &undamped.angular_frequencies_rad_s, &ratios)
-        .map_err(|e| PhysicsError::Failed(e.to_string()))?;
+    let mass_shapes = &model.reduced.kinematics.mass * &undamped.shapes;
+    let matrix = modal::modal_damping_of_mass_shapes(&mass_shapes, &undamped.angular_frequencies_rad_s, &ratios).map_err(|e| PhysicsError::Failed(e.to_string()))?;
     model.add_damping(&matrix)?;
-    Ok(ModalDamping { modes, characters, table3_match, matrix, undamped, ratios })
+    Ok(ModalDamping { modes, characters, table3_match, matrix, undamped, mass_shapes, ratios })
 }
 
 /// Optional discrete disc dampers (Extensions) on the axial elongation rate of the lumbar
@@ -280,10 +283,9 @@ impl<'a> OutputBuilder<'a> {
         let nx = model.state_count() + usize::from(present) + usize::from(top_mass);
         let normalised = model.mass_normalised();
         let (a_model, b_model) = model.state_matrices_with(&normalised);
-        let mut a = DMatrix::zeros(nx, nx);
-        let mut b = DMatrix::zeros(nx, INPUTS.len());
-        a.view_mut((0, 0), a_model.shape()).copy_from(&a_model);
-        b.view_mut((0, 0), b_model.shape()).copy_from(&b_model);
+        // Widened by zero rows and columns for the cushion states (as they are without).
+        let a = if a_model.shape() == (nx, nx) { a_model } else { a_model.resize(nx, nx, 0.0) };
+        let b = if b_model.shape() == (nx, INPUTS.len()) { b_model } else { b_model.resize(nx, INPUTS.len(), 0.0) };
         let nq = model.reduced.kinematics.full_size;
         let mut total_mass_kg = layout.foot_mass_kg;
         let mut inertia_rows = DMatrix::zeros(2, nq);
@@ -573,10 +575,8 @@ impl OutputBuilder<'_> {
 /// Static pitches of torso and pelvis under gravity, F and M (equations 3–4: both should
 /// be small, the paper's F and M keep the torso erect), with the Table 3 match.
 fn diagnostics(model: &SupportDrivenModel, table3_match: [Option<usize>; 8], characters: Vec<Character>, layout: Layout) -> Diagnostics {
-    let pitch = |body: usize| {
-        let q = &model.reduced.kinematics.basis * &model.eta_static;
-        q[model.reduced.kinematics.coordinate_offsets[body] + 2]
-    };
+    let q = &model.reduced.kinematics.basis * &model.eta_static;
+    let pitch = |body: usize| q[model.reduced.kinematics.coordinate_offsets[body] + 2];
     Diagnostics { static_torso_pitch_rad: pitch(layout.torso), static_pelvis_pitch_rad: pitch(layout.pelvis), table3_match, characters, layout }
 }
 
