@@ -1,5 +1,5 @@
 /* The arithmetic floor of one SeatedHuman communication step, in portable C (built by
- * scripts/bench.py with `cc -O2`, no machine-specific flags): an exact first-order-hold step
+ * scripts/bench.py with `cc -O3`, no machine-specific flags): an exact first-order-hold step
  * x+ = Phi x + G0 u + G1 du of n = 56 states, then y = C x + D u, with
  *   - Phi dense (n x n), or
  *   - Phi as 28 2x2 blocks (the modal form),
