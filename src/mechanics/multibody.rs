@@ -348,8 +348,10 @@ pub(super) fn constraint_null_space(g_q: &DMatrix<f64>, g_u: &DMatrix<f64>, n: u
     }
 }
 
-pub(super) fn symmetrize(m: DMatrix<f64>) -> DMatrix<f64> {
-    (&m + m.transpose()) * 0.5
+/// (M + Mᵀ)/2 in M's own storage.
+pub(super) fn symmetrize(mut m: DMatrix<f64>) -> DMatrix<f64> {
+    crate::numerics::modal::symmetrise_in_place(&mut m);
+    m
 }
 
 #[cfg(test)]

@@ -220,8 +220,8 @@ impl BackTransform<'_> {
     }
 }
 
-/// (A + Aᵀ)/2 in place: each pair (a_ij + a_ji)/2 once, written to both (the same numbers as
-/// the sum with the transpose).
+/// (A + Aᵀ)/2 in place: each pair (a_ij + a_ji)/2 once, written to both, the diagonal kept
+/// (the same numbers as the sum with the transpose: a + a halved is a, short of overflow).
 pub fn symmetrise_in_place(a: &mut DMatrix<f64>) {
     for j in 0..a.ncols() {
         for i in 0..j {
@@ -235,13 +235,15 @@ pub fn symmetrise_in_place(a: &mut DMatrix<f64>) {
 /// L⁻¹ K L⁻ᵀ (symmetrised) by two triangular solves on the symmetrised M and K:
 /// X = L⁻¹ K, then (L⁻¹ Xᵀ)ᵀ = L⁻¹ K L⁻ᵀ (K symmetric).
 fn reduce_by_triangular_solves(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<(DMatrix<f64>, BackTransform<'static>), ModalError> {
-    let mass_sym = (mass + mass.transpose()) * 0.5;
-    let stiffness_sym = (stiffness + stiffness.transpose()) * 0.5;
+    let (mut mass_sym, mut stiffness_sym) = (mass.clone(), stiffness.clone());
+    symmetrise_in_place(&mut mass_sym);
+    symmetrise_in_place(&mut stiffness_sym);
     let cholesky = mass_sym.cholesky().ok_or(ModalError::MassNotPositiveDefinite)?;
     let l = cholesky.l();
     let x = l.solve_lower_triangular(&stiffness_sym).ok_or(ModalError::MassNotPositiveDefinite)?;
-    let reduced = l.solve_lower_triangular(&x.transpose()).ok_or(ModalError::MassNotPositiveDefinite)?;
-    Ok(((&reduced + reduced.transpose()) * 0.5, BackTransform::SolveUpper(l.transpose())))
+    let mut reduced = l.solve_lower_triangular(&x.transpose()).ok_or(ModalError::MassNotPositiveDefinite)?;
+    symmetrise_in_place(&mut reduced);
+    Ok((reduced, BackTransform::SolveUpper(l.transpose())))
 }
 
 /// L⁻¹ K L⁻ᵀ (symmetrised) with L⁻¹ formed explicitly, on M and K as given.

@@ -12,7 +12,7 @@
 use super::discretisation::{check_input, check_ramp, check_step, DiscretisationError, StepSizeCache, Simulator};
 use super::modal_form::{block_step, modal_form, ModalBlock, ModalForm, ModalFormError};
 use super::second_order_form::{is_identity, is_zero, second_order_modal_form, SecondOrderModes};
-use super::state_space::StateSpace;
+use super::state_space::{all_finite, StateSpace};
 use nalgebra::{DMatrix, DVector, Matrix2};
 
 /// A basis X more ill-conditioned than this is not used: a roundoff of ε in modal
@@ -138,21 +138,6 @@ impl std::fmt::Display for NoModalForm {
             NoModalForm::Model(e) => e.fmt(f),
         }
     }
-}
-
-/// Whether every entry is finite: v − v is 0 for a finite v and NaN otherwise, summed in four
-/// lanes (no early exit, so the loop vectorises).
-fn all_finite(values: &[f64]) -> bool {
-    let mut lanes = [0.0f64; 4];
-    let chunks = values.chunks_exact(4);
-    let rest = chunks.remainder();
-    for chunk in chunks {
-        for (lane, &v) in lanes.iter_mut().zip(chunk) {
-            *lane += v - v;
-        }
-    }
-    let tail: f64 = rest.iter().map(|&v| v - v).sum();
-    (lanes[0] + lanes[1] + lanes[2] + lanes[3] + tail) == 0.0
 }
 
 /// Most input columns the step over pairs adds in its one pass (more go the way of the

@@ -58,7 +58,9 @@ impl std::fmt::Display for StateSpaceError {
 impl std::error::Error for StateSpaceError {}
 
 /// Whether every entry is finite: v − v is 0 for a finite v and NaN otherwise, summed in
-/// four lanes without an early exit (one pass that vectorises).
+/// four lanes without an early exit (one pass that vectorises). Inlined: the modal step
+/// checks its new state with it.
+#[inline]
 pub fn all_finite(values: &[f64]) -> bool {
     let mut lanes = [0.0f64; 4];
     let chunks = values.chunks_exact(4);
