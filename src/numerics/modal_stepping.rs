@@ -231,28 +231,33 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 /// The cached step map over `step_s`, made per block when new.
 #[inline]
 fn step_map<'a>(cache: &'a mut StepSizeCache<ModalStep>, blocks: &[ModalBlock], modal_input: &DMatrix<f64>, step_s: f64) -> Result<&'a ModalStep, DiscretisationError> {
-    cache.get_or_insert(step_s, || {
-        let (n, m) = modal_input.shape();
-        let mut transitions = Vec::with_capacity(blocks.len());
-        let mut gammas: [DMatrix<f64>; 3] = [DMatrix::zeros(n, m), DMatrix::zeros(n, m), DMatrix::zeros(n, m)];
-        for block in blocks {
-            let step = block_step(block, step_s);
-            let t = step.transition;
-            transitions.push([t[(0, 0)], t[(1, 0)], t[(0, 1)], t[(1, 1)]]);
-            for (gamma, weight) in gammas.iter_mut().zip(step.input_weights.iter()) {
-                for r in 0..block.size {
-                    for c in 0..m {
-                        gamma[(block.offset + r, c)] = (0..block.size).map(|k| weight[(r, k)] * modal_input[(block.offset + k, c)]).sum();
-                    }
+    cache.get_or_insert(step_s, || new_step_map(blocks, modal_input, step_s))
+}
+
+/// The step map over a step size not in the cache, per block (once per step size: kept out
+/// of the step, whose every call looks the cache up).
+#[cold]
+fn new_step_map(blocks: &[ModalBlock], modal_input: &DMatrix<f64>, step_s: f64) -> Result<ModalStep, DiscretisationError> {
+    let (n, m) = modal_input.shape();
+    let mut transitions = Vec::with_capacity(blocks.len());
+    let mut gammas: [DMatrix<f64>; 3] = [DMatrix::zeros(n, m), DMatrix::zeros(n, m), DMatrix::zeros(n, m)];
+    for block in blocks {
+        let step = block_step(block, step_s);
+        let t = step.transition;
+        transitions.push([t[(0, 0)], t[(1, 0)], t[(0, 1)], t[(1, 1)]]);
+        for (gamma, weight) in gammas.iter_mut().zip(step.input_weights.iter()) {
+            for r in 0..block.size {
+                for c in 0..m {
+                    gamma[(block.offset + r, c)] = (0..block.size).map(|k| weight[(r, k)] * modal_input[(block.offset + k, c)]).sum();
                 }
             }
         }
-        let finite = transitions.iter().all(|t| all_finite(t)) && gammas.iter().all(|g| g.iter().all(|v| v.is_finite()));
-        if !finite {
-            return Err(DiscretisationError::NonFiniteExponential { step_s });
-        }
-        Ok(ModalStep { transitions, gammas })
-    })
+    }
+    let finite = transitions.iter().all(|t| all_finite(t)) && gammas.iter().all(|g| g.iter().all(|v| v.is_finite()));
+    if !finite {
+        return Err(DiscretisationError::NonFiniteExponential { step_s });
+    }
+    Ok(ModalStep { transitions, gammas })
 }
 
 impl ModalSimulator {
