@@ -303,9 +303,13 @@ fn python_command(products: &Products) -> crate::Result<Command> {
     Ok(command)
 }
 
+/// pytest with two workers (pytest-xdist), each taking whole files (`--dist loadfile`: a
+/// file's module fixtures are made once): with the cargo test binaries' two workers ending
+/// first, one pytest process alone left a core idle for the last third of the stage.
 fn pytest(products: &Products, output: &Output) -> crate::Result<()> {
     let mut pytest = python_command(products)?;
-    pytest.args(["-m", "pytest", "fmu-tests", "-q", "-p", "no:cacheprovider", "--durations=15"]);
+    let workers = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(2).min(2).to_string();
+    pytest.args(["-m", "pytest", "fmu-tests", "-q", "-p", "no:cacheprovider", "--durations=15", "-n", &workers, "--dist", "loadfile"]);
     output.run(&mut pytest)
 }
 
@@ -336,10 +340,13 @@ fn python_env(products: &Products, output: &Output) -> crate::Result<()> {
                 .run(Command::new(&interpreter).args(["-m", "venv"]).arg(&venv))
                 .map_err(|e| format!("{e} (needs python3 with the venv module; Debian: python3-venv)"))?;
         }
-        output.run(Command::new(&python).args(["-m", "pip", "install", "--disable-pip-version-check", "-q", "-r"]).arg(&requirements))?;
+        // --no-compile: Python compiles a module when it is first imported (into
+        // __pycache__), not every module of numpy, scipy, pandas and dask at install time
+        // (half of pip's CPU time, in the stage where the builds need both cores).
+        output.run(Command::new(&python).args(["-m", "pip", "install", "--disable-pip-version-check", "-q", "--no-compile", "-r"]).arg(&requirements))?;
         output.run(
             Command::new(&python)
-                .args(["-m", "pip", "install", "--disable-pip-version-check", "-q", "--no-deps", "--ignore-requires-python", "-r"])
+                .args(["-m", "pip", "install", "--disable-pip-version-check", "-q", "--no-compile", "--no-deps", "--ignore-requires-python", "-r"])
                 .arg(&unchecked),
         )?;
         std::fs::write(&stamp, &wanted).map_err(|e| format!("cannot write {}: {e}", stamp.display()))?;
