@@ -5,7 +5,7 @@ use seated_human::cosim::generated::seat_vehicle::{self, vr};
 use seated_human::cosim::registry;
 use seated_human::cosim::{InputDerivatives, Values};
 use seated_human::models::seat_vehicle::road::Road;
-use seated_human::models::seat_vehicle::{SeatVehicle, SeatVehicleParameters};
+use seated_human::models::seat_vehicle::{rk4_step, SeatVehicle, SeatVehicleParameters, DOF, Z_C, Z_S};
 use seated_human::models::seated_human::{SeatedHuman, SeatedHumanParameters};
 
 #[test]
@@ -82,6 +82,43 @@ fn step_size_independence_of_the_rk4_substepping() {
     let scale = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     for (x, y) in a.iter().zip(&b) {
         assert!((x - y).abs() < 1e-6 * scale, "{x} vs {y}");
+    }
+}
+
+/// The FMU samples the road at the RK4 stages by rotating each cosine from an anchor
+/// (`Road::sample`); integrated with the road evaluated pointwise at every stage instead,
+/// the 20 s ride on the default road (class and speed of the XML) is the same to 1e-10 of
+/// the largest value, at 1 ms and at 10 ms steps.
+#[test]
+fn the_sampled_road_gives_the_ride_of_the_pointwise_road() {
+    let values = Values::new(&seat_vehicle::DESCRIPTION);
+    let p = SeatVehicleParameters::default();
+    let vehicle = SeatVehicle::new(p.clone()).unwrap();
+    let force = [0.0, p.seat_static_load, 0.0, p.feet_static_load];
+    for step_s in [1e-3, 1e-2] {
+        let n = (step_s / p.integration_step).ceil() as usize;
+        let h = step_s / n as f64;
+        let mut x = [0.0; 2 * DOF];
+        let (mut largest, mut worst, mut steps) = ([0.0f64; 2], [0.0f64; 2], 0);
+        run(&values, (20.0 / step_s).round() as usize, step_s, |t, v| {
+            let t0 = steps as f64 * step_s;
+            for j in 0..n {
+                let t = t0 + j as f64 * h;
+                let road = [vehicle.road_at(t), vehicle.road_at(t + h / 2.0), vehicle.road_at(t + h)];
+                rk4_step(&vehicle, &mut x, t, h, &road, |_| force);
+            }
+            steps += 1;
+            let (q, qd) = (x[..DOF].try_into().unwrap(), x[DOF..].try_into().unwrap());
+            let floor_az = vehicle.occupant_accelerations(&vehicle.accelerations(&q, &qd, &vehicle.road_at(t), &force))[3];
+            for (i, (fmu, pointwise)) in [(v.real(vr::SEAT_DEFLECTION), x[Z_S] - x[Z_C]), (v.real(vr::FLOOR_AZ), floor_az)].into_iter().enumerate() {
+                largest[i] = largest[i].max(pointwise.abs());
+                worst[i] = worst[i].max((fmu - pointwise).abs());
+            }
+        });
+        println!("{step_s} s steps: seat deflection off by {:.1e} of {:.3e} m, floor a_z by {:.1e} of {:.3e} m/s²", worst[0], largest[0], worst[1], largest[1]);
+        for i in 0..2 {
+            assert!(largest[i] > 0.0 && worst[i] <= 1e-10 * largest[i], "{step_s} s steps, output {i}: {} of {}", worst[i], largest[i]);
+        }
     }
 }
 

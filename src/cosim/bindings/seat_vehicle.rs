@@ -1,7 +1,7 @@
 //! The SeatVehicle FMU: maps the variables of `modelDescription/SeatVehicle.xml` onto
 //! [`SeatVehicleParameters`] and steps the vehicle with RK4 sub-steps.
 
-use crate::models::seat_vehicle::{rk4_step, SeatVehicle, SeatVehicleParameters, VehicleState, DOF, FORCE_INPUTS, Z_C, Z_S};
+use crate::models::seat_vehicle::{rk4_step, RoadInput, SeatVehicle, SeatVehicleParameters, VehicleState, DOF, FORCE_INPUTS, SAMPLE_CHUNK, Z_C, Z_S};
 use crate::models::seat_vehicle::road::Bump;
 use crate::cosim::generated::seat_vehicle::vr;
 use crate::cosim::{CoSimulation, InputDerivatives, ModelError, ValueReference, Values};
@@ -65,10 +65,28 @@ pub fn create(values: &Values, _context: &crate::cosim::ModelContext) -> Result<
 }
 
 impl SeatVehicleFmu {
-    fn qdd(&self) -> [f64; DOF] {
+    fn qdd(&self, road: &RoadInput) -> [f64; DOF] {
         let q: [f64; DOF] = self.x[..DOF].try_into().unwrap();
         let qd: [f64; DOF] = self.x[DOF..].try_into().unwrap();
-        self.vehicle.accelerations(&q, &qd, &self.vehicle.road_at(self.time), &self.force)
+        self.vehicle.accelerations(&q, &qd, road, &self.force)
+    }
+
+    /// RK4 sub-steps of `h` from `t_s`, `n` of them, the road sampled at their stages
+    /// ([`SeatVehicle::road_sampled`]: one anchor per 8 sub-steps, rotations between).
+    fn integrate(&mut self, t_s: f64, h: f64, n: usize, force: impl Fn(f64) -> [f64; 4] + Copy) {
+        let per_chunk = (SAMPLE_CHUNK - 1) / 2;
+        let mut road = [RoadInput::default(); SAMPLE_CHUNK];
+        let mut k = 0;
+        while k < n {
+            let m = (n - k).min(per_chunk);
+            let stages = &mut road[..2 * m + 1];
+            self.vehicle.road_sampled(t_s + k as f64 * h, h / 2.0, stages);
+            for j in 0..m {
+                let at = [stages[2 * j], stages[2 * j + 1], stages[2 * j + 2]];
+                rk4_step(&self.vehicle, &mut self.x, t_s + (k + j) as f64 * h, h, &at, force);
+            }
+            k += m;
+        }
     }
 }
 
@@ -79,13 +97,14 @@ impl CoSimulation for SeatVehicleFmu {
     }
 
     fn write_outputs(&self, values: &mut Values) {
-        let a = self.vehicle.occupant_accelerations(&self.qdd());
+        let road = self.vehicle.road_at(self.time);
+        let a = self.vehicle.occupant_accelerations(&self.qdd(&road));
         values.set_real(vr::SEAT_AX, a[0]);
         values.set_real(vr::SEAT_AZ, a[1]);
         values.set_real(vr::FLOOR_AX, a[2]);
         values.set_real(vr::FLOOR_AZ, a[3]);
         values.set_real(vr::SEAT_DEFLECTION, self.x[Z_S] - self.x[Z_C]);
-        values.set_real(vr::ROAD_FRONT_Z, self.vehicle.road_at(self.time).front);
+        values.set_real(vr::ROAD_FRONT_Z, road.front);
         values.set_real(vr::ROAD_GD_N0, self.vehicle.road.gd_n0);
         values.set_real(vr::SEAT_NATURAL_FREQUENCY, self.vehicle.seat_natural_frequency());
     }
@@ -111,9 +130,7 @@ impl CoSimulation for SeatVehicleFmu {
         };
         let n = (step_size / self.vehicle.p.integration_step).ceil().max(1.0) as usize;
         let h = step_size / n as f64;
-        for k in 0..n {
-            rk4_step(&self.vehicle, &mut self.x, current_time + k as f64 * h, h, force);
-        }
+        self.integrate(current_time, h, n, force);
         if self.x.iter().any(|v| !v.is_finite()) {
             return Err(ModelError::Failed(format!("vehicle state not finite at t = {} s", current_time + step_size)));
         }

@@ -29,7 +29,9 @@
 //! Integration: the end stops make the model nonlinear, so a communication step is split
 //! into equal RK4 sub-steps no longer than `integration_step`. The occupant forces within
 //! the step are the input values at the start, extended with the input derivatives when
-//! the master gives them.
+//! the master gives them. The road at the stages of the sub-steps comes from
+//! [`SeatVehicle::road_sampled`] (rotation of each cosine instead of a sine and cosine per
+//! stage: the road is most of a step's cost).
 //!
 //! Causality: the accelerations output at the end of a step are evaluated from the end
 //! state and the occupant forces the step ended with (the extrapolated input), not from the
@@ -194,6 +196,22 @@ impl SeatVehicle {
         RoadInput { front, rear, front_rate: v * front_slope, rear_rate: v * rear_slope }
     }
 
+    /// Road under both axles at `t0 + j·dt` for j = 0 … `out.len()` − 1: point 0 is
+    /// [`SeatVehicle::road_at`] exactly, the others by rotation ([`Road::sample`], anchored
+    /// anew every [`SAMPLE_CHUNK`] points so the rounding stays that of a few products).
+    pub fn road_sampled(&self, t0: f64, dt: f64, out: &mut [RoadInput]) {
+        let v = self.p.speed_m_per_s;
+        let mut points = [[(0.0, 0.0); 2]; SAMPLE_CHUNK];
+        for (c, chunk) in out.chunks_mut(SAMPLE_CHUNK).enumerate() {
+            let x_rear = v * (t0 + (c * SAMPLE_CHUNK) as f64 * dt);
+            let points = &mut points[..chunk.len()];
+            self.road.sample(&[x_rear, x_rear + self.wheelbase()], v * dt, points);
+            for (r, &[(rear, rear_slope), (front, front_slope)]) in chunk.iter_mut().zip(points.iter()) {
+                *r = RoadInput { front, rear, front_rate: v * front_slope, rear_rate: v * rear_slope };
+            }
+        }
+    }
+
     /// End-stop force for seat deflection `d` (zero within ± travel).
     pub fn stop_force(&self, d: f64) -> f64 {
         let excess = d.abs() - self.p.seat_travel;
@@ -250,12 +268,16 @@ impl SeatVehicle {
 /// State of the integrator: coordinates and velocities.
 pub type VehicleState = [f64; 2 * DOF];
 
-/// One RK4 step of length `h` from time `t`, forces `force(τ)` within the step.
-pub fn rk4_step(vehicle: &SeatVehicle, x: &mut VehicleState, t: f64, h: f64, force: impl Fn(f64) -> [f64; 4]) {
-    let f = |t: f64, x: &VehicleState| -> VehicleState {
+/// Points of [`SeatVehicle::road_sampled`] from one anchor: the stages of 8 RK4 sub-steps.
+pub const SAMPLE_CHUNK: usize = 17;
+
+/// One RK4 step of length `h` from time `t`, the road at its start, middle and end
+/// (`road`, as [`SeatVehicle::road_at`] gives them), forces `force(τ)` within the step.
+pub fn rk4_step(vehicle: &SeatVehicle, x: &mut VehicleState, t: f64, h: f64, road: &[RoadInput; 3], force: impl Fn(f64) -> [f64; 4]) {
+    let f = |stage: usize, x: &VehicleState| -> VehicleState {
         let q: [f64; DOF] = x[..DOF].try_into().unwrap();
         let qd: [f64; DOF] = x[DOF..].try_into().unwrap();
-        let qdd = vehicle.accelerations(&q, &qd, &vehicle.road_at(t), &force(t));
+        let qdd = vehicle.accelerations(&q, &qd, &road[stage], &force(t + stage as f64 * (h / 2.0)));
         let mut dx = [0.0; 2 * DOF];
         dx[..DOF].copy_from_slice(&qd);
         dx[DOF..].copy_from_slice(&qdd);
@@ -268,10 +290,10 @@ pub fn rk4_step(vehicle: &SeatVehicle, x: &mut VehicleState, t: f64, h: f64, for
         }
         y
     };
-    let k1 = f(t, x);
-    let k2 = f(t + h / 2.0, &add(x, &k1, h / 2.0));
-    let k3 = f(t + h / 2.0, &add(x, &k2, h / 2.0));
-    let k4 = f(t + h, &add(x, &k3, h));
+    let k1 = f(0, x);
+    let k2 = f(1, &add(x, &k1, h / 2.0));
+    let k3 = f(1, &add(x, &k2, h / 2.0));
+    let k4 = f(2, &add(x, &k3, h));
     for i in 0..2 * DOF {
         x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     }

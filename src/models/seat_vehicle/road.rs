@@ -97,14 +97,50 @@ impl Road {
 
     /// Height [m] and slope dz/dx [–] at position `x` [m].
     pub fn height_and_slope(&self, x: f64) -> (f64, f64) {
+        let (mut r, mut dr) = (0.0, 0.0);
+        for &(k, a, phi) in &self.components {
+            let (s, c) = (k * x + phi).sin_cos();
+            r += a * c;
+            dr -= a * k * s;
+        }
+        self.shaped(x, r, dr)
+    }
+
+    /// Height and slope at `starts[i] + j·dx` for every start i and point j = 0 …
+    /// `out.len()` − 1 (`out[j][i]`), for equally spaced evaluations such as the stages of
+    /// fixed RK4 sub-steps. Each cosine is evaluated once per start and advanced by the
+    /// rotation through k·dx (angle addition) from point to point, one complex product
+    /// instead of one sine and cosine; point 0 is [`Road::height_and_slope`] exactly, the
+    /// others agree with it to rounding that grows with the number of points (keep them few).
+    pub fn sample<const N: usize>(&self, starts: &[f64; N], dx: f64, out: &mut [[(f64, f64); N]]) {
+        for point in out.iter_mut() {
+            *point = [(0.0, 0.0); N];
+        }
+        for &(k, a, phi) in &self.components {
+            let (sin_step, cos_step) = (k * dx).sin_cos();
+            for (i, &x0) in starts.iter().enumerate() {
+                let (mut s, mut c) = (k * x0 + phi).sin_cos();
+                for point in out.iter_mut() {
+                    point[i].0 += a * c;
+                    point[i].1 -= a * k * s;
+                    (s, c) = (s * cos_step + c * sin_step, c * cos_step - s * sin_step);
+                }
+            }
+        }
+        for (j, point) in out.iter_mut().enumerate() {
+            for (i, &x0) in starts.iter().enumerate() {
+                let (r, dr) = point[i];
+                point[i] = self.shaped(x0 + j as f64 * dx, r, dr);
+            }
+        }
+    }
+
+    /// Height and slope at `x` from the sum of cosines `r` and its slope `dr`: the
+    /// roughness faded in over the first [`FADE_IN_M`] (none before the start), the bump
+    /// added.
+    fn shaped(&self, x: f64, r: f64, dr: f64) -> (f64, f64) {
         let (mut z, mut dz) = (0.0, 0.0);
         if !self.components.is_empty() && x > 0.0 {
-            let (mut r, mut dr) = (0.0, 0.0);
-            for &(k, a, phi) in &self.components {
-                let (s, c) = (k * x + phi).sin_cos();
-                r += a * c;
-                dr -= a * k * s;
-            }
             if x < FADE_IN_M {
                 let (s, c) = (PI * x / FADE_IN_M).sin_cos();
                 let w = 0.5 * (1.0 - c);
@@ -142,5 +178,32 @@ mod tests {
         // ∫ Gd(n0) (n/n0)^-2 dn from N_MIN to N_MAX = Gd(n0) n0² (1/N_MIN − 1/N_MAX)
         let exact = 256e-6 * N0 * N0 * (1.0 / N_MIN - 1.0 / N_MAX);
         assert!((a.variance() / exact - 1.0).abs() < 0.05, "{} vs {exact}", a.variance());
+    }
+
+    /// The sampled profile is the pointwise one: exactly at each start, to rounding at the
+    /// rotated points — across the fade-in, into a bump, before the road starts and at a
+    /// spacing of 1 cm over 40 cm.
+    #[test]
+    fn sampling_by_rotation_is_the_pointwise_profile() {
+        let road = Road::new(5, 11, Some(Bump { height_m: 0.05, length_m: 0.5, position_m: 30.1 })).unwrap();
+        let starts = [-0.2, 4.8, 29.9, 812.3];
+        let mut out = [[(0.0, 0.0); 4]; 41];
+        road.sample(&starts, 0.01, &mut out);
+        let (height_scale, slope_scale) = (road.variance().sqrt(), 0.05 * PI / 0.5);
+        for (j, point) in out.iter().enumerate() {
+            for (i, &(z, dz)) in point.iter().enumerate() {
+                let (z_ref, dz_ref) = road.height_and_slope(starts[i] + j as f64 * 0.01);
+                if j == 0 {
+                    assert_eq!((z, dz), (z_ref, dz_ref));
+                }
+                assert!((z - z_ref).abs() < 1e-12 * height_scale, "height at start {i}, point {j}: {z} vs {z_ref}");
+                assert!((dz - dz_ref).abs() < 1e-12 * slope_scale, "slope at start {i}, point {j}: {dz} vs {dz_ref}");
+            }
+        }
+        assert_eq!(out[10][0], (0.0, 0.0), "no road before its start");
+        let smooth = Road::new(0, 11, Some(Bump { height_m: 0.05, length_m: 0.5, position_m: 30.1 })).unwrap();
+        let mut bump = [[(0.0, 0.0); 1]; 41];
+        smooth.sample(&[30.0], 0.01, &mut bump);
+        assert!((bump[35][0].0 - 0.05).abs() < 1e-12, "the bump's crest, 25 cm into it: {:?}", bump[35]);
     }
 }
