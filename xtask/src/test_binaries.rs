@@ -25,7 +25,7 @@ pub struct TestBinary {
     pub package_dir: PathBuf,
 }
 
-/// Binaries that take minutes, longest first (measured in `cargo xtask test` on 2 cores); they
+/// The binaries that take longest, longest first (measured in `cargo xtask test` on 2 cores); they
 /// start first so that the short ones fill the other core while they run.
 const LONGEST_FIRST: &[&str] = &[
     "calibration_compound",
@@ -33,9 +33,9 @@ const LONGEST_FIRST: &[&str] = &[
     "cli_docs_commands",
     "suspended_driver_sweep",
     "calibration_iso2631_5",
-    "long_run_physics",
+    "vehicle_model",
+    "numerics_modal_stepping",
     "calibration_fmu_postures",
-    "long_run_memory",
 ];
 
 /// The CLI, which the integration tests run and the build makes with them.
