@@ -18,7 +18,8 @@
 //!   Hessenberg reduction ([`FrequencySweep`]); `floor/lu_per_frequency`, the state space's
 //!   own LU per frequency, is what both improve on.
 //!
-//! `cargo xtask bench` runs this and prints ns per step, real-time factor and the ratios.
+//! `fmu-tests/.venv/bin/python scripts/bench.py` runs this and prints ns per step, real-time
+//! factor, the ratios to the C floor it builds and runs, and the calibration's time.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::{DMatrix, DVector};

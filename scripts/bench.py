@@ -16,14 +16,18 @@ and scipy: `fmu-tests/.venv/bin/python scripts/bench.py`).
    levels × 64 s at 1 kHz, a 6 kg uncancelled fixture mass injected), `seated-human
    calibrate` fits it (Welch FRFs, base fit, every candidate effect, report); the wall-clock
    time of the whole command is printed (best of `--calibration-runs`, default 3).
+
+It first builds what it measures, so it runs from a fresh clone: the release CLI
+(`cargo build --release --bin seated-human`) and the linux64 SeatedHuman.fmu
+(`cargo xtask fmu --platforms linux64`); both are quick when up to date.
 """
 
+import argparse
 import ctypes
 import json
 import math
 import os
 import subprocess
-import sys
 import tempfile
 import time
 import zipfile
@@ -76,8 +80,16 @@ def call_triples_against_the_floor():
     print(f"retune: pelvis_seat_axial_stiffness set in step mode + one step: {retune_ns / 1e3:8.1f} µs (goal ≤ 150 µs)")
 
 
-def main():
-    if "--no-cargo" not in sys.argv:
+def build_what_is_measured():
+    """The release CLI (the reference's model export, the calibration) and the packaged
+    linux64 FMU (the ride through ctypes), built as a user builds them."""
+    for command in (["cargo", "build", "--release", "--bin", "seated-human"], ["cargo", "xtask", "fmu", "--platforms", "linux64"]):
+        print("bench.py: running " + " ".join(command), flush=True)
+        subprocess.run(command, cwd=ROOT, check=True)
+
+
+def main(run_cargo_bench):
+    if run_cargo_bench:
         subprocess.run(["cargo", "bench", "--bench", "step"], cwd=ROOT, check=True)
     step_ns = estimate_ns("fmi_doStep_1ms")
     tissue_ns = estimate_ns("fmi_doStep_1ms_tissue_law")
@@ -209,9 +221,14 @@ def calibration_timing(cli, runs):
 
 
 if __name__ == "__main__":
-    main()
-    runs = 3
-    if "--calibration-runs" in sys.argv:
-        runs = int(sys.argv[sys.argv.index("--calibration-runs") + 1])
-    if runs > 0:
-        calibration_timing(TARGET / "release" / "seated-human", runs)
+    parser = argparse.ArgumentParser(description="Speed report of SeatedHuman (see the module documentation).")
+    parser.add_argument("--no-cargo", action="store_true", help="reuse the last criterion results instead of running cargo bench")
+    parser.add_argument("--calibration-runs", type=int, default=3, metavar="N",
+                        help="repetitions of each calibration timing (best of N; 0 skips them; default 3)")
+    arguments = parser.parse_args()
+    if arguments.calibration_runs < 0:
+        parser.error(f"--calibration-runs must be 0 or more, not {arguments.calibration_runs}")
+    build_what_is_measured()
+    main(not arguments.no_cargo)
+    if arguments.calibration_runs > 0:
+        calibration_timing(TARGET / "release" / "seated-human", arguments.calibration_runs)
