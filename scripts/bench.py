@@ -63,17 +63,22 @@ def c_floor():
     return {k: float(v) for k, v in (line.split() for line in out.splitlines())}
 
 
-def call_triples_against_the_floor():
+def call_triples_against_the_floor(same_run):
     """The call triples (fmi2SetReal + fmi2DoStep 1 ms + fmi2GetReal) against the C floor of the
     same run, and the retune."""
     floor = c_floor()
     print("call triple SetReal + DoStep (1 ms) + GetReal through the C API, against a C program of the same size "
           "(scripts/step_floor.c, cc -O3):")
-    for label, bench, key in [("1 in, 1 out ", "fmi_call_1in_1out", "1_1"), ("4 in, 14 out", "fmi_call_4in_14out", "4_14")]:
+    if not same_run:
+        print("  (--no-cargo: the call times are from the last cargo bench, the floor from now; "
+              "the ratios compare two runs and may be off by the machine's drift)")
+    triples = [("1 in, 1 out ", "fmi_call_1in_1out", "1_1", " (goal ≤ 500 ns)"),
+               ("4 in, 14 out", "fmi_call_4in_14out", "4_14", "")]
+    for label, bench, key, goal in triples:
         ns = estimate_ns(bench)
         tissue = estimate_ns(bench + "_tissue_law")
         dense, modal = floor["dense_" + key], floor["modal_" + key]
-        print(f"  {label}: {ns:7.0f} ns (goal ≤ 500 ns for 1 in, 1 out); floor dense {dense:6.0f} ns, modal {modal:6.0f} ns; "
+        print(f"  {label}: {ns:7.0f} ns{goal}; floor dense {dense:6.0f} ns, modal {modal:6.0f} ns; "
               f"ratio to the modal floor {ns / modal:.2f} (goal ≤ 1.5), to the dense floor {ns / dense:.2f}")
         print(f"    with the nonlinear pelvis tissue (150 1/m): {tissue:7.0f} ns (ratio to the linear call {tissue / ns:.2f})")
     retune_ns = estimate_ns("fmi_retune_stiffness")
@@ -106,7 +111,7 @@ def main(run_cargo_bench):
     print(f"  ratio doStep / floor: {step_ns / floor_ns:.2f} (goal ≤ 2); simulator / floor: {sim_ns / floor_ns:.2f}")
     print(f"FRF: 4 responses × 200 frequencies in {frf_ns / 1e6:.2f} ms = {200 / (frf_ns * 1e-9):.0f} frequencies/s "
           f"({4 * 200 / (frf_ns * 1e-9):.0f} FRF points/s)")
-    call_triples_against_the_floor()
+    call_triples_against_the_floor(run_cargo_bench)
 
     # --- reference implementation -------------------------------------------------------
     cli = TARGET / "release" / "seated-human"
