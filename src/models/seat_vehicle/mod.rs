@@ -133,6 +133,13 @@ pub struct RoadInput {
     pub rear_rate: f64,
 }
 
+impl RoadInput {
+    /// The inputs at speed `speed_m_per_s` from the height [m] and slope [–] under each axle.
+    fn from_heights_and_slopes(speed_m_per_s: f64, (rear, rear_slope): (f64, f64), (front, front_slope): (f64, f64)) -> Self {
+        RoadInput { front, rear, front_rate: speed_m_per_s * front_slope, rear_rate: speed_m_per_s * rear_slope }
+    }
+}
+
 /// Why the vehicle cannot be built from its parameters.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SeatVehicleError {
@@ -190,10 +197,9 @@ impl SeatVehicle {
     /// Road under both axles at time `t`.
     pub fn road_at(&self, t: f64) -> RoadInput {
         let x_rear = self.p.speed_m_per_s * t;
-        let (rear, rear_slope) = self.road.height_and_slope(x_rear);
-        let (front, front_slope) = self.road.height_and_slope(x_rear + self.wheelbase());
-        let v = self.p.speed_m_per_s;
-        RoadInput { front, rear, front_rate: v * front_slope, rear_rate: v * rear_slope }
+        let rear = self.road.height_and_slope(x_rear);
+        let front = self.road.height_and_slope(x_rear + self.wheelbase());
+        RoadInput::from_heights_and_slopes(self.p.speed_m_per_s, rear, front)
     }
 
     /// Road under both axles at `t0 + j·dt` for j = 0 … `out.len()` − 1: point 0 is
@@ -206,8 +212,8 @@ impl SeatVehicle {
             let x_rear = v * (t0 + (c * SAMPLE_CHUNK) as f64 * dt);
             let points = &mut points[..chunk.len()];
             self.road.sample(&[x_rear, x_rear + self.wheelbase()], v * dt, points);
-            for (r, &[(rear, rear_slope), (front, front_slope)]) in chunk.iter_mut().zip(points.iter()) {
-                *r = RoadInput { front, rear, front_rate: v * front_slope, rear_rate: v * rear_slope };
+            for (r, &[rear, front]) in chunk.iter_mut().zip(points.iter()) {
+                *r = RoadInput::from_heights_and_slopes(v, rear, front);
             }
         }
     }
