@@ -102,10 +102,17 @@ fn assemble(modes: &SecondOrderModes) -> (DMatrix<f64>, DMatrix<f64>) {
             columns[r] = phi / omega;
             columns[3 * n + r] = phi;
         }
-        for c in 0..n {
-            let p = projection[(i, c)];
-            inverse_basis[(o, c)] = p * omega;
-            inverse_basis[(o + 1, n + c)] = p;
+    }
+    // X⁻¹ by its columns (contiguous in storage): column c < n holds ωᵢ (ΦᵀM)ᵢc in the
+    // position rows 2i, column n + c holds (ΦᵀM)ᵢc in the rate rows 2i + 1.
+    let omegas = &modes.angular_frequencies_rad_s;
+    let (position_half, rate_half) = inverse_basis.as_mut_slice().split_at_mut(2 * n * n);
+    for (c, projection_column) in projection.as_slice().chunks_exact(n).enumerate() {
+        let position_column = &mut position_half[2 * n * c..2 * n * (c + 1)];
+        let rate_column = &mut rate_half[2 * n * c..2 * n * (c + 1)];
+        for (i, (&p, &omega)) in projection_column.iter().zip(omegas).enumerate() {
+            position_column[2 * i] = p * omega;
+            rate_column[2 * i + 1] = p;
         }
     }
     (basis, inverse_basis)
@@ -237,9 +244,10 @@ fn inverse_basis_product(inverse_basis: &DMatrix<f64>, x: &DVector<f64>) -> DVec
     let (n, half) = (inverse_basis.nrows(), inverse_basis.nrows() / 2);
     let mut z = DVector::zeros(n);
     for (j, column) in inverse_basis.as_slice().chunks_exact(n).enumerate() {
-        let first = if j < half { 0 } else { 1 };
-        for r in (first..n).step_by(2) {
-            z[r] += column[r] * x[j];
+        // The rows of one parity, as pairs of rows (the state count is even).
+        let (parity, value) = (usize::from(j >= half), x[j]);
+        for (target, entries) in z.as_mut_slice().chunks_exact_mut(2).zip(column.chunks_exact(2)) {
+            target[parity] += entries[parity] * value;
         }
     }
     z
@@ -268,9 +276,26 @@ fn normalise(a: &DMatrix<f64>, basis: &mut DMatrix<f64>, inverse_basis: &mut DMa
         inverse_basis.view_mut((o, 0), (1, half)).scale_mut(norm);
         inverse_basis.view_mut((o + 1, half), (1, half)).scale_mut(norm);
     }
-    // ‖D⁻¹X‖₁ ‖X⁻¹D‖₁, without forming D⁻¹X and X⁻¹D.
-    let balanced = basis.as_slice().chunks_exact(n).map(|c| c.iter().zip(&inverse_scales).map(|(v, d)| (v * d).abs()).sum::<f64>()).fold(0.0, f64::max);
-    let balanced_inverse = inverse_basis.as_slice().chunks_exact(n).zip(&scales).map(|(c, d)| c.iter().map(|v| (v * d).abs()).sum::<f64>()).fold(0.0, f64::max);
+    // ‖D⁻¹X‖₁ ‖X⁻¹D‖₁, without forming D⁻¹X and X⁻¹D, over the nonzero halves (the zeros
+    // add +0): a pair's position column is its first half, its rate column the second; a
+    // position row of X⁻¹ (even) lies in the first half of the columns, a rate row in the second.
+    let column_sum = |c: &[f64], weights: &[f64]| c.iter().zip(weights).map(|(v, d)| (v * d).abs()).sum::<f64>();
+    let balanced = basis
+        .as_slice()
+        .chunks_exact(n)
+        .enumerate()
+        .map(|(j, c)| if j % 2 == 0 { column_sum(&c[..half], &inverse_scales[..half]) } else { column_sum(&c[half..], &inverse_scales[half..]) })
+        .fold(0.0, f64::max);
+    let balanced_inverse = inverse_basis
+        .as_slice()
+        .chunks_exact(n)
+        .zip(&scales)
+        .enumerate()
+        .map(|(j, (c, d))| {
+            let parity = usize::from(j >= half);
+            c.chunks_exact(2).map(|pair| (pair[parity] * d).abs()).sum::<f64>()
+        })
+        .fold(0.0, f64::max);
     balanced * balanced_inverse
 }
 

@@ -250,6 +250,31 @@ struct SeatSpring {
     axial_n_per_m: f64,
 }
 
+/// The moving bodies' masses and where their x, z coordinates are among the nq full ones.
+struct BodyInertia {
+    full_size: usize,
+    /// (offset of x, mass [kg]), ascending in offset.
+    bodies: Vec<(usize, f64)>,
+}
+
+impl BodyInertia {
+    /// Σ m (ẍ, z̈) over the bodies for each column of full-coordinate accelerations `values`
+    /// (nq × columns, by columns): the 2 × columns inertial forces [N]. The product of the
+    /// 2 × nq mass rows with the accelerations over their nonzero entries only, the terms
+    /// added in the order of the coordinates.
+    fn forces(&self, values: &[f64]) -> DMatrix<f64> {
+        let columns = values.len() / self.full_size.max(1);
+        let mut total = DMatrix::zeros(2, columns);
+        for (column, sums) in values.chunks_exact(self.full_size).zip(total.as_mut_slice().chunks_exact_mut(2)) {
+            for &(offset, mass_kg) in &self.bodies {
+                sums[0] += mass_kg * column[offset];
+                sums[1] += mass_kg * column[offset + 1];
+            }
+        }
+        total
+    }
+}
+
 /// The state space under construction: A and B of the support-driven model (widened by the
 /// cushion states) and the output rows C, D, y₀, addressed by [`Output`].
 struct OutputBuilder<'a> {
@@ -262,8 +287,8 @@ struct OutputBuilder<'a> {
     accelerations: CoordinateAccelerations,
     /// Absolute accelerations of the full coordinates per unit cushion lift w (nq × 1).
     cushion_accelerations: Option<DMatrix<f64>>,
-    /// Σ m over the moving bodies, per full coordinate (2 × nq: x and z rows).
-    inertia_rows: DMatrix<f64>,
+    /// The moving bodies' masses at their x coordinates (z is the next one).
+    inertia: BodyInertia,
     total_mass_kg: f64,
     a: DMatrix<f64>,
     b: DMatrix<f64>,
@@ -288,13 +313,13 @@ impl<'a> OutputBuilder<'a> {
         let b = if b_model.shape() == (nx, INPUTS.len()) { b_model } else { b_model.resize(nx, INPUTS.len(), 0.0) };
         let nq = model.reduced.kinematics.full_size;
         let mut total_mass_kg = layout.foot_mass_kg;
-        let mut inertia_rows = DMatrix::zeros(2, nq);
+        let mut inertia = BodyInertia { full_size: nq, bodies: Vec::with_capacity(model.assembly.bodies.len()) };
         for (i, body) in model.assembly.bodies.iter().enumerate() {
-            let o = model.reduced.kinematics.coordinate_offsets[i];
-            inertia_rows[(0, o)] = body.mass_kg;
-            inertia_rows[(1, o + 1)] = body.mass_kg;
+            inertia.bodies.push((model.reduced.kinematics.coordinate_offsets[i], body.mass_kg));
             total_mass_kg += body.mass_kg;
         }
+        // In the order of the coordinates, as the sum over all of them adds the terms.
+        inertia.bodies.sort_by_key(|&(offset, _)| offset);
         let ny = OUTPUT_TABLE.len();
         OutputBuilder {
             model,
@@ -305,7 +330,7 @@ impl<'a> OutputBuilder<'a> {
             cushion,
             accelerations: model.coordinate_accelerations_with(&normalised),
             cushion_accelerations: None,
-            inertia_rows,
+            inertia,
             total_mass_kg,
             a,
             b,
@@ -408,9 +433,9 @@ impl<'a> OutputBuilder<'a> {
     fn feet_force(&mut self) {
         let n = self.dof;
         let nx = self.c.ncols();
-        let total_y = &self.inertia_rows * &self.accelerations.per_coordinate;
-        let total_ydot = &self.inertia_rows * &self.accelerations.per_rate;
-        let mut total_u = &self.inertia_rows * &self.accelerations.per_input;
+        let total_y = self.inertia.forces(self.accelerations.per_coordinate.as_slice());
+        let total_ydot = self.inertia.forces(self.accelerations.per_rate.as_slice());
+        let mut total_u = self.inertia.forces(self.accelerations.per_input.as_slice());
         for dir in 0..2 {
             for col in 0..INPUTS.len() {
                 total_u[(dir, col)] += self.layout.foot_mass_kg * self.model.input_map[(2 + dir, col)];
@@ -427,7 +452,7 @@ impl<'a> OutputBuilder<'a> {
                 self.c[(row, col)] = -self.c[(seat_row, col)];
             }
             if let Some(accel_w) = &self.cushion_accelerations {
-                self.c[(row, self.cushion.deflection)] += (&self.inertia_rows * accel_w)[(dir, 0)];
+                self.c[(row, self.cushion.deflection)] += self.inertia.forces(accel_w.as_slice())[(dir, 0)];
             }
             for col in 0..INPUTS.len() {
                 self.d[(row, col)] = total_u[(dir, col)];
@@ -510,7 +535,7 @@ impl OutputBuilder<'_> {
         } else if self.cushion.present {
             state_column[iw] = axis.y / self.extensions.cushion_damping_ns_per_m;
         }
-        let total_phi = &self.inertia_rows * &accel_phi;
+        let total_phi = self.inertia.forces(accel_phi.as_slice());
         output_column[Output::FeetForceX.row()] = total_phi[0] - output_column[sx];
         output_column[Output::FeetForceZ.row()] = total_phi[1] - output_column[sz];
         if self.cushion.top_mass {
