@@ -697,15 +697,14 @@ mod tests {
     }
 
     static BOUNDED_VARIABLES: [VariableSpec; 2] = [bounded_input("u", 1, -2.0, 2.0), parameter("p", 2, 1.0)];
-    static BOUNDED: ModelDescription = ModelDescription {
-        model_identifier: "Bounded",
-        guid: "{bounded}",
-        variables: &BOUNDED_VARIABLES,
-        value_reference_index: &[(ValueReference::new(1), 0), (ValueReference::new(2), 1)],
-        log_categories: &[],
-        outputs: &[],
-        default_experiment: DefaultExperiment { start_time: None, stop_time: None, tolerance: None, step_size: None },
-    };
+    /// A test model's description: its variables and their index, no outputs, categories
+    /// or default experiment.
+    const fn described(model_identifier: &'static str, guid: &'static str, variables: &'static [VariableSpec], value_reference_index: &'static [(ValueReference, u32)]) -> ModelDescription {
+        let default_experiment = DefaultExperiment { start_time: None, stop_time: None, tolerance: None, step_size: None };
+        ModelDescription { model_identifier, guid, variables, value_reference_index, log_categories: &[], outputs: &[], default_experiment }
+    }
+
+    static BOUNDED: ModelDescription = described("Bounded", "{bounded}", &BOUNDED_VARIABLES, &[(ValueReference::new(1), 0), (ValueReference::new(2), 1)]);
     static BOUNDED_MODEL: RegisteredModel = RegisteredModel { description: &BOUNDED, factory: crate::cosim::bindings::seated_human::create };
 
     /// `fmi2SetReal` of Real inputs within their bounds (the short path) leaves the instance
@@ -740,15 +739,7 @@ mod tests {
     }
 
     static SPARSE_VARIABLES: [VariableSpec; 2] = [parameter("low", 3, 1.5), parameter("high", 200_000, 2.5)];
-    static SPARSE: ModelDescription = ModelDescription {
-        model_identifier: "Sparse",
-        guid: "{sparse}",
-        variables: &SPARSE_VARIABLES,
-        value_reference_index: &[(ValueReference::new(3), 0), (ValueReference::new(200_000), 1)],
-        log_categories: &[],
-        outputs: &[],
-        default_experiment: DefaultExperiment { start_time: None, stop_time: None, tolerance: None, step_size: None },
-    };
+    static SPARSE: ModelDescription = described("Sparse", "{sparse}", &SPARSE_VARIABLES, &[(ValueReference::new(3), 0), (ValueReference::new(200_000), 1)]);
     static SPARSE_MODEL: RegisteredModel = RegisteredModel { description: &SPARSE, factory: crate::cosim::bindings::seated_human::create };
 
     /// A description numbered beyond the table's limit gets no table: its references are

@@ -185,64 +185,11 @@ impl FeedbackSimulator {
     /// feedback in sub-steps of at most `max_substep_s`.
     #[inline]
     pub fn step(&mut self, u0: &[f64], u1: &[f64], u2: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
-        match self.feedback {
-            None => self.simulator.step(u0, u1, u2, step_s),
-            Some(_) => self.step_with_feedback(u0, u1, u2, step_s),
+        let FeedbackSimulator { simulator, feedback, sensed_observer, v } = self;
+        match feedback {
+            None => simulator.step(u0, u1, u2, step_s),
+            Some(f) => step_with_feedback(simulator, f, sensed_observer, v, [u0, u1, u2], step_s),
         }
-    }
-
-    /// [`FeedbackSimulator::step`] of a model with feedback: sub-steps with the element's
-    /// force by predictor and corrector.
-    fn step_with_feedback(&mut self, u0: &[f64], u1: &[f64], u2: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
-        let Some(f) = &self.feedback else {
-            return self.simulator.step(u0, u1, u2, step_s);
-        };
-        let nu = self.v[0].len() - 1;
-        for (argument, u) in [("input", u0), ("first input derivative", u1), ("second input derivative", u2)] {
-            if u.len() != nu {
-                return Err(DiscretisationError::InputLength { argument, expected: nu, actual: u.len() });
-            }
-        }
-        if !step_s.is_finite() || step_s < 0.0 {
-            return Err(DiscretisationError::InvalidStepSize(step_s));
-        }
-        if step_s == 0.0 {
-            return Ok(());
-        }
-        let substeps = (step_s / f.max_substep_s * (1.0 - 1e-12)).ceil().max(1.0) as usize;
-        let h = step_s / substeps as f64;
-        let observer = &self.sensed_observer;
-        let sensed = |sim: &ExactStepper| sim.observe(observer);
-        for i in 0..substeps {
-            // The input polynomial re-expanded at the sub-step's start.
-            let tau = i as f64 * h;
-            for j in 0..nu {
-                self.v[0][j] = u0[j] + u1[j] * tau + u2[j] * tau * tau / 2.0;
-                self.v[1][j] = u1[j] + u2[j] * tau;
-                self.v[2][j] = u2[j];
-            }
-            let phi_start = (f.law)(sensed(&self.simulator));
-            if !phi_start.is_finite() {
-                return Err(DiscretisationError::InvalidState("the nonlinear element's force is not finite".into()));
-            }
-            self.v[0][nu] = phi_start;
-            self.simulator.step(&self.v[0], &self.v[1], &self.v[2], h)?;
-            let mut slope = 0.0;
-            for _ in 0..MAX_CORRECTOR_PASSES {
-                let phi_end = (f.law)(sensed(&self.simulator));
-                let next = (phi_end - phi_start) / h;
-                if !next.is_finite() {
-                    return Err(DiscretisationError::InvalidState("the nonlinear element's force is not finite".into()));
-                }
-                self.simulator.add_input_ramp(nu, next - slope, h)?;
-                let change = ((next - slope) * h).abs();
-                slope = next;
-                if change <= CORRECTOR_TOLERANCE * (phi_end.abs() + phi_start.abs() + 1e-300) {
-                    break;
-                }
-            }
-        }
-        Ok(())
     }
 
     /// Output `row` of y = y₀ + C x + D u + d φ at the current state, alone (n + m
@@ -281,6 +228,57 @@ impl FeedbackSimulator {
         v[nu] = self.feedback_value();
         self.simulator.output_into(&v[..nu + 1], y)
     }
+}
+
+/// [`FeedbackSimulator::step`] of a model with feedback `f`: sub-steps with the element's
+/// force by predictor and corrector, the inputs [u; φ] in `v`, the sensed deflection read
+/// through `observer`.
+fn step_with_feedback(simulator: &mut ExactStepper, f: &Feedback, observer: &DVector<f64>, v: &mut [Vec<f64>; 3], [u0, u1, u2]: [&[f64]; 3], step_s: f64) -> Result<(), DiscretisationError> {
+    let nu = v[0].len() - 1;
+    for (argument, u) in [("input", u0), ("first input derivative", u1), ("second input derivative", u2)] {
+        if u.len() != nu {
+            return Err(DiscretisationError::InputLength { argument, expected: nu, actual: u.len() });
+        }
+    }
+    if !step_s.is_finite() || step_s < 0.0 {
+        return Err(DiscretisationError::InvalidStepSize(step_s));
+    }
+    if step_s == 0.0 {
+        return Ok(());
+    }
+    let substeps = (step_s / f.max_substep_s * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+    let h = step_s / substeps as f64;
+    let sensed = |sim: &ExactStepper| sim.observe(observer);
+    for i in 0..substeps {
+        // The input polynomial re-expanded at the sub-step's start.
+        let tau = i as f64 * h;
+        for j in 0..nu {
+            v[0][j] = u0[j] + u1[j] * tau + u2[j] * tau * tau / 2.0;
+            v[1][j] = u1[j] + u2[j] * tau;
+            v[2][j] = u2[j];
+        }
+        let phi_start = (f.law)(sensed(simulator));
+        if !phi_start.is_finite() {
+            return Err(DiscretisationError::InvalidState("the nonlinear element's force is not finite".into()));
+        }
+        v[0][nu] = phi_start;
+        simulator.step(&v[0], &v[1], &v[2], h)?;
+        let mut slope = 0.0;
+        for _ in 0..MAX_CORRECTOR_PASSES {
+            let phi_end = (f.law)(sensed(simulator));
+            let next = (phi_end - phi_start) / h;
+            if !next.is_finite() {
+                return Err(DiscretisationError::InvalidState("the nonlinear element's force is not finite".into()));
+            }
+            simulator.add_input_ramp(nu, next - slope, h)?;
+            let change = ((next - slope) * h).abs();
+            slope = next;
+            if change <= CORRECTOR_TOLERANCE * (phi_end.abs() + phi_start.abs() + 1e-300) {
+                break;
+            }
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]
