@@ -4,6 +4,8 @@
 //!   or all 4 inputs) + fmi2DoStep (1 ms) + fmi2GetReal (L5S1_Fc; or all 14 outputs): the
 //!   call triple of a master, with outputs computed per row when read;
 //! - `fmi/retune_stiffness`: a tunable stiffness set in step mode, then one step;
+//!   `fmi/retune_damping_ratio` the same for a damping ratio (the stiffness unchanged: the
+//!   undamped modes are kept);
 //! - `fmi/doStep_1ms`: fmi2SetReal (2 inputs) + fmi2DoStep (1 ms) + fmi2GetReal (all 14
 //!   outputs) through the exported C functions;
 //! - `fmi/doStep_1ms_tissue_law`: the same with `pelvis_tissue_softening` = 150 1/m (the
@@ -97,18 +99,18 @@ fn bench_call_triple(c: &mut Criterion, id: &str, comp: fmi2Component, inputs: &
     fmi2FreeInstance(comp);
 }
 
-/// A retune: a new `pelvis_seat_axial_stiffness` (alternating ±1 %) set in step mode, then
-/// one step (the model rebuilt from the changed parameter).
-fn bench_retune(c: &mut Criterion) {
+/// A retune: a new value of the tunable parameter `reference` (alternating ±1 %) set in
+/// step mode, then one step (the model rebuilt from the changed parameter).
+fn bench_retune(c: &mut Criterion, name: &str, reference: ValueReference) {
     let comp = instance(None);
-    let mut stiffness = 0.0;
-    fmi2GetReal(comp, &vr::PELVIS_SEAT_AXIAL_STIFFNESS.get(), 1, &mut stiffness);
+    let mut start = 0.0;
+    fmi2GetReal(comp, &reference.get(), 1, &mut start);
     let (mut t, mut k) = (0.0, 0u64);
-    c.bench_function("fmi/retune_stiffness", |b| {
+    c.bench_function(name, |b| {
         b.iter(|| {
             k += 1;
-            let value = stiffness * if k % 2 == 0 { 1.01 } else { 0.99 };
-            assert_eq!(fmi2SetReal(comp, &vr::PELVIS_SEAT_AXIAL_STIFFNESS.get(), 1, &value), fmi2Status::fmi2OK);
+            let value = start * if k % 2 == 0 { 1.01 } else { 0.99 };
+            assert_eq!(fmi2SetReal(comp, &reference.get(), 1, &value), fmi2Status::fmi2OK);
             fmi2DoStep(comp, t, 1e-3, fmi2True);
             t += 1e-3;
         })
@@ -122,7 +124,9 @@ fn bench(c: &mut Criterion) {
     bench_call_triple(c, "fmi/call_4in_14out", instance(None), &all_inputs, &OUTPUT_VRS);
     bench_call_triple(c, "fmi/call_1in_1out_tissue_law", instance(Some(150.0)), &[vr::SEAT_AZ], &[vr::L5S1_FC]);
     bench_call_triple(c, "fmi/call_4in_14out_tissue_law", instance(Some(150.0)), &all_inputs, &OUTPUT_VRS);
-    bench_retune(c);
+    bench_retune(c, "fmi/retune_stiffness", vr::PELVIS_SEAT_AXIAL_STIFFNESS);
+    // A damping ratio leaves the stiffness as it was: the undamped modes are kept.
+    bench_retune(c, "fmi/retune_damping_ratio", vr::DAMPING_RATIO_MODE3);
     let mut k = 0u64;
     bench_do_step(c, "fmi/doStep_1ms", instance(None), &mut k, |k| 0.05 * ((k % 23) as f64 - 11.0));
     // The same with the amplitude-dependent pelvis tissue (nonlinear: one 1 ms sub-step with

@@ -10,7 +10,9 @@
 //!
 //! The difference of the two totals over 50 is the count per retune (instantiation and
 //! initialisation cancel). A retune is what `fmi/retune_stiffness` of `benches/step.rs`
-//! times: `pelvis_seat_axial_stiffness` set in step mode (alternating ±1 %), then one 1 ms step.
+//! times: `pelvis_seat_axial_stiffness` set in step mode (alternating ±1 %), then one 1 ms
+//! step; with a second argument `damping` it is `damping_ratio_mode3`, as
+//! `fmi/retune_damping_ratio` times.
 
 use seated_human::cosim::generated::seated_human::{vr, GUID};
 use seated_human::fmi::types::*;
@@ -18,13 +20,18 @@ use seated_human::fmi::*;
 use std::ffi::CString;
 
 fn main() {
-    let retunes: usize = match std::env::args().nth(1).map(|a| a.parse()) {
+    let mut args = std::env::args().skip(1);
+    let retunes: usize = match args.next().map(|a| a.parse()) {
         None => 50,
         Some(Ok(n)) => n,
         Some(Err(e)) => {
-            eprintln!("retune_count [N]: N must be a whole number of retunes ({e})");
+            eprintln!("retune_count [N [damping]]: N must be a whole number of retunes ({e})");
             std::process::exit(2);
         }
+    };
+    let reference = match args.next().as_deref() {
+        Some("damping") => vr::DAMPING_RATIO_MODE3.get(),
+        _ => vr::PELVIS_SEAT_AXIAL_STIFFNESS.get(),
     };
     let (name, guid) = (CString::new("retune_count").unwrap(), CString::new(GUID).unwrap());
     let comp = fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), std::ptr::null(), fmi2False, fmi2False);
@@ -32,12 +39,11 @@ fn main() {
     assert_eq!(fmi2SetupExperiment(comp, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Status::fmi2OK);
     assert_eq!(fmi2EnterInitializationMode(comp), fmi2Status::fmi2OK);
     assert_eq!(fmi2ExitInitializationMode(comp), fmi2Status::fmi2OK);
-    let reference = vr::PELVIS_SEAT_AXIAL_STIFFNESS.get();
-    let mut stiffness = 0.0;
-    assert_eq!(fmi2GetReal(comp, &reference, 1, &mut stiffness), fmi2Status::fmi2OK);
+    let mut start = 0.0;
+    assert_eq!(fmi2GetReal(comp, &reference, 1, &mut start), fmi2Status::fmi2OK);
     let mut time_s = 0.0;
     for k in 0..retunes {
-        let value = stiffness * if k % 2 == 0 { 1.01 } else { 0.99 };
+        let value = start * if k % 2 == 0 { 1.01 } else { 0.99 };
         assert_eq!(fmi2SetReal(comp, &reference, 1, &value), fmi2Status::fmi2OK, "retune {k}");
         assert_eq!(fmi2DoStep(comp, time_s, 1e-3, fmi2True), fmi2Status::fmi2OK, "step {k}");
         time_s += 1e-3;

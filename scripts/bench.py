@@ -83,6 +83,8 @@ def call_triples_against_the_floor(same_run):
         print(f"    with the nonlinear pelvis tissue (150 1/m): {tissue:7.0f} ns (ratio to the linear call {tissue / ns:.2f})")
     retune_ns = estimate_ns("fmi_retune_stiffness")
     print(f"retune: pelvis_seat_axial_stiffness set in step mode + one step: {retune_ns / 1e3:8.1f} µs (goal ≤ 150 µs)")
+    damping_ns = estimate_ns("fmi_retune_damping_ratio")
+    print(f"retune: damping_ratio_mode3 (the stiffness unchanged, the undamped modes kept) + one step: {damping_ns / 1e3:8.1f} µs")
 
 
 def build_what_is_measured():

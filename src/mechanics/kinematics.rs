@@ -8,7 +8,7 @@
 
 use super::multibody::{constraint_null_space, symmetrize, Assembly, SUPPORT_COORDINATES};
 use super::MechanicsError;
-use crate::numerics::modal::inverse_mass_factor;
+use crate::numerics::modal::{inverse_mass_factor, LastModes, ModalError, UndampedModes};
 use nalgebra::DMatrix;
 use std::sync::OnceLock;
 
@@ -55,6 +55,8 @@ pub struct Kinematics {
     /// Formatted on first use and kept: every model on these kinematics has the same
     /// coordinates (a retune formats no names).
     names: OnceLock<CoordinateNames>,
+    /// The undamped modes of the last stiffness solved on this mass ([`Kinematics::undamped_modes`]).
+    last_modes: LastModes,
 }
 
 /// Three strain rows per element, on η and on u, for element strains `strains` (3 × (n + 4)).
@@ -118,6 +120,7 @@ impl Kinematics {
             damper_rows,
             damper_support_rows,
             names: OnceLock::new(),
+            last_modes: LastModes::default(),
         })
     }
 
@@ -131,6 +134,13 @@ impl Kinematics {
             && s.dampers.len() == assembly.dampers.len()
             && s.springs.iter().zip(&assembly.springs).all(|(a, b)| a.geometry == b.geometry)
             && s.dampers.iter().zip(&assembly.dampers).all(|(a, b)| a.geometry == b.geometry)
+    }
+
+    /// The undamped modes of `stiffness` (reduced) on this reduction's mass: those of the
+    /// last stiffness solved if it is this one, bit for bit (a retune that leaves the
+    /// stiffness as it was solves no eigenproblem), else solved ([`LastModes`]).
+    pub fn undamped_modes(&self, stiffness: &DMatrix<f64>) -> Result<UndampedModes, ModalError> {
+        self.last_modes.undamped_modes_with_inverse_factor(&self.inverse_mass_factor, stiffness)
     }
 
     /// The names of the reduced coordinates and their rates (see [`CoordinateNames`]).

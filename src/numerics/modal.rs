@@ -7,6 +7,7 @@
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use std::f64::consts::PI;
+use std::sync::{Mutex, MutexGuard};
 
 /// Why a modal analysis could not be done.
 #[derive(Debug, Clone, PartialEq)]
@@ -166,6 +167,55 @@ pub fn undamped_modes_with_inverse_factor(inverse_factor: &DMatrix<f64>, stiffne
     check_same_size("the mass factor", inverse_factor, stiffness)?;
     let (reduced, to_shape) = reduce_by_explicit_inverse(inverse_factor, stiffness);
     modes_of_reduced(reduced, &to_shape)
+}
+
+/// The undamped modes last solved by [`undamped_modes_with_inverse_factor`], kept with the
+/// mass factor and stiffness they were solved for. A rebuild whose factor and stiffness are
+/// the same, bit for bit (a retune of a damping ratio or of a static load, which leave the
+/// stiffness as it was), gets these modes back instead of solving the eigenproblem again.
+/// The modes are a function of those bits, so they are the modes solved afresh, bit for bit.
+#[derive(Debug, Default)]
+pub struct LastModes(Mutex<Option<SolvedModes>>);
+
+/// Modes with the factor and stiffness they are of.
+#[derive(Debug, Clone)]
+struct SolvedModes {
+    inverse_factor: DMatrix<f64>,
+    stiffness: DMatrix<f64>,
+    modes: UndampedModes,
+}
+
+impl Clone for LastModes {
+    fn clone(&self) -> Self {
+        LastModes(Mutex::new(self.lock().clone()))
+    }
+}
+
+impl LastModes {
+    /// [`undamped_modes_with_inverse_factor`] of `inverse_factor` and `stiffness`: the modes
+    /// kept if they are of these very matrices, else solved (and kept when solved).
+    pub fn undamped_modes_with_inverse_factor(&self, inverse_factor: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<UndampedModes, ModalError> {
+        if let Some(solved) = &*self.lock() {
+            if same_bits(&solved.stiffness, stiffness) && same_bits(&solved.inverse_factor, inverse_factor) {
+                return Ok(solved.modes.clone());
+            }
+        }
+        // Solved outside the lock: another user of the same kinematics is not held up.
+        let modes = undamped_modes_with_inverse_factor(inverse_factor, stiffness)?;
+        *self.lock() = Some(SolvedModes { inverse_factor: inverse_factor.clone(), stiffness: stiffness.clone(), modes: modes.clone() });
+        Ok(modes)
+    }
+
+    /// The kept modes (a panic elsewhere while they were being replaced leaves a complete
+    /// value or none: the lock's poisoning is of no matter).
+    fn lock(&self) -> MutexGuard<'_, Option<SolvedModes>> {
+        self.0.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+    }
+}
+
+/// Whether two matrices have the same shape and every entry the same bits.
+fn same_bits(a: &DMatrix<f64>, b: &DMatrix<f64>) -> bool {
+    a.shape() == b.shape() && a.as_slice().iter().zip(b.as_slice()).all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
 /// The modes from the eigenproblem of the reduced matrix L⁻¹ K L⁻ᵀ, ascending, each shape
@@ -332,5 +382,29 @@ mod tests {
         for (w, e) in modes.angular_frequencies_rad_s.iter().zip(expected) {
             assert!((w - e).abs() < 1e-12);
         }
+    }
+
+    /// The kept modes are those solved afresh, bit for bit, for the same factor and
+    /// stiffness; another stiffness or factor is solved anew (and its modes differ); a
+    /// stiffness refused is refused again and keeps the modes kept before.
+    #[test]
+    fn last_modes_are_the_modes_solved_afresh() {
+        let (mass, stiffness) = (DMatrix::from_row_slice(2, 2, &[2.0, 0.0, 0.0, 1.0]), DMatrix::from_row_slice(2, 2, &[3e4, -1e4, -1e4, 1e4]));
+        let factor = inverse_mass_factor(&mass).unwrap();
+        let bits = |m: &UndampedModes| (m.shapes.as_slice().iter().map(|v| v.to_bits()).collect::<Vec<_>>(), m.angular_frequencies_rad_s.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+        let fresh = bits(&undamped_modes_with_inverse_factor(&factor, &stiffness).unwrap());
+        let last = LastModes::default();
+        for _ in 0..2 {
+            assert_eq!(bits(&last.undamped_modes_with_inverse_factor(&factor, &stiffness).unwrap()), fresh);
+        }
+        let stiffer = &stiffness * 1.5;
+        let other = last.undamped_modes_with_inverse_factor(&factor, &stiffer).unwrap();
+        assert_eq!(bits(&other), bits(&undamped_modes_with_inverse_factor(&factor, &stiffer).unwrap()));
+        assert_ne!(bits(&other), fresh);
+        let heavier = inverse_mass_factor(&(&mass * 2.0)).unwrap();
+        assert_eq!(bits(&last.undamped_modes_with_inverse_factor(&heavier, &stiffer).unwrap()), bits(&undamped_modes_with_inverse_factor(&heavier, &stiffer).unwrap()));
+        let unstable = DMatrix::from_row_slice(2, 2, &[-3e4, 1e4, 1e4, -1e4]);
+        assert!(matches!(last.undamped_modes_with_inverse_factor(&factor, &unstable), Err(ModalError::NegativeStiffness { .. })));
+        assert_eq!(bits(&last.clone().undamped_modes_with_inverse_factor(&heavier, &stiffer).unwrap()), bits(&undamped_modes_with_inverse_factor(&heavier, &stiffer).unwrap()));
     }
 }

@@ -174,9 +174,9 @@ struct ModalDamping {
 /// `damping.higher_modes`. The modes are solved with the explicit inverse factor, the form
 /// the reference outputs were computed with.
 fn add_modal_damping(model: &mut SupportDrivenModel, layout: &Layout, parameters: &SeatedHumanParameters, detail: ModeDetail) -> Result<ModalDamping, PhysicsError> {
-    // Reduction::ExplicitInverseFactor with the factor the kinematics hold.
-    let undamped = modal::undamped_modes_with_inverse_factor(&model.reduced.kinematics.inverse_mass_factor, &model.reduced.stiffness)
-        .map_err(|e| PhysicsError::Failed(e.to_string()))?;
+    // Reduction::ExplicitInverseFactor with the factor the kinematics hold (the modes kept
+    // there when the stiffness is the one last solved).
+    let undamped = model.reduced.kinematics.undamped_modes(&model.reduced.stiffness).map_err(|e| PhysicsError::Failed(e.to_string()))?;
     if let Some(i) = undamped.angular_frequencies_rad_s.iter().position(|w| *w <= 0.0) {
         return Err(PhysicsError::Failed(format!("mode {} has a non-positive stiffness eigenvalue 0", i + 1)));
     }

@@ -232,8 +232,9 @@ mod tests {
     }
 
     /// A model built on an earlier model's kinematics is the model built afresh, bit for bit:
-    /// after a change of coefficients and loads (the kinematics reused) and of posture (they
-    /// do not fit: formed anew).
+    /// after a change of a damping ratio alone (the kinematics reused and their undamped
+    /// modes kept: the stiffness is the same), of coefficients and loads (the kinematics
+    /// reused, the modes solved) and of posture (the kinematics do not fit: formed anew).
     #[test]
     fn a_model_on_reused_kinematics_is_the_fresh_model() {
         use super::Posture;
@@ -243,12 +244,14 @@ mod tests {
         retuned.stiffness.pelvis_seat_axial_n_per_m *= 1.3;
         retuned.static_loads.force_standard_n *= 0.9;
         retuned.damping.higher_modes = 0.3;
+        let mut damped = SeatedHumanParameters::default();
+        damped.damping.table3[2] = 0.4;
         let bent = SeatedHumanParameters { posture: Posture::BentForward, ..Default::default() };
         let matrices = |m: &SeatedHuman| {
             let ss = &m.linear.state_space;
             (ss.a.clone(), ss.b.clone(), ss.c.clone(), ss.d.clone(), ss.output_offset.clone(), m.second_order_modes.clone())
         };
-        for (parameters, reused) in [(retuned, true), (bent, false)] {
+        for (parameters, reused) in [(damped, true), (retuned, true), (bent, false)] {
             let fresh = SeatedHuman::new(&parameters).unwrap();
             let again = SeatedHuman::reusing(&parameters, &first.kinematics).unwrap();
             assert_eq!(Arc::ptr_eq(&again.kinematics, &first.kinematics), reused, "{:?}", parameters.posture);
