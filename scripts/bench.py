@@ -28,6 +28,7 @@ import json
 import math
 import os
 import subprocess
+import sys
 import tempfile
 import time
 import zipfile
@@ -44,7 +45,11 @@ OUTPUTS = ["L3L4_Fc", "L3L4_Fs", "L4L5_Fc", "L4L5_Fs", "L5S1_Fc", "L5S1_Fs", "se
 
 
 def estimate_ns(name):
-    doc = json.loads((TARGET / "criterion" / name / "new" / "estimates.json").read_text())
+    path = TARGET / "criterion" / name / "new" / "estimates.json"
+    if not path.is_file():
+        sys.exit(f"bench.py: no criterion result for {name} ({path}): run without --no-cargo, "
+                 "or `cargo bench --bench step` first")
+    doc = json.loads(path.read_text())
     return doc["mean"]["point_estimate"]
 
 
