@@ -263,7 +263,7 @@ impl BodyInertia {
     /// 2 × nq mass rows with the accelerations over their nonzero entries only, the terms
     /// added in the order of the coordinates.
     fn forces(&self, values: &[f64]) -> DMatrix<f64> {
-        let columns = values.len() / self.full_size.max(1);
+        let columns = values.len() / self.full_size;
         let mut total = DMatrix::zeros(2, columns);
         for (column, sums) in values.chunks_exact(self.full_size).zip(total.as_mut_slice().chunks_exact_mut(2)) {
             for &(offset, mass_kg) in &self.bodies {
@@ -441,6 +441,8 @@ impl<'a> OutputBuilder<'a> {
                 total_u[(dir, col)] += self.layout.foot_mass_kg * self.model.input_map[(2 + dir, col)];
             }
         }
+        // Σ m (ẍ, z̈) per unit cushion lift, for both directions at once.
+        let total_w = self.cushion_accelerations.as_ref().map(|accel_w| self.inertia.forces(accel_w.as_slice()));
         let pairs = [(Output::FeetForceX, Output::SeatForceX, 0usize), (Output::FeetForceZ, Output::SeatForceZ, 1usize)];
         for (feet, seat, dir) in pairs {
             let (row, seat_row) = (feet.row(), seat.row());
@@ -451,8 +453,8 @@ impl<'a> OutputBuilder<'a> {
             for col in 2 * n..nx {
                 self.c[(row, col)] = -self.c[(seat_row, col)];
             }
-            if let Some(accel_w) = &self.cushion_accelerations {
-                self.c[(row, self.cushion.deflection)] += self.inertia.forces(accel_w.as_slice())[(dir, 0)];
+            if let Some(total_w) = &total_w {
+                self.c[(row, self.cushion.deflection)] += total_w[(dir, 0)];
             }
             for col in 0..INPUTS.len() {
                 self.d[(row, col)] = total_u[(dir, col)];
