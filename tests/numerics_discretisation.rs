@@ -307,3 +307,16 @@ fn sine_response_equals_frequency_response_for_any_step() {
         }
     }
 }
+
+/// A state driven past the largest double is refused by the held step as by the full one
+/// (not handed on as infinity), and the state stays as it was.
+#[test]
+fn a_held_step_refuses_a_state_that_overflows() {
+    let grow = StateSpace::unnamed(DMatrix::from_element(1, 1, 1.0), DMatrix::from_element(1, 1, 1.0), DMatrix::from_element(1, 1, 1.0), DMatrix::zeros(1, 1));
+    let mut held = Simulator::new(grow).unwrap();
+    held.set_state(&[1e308]).unwrap();
+    let mut full = held.clone();
+    assert!(matches!(full.step(&[0.0], &[0.0], &[0.0], 1.0), Err(DiscretisationError::NonFiniteExponential { .. })));
+    assert!(matches!(held.step_zero_order_hold(&[0.0], 1.0), Err(DiscretisationError::NonFiniteExponential { .. })));
+    assert_eq!(held.state().as_slice(), &[1e308]);
+}

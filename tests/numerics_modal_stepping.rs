@@ -13,6 +13,8 @@ use seated_human::cosim::linear_fmu::LinearDefinition;
 use seated_human::cosim::{ModelContext, Value, Values};
 use seated_human::numerics::feedback::FeedbackSimulator;
 use seated_human::numerics::modal_stepping::{ModalSimulator, NoModalForm};
+use seated_human::numerics::state_space::StateSpace;
+use nalgebra::DMatrix;
 
 /// Piecewise-linear random signals in [−1, 1], a knot every 20 ms (a deterministic
 /// generator, so a failure repeats).
@@ -161,4 +163,85 @@ fn modal_steps_agree_with_dense_steps_on_every_linear_fmu() {
         }
     }
     assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// A small model of real and oscillating modes (overdamped and underdamped pairs of
+/// coupled masses) and five inputs: the modal step over blocks of 1 and 2 states, with
+/// more driven inputs than the step over pairs adds in one pass.
+fn mixed_modes() -> StateSpace {
+    let (k, c) = ([400.0, 900.0, 2500.0], [90.0, 4.0, 12.0]);
+    let mut a = DMatrix::zeros(6, 6);
+    for i in 0..3 {
+        a[(2 * i, 2 * i + 1)] = 1.0;
+        a[(2 * i + 1, 2 * i)] = -k[i];
+        a[(2 * i + 1, 2 * i + 1)] = -c[i];
+    }
+    a[(3, 0)] = 30.0;
+    a[(5, 2)] = 20.0;
+    let b = DMatrix::from_fn(6, 5, |i, j| if i % 2 == 1 { 1.0 + 0.1 * ((i + j) % 3) as f64 } else { 0.0 });
+    let cm = DMatrix::from_fn(2, 6, |i, j| ((i + 2 * j) % 5) as f64 - 1.5);
+    StateSpace::unnamed(a, b, cm, DMatrix::from_fn(2, 5, |i, j| 0.01 * (i + j) as f64))
+}
+
+/// A held input (no rates) steps as the full step with zero rates, bit for bit, on every
+/// path: modal over pairs (SeatedHuman), modal over blocks of 1 and 2 states with more
+/// columns than one pass adds, dense (SemiSupineHuman), and with the nonlinear pelvis
+/// tissue's feedback.
+#[test]
+fn a_held_input_steps_as_zero_rates_bit_for_bit() {
+    let context = ModelContext::default();
+    let human = bindings::seated_human::definition(&human_values(&[]), &context).unwrap();
+    let tissue = bindings::seated_human::definition(&human_values(&[(human::vr::PELVIS_TISSUE_SOFTENING, Value::Real(150.0))]), &context).unwrap();
+    let semi_supine = bindings::semi_supine::definition(&Values::new(&semi_supine_human::DESCRIPTION), &context).unwrap();
+    let cases: [(&str, StateSpace, Option<seated_human::numerics::feedback::Feedback>); 4] = [
+        ("SeatedHuman", human.state_space.clone(), None),
+        ("mixed real and oscillating modes", mixed_modes(), None),
+        ("SemiSupineHuman (dense)", semi_supine.state_space.clone(), None),
+        ("SeatedHuman with the nonlinear tissue", tissue.state_space.clone(), tissue.feedback.clone()),
+    ];
+    for (name, ss, feedback) in cases {
+        let nu = ss.input_count();
+        let mut held = FeedbackSimulator::new(ss.clone(), feedback.clone()).unwrap();
+        let mut full = held.clone();
+        let ride = RandomRide::new(nu, 1.0);
+        let zeros = vec![0.0; nu];
+        let (mut yh, mut yf) = (vec![0.0; ss.output_count()], vec![0.0; ss.output_count()]);
+        for k in 0..400 {
+            let step_s = if k % 3 == 2 { 2.5e-3 } else { 1e-3 };
+            // Some inputs at zero now and then: the columns driven change from step to step.
+            let u: Vec<f64> = (0..nu).map(|i| if (k + i) % 5 == 0 { 0.0 } else { 50.0 * ride.at(i, 0.002 * k as f64).0 }).collect();
+            held.step_zero_order_hold(&u, step_s).unwrap();
+            full.step(&u, &zeros, &zeros, step_s).unwrap();
+            held.output_into(&u, &mut yh).unwrap();
+            full.output_into(&u, &mut yf).unwrap();
+            assert_eq!(held.state(), full.state(), "{name}: step {k}");
+            assert_eq!(yh, yf, "{name}: step {k}");
+        }
+        assert!(held.state().iter().any(|&x| x != 0.0), "{name}: the ride moved the state");
+        eprintln!("{name}: {} path, 400 held steps equal to zero-rate steps", if held.is_modal() { "modal" } else { "dense" });
+    }
+}
+
+/// A held step refuses what the full step refuses, named as it names it, and changes
+/// nothing then; a zero step is no step.
+#[test]
+fn a_held_step_refuses_bad_input() {
+    use seated_human::numerics::discretisation::DiscretisationError;
+    let mut modal = ModalSimulator::new(mixed_modes()).unwrap();
+    let good = [0.5, -1.0, 0.0, 2.0, 1.0];
+    modal.step_zero_order_hold(&good, 1e-3).unwrap();
+    let before = modal.state();
+    let mut nan = good;
+    nan[3] = f64::NAN;
+    let err = modal.step_zero_order_hold(&nan, 1e-3).unwrap_err();
+    assert_eq!(err, DiscretisationError::NonFiniteInput { argument: "input", index: 3 });
+    let mut rate = [0.0; 5];
+    rate[1] = f64::INFINITY;
+    let err = modal.step(&good, &rate, &[0.0; 5], 1e-3).unwrap_err();
+    assert_eq!(err, DiscretisationError::NonFiniteInput { argument: "first input derivative", index: 1 });
+    assert!(matches!(modal.step_zero_order_hold(&good[..4], 1e-3), Err(DiscretisationError::InputLength { expected: 5, actual: 4, .. })));
+    assert!(matches!(modal.step_zero_order_hold(&good, -1e-3), Err(DiscretisationError::InvalidStepSize(_))));
+    assert!(matches!(modal.step_zero_order_hold(&good, f64::NAN), Err(DiscretisationError::InvalidStepSize(_))));
+    modal.step_zero_order_hold(&good, 0.0).unwrap();
+    assert_eq!(modal.state(), before, "refused steps and a zero step leave the state as it was");
 }

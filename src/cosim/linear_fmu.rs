@@ -176,7 +176,7 @@ impl CoSimulation for LinearFmu {
         let mut u = [0.0; MAX_INPUTS];
         self.read_inputs(values, &mut u);
         let result = if derivatives.is_empty() {
-            self.simulator.step(&u[..nu], &NO_RATES[..nu], &NO_RATES[..nu], step_size)
+            self.simulator.step_zero_order_hold(&u[..nu], step_size)
         } else {
             let mut rates = [NO_RATES; 2];
             for (i, &r) in self.definition.input_vrs.iter().enumerate() {

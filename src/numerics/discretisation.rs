@@ -237,6 +237,15 @@ pub(crate) fn check_step(u0: &[f64], u1: &[f64], u2: &[f64], inputs: usize, step
     Ok(step_s != 0.0)
 }
 
+/// Checks the arguments of a step with the input held (as [`check_step`] without rates).
+pub(crate) fn check_held_step(u: &[f64], inputs: usize, step_s: f64) -> Result<bool, DiscretisationError> {
+    check_input("input", u, inputs)?;
+    if !step_s.is_finite() || step_s < 0.0 {
+        return Err(DiscretisationError::InvalidStepSize(step_s));
+    }
+    Ok(step_s != 0.0)
+}
+
 /// Checks the arguments of a ramp correction (as [`Simulator::add_input_ramp`]); `false`:
 /// nothing to add.
 pub(crate) fn check_ramp(input: usize, slope: f64, inputs: usize, step_s: f64) -> Result<bool, DiscretisationError> {
@@ -315,19 +324,20 @@ impl Simulator {
         Ok(())
     }
 
-    /// Zero-order-hold step: the input stays `u` over the step.
+    /// Zero-order-hold step: the input stays `u` over the step ([`Simulator::step`] with
+    /// zero rates, bit for bit).
     pub fn step_zero_order_hold(&mut self, u: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
         let m = self.model.input_count();
-        check_input("input", u, m)?;
-        if !step_s.is_finite() || step_s < 0.0 {
-            return Err(DiscretisationError::InvalidStepSize(step_s));
-        }
-        if step_s == 0.0 {
+        if !check_held_step(u, m, step_s)? {
             return Ok(());
         }
         let d = self.cache.get_or_insert(step_s, || discretise(&self.model.a, &self.model.b, step_s))?;
-        self.next_state.gemv(1.0, &d.phi, &self.state, 0.0);
-        self.next_state.gemv(1.0, &d.gamma0, &DVectorView::from_slice(u, m), 1.0);
+        let next = &mut self.next_state;
+        next.gemv(1.0, &d.phi, &self.state, 0.0);
+        next.gemv(1.0, &d.gamma0, &DVectorView::from_slice(u, m), 1.0);
+        if next.iter().any(|v| !v.is_finite()) {
+            return Err(DiscretisationError::NonFiniteExponential { step_s });
+        }
         std::mem::swap(&mut self.state, &mut self.next_state);
         Ok(())
     }

@@ -192,6 +192,23 @@ impl FeedbackSimulator {
         }
     }
 
+    /// [`FeedbackSimulator::step`] with zero rates (the input held at `u`); without feedback
+    /// no pass goes over rates.
+    #[inline]
+    pub fn step_zero_order_hold(&mut self, u: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
+        let FeedbackSimulator { simulator, feedback, sensed_observer, v } = self;
+        match feedback {
+            None => simulator.step_zero_order_hold(u, step_s),
+            Some(f) => {
+                const ZEROS: [f64; MAX_OUTPUT_INPUTS] = [0.0; MAX_OUTPUT_INPUTS];
+                // More inputs than that (no model here has them) take a buffer of zeros.
+                let many = (u.len() > MAX_OUTPUT_INPUTS).then(|| vec![0.0; u.len()]);
+                let zeros = many.as_deref().unwrap_or(&ZEROS[..u.len().min(MAX_OUTPUT_INPUTS)]);
+                step_with_feedback(simulator, f, sensed_observer, v, [u, zeros, zeros], step_s)
+            }
+        }
+    }
+
     /// Output `row` of y = y₀ + C x + D u + d φ at the current state, alone (n + m
     /// multiply-adds in modal coordinates); `u` has the model's input count.
     pub fn output_row(&self, row: usize, u: &[f64]) -> f64 {

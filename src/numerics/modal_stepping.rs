@@ -9,7 +9,7 @@
 //! A state handed out is [x; z], so that restoring it is bit-exact; a state of n entries
 //! (physical only, as the dense simulator gives) is accepted too.
 
-use super::discretisation::{check_input, check_ramp, check_step, DiscretisationError, StepSizeCache, Simulator};
+use super::discretisation::{check_held_step, check_input, check_ramp, check_step, DiscretisationError, StepSizeCache, Simulator};
 use super::modal_form::{block_step, modal_form, ModalBlock, ModalForm, ModalFormError};
 use super::second_order_form::{is_identity, is_zero, second_order_modal_form, SecondOrderModes};
 use super::state_space::{all_finite, StateSpace};
@@ -191,6 +191,15 @@ fn pairs_with<const K: usize>(z: &[f64], next: &mut [f64], transitions: &[[f64; 
     lanes[0] | lanes[1] == 0
 }
 
+/// The error naming the first input of `orders` (u₀, u₁, u₂) that is not finite.
+#[cold]
+fn non_finite_input(orders: &[&[f64]]) -> DiscretisationError {
+    const ARGUMENTS: [&str; 3] = ["input", "first input derivative", "second input derivative"];
+    let first = ARGUMENTS.iter().zip(orders).find_map(|(&argument, u)| u.iter().position(|v| !v.is_finite()).map(|index| (argument, index)));
+    let (argument, index) = first.unwrap_or(("input", 0));
+    DiscretisationError::NonFiniteInput { argument, index }
+}
+
 /// next = e^{Jh} z block by block (blocks of 1 or 2 states at any offset).
 fn step_blocks(blocks: &[ModalBlock], z: &[f64], next: &mut [f64], transitions: &[[f64; 4]]) {
     for (block, t) in blocks.iter().zip(transitions) {
@@ -327,14 +336,33 @@ impl ModalSimulator {
         if !usual && !check_step(u0, u1, u2, m, step_s)? {
             return Ok(());
         }
+        self.advance(&[u0, u1, u2], step_s)
+    }
+
+    /// Advance by `step_s` with the input held at `u` (as [`Simulator::step_zero_order_hold`]):
+    /// [`ModalSimulator::step`] with zero rates, bit for bit, without a pass over the rates (a
+    /// master that sets no input derivatives steps so every step).
+    pub fn step_zero_order_hold(&mut self, u: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
+        let m = self.model.input_count();
+        let usual = u.len() == m && step_s.is_finite() && step_s > 0.0;
+        if !usual && !check_held_step(u, m, step_s)? {
+            return Ok(());
+        }
+        self.advance(&[u], step_s)
+    }
+
+    /// The step over `step_s` (positive, finite) with the input terms of `orders`: u₀, then
+    /// u₁ and u₂ where given (each of the model's input count).
+    #[inline]
+    fn advance(&mut self, orders: &[&[f64]], step_s: f64) -> Result<(), DiscretisationError> {
         let map = step_map(&mut self.cache, &self.blocks, &self.modal_input, step_s)?;
         let n = self.state.len();
         // The columns of the inputs not at zero, in the order Γ̃₀, Γ̃₁, Γ̃₂ and by input: a
         // master that drives one input pays for one column. The same pass sees whether every
-        // input is finite (v − v is +0 for a finite v); `check_step` names one that is not.
+        // input is finite (v − v is +0 for a finite v).
         let mut driven: [(&[f64], f64); DRIVEN_COLUMNS] = [(&[], 0.0); DRIVEN_COLUMNS];
         let (mut count, mut total, mut bits) = (0, 0, 0u64);
-        for (gamma, u) in map.gammas.iter().zip([u0, u1, u2]) {
+        for (gamma, u) in map.gammas.iter().zip(orders) {
             for (j, &value) in u.iter().enumerate() {
                 bits |= (value - value).to_bits();
                 if value != 0.0 {
@@ -347,14 +375,14 @@ impl ModalSimulator {
             }
         }
         if bits != 0 {
-            check_step(u0, u1, u2, m, step_s)?;
+            return Err(non_finite_input(orders));
         }
         let (z, next) = (self.state.as_slice(), self.next_state.as_mut_slice());
         let finite = if self.pairs_only && total == count {
             step_pairs(z, next, &map.transitions, &driven[..count])
         } else {
             step_blocks(&self.blocks, z, next, &map.transitions);
-            for (gamma, u) in map.gammas.iter().zip([u0, u1, u2]) {
+            for (gamma, u) in map.gammas.iter().zip(orders) {
                 for (j, &value) in u.iter().enumerate() {
                     if value != 0.0 {
                         add_column(next, &gamma.as_slice()[j * n..(j + 1) * n], value);
@@ -457,6 +485,13 @@ fn output_row_value(model: &StateSpace, row: usize, state_term: f64, u: &[f64]) 
     model.output_offset[row] + state_term + feedthrough
 }
 
+/// Output `row` of a dense simulator; out of line, so that the modal row (a master's every
+/// read) does not pay for the frame the dense one needs.
+#[inline(never)]
+fn dense_output_row(simulator: &Simulator, row: usize, u: &[f64]) -> f64 {
+    output_row_value(simulator.model(), row, simulator.model().c.row(row).transpose().dot(simulator.state()), u)
+}
+
 /// How a linear model is stepped: in modal coordinates where its basis is well
 /// conditioned, densely otherwise.
 #[derive(Debug, Clone)]
@@ -515,6 +550,14 @@ impl ExactStepper {
         }
     }
 
+    /// [`ExactStepper::step`] with zero rates (the input held at `u`).
+    pub fn step_zero_order_hold(&mut self, u: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
+        match self {
+            ExactStepper::Modal(s) => s.step_zero_order_hold(u, step_s),
+            ExactStepper::Dense(s) => s.step_zero_order_hold(u, step_s),
+        }
+    }
+
     pub fn add_input_ramp(&mut self, input: usize, slope: f64, step_s: f64) -> Result<(), DiscretisationError> {
         match self {
             ExactStepper::Modal(s) => s.add_input_ramp(input, slope, step_s),
@@ -534,7 +577,7 @@ impl ExactStepper {
     pub fn output_row(&self, row: usize, u: &[f64]) -> f64 {
         match self {
             ExactStepper::Modal(s) => s.output_row(row, u),
-            ExactStepper::Dense(s) => output_row_value(s.model(), row, s.model().c.row(row).transpose().dot(s.state()), u),
+            ExactStepper::Dense(s) => dense_output_row(s, row, u),
         }
     }
 
