@@ -12,6 +12,9 @@
 //! initialisation cancel). A triple is what `fmi/call_1in_1out` of `benches/step.rs` times:
 //! fmi2SetReal (seat_az) + fmi2DoStep (1 ms) + fmi2GetReal (L5S1_Fc); with a second argument
 //! `all` it is `fmi/call_4in_14out` (all four inputs, all 14 outputs).
+//!
+//! It prints the wall time per triple of the loop alone (instantiation and initialisation
+//! left out), which `scripts/bench.py` reads for its interleaved runs against the C floor.
 
 use seated_human::cosim::generated::seated_human::{vr, GUID};
 use seated_human::cosim::ValueReference;
@@ -19,6 +22,7 @@ use seated_human::fmi::types::*;
 use seated_human::fmi::*;
 use std::ffi::CString;
 use std::hint::black_box;
+use std::time::Instant;
 
 const ALL_INPUTS: [ValueReference; 4] = [vr::SEAT_AX, vr::SEAT_AZ, vr::FLOOR_AX, vr::FLOOR_AZ];
 const ALL_OUTPUTS: [ValueReference; 14] = [
@@ -48,6 +52,7 @@ fn main() {
     assert_eq!(fmi2ExitInitializationMode(comp), fmi2Status::fmi2OK);
     let (mut u, mut y) = (vec![0.0; inputs.len()], vec![0.0; outputs.len()]);
     let mut time_s = 0.0;
+    let started = Instant::now();
     for k in 0..triples {
         for (i, value) in u.iter_mut().enumerate() {
             *value = 0.05 * (((k + 7 * i as u64) % 23) as f64 - 11.0);
@@ -58,6 +63,7 @@ fn main() {
         assert_eq!(fmi2GetReal(comp, outputs.as_ptr().cast(), outputs.len(), y.as_mut_ptr()), fmi2Status::fmi2OK);
         black_box(&y);
     }
+    let per_triple_ns = started.elapsed().as_secs_f64() * 1e9 / triples.max(1) as f64;
     fmi2FreeInstance(comp);
-    println!("{triples} call triples");
+    println!("{triples} call triples, {per_triple_ns:.2} ns each");
 }

@@ -13,11 +13,15 @@
 //! times: `pelvis_seat_axial_stiffness` set in step mode (alternating ±1 %), then one 1 ms
 //! step; with a second argument `damping` it is `damping_ratio_mode3`, as
 //! `fmi/retune_damping_ratio` times.
+//!
+//! It prints the wall time per retune of the loop alone (instantiation and initialisation
+//! left out), which `scripts/bench.py` reads for its interleaved runs.
 
 use seated_human::cosim::generated::seated_human::{vr, GUID};
 use seated_human::fmi::types::*;
 use seated_human::fmi::*;
 use std::ffi::CString;
+use std::time::Instant;
 
 fn main() {
     let mut args = std::env::args().skip(1);
@@ -42,12 +46,14 @@ fn main() {
     let mut start = 0.0;
     assert_eq!(fmi2GetReal(comp, &reference, 1, &mut start), fmi2Status::fmi2OK);
     let mut time_s = 0.0;
+    let started = Instant::now();
     for k in 0..retunes {
         let value = start * if k % 2 == 0 { 1.01 } else { 0.99 };
         assert_eq!(fmi2SetReal(comp, &reference, 1, &value), fmi2Status::fmi2OK, "retune {k}");
         assert_eq!(fmi2DoStep(comp, time_s, 1e-3, fmi2True), fmi2Status::fmi2OK, "step {k}");
         time_s += 1e-3;
     }
+    let per_retune_us = started.elapsed().as_secs_f64() * 1e6 / retunes.max(1) as f64;
     fmi2FreeInstance(comp);
-    println!("{retunes} retunes");
+    println!("{retunes} retunes, {per_retune_us:.2} µs each");
 }

@@ -7,7 +7,10 @@ and scipy: `fmu-tests/.venv/bin/python scripts/bench.py`).
    steps, ratio to the bare mat-vec floor, FRF evaluation rate; the call triples (1 in,
    1 out and 4 in, 14 out; linear and with the nonlinear tissue) against a C program of the
    same size that the script builds and runs (`scripts/step_floor.c`: dense and modal
-   state matrix), and the retune of one stiffness.
+   state matrix), and the retune of one stiffness. Then the same call triples, the C floor
+   and the retunes once more, interleaved: each a program run alone, in turns, `--rounds`
+   times (default 15), the best of each; on a shared machine whose speed drifts this ratio
+   holds where the ratio of two benches run minutes apart does not.
 2. The reference a researcher would write: the state-space model of `seated-human export`
    integrated by scipy.integrate.solve_ivp (BDF, analytic Jacobian) over a 10 s ride with
    the same piecewise-linear seat acceleration; the FMU runs the same ride through ctypes
@@ -68,7 +71,52 @@ def c_floor():
     return {k: float(v) for k, v in (line.split() for line in out.splitlines())}
 
 
-def call_triples_against_the_floor(same_run):
+def best_of_interleaved_runs(rounds):
+    """The call triples, the C floor and the retune timed in turns, `rounds` times, each run a
+    program alone (examples/call_count.rs, examples/retune_count.rs, scripts/step_floor.c with
+    arguments); the best of each. A machine whose speed drifts (a shared host) moves all in a
+    round alike, so the ratios hold where a ratio of two separate benches would not."""
+    subprocess.run(["cargo", "build", "--release", "--example", "call_count", "--example", "retune_count"], cwd=ROOT, check=True)
+    examples = TARGET / "release" / "examples"
+
+    def timing(command, word):
+        # "<count> call triples, <value> ns each" / "<count> retunes, <value> µs each"
+        text = subprocess.run(command, capture_output=True, text=True, check=True).stdout
+        try:
+            assert word in text
+            return float(text.rsplit(",", 1)[1].split()[0])
+        except (AssertionError, IndexError, ValueError):
+            sys.exit(f"bench.py: {' '.join(command)} printed {text!r}, not a timing of {word}")
+
+    runs = {
+        "modal 1 in, 1 out": (None, ["modal", "1", "1", "200000", "3"]),
+        "modal 4 in, 14 out": (None, ["modal", "4", "14", "100000", "3"]),
+        "call 1 in, 1 out": ([str(examples / "call_count"), "300000"], "call triples"),
+        "call 4 in, 14 out": ([str(examples / "call_count"), "100000", "all"], "call triples"),
+        "retune stiffness": ([str(examples / "retune_count"), "200"], "retunes"),
+        "retune damping ratio": ([str(examples / "retune_count"), "200", "damping"], "retunes"),
+    }
+    best = {name: math.inf for name in runs}
+    with tempfile.TemporaryDirectory() as d:
+        floor = Path(d) / "step_floor"
+        subprocess.run([os.environ.get("CC", "cc"), "-O3", "-o", str(floor), str(ROOT / "scripts" / "step_floor.c")], check=True)
+        for _ in range(rounds):
+            for name, (command, what) in runs.items():
+                if command is None:
+                    out = subprocess.run([str(floor), *what], capture_output=True, text=True, check=True).stdout
+                    value = float(out)
+                else:
+                    value = timing(command, what)
+                best[name] = min(best[name], value)
+    print(f"  interleaved, best of {rounds} rounds (each case a program run alone, in turns):")
+    for label, key in (("1 in, 1 out ", "1 in, 1 out"), ("4 in, 14 out", "4 in, 14 out")):
+        call, modal = best["call " + key], best["modal " + key]
+        print(f"    {label}: {call:7.1f} ns; modal floor {modal:6.1f} ns; ratio {call / modal:.2f} (goal ≤ 1.5)")
+    print(f"    retune: pelvis_seat_axial_stiffness + one step {best['retune stiffness']:7.1f} µs (goal ≤ 150 µs), "
+          f"damping_ratio_mode3 + one step {best['retune damping ratio']:7.1f} µs")
+
+
+def call_triples_against_the_floor(same_run, rounds):
     """The call triples (fmi2SetReal + fmi2DoStep 1 ms + fmi2GetReal) against the C floor of the
     same run, and the retune."""
     floor = c_floor()
@@ -86,6 +134,8 @@ def call_triples_against_the_floor(same_run):
         print(f"  {label}: {ns:7.0f} ns{goal}; floor dense {dense:6.0f} ns, modal {modal:6.0f} ns; "
               f"ratio to the modal floor {ns / modal:.2f} (goal ≤ 1.5), to the dense floor {ns / dense:.2f}")
         print(f"    with the nonlinear pelvis tissue (150 1/m): {tissue:7.0f} ns (ratio to the linear call {tissue / ns:.2f})")
+    if rounds > 0:
+        best_of_interleaved_runs(rounds)
     retune_ns = estimate_ns("fmi_retune_stiffness")
     print(f"retune: pelvis_seat_axial_stiffness set in step mode + one step: {retune_ns / 1e3:8.1f} µs (goal ≤ 150 µs)")
     damping_ns = estimate_ns("fmi_retune_damping_ratio")
@@ -100,7 +150,7 @@ def build_what_is_measured():
         subprocess.run(command, cwd=ROOT, check=True)
 
 
-def main(run_cargo_bench):
+def main(run_cargo_bench, rounds):
     if run_cargo_bench:
         subprocess.run(["cargo", "bench", "--bench", "step"], cwd=ROOT, check=True)
     step_ns = estimate_ns("fmi_doStep_1ms")
@@ -118,7 +168,7 @@ def main(run_cargo_bench):
     print(f"  ratio doStep / floor: {step_ns / floor_ns:.2f} (goal ≤ 2); simulator / floor: {sim_ns / floor_ns:.2f}")
     print(f"FRF: 4 responses × 200 frequencies in {frf_ns / 1e6:.2f} ms = {200 / (frf_ns * 1e-9):.0f} frequencies/s "
           f"({4 * 200 / (frf_ns * 1e-9):.0f} FRF points/s)")
-    call_triples_against_the_floor(run_cargo_bench)
+    call_triples_against_the_floor(run_cargo_bench, rounds)
 
     # --- reference implementation -------------------------------------------------------
     cli = TARGET / "release" / "seated-human"
@@ -237,10 +287,15 @@ if __name__ == "__main__":
     parser.add_argument("--no-cargo", action="store_true", help="reuse the last criterion results instead of running cargo bench")
     parser.add_argument("--calibration-runs", type=int, default=3, metavar="N",
                         help="repetitions of each calibration timing (best of N; 0 skips them; default 3)")
+    parser.add_argument("--rounds", type=int, default=15, metavar="N",
+                        help="rounds of the interleaved runs of the call triples, the C floor and the retunes "
+                             "(best of N; 0 skips them; default 15)")
     arguments = parser.parse_args()
     if arguments.calibration_runs < 0:
         parser.error(f"--calibration-runs must be 0 or more, not {arguments.calibration_runs}")
+    if arguments.rounds < 0:
+        parser.error(f"--rounds must be 0 or more, not {arguments.rounds}")
     build_what_is_measured()
-    main(not arguments.no_cargo)
+    main(not arguments.no_cargo, arguments.rounds)
     if arguments.calibration_runs > 0:
         calibration_timing(TARGET / "release" / "seated-human", arguments.calibration_runs)

@@ -3,9 +3,13 @@
  * x+ = Phi x + G0 u + G1 du of n = 56 states, then y = C x + D u, with
  *   - Phi dense (n x n), or
  *   - Phi as 28 2x2 blocks (the modal form),
- * for 1 input and 1 output, and for 4 inputs and 14 outputs. Prints ns per step of each. */
+ * for 1 input and 1 output, and for 4 inputs and 14 outputs. Prints ns per step of each (best
+ * of 5 runs of 2 000 000 steps). With arguments `dense|modal INPUTS OUTPUTS STEPS RUNS` it
+ * times that one case alone and prints its ns per step (best of RUNS runs of STEPS steps),
+ * for scripts/bench.py's runs interleaved with the FMU's. */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #define N 56
@@ -84,28 +88,47 @@ static void step_modal(int inputs, int count, const double *u, const double *du)
     outputs(inputs, count, u);
 }
 
-static double best_ns(void (*step)(int, int, const double *, const double *), int inputs, int count) {
+static double best_ns(void (*step)(int, int, const double *, const double *), int inputs, int count, long steps, int repeats) {
     double best = 1e300, checksum = 0;
-    for (int r = 0; r < REPEATS; r++) {
+    for (int r = 0; r < repeats; r++) {
         for (int i = 0; i < N; i++) x[i] = 0;
         double start = now_ns();
-        for (long k = 0; k < STEPS; k++) {
+        for (long k = 0; k < steps; k++) {
             double u[M] = {0.05 * (double)(k % 23 - 11), 0.1, -0.1, 0.2}, du[M] = {0.3, 0, 0, 0};
             step(inputs, count, u, du);
             checksum += y[0];
         }
-        double per_step = (now_ns() - start) / STEPS;
+        double per_step = (now_ns() - start) / steps;
         if (per_step < best) best = per_step;
     }
     if (checksum == 12345.678) printf("unlikely\n");
     return best;
 }
 
-int main(void) {
+/* A whole number in [low, high] from `text`, or -1. */
+static long whole(const char *text, long low, long high) {
+    char *end;
+    long value = strtol(text, &end, 10);
+    return (*text != '\0' && *end == '\0' && value >= low && value <= high) ? value : -1;
+}
+
+int main(int argc, char **argv) {
     fill();
-    printf("dense_1_1 %.2f\n", best_ns(step_dense, 1, 1));
-    printf("dense_4_14 %.2f\n", best_ns(step_dense, M, P));
-    printf("modal_1_1 %.2f\n", best_ns(step_modal, 1, 1));
-    printf("modal_4_14 %.2f\n", best_ns(step_modal, M, P));
+    if (argc == 6) {
+        int dense = strcmp(argv[1], "dense") == 0, modal = strcmp(argv[1], "modal") == 0;
+        long inputs = whole(argv[2], 1, M), outputs = whole(argv[3], 1, P), steps = whole(argv[4], 1, 1000000000L), runs = whole(argv[5], 1, 1000);
+        if ((dense || modal) && inputs > 0 && outputs > 0 && steps > 0 && runs > 0) {
+            printf("%.2f\n", best_ns(dense ? step_dense : step_modal, (int)inputs, (int)outputs, steps, (int)runs));
+            return 0;
+        }
+    }
+    if (argc != 1) {
+        fprintf(stderr, "usage: step_floor [dense|modal INPUTS(1-%d) OUTPUTS(1-%d) STEPS RUNS]\n", M, P);
+        return 2;
+    }
+    printf("dense_1_1 %.2f\n", best_ns(step_dense, 1, 1, STEPS, REPEATS));
+    printf("dense_4_14 %.2f\n", best_ns(step_dense, M, P, STEPS, REPEATS));
+    printf("modal_1_1 %.2f\n", best_ns(step_modal, 1, 1, STEPS, REPEATS));
+    printf("modal_4_14 %.2f\n", best_ns(step_modal, M, P, STEPS, REPEATS));
     return 0;
 }
