@@ -228,18 +228,19 @@ pub(crate) fn check_step(u0: &[f64], u1: &[f64], u2: &[f64], inputs: usize, step
     if lengths_fit && bits == 0 && step_s.is_finite() && step_s >= 0.0 {
         return Ok(step_s != 0.0);
     }
-    check_input("input", u0, inputs)?;
-    check_input("first input derivative", u1, inputs)?;
-    check_input("second input derivative", u2, inputs)?;
-    if !step_s.is_finite() || step_s < 0.0 {
-        return Err(DiscretisationError::InvalidStepSize(step_s));
-    }
-    Ok(step_s != 0.0)
+    check_orders(&[u0, u1, u2], inputs, step_s)
 }
 
-/// Checks the arguments of a step with the input held (as [`check_step`] without rates).
-pub(crate) fn check_held_step(u: &[f64], inputs: usize, step_s: f64) -> Result<bool, DiscretisationError> {
-    check_input("input", u, inputs)?;
+/// The names of the input polynomial's coefficients u₀, u₁, u₂ in errors.
+pub(crate) const INPUT_ORDERS: [&str; 3] = ["input", "first input derivative", "second input derivative"];
+
+/// Checks the input polynomial's coefficients `orders` (u₀, then u₁ and u₂ where given:
+/// a step with the input held has u₀ alone) and the step size, naming what is wrong;
+/// `false`: a zero step, nothing to do.
+pub(crate) fn check_orders(orders: &[&[f64]], inputs: usize, step_s: f64) -> Result<bool, DiscretisationError> {
+    for (&argument, u) in INPUT_ORDERS.iter().zip(orders) {
+        check_input(argument, u, inputs)?;
+    }
     if !step_s.is_finite() || step_s < 0.0 {
         return Err(DiscretisationError::InvalidStepSize(step_s));
     }
@@ -328,7 +329,7 @@ impl Simulator {
     /// zero rates, bit for bit).
     pub fn step_zero_order_hold(&mut self, u: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
         let m = self.model.input_count();
-        if !check_held_step(u, m, step_s)? {
+        if !check_orders(&[u], m, step_s)? {
             return Ok(());
         }
         let d = self.cache.get_or_insert(step_s, || discretise(&self.model.a, &self.model.b, step_s))?;

@@ -14,7 +14,7 @@
 //! Without a nonlinearity the simulator is the exact linear stepper (bit for bit): modal
 //! where the model's basis is well conditioned ([`ExactStepper`]), dense otherwise.
 
-use super::discretisation::DiscretisationError;
+use super::discretisation::{DiscretisationError, INPUT_ORDERS};
 use super::modal_stepping::ExactStepper;
 use super::second_order_form::SecondOrderModes;
 use super::state_space::{Signal, StateSpace};
@@ -188,7 +188,7 @@ impl FeedbackSimulator {
         let FeedbackSimulator { simulator, feedback, sensed_observer, v } = self;
         match feedback {
             None => simulator.step(u0, u1, u2, step_s),
-            Some(f) => step_with_feedback(simulator, f, sensed_observer, v, [u0, u1, u2], step_s),
+            Some(f) => step_with_feedback(simulator, f, sensed_observer, v, u0, Some([u1, u2]), step_s),
         }
     }
 
@@ -199,13 +199,7 @@ impl FeedbackSimulator {
         let FeedbackSimulator { simulator, feedback, sensed_observer, v } = self;
         match feedback {
             None => simulator.step_zero_order_hold(u, step_s),
-            Some(f) => {
-                const ZEROS: [f64; MAX_OUTPUT_INPUTS] = [0.0; MAX_OUTPUT_INPUTS];
-                // More inputs than that (no model here has them) take a buffer of zeros.
-                let many = (u.len() > MAX_OUTPUT_INPUTS).then(|| vec![0.0; u.len()]);
-                let zeros = many.as_deref().unwrap_or(&ZEROS[..u.len().min(MAX_OUTPUT_INPUTS)]);
-                step_with_feedback(simulator, f, sensed_observer, v, [u, zeros, zeros], step_s)
-            }
+            Some(f) => step_with_feedback(simulator, f, sensed_observer, v, u, None, step_s),
         }
     }
 
@@ -249,10 +243,12 @@ impl FeedbackSimulator {
 
 /// [`FeedbackSimulator::step`] of a model with feedback `f`: sub-steps with the element's
 /// force by predictor and corrector, the inputs [u; φ] in `v`, the sensed deflection read
-/// through `observer`.
-fn step_with_feedback(simulator: &mut ExactStepper, f: &Feedback, observer: &DVector<f64>, v: &mut [Vec<f64>; 3], [u0, u1, u2]: [&[f64]; 3], step_s: f64) -> Result<(), DiscretisationError> {
+/// through `observer`; the input u₀ + u₁τ + u₂τ²/2, or u₀ held (`rates` `None`: each
+/// sub-step a held step, no pass over rates).
+fn step_with_feedback(simulator: &mut ExactStepper, f: &Feedback, observer: &DVector<f64>, v: &mut [Vec<f64>; 3], u0: &[f64], rates: Option<[&[f64]; 2]>, step_s: f64) -> Result<(), DiscretisationError> {
     let nu = v[0].len() - 1;
-    for (argument, u) in [("input", u0), ("first input derivative", u1), ("second input derivative", u2)] {
+    let given = std::iter::once(u0).chain(rates.iter().flatten().copied());
+    for (&argument, u) in INPUT_ORDERS.iter().zip(given) {
         if u.len() != nu {
             return Err(DiscretisationError::InputLength { argument, expected: nu, actual: u.len() });
         }
@@ -269,17 +265,25 @@ fn step_with_feedback(simulator: &mut ExactStepper, f: &Feedback, observer: &DVe
     for i in 0..substeps {
         // The input polynomial re-expanded at the sub-step's start.
         let tau = i as f64 * h;
-        for j in 0..nu {
-            v[0][j] = u0[j] + u1[j] * tau + u2[j] * tau * tau / 2.0;
-            v[1][j] = u1[j] + u2[j] * tau;
-            v[2][j] = u2[j];
+        match rates {
+            Some([u1, u2]) => {
+                for j in 0..nu {
+                    v[0][j] = u0[j] + u1[j] * tau + u2[j] * tau * tau / 2.0;
+                    v[1][j] = u1[j] + u2[j] * tau;
+                    v[2][j] = u2[j];
+                }
+            }
+            None => v[0][..nu].copy_from_slice(u0),
         }
         let phi_start = (f.law)(sensed(simulator));
         if !phi_start.is_finite() {
             return Err(DiscretisationError::InvalidState("the nonlinear element's force is not finite".into()));
         }
         v[0][nu] = phi_start;
-        simulator.step(&v[0], &v[1], &v[2], h)?;
+        match rates {
+            Some(_) => simulator.step(&v[0], &v[1], &v[2], h)?,
+            None => simulator.step_zero_order_hold(&v[0], h)?,
+        }
         let mut slope = 0.0;
         for _ in 0..MAX_CORRECTOR_PASSES {
             let phi_end = (f.law)(sensed(simulator));

@@ -9,7 +9,7 @@
 //! A state handed out is [x; z], so that restoring it is bit-exact; a state of n entries
 //! (physical only, as the dense simulator gives) is accepted too.
 
-use super::discretisation::{check_held_step, check_input, check_ramp, check_step, DiscretisationError, StepSizeCache, Simulator};
+use super::discretisation::{check_input, check_orders, check_ramp, check_step, DiscretisationError, StepSizeCache, Simulator};
 use super::modal_form::{block_step, modal_form, ModalBlock, ModalForm, ModalFormError};
 use super::second_order_form::{is_identity, is_zero, second_order_modal_form, SecondOrderModes};
 use super::state_space::{all_finite, StateSpace};
@@ -191,15 +191,6 @@ fn pairs_with<const K: usize>(z: &[f64], next: &mut [f64], transitions: &[[f64; 
     lanes[0] | lanes[1] == 0
 }
 
-/// The error naming the first input of `orders` (u₀, u₁, u₂) that is not finite.
-#[cold]
-fn non_finite_input(orders: &[&[f64]]) -> DiscretisationError {
-    const ARGUMENTS: [&str; 3] = ["input", "first input derivative", "second input derivative"];
-    let first = ARGUMENTS.iter().zip(orders).find_map(|(&argument, u)| u.iter().position(|v| !v.is_finite()).map(|index| (argument, index)));
-    let (argument, index) = first.unwrap_or(("input", 0));
-    DiscretisationError::NonFiniteInput { argument, index }
-}
-
 /// next = e^{Jh} z block by block (blocks of 1 or 2 states at any offset).
 fn step_blocks(blocks: &[ModalBlock], z: &[f64], next: &mut [f64], transitions: &[[f64; 4]]) {
     for (block, t) in blocks.iter().zip(transitions) {
@@ -345,7 +336,7 @@ impl ModalSimulator {
     pub fn step_zero_order_hold(&mut self, u: &[f64], step_s: f64) -> Result<(), DiscretisationError> {
         let m = self.model.input_count();
         let usual = u.len() == m && step_s.is_finite() && step_s > 0.0;
-        if !usual && !check_held_step(u, m, step_s)? {
+        if !usual && !check_orders(&[u], m, step_s)? {
             return Ok(());
         }
         self.advance(&[u], step_s)
@@ -375,7 +366,9 @@ impl ModalSimulator {
             }
         }
         if bits != 0 {
-            return Err(non_finite_input(orders));
+            // An input is not finite: the check names it.
+            let named = check_orders(orders, self.model.input_count(), step_s).err();
+            return Err(named.unwrap_or(DiscretisationError::NonFiniteInput { argument: "input", index: 0 }));
         }
         let (z, next) = (self.state.as_slice(), self.next_state.as_mut_slice());
         let finite = if self.pairs_only && total == count {
