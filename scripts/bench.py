@@ -60,54 +60,52 @@ def seat_az(t):
     return 0.8 * np.sin(2 * np.pi * 4.0 * t) + 0.5 * np.sin(2 * np.pi * 1.3 * t + 0.4) + 0.3 * np.sin(2 * np.pi * 11.0 * t + 1.1)
 
 
-def c_floor():
-    """Builds scripts/step_floor.c with the system's C compiler (portable flags) and runs it:
-    ns per exact first-order-hold step of 56 states, dense and modal, 1 in/1 out and 4 in/14 out."""
-    with tempfile.TemporaryDirectory() as d:
-        exe = Path(d) / "step_floor"
-        compiler = os.environ.get("CC", "cc")
-        subprocess.run([compiler, "-O3", "-o", str(exe), str(ROOT / "scripts" / "step_floor.c")], check=True)
-        out = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout
+def build_floor(directory):
+    """scripts/step_floor.c built in `directory` with the system's C compiler (portable flags)."""
+    exe = Path(directory) / "step_floor"
+    subprocess.run([os.environ.get("CC", "cc"), "-O3", "-o", str(exe), str(ROOT / "scripts" / "step_floor.c")], check=True)
+    return exe
+
+
+def c_floor(floor):
+    """The C floor `floor` run on all its cases: ns per exact first-order-hold step of 56
+    states, dense and modal, 1 in/1 out and 4 in/14 out."""
+    out = subprocess.run([str(floor)], capture_output=True, text=True, check=True).stdout
     return {k: float(v) for k, v in (line.split() for line in out.splitlines())}
 
 
-def best_of_interleaved_runs(rounds):
-    """The call triples, the C floor and the retune timed in turns, `rounds` times, each run a
-    program alone (examples/call_count.rs, examples/retune_count.rs, scripts/step_floor.c with
-    arguments); the best of each. A machine whose speed drifts (a shared host) moves all in a
-    round alike, so the ratios hold where a ratio of two separate benches would not."""
+def best_of_interleaved_runs(floor, rounds):
+    """The call triples, the C floor `floor` and the retune timed in turns, `rounds` times,
+    each run a program alone (examples/call_count.rs, examples/retune_count.rs, the floor
+    with arguments); the best of each. A machine whose speed drifts (a shared host) moves
+    all in a round alike, so the ratios hold where a ratio of two separate benches would not."""
     subprocess.run(["cargo", "build", "--release", "--example", "call_count", "--example", "retune_count"], cwd=ROOT, check=True)
     examples = TARGET / "release" / "examples"
 
-    def timing(command, word):
-        # "<count> call triples, <value> ns each" / "<count> retunes, <value> µs each"
+    def timing(command, unit):
+        # The floor prints "<value>"; the examples "<count> call triples, <value> ns each" and
+        # "<count> retunes, <value> µs each".
         text = subprocess.run(command, capture_output=True, text=True, check=True).stdout
+        words = text.rsplit(",", 1)[-1].split()
         try:
-            assert word in text
-            return float(text.rsplit(",", 1)[1].split()[0])
-        except (AssertionError, IndexError, ValueError):
-            sys.exit(f"bench.py: {' '.join(command)} printed {text!r}, not a timing of {word}")
+            if words[1:] == [unit, "each"] or (unit is None and len(words) == 1):
+                return float(words[0])
+        except (IndexError, ValueError):
+            pass
+        sys.exit(f"bench.py: {' '.join(command)} printed {text!r}, not a timing")
 
     runs = {
-        "modal 1 in, 1 out": (None, ["modal", "1", "1", "200000", "3"]),
-        "modal 4 in, 14 out": (None, ["modal", "4", "14", "100000", "3"]),
-        "call 1 in, 1 out": ([str(examples / "call_count"), "300000"], "call triples"),
-        "call 4 in, 14 out": ([str(examples / "call_count"), "100000", "all"], "call triples"),
-        "retune stiffness": ([str(examples / "retune_count"), "200"], "retunes"),
-        "retune damping ratio": ([str(examples / "retune_count"), "200", "damping"], "retunes"),
+        "modal 1 in, 1 out": ([str(floor), "modal", "1", "1", "200000", "3"], None),
+        "modal 4 in, 14 out": ([str(floor), "modal", "4", "14", "100000", "3"], None),
+        "call 1 in, 1 out": ([str(examples / "call_count"), "300000"], "ns"),
+        "call 4 in, 14 out": ([str(examples / "call_count"), "100000", "all"], "ns"),
+        "retune stiffness": ([str(examples / "retune_count"), "200"], "µs"),
+        "retune damping ratio": ([str(examples / "retune_count"), "200", "damping"], "µs"),
     }
     best = {name: math.inf for name in runs}
-    with tempfile.TemporaryDirectory() as d:
-        floor = Path(d) / "step_floor"
-        subprocess.run([os.environ.get("CC", "cc"), "-O3", "-o", str(floor), str(ROOT / "scripts" / "step_floor.c")], check=True)
-        for _ in range(rounds):
-            for name, (command, what) in runs.items():
-                if command is None:
-                    out = subprocess.run([str(floor), *what], capture_output=True, text=True, check=True).stdout
-                    value = float(out)
-                else:
-                    value = timing(command, what)
-                best[name] = min(best[name], value)
+    for _ in range(rounds):
+        for name, (command, unit) in runs.items():
+            best[name] = min(best[name], timing(command, unit))
     print(f"  interleaved, best of {rounds} rounds (each case a program run alone, in turns):")
     for label, key in (("1 in, 1 out ", "1 in, 1 out"), ("4 in, 14 out", "4 in, 14 out")):
         call, modal = best["call " + key], best["modal " + key]
@@ -119,7 +117,20 @@ def best_of_interleaved_runs(rounds):
 def call_triples_against_the_floor(same_run, rounds):
     """The call triples (fmi2SetReal + fmi2DoStep 1 ms + fmi2GetReal) against the C floor of the
     same run, and the retune."""
-    floor = c_floor()
+    with tempfile.TemporaryDirectory() as d:
+        floor = build_floor(d)
+        floor_ns = c_floor(floor)
+        report_call_triples(floor_ns, same_run)
+        if rounds > 0:
+            best_of_interleaved_runs(floor, rounds)
+    retune_ns = estimate_ns("fmi_retune_stiffness")
+    print(f"retune: pelvis_seat_axial_stiffness set in step mode + one step: {retune_ns / 1e3:8.1f} µs (goal ≤ 150 µs)")
+    damping_ns = estimate_ns("fmi_retune_damping_ratio")
+    print(f"retune: damping_ratio_mode3 (the stiffness unchanged, the undamped modes kept) + one step: {damping_ns / 1e3:8.1f} µs")
+
+
+def report_call_triples(floor, same_run):
+    """The criterion times of the call triples against the C floor's times `floor`."""
     print("call triple SetReal + DoStep (1 ms) + GetReal through the C API, against a C program of the same size "
           "(scripts/step_floor.c, cc -O3):")
     if not same_run:
@@ -134,12 +145,6 @@ def call_triples_against_the_floor(same_run, rounds):
         print(f"  {label}: {ns:7.0f} ns{goal}; floor dense {dense:6.0f} ns, modal {modal:6.0f} ns; "
               f"ratio to the modal floor {ns / modal:.2f} (goal ≤ 1.5), to the dense floor {ns / dense:.2f}")
         print(f"    with the nonlinear pelvis tissue (150 1/m): {tissue:7.0f} ns (ratio to the linear call {tissue / ns:.2f})")
-    if rounds > 0:
-        best_of_interleaved_runs(rounds)
-    retune_ns = estimate_ns("fmi_retune_stiffness")
-    print(f"retune: pelvis_seat_axial_stiffness set in step mode + one step: {retune_ns / 1e3:8.1f} µs (goal ≤ 150 µs)")
-    damping_ns = estimate_ns("fmi_retune_damping_ratio")
-    print(f"retune: damping_ratio_mode3 (the stiffness unchanged, the undamped modes kept) + one step: {damping_ns / 1e3:8.1f} µs")
 
 
 def build_what_is_measured():
